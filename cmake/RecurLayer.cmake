@@ -1,0 +1,17 @@
+# recur_layer(NAME <target> SOURCES <files...> DEPS <targets...> [PRIVATE_DEPS <targets...>])
+# One static library per layer; includes are spelled from src/ ("recur/solve/reach.h").
+function(recur_layer)
+  cmake_parse_arguments(L "" "NAME" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${L_NAME} STATIC ${L_SOURCES})
+  target_include_directories(${L_NAME} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${L_NAME} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS})
+endfunction()
+
+# recur_test(NAME <target> SOURCES <files...> DEPS <targets...>)
+function(recur_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_DEPS} recur_test_support GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()

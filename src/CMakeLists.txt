@@ -1,0 +1,2 @@
+add_subdirectory(recur)
+add_subdirectory(cli)

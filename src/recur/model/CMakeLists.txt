@@ -1,0 +1,1 @@
+recur_layer(NAME recur_model SOURCES model.cpp DEPS recur_base)
