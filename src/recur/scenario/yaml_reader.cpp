@@ -1,0 +1,694 @@
+// The scenario reader. yaml-cpp gives the tree and every node's Mark (0-based line and
+// column); this file checks the tree against format 1 in one pass per section, collecting as
+// many diagnostics as it can, then checks the domain rules (reachability, chargers per
+// robot, pr sum) on the names it managed to resolve. Messages are part of the contract and
+// pinned by tests/unit/scenario/yaml_reader_test.cpp.
+#include "recur/scenario/yaml_reader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "recur/base/edit_distance.h"
+#include "recur/scenario/format_number.h"
+
+namespace recur::scenario {
+
+namespace {
+
+std::string quote(const std::string& s) { return "\"" + s + "\""; }
+
+class Reader {
+ public:
+  explicit Reader(const SourceFile& file) : file_(file) {
+    line_starts_.push_back(0);
+    for (uint32_t i = 0; i < file.text.size(); ++i)
+      if (file.text[i] == '\n') line_starts_.push_back(i + 1);
+  }
+
+  ReadResult run();
+
+ private:
+  SourceRange at_mark(const YAML::Mark& m) const {
+    if (m.is_null() || m.line < 0) return {0, 0};
+    size_t line = std::min<size_t>(static_cast<size_t>(m.line), line_starts_.size() - 1);
+    uint32_t off = line_starts_[line] + static_cast<uint32_t>(std::max(m.column, 0));
+    off = std::min<uint32_t>(off, static_cast<uint32_t>(file_.text.size()));
+    return {off, off + 1};
+  }
+  SourceRange at(const YAML::Node& n) const { return at_mark(n.Mark()); }
+  void error(SourceRange r, std::string msg) { diag_.error(r, std::move(msg)); }
+  void error(const YAML::Node& n, std::string msg) { error(at(n), std::move(msg)); }
+
+  // A map's entries, in file order, as (key node, value node).
+  using Entries = std::vector<std::pair<YAML::Node, YAML::Node>>;
+  Entries entries(const YAML::Node& map) const {
+    Entries out;
+    for (auto it = map.begin(); it != map.end(); ++it) out.emplace_back(it->first, it->second);
+    return out;
+  }
+
+  // Checks that `map` only has keys from `allowed` (each at most once) and returns the
+  // value of each known key.
+  std::map<std::string, std::pair<YAML::Node, YAML::Node>> fields(
+      const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where) {
+    std::map<std::string, std::pair<YAML::Node, YAML::Node>> out;
+    for (auto& [k, v] : entries(map)) {
+      if (!k.IsScalar()) {
+        error(k, "keys " + where + " must be plain names");
+        continue;
+      }
+      const std::string key = k.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        error(k, "unknown key " + quote(key) + " " + where + did_you_mean(key, allowed));
+        continue;
+      }
+      if (out.count(key)) {
+        error(k, "duplicate key " + quote(key) + " " + where);
+        continue;
+      }
+      out.emplace(key, std::make_pair(k, v));
+    }
+    return out;
+  }
+
+  bool is_map(const YAML::Node& n, const std::string& what) {
+    if (n.IsMap()) return true;
+    error(n, what + " must be a map");
+    return false;
+  }
+
+  std::optional<int64_t> integer(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      int64_t v = 0;
+      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (ec == std::errc() && p == s.data() + s.size() && !s.empty()) return v;
+    }
+    error(n, what + " must be an integer, not " + shown(n));
+    return std::nullopt;
+  }
+
+  std::optional<double> number(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar() && !n.Scalar().empty()) {
+      const std::string& s = n.Scalar();
+      char* end = nullptr;
+      double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() + s.size() && std::isfinite(v)) return v;
+    }
+    error(n, what + " must be a number, not " + shown(n));
+    return std::nullopt;
+  }
+
+  std::optional<std::string> name(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar() && !n.Scalar().empty()) return n.Scalar();
+    error(n, what + " must be a name, not " + shown(n));
+    return std::nullopt;
+  }
+
+  static std::string shown(const YAML::Node& n) {
+    if (n.IsScalar()) return quote(n.Scalar());
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a map";
+    return "nothing";
+  }
+
+  // "auto" or an integer.
+  std::optional<std::optional<int64_t>> omega(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar() && n.Scalar() == "auto") return std::optional<int64_t>{};
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      int64_t v = 0;
+      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (ec == std::errc() && p == s.data() + s.size() && !s.empty())
+        return std::optional<int64_t>{v};
+    }
+    error(n, what + " must be an integer or auto, not " + shown(n));
+    return std::nullopt;
+  }
+
+  // "30m", "1h", "90m": minutes.
+  std::optional<int64_t> duration(const YAML::Node& n) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      if (s.size() >= 2 && (s.back() == 'm' || s.back() == 'h')) {
+        int64_t v = 0;
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size() - 1, v);
+        if (ec == std::errc() && p == s.data() + s.size() - 1 && v > 0 && v < 100000)
+          return s.back() == 'h' ? v * 60 : v;
+      }
+    }
+    error(n, "malformed duration " + shown(n) + ": expected Nm or Nh, as 30m or 1h");
+    return std::nullopt;
+  }
+
+  // "HH:MM" (00:00 to 24:00) as minutes; nullopt when malformed.
+  static std::optional<int64_t> clock(const std::string& s) {
+    if (s.size() != 5 || s[2] != ':') return std::nullopt;
+    for (size_t i : {0, 1, 3, 4})
+      if (s[i] < '0' || s[i] > '9') return std::nullopt;
+    int64_t h = (s[0] - '0') * 10 + (s[1] - '0');
+    int64_t m = (s[3] - '0') * 10 + (s[4] - '0');
+    if (m > 59 || h > 24 || (h == 24 && m != 0)) return std::nullopt;
+    return h * 60 + m;
+  }
+
+  void read_time(const YAML::Node& n);
+  void read_building(const YAML::Node& n);
+  void read_rooms(const YAML::Node& n);
+  void read_doors(const YAML::Node& n);
+  void read_robots(const YAML::Node& n);
+  void read_timetable(const YAML::Node& n);
+  void read_synthesis(const YAML::Node& n);
+  void check_reachability();
+
+  // Registers a place name; false (with an error) when it is taken.
+  bool claim_place(const std::string& nm, const YAML::Node& where) {
+    auto it = place_seen_.find(nm);
+    if (it != place_seen_.end()) {
+      error(where, "duplicate name " + quote(nm) + " (first defined at line " +
+                       std::to_string(line_col(file_.text, it->second.begin).line) + ")");
+      return false;
+    }
+    place_seen_.emplace(nm, at(where));
+    return true;
+  }
+
+  std::vector<std::string> place_names() const {
+    std::vector<std::string> out;
+    for (const auto& p : s_.places) out.push_back(p.name);
+    return out;
+  }
+  std::vector<std::string> charger_names() const {
+    std::vector<std::string> out;
+    for (const auto& c : s_.chargers) out.push_back(c.name);
+    return out;
+  }
+  std::vector<std::string> room_names() const {
+    std::vector<std::string> out;
+    for (const auto& r : s_.rooms) out.push_back(r.name);
+    return out;
+  }
+
+  const SourceFile& file_;
+  std::vector<uint32_t> line_starts_;
+  Diagnostics diag_;
+  Scenario s_;
+  std::map<std::string, SourceRange> place_seen_;
+  bool building_ok_ = false;  // places indexed: doors, robots and timetable may refer to them
+  bool time_ok_ = true;
+  YAML::Node rooms_key_;
+  YAML::Node robots_key_;
+};
+
+ReadResult Reader::run() {
+  YAML::Node root;
+  try {
+    root = YAML::Load(file_.text);
+  } catch (const YAML::ParserException& e) {
+    error(at_mark(e.mark), "YAML syntax: " + e.msg);
+    return {std::nullopt, diag_};
+  } catch (const YAML::Exception& e) {
+    error(at_mark(e.mark), "YAML: " + e.msg);
+    return {std::nullopt, diag_};
+  }
+  if (!root.IsMap()) {
+    error(SourceRange{0, 0}, "a scenario must be a map with the keys format, time, building, "
+                             "robots (and optionally name, timetable, synthesis)");
+    return {std::nullopt, diag_};
+  }
+  static const std::vector<std::string> kTop = {"format",   "name",      "time",     "building",
+                                                "robots",   "timetable", "synthesis"};
+  auto f = fields(root, kTop, "in the scenario");
+  if (!f.count("format")) {
+    error(SourceRange{0, 0}, "missing \"format: 1\" (the version of the scenario format)");
+  } else {
+    const YAML::Node& v = f["format"].second;
+    if (!(v.IsScalar() && v.Scalar() == "1"))
+      error(v, "unsupported format " + shown(v) + ": this recur reads format 1");
+  }
+  if (f.count("name")) {
+    if (auto nm = name(f["name"].second, "\"name\"")) s_.name = *nm;
+  }
+  if (f.count("time")) read_time(f["time"].second);
+  if (!f.count("building")) {
+    error(SourceRange{0, 0}, "missing \"building\" (chargers, rooms and doors)");
+  } else {
+    read_building(f["building"].second);
+  }
+  if (!f.count("robots")) {
+    error(SourceRange{0, 0}, "missing \"robots\" (at least one robot)");
+  } else if (building_ok_) {
+    robots_key_ = f["robots"].first;
+    read_robots(f["robots"].second);
+  }
+  if (f.count("timetable") && building_ok_ && time_ok_) read_timetable(f["timetable"].second);
+  if (f.count("synthesis")) read_synthesis(f["synthesis"].second);
+  if (building_ok_) check_reachability();
+  for (auto& r : s_.rooms) {
+    if (!r.pr_given) r.pr = static_cast<double>(r.rate) / static_cast<double>(r.threshold);
+  }
+  if (building_ok_ && !s_.rooms.empty()) {
+    double sum = 0;
+    for (const auto& r : s_.rooms) sum += r.pr;
+    if (sum > 1 + 1e-12)
+      error(rooms_key_, "the rooms' pr add up to " + format_number(sum) +
+                            ", more than 1 (at most one flag is set per step)");
+  }
+  if (diag_.has_errors()) return {std::nullopt, diag_};
+  return {std::move(s_), diag_};
+}
+
+void Reader::read_time(const YAML::Node& n) {
+  if (!is_map(n, "\"time\"")) {
+    time_ok_ = false;
+    return;
+  }
+  auto f = fields(n, {"step", "period", "start"}, "in time");
+  if (f.count("step")) {
+    if (auto d = duration(f["step"].second))
+      s_.time.step_minutes = *d;
+    else
+      time_ok_ = false;
+  }
+  if (f.count("period")) {
+    const YAML::Node& v = f["period"].second;
+    if (auto p = integer(v, "\"period\"")) {
+      if (*p < 2) {
+        error(v, "the period T must be at least 2 steps, not " + std::to_string(*p));
+        time_ok_ = false;
+      } else if (*p > 100000) {
+        error(v, "the period T must be at most 100000 steps, not " + std::to_string(*p));
+        time_ok_ = false;
+      } else {
+        s_.time.period = static_cast<uint32_t>(*p);
+      }
+    } else {
+      time_ok_ = false;
+    }
+  }
+  if (f.count("start")) {
+    const YAML::Node& v = f["start"].second;
+    std::optional<int64_t> m = v.IsScalar() ? clock(v.Scalar()) : std::nullopt;
+    if (!m || *m >= 1440) {
+      error(v, "malformed time " + shown(v) + ": expected HH:MM, as \"06:30\"");
+      time_ok_ = false;
+    } else {
+      s_.time.start_minute = *m;
+    }
+  }
+}
+
+void Reader::read_building(const YAML::Node& n) {
+  if (!is_map(n, "\"building\"")) return;
+  auto f = fields(n, {"chargers", "rooms", "doors"}, "in building");
+  bool ok = true;
+  if (!f.count("chargers")) {
+    error(n, "missing \"chargers\" in building (a list of charger names)");
+    ok = false;
+  } else {
+    const YAML::Node& v = f["chargers"].second;
+    if (!v.IsSequence()) {
+      error(v, "\"chargers\" must be a list of names, as [C1, C2]");
+      ok = false;
+    } else {
+      for (const YAML::Node& c : v) {
+        auto nm = name(c, "a charger");
+        if (!nm) {
+          ok = false;
+          continue;
+        }
+        if (!claim_place(*nm, c)) continue;
+        s_.chargers.push_back({*nm, 0, at(c)});
+      }
+      if (s_.chargers.empty()) {
+        error(v, "a building needs at least one charger");
+        ok = false;
+      }
+    }
+  }
+  if (!f.count("rooms")) {
+    error(n, "missing \"rooms\" in building (a map of room names to their settings)");
+    ok = false;
+  } else {
+    rooms_key_ = f["rooms"].first;
+    read_rooms(f["rooms"].second);
+    if (s_.rooms.empty()) ok = false;
+  }
+  if (!ok) return;
+  index_places(s_);
+  building_ok_ = true;
+  if (f.count("doors")) read_doors(f["doors"].second);
+}
+
+void Reader::read_rooms(const YAML::Node& n) {
+  if (!n.IsMap()) {
+    error(n, "\"rooms\" must be a map of room names to their settings, as R1: {threshold: 12}");
+    return;
+  }
+  if (n.size() == 0) {
+    error(n, "a building needs at least one room");
+    return;
+  }
+  static const std::vector<std::string> kRoom = {"rate", "threshold", "pr", "omega"};
+  for (auto& [k, v] : entries(n)) {
+    auto nm = name(k, "a room");
+    if (!nm) continue;
+    if (!claim_place(*nm, k)) continue;
+    Room r;
+    r.name = *nm;
+    r.where = at(k);
+    const std::string ctx = "of room " + quote(r.name);
+    if (!v.IsMap()) {
+      error(v, "room " + quote(r.name) + " must be a map, as {rate: 1, threshold: 12}");
+      s_.rooms.push_back(r);
+      continue;
+    }
+    auto f = fields(v, kRoom, "in room " + quote(r.name));
+    if (f.count("rate")) {
+      const YAML::Node& x = f["rate"].second;
+      if (auto i = integer(x, "\"rate\" " + ctx)) {
+        if (*i <= 0)
+          error(x, "\"rate\" " + ctx + " must be positive, not " + std::to_string(*i));
+        else
+          r.rate = *i;
+      }
+    }
+    if (!f.count("threshold")) {
+      error(k, "room " + quote(r.name) + " needs a \"threshold\"");
+    } else {
+      const YAML::Node& x = f["threshold"].second;
+      if (auto i = integer(x, "\"threshold\" " + ctx)) {
+        if (*i < 1)
+          error(x, "\"threshold\" " + ctx + " must be at least 1, not " + std::to_string(*i));
+        else
+          r.threshold = *i;
+      }
+    }
+    if (f.count("pr")) {
+      const YAML::Node& x = f["pr"].second;
+      if (auto d = number(x, "\"pr\" " + ctx)) {
+        if (*d < 0 || *d > 1) {
+          error(x, "\"pr\" " + ctx + " must lie in [0, 1], not " + x.Scalar());
+        } else {
+          r.pr = *d;
+          r.pr_given = true;
+        }
+      }
+    }
+    if (f.count("omega")) {
+      const YAML::Node& x = f["omega"].second;
+      if (auto o = omega(x, "\"omega\" " + ctx)) {
+        if (*o && (**o < 0 || **o >= r.threshold))
+          error(x, "\"omega\" " + ctx + " must lie in [0, " + std::to_string(r.threshold - 1) +
+                       "] (below the threshold), not " + std::to_string(**o));
+        else
+          r.omega = *o;
+      }
+    }
+    s_.rooms.push_back(r);
+  }
+}
+
+void Reader::read_doors(const YAML::Node& n) {
+  if (!n.IsSequence()) {
+    error(n, "\"doors\" must be a list of pairs of places, as [[C1, R1], [R1, R2]]");
+    return;
+  }
+  std::set<std::pair<PlaceId, PlaceId>> seen;
+  for (const YAML::Node& d : n) {
+    if (!d.IsSequence() || d.size() != 2) {
+      error(d, "a door must name the two places it joins, as [R1, R2]");
+      continue;
+    }
+    std::optional<PlaceId> ends[2];
+    for (size_t i = 0; i < 2; ++i) {
+      auto nm = name(d[i], "a door's end");
+      if (!nm) continue;
+      ends[i] = s_.find_place(*nm);
+      if (!ends[i])
+        error(d[i], "door to nowhere: unknown place " + quote(*nm) +
+                        did_you_mean(*nm, place_names()));
+    }
+    if (!ends[0] || !ends[1]) continue;
+    if (*ends[0] == *ends[1]) {
+      error(d, "a door must join two different places, not " + quote(s_.places[*ends[0]].name) +
+                   " with itself (a robot may always stay where it is)");
+      continue;
+    }
+    PlaceId a = std::min(*ends[0], *ends[1]), b = std::max(*ends[0], *ends[1]);
+    if (!seen.insert({a, b}).second) {
+      error(d, "duplicate door between " + quote(s_.places[*ends[0]].name) + " and " +
+                   quote(s_.places[*ends[1]].name));
+      continue;
+    }
+    s_.doors.push_back({a, b});
+  }
+}
+
+void Reader::read_robots(const YAML::Node& n) {
+  if (!n.IsMap() || n.size() == 0) {
+    error(n, "\"robots\" must be a map of robot names to their settings, as "
+             "B1: {start: C1, capacity: 8, charge: 2}");
+    return;
+  }
+  static const std::vector<std::string> kRobot = {"start", "capacity", "charge", "discharge",
+                                                  "omega"};
+  std::map<std::string, SourceRange> seen;
+  std::map<PlaceId, std::string> on_charger;
+  for (auto& [k, v] : entries(n)) {
+    auto nm = name(k, "a robot");
+    if (!nm) continue;
+    if (auto it = seen.find(*nm); it != seen.end()) {
+      error(k, "duplicate name " + quote(*nm) + " (first defined at line " +
+                   std::to_string(line_col(file_.text, it->second.begin).line) + ")");
+      continue;
+    }
+    seen.emplace(*nm, at(k));
+    Robot r;
+    r.name = *nm;
+    r.where = at(k);
+    const std::string ctx = "of robot " + quote(r.name);
+    if (!v.IsMap()) {
+      error(v, "robot " + quote(r.name) + " must be a map, as {start: C1, capacity: 8, charge: 2}");
+      continue;
+    }
+    auto f = fields(v, kRobot, "in robot " + quote(r.name));
+    if (!f.count("start")) {
+      error(k, "robot " + quote(r.name) + " needs a \"start\" charger");
+    } else {
+      const YAML::Node& x = f["start"].second;
+      if (auto pn = name(x, "\"start\" " + ctx)) {
+        auto p = s_.find_place(*pn);
+        if (!p) {
+          error(x, "unknown charger " + quote(*pn) + did_you_mean(*pn, charger_names()));
+        } else if (!s_.is_charger(*p)) {
+          error(x, "robot " + quote(r.name) + " must start on a charger, and " + quote(*pn) +
+                       " is a room");
+        } else if (auto o = on_charger.find(*p); o != on_charger.end()) {
+          error(x, "robots " + quote(o->second) + " and " + quote(r.name) +
+                       " both start on charger " + quote(*pn));
+        } else {
+          on_charger.emplace(*p, r.name);
+          r.start = *p;
+        }
+      }
+    }
+    auto positive = [&](const char* key, int64_t& out, bool required) {
+      if (!f.count(key)) {
+        if (required) error(k, "robot " + quote(r.name) + " needs a \"" + key + "\"");
+        return;
+      }
+      const YAML::Node& x = f[key].second;
+      if (auto i = integer(x, std::string("\"") + key + "\" " + ctx)) {
+        if (*i <= 0)
+          error(x, std::string("\"") + key + "\" " + ctx + " must be positive, not " +
+                       std::to_string(*i));
+        else
+          out = *i;
+      }
+    };
+    positive("capacity", r.capacity, true);
+    positive("charge", r.charge, true);
+    positive("discharge", r.discharge, false);
+    if (f.count("omega")) {
+      const YAML::Node& x = f["omega"].second;
+      if (auto o = omega(x, "\"omega\" " + ctx)) {
+        if (*o && (**o < 1 || **o > r.capacity))
+          error(x, "\"omega\" " + ctx + " must lie in [1, " + std::to_string(r.capacity) +
+                       "] (up to the capacity), not " + std::to_string(**o));
+        else
+          r.omega = *o;
+      }
+    }
+    s_.robots.push_back(r);
+  }
+  if (s_.robots.size() > s_.chargers.size())
+    error(robots_key_, std::to_string(s_.robots.size()) + " robots but only " +
+                           std::to_string(s_.chargers.size()) + " charger" +
+                           (s_.chargers.size() == 1 ? "" : "s") +
+                           ": every robot needs a charger of its own");
+}
+
+void Reader::read_timetable(const YAML::Node& n) {
+  if (n.IsNull()) return;
+  if (!n.IsMap()) {
+    error(n, "\"timetable\" must be a map of room names to lists of windows, as "
+             "R1: [\"08:00-10:00\"]");
+    return;
+  }
+  const int64_t begin = s_.time.start_minute;
+  const int64_t end = begin + static_cast<int64_t>(s_.time.period) * s_.time.step_minutes;
+  std::set<std::string> seen;
+  for (auto& [k, v] : entries(n)) {
+    auto nm = name(k, "a room");
+    if (!nm) continue;
+    auto p = s_.find_place(*nm);
+    if (!p) {
+      error(k, "unknown room " + quote(*nm) + did_you_mean(*nm, room_names()));
+      continue;
+    }
+    if (s_.is_charger(*p)) {
+      error(k, quote(*nm) + " is a charger, not a room: only rooms have a timetable");
+      continue;
+    }
+    if (!seen.insert(*nm).second) {
+      error(k, "duplicate timetable entry for room " + quote(*nm));
+      continue;
+    }
+    Room& room = s_.rooms[s_.places[*p].index];
+    if (!v.IsSequence()) {
+      error(v, "the timetable of room " + quote(*nm) +
+                   " must be a list of windows, as [\"08:00-10:00\"]");
+      continue;
+    }
+    for (const YAML::Node& w : v) {
+      const std::string text = w.IsScalar() ? w.Scalar() : "";
+      std::optional<int64_t> a, b;
+      if (text.size() == 11 && text[5] == '-') {
+        a = clock(text.substr(0, 5));
+        b = clock(text.substr(6, 5));
+      }
+      if (!a || !b) {
+        error(w, "malformed window " + shown(w) + ": expected \"HH:MM-HH:MM\", as \"08:00-10:00\"");
+        continue;
+      }
+      if (*a == *b) {
+        error(w, "window " + quote(text) + " is empty");
+        continue;
+      }
+      // Place the window in the period: a clock time before the start is on the next day,
+      // and an end at or before the beginning crosses midnight.
+      int64_t wa = *a, wb = *b;
+      if (wa < begin) wa += 1440;
+      while (wb <= wa) wb += 1440;
+      if (wb > end) {
+        error(w, "window " + quote(text) + " lies outside the period " + clock_text(begin) + "-" +
+                     clock_text(end) + " (" + std::to_string(s_.time.period) + " steps of " +
+                     std::to_string(s_.time.step_minutes) + " min)");
+        continue;
+      }
+      bool clash = false;
+      for (const Window& o : room.windows) {
+        if (wa < o.end_minute && o.begin_minute < wb) {
+          error(w, "window " + quote(text) + " overlaps window " + quote(o.text) + " of room " +
+                       quote(*nm));
+          clash = true;
+          break;
+        }
+      }
+      if (!clash) room.windows.push_back({wa, wb, text});
+    }
+    room.blocked_steps = blocked_steps(s_.time, room.windows);
+  }
+}
+
+void Reader::read_synthesis(const YAML::Node& n) {
+  if (!is_map(n, "\"synthesis\"")) return;
+  auto f = fields(n, {"a_lot", "a_bit", "grid"}, "in synthesis");
+  if (f.count("a_lot")) {
+    const YAML::Node& x = f["a_lot"].second;
+    if (auto d = number(x, "\"a_lot\"")) {
+      if (*d <= 0)
+        error(x, "\"a_lot\" must be positive, not " + x.Scalar());
+      else
+        s_.synthesis.a_lot = *d;
+    }
+  }
+  if (f.count("a_bit")) {
+    const YAML::Node& x = f["a_bit"].second;
+    if (auto d = number(x, "\"a_bit\"")) {
+      if (*d < 0)
+        error(x, "\"a_bit\" must not be negative, not " + x.Scalar());
+      else
+        s_.synthesis.a_bit = *d;
+    }
+  }
+  if (f.count("grid")) {
+    const YAML::Node& x = f["grid"].second;
+    if (auto i = integer(x, "\"grid\"")) {
+      if (*i < 1 || *i > 1000)
+        error(x, "\"grid\" (the fixed-grid resolution) must lie in [1, 1000], not " +
+                     std::to_string(*i));
+      else
+        s_.synthesis.grid = static_cast<uint32_t>(*i);
+    }
+  }
+}
+
+void Reader::check_reachability() {
+  // Breadth-first search from every charger over the doors.
+  std::vector<bool> reached(s_.places.size(), false);
+  std::vector<PlaceId> queue;
+  for (const auto& c : s_.chargers) {
+    reached[c.place] = true;
+    queue.push_back(c.place);
+  }
+  for (size_t i = 0; i < queue.size(); ++i) {
+    for (PlaceId q : s_.moves_from(queue[i])) {
+      if (!reached[q]) {
+        reached[q] = true;
+        queue.push_back(q);
+      }
+    }
+  }
+  for (const auto& r : s_.rooms)
+    if (!reached[r.place])
+      error(r.where, "room " + quote(r.name) + " cannot be reached from any charger");
+}
+
+}  // namespace
+
+ReadResult read_scenario(const SourceFile& file) { return Reader(file).run(); }
+
+std::vector<DefaultValue> scenario_defaults() {
+  return {
+      {"name", "\"\"", "a name for reports; empty means the file name"},
+      {"time.step", "1h", "length of one step"},
+      {"time.period", "24", "T, the number of steps after which the schedule repeats"},
+      {"time.start", "\"00:00\"", "clock time of step 0"},
+      {"building.doors", "[]", "no doors: robots stay on their chargers"},
+      {"building.rooms.<room>.rate", "1", "contamination added per step without a robot"},
+      {"building.rooms.<room>.pr", "rate/threshold",
+       "probability per step that the room's contamination flag is set in M"},
+      {"building.rooms.<room>.omega", "auto",
+       "the tightest contamination the schedule repeats from (least fixed point of the "
+       "period map)"},
+      {"robots.<robot>.discharge", "1", "charge lost per step that ends in a room"},
+      {"robots.<robot>.omega", "auto",
+       "the tightest charge the schedule repeats from (greatest fixed point of the period "
+       "map); in M the robot starts full and must end full"},
+      {"timetable", "{}", "no room is ever in use"},
+      {"synthesis.a_lot", "1e7", "penalty for an empty battery, for not being home with enough "
+                                 "charge at T, and for entering a room in use"},
+      {"synthesis.a_bit", "316", "penalty per step for each set contamination flag"},
+      {"synthesis.grid", "2", "fixed-grid resolution g of the POMDP synthesis"},
+  };
+}
+
+}  // namespace recur::scenario

@@ -1,0 +1,36 @@
+#pragma once
+// Reads a scenario file (design/scenario-format.md, format 1) into plain domain types. Every
+// problem is a located diagnostic (`file:line:col: error: ...`); the reader never throws on
+// bad input and never prints.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "recur/base/source.h"
+#include "recur/scenario/scenario.h"
+
+namespace recur::scenario {
+
+/// A scenario when the file was valid, and the diagnostics either way.
+struct ReadResult {
+  std::optional<Scenario> scenario;  ///< nullopt exactly when diagnostics has errors
+  Diagnostics diagnostics;
+};
+
+/// Parses and checks a scenario: YAML syntax, keys (unknown keys with did-you-mean), types,
+/// names (unknown, duplicate), the building (doors, reachability from chargers), robots
+/// (one charger each), numbers (positive capacities and rates, thresholds >= 1, pr in [0,1]
+/// summing to at most 1), the timetable (inside the period, no overlaps) and T >= 2.
+ReadResult read_scenario(const SourceFile& file);
+
+/// One default of the scenario format, for `recur synth --explain`.
+struct DefaultValue {
+  std::string key;      ///< "time.step", "rooms.<room>.pr", ...
+  std::string value;    ///< "1h", "rate/threshold", ...
+  std::string meaning;  ///< one sentence
+};
+
+/// Every field the file may leave out, with the value it then takes.
+std::vector<DefaultValue> scenario_defaults();
+
+}  // namespace recur::scenario
