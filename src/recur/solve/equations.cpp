@@ -1,0 +1,338 @@
+// Solving Bellman equations over explicit models (PRISM's explicit value iteration,
+// mvMultMinMax / mvMultRewMinMax, and its stopping rule).
+//
+// 1. Acyclic case: a depth-first search over the unknown states (explicit stack) looks for a
+//    topological order; if the only cycles are self-loops, one backward pass in that order
+//    solves the equations exactly: a choice with self-loop probability p < 1 is worth
+//    (reward + sum over other successors) / (1 - p), the value of repeating it until it
+//    leaves, and a pure self-loop is worth 0 (or +Infinity with positive reward).
+// 2. Value iteration (Jacobi or Gauss-Seidel) from the caller's start vector, which lies
+//    below the least fixed point, stopping when max_s |x'(s)-x(s)| / |x'(s)| < epsilon
+//    (absolute when not relative), exactly as PRISM does; hitting max_iterations clears
+//    SolveStats::converged.
+// 3. Interval iteration (Haddad & Monmege 2014; Baier, Klein, Leuschner, Parker, Wunderlich,
+//    CAV 2017): a lower and an upper sequence, both monotone, until every half-width is
+//    below epsilon; the midpoint is reported. It is sound when the unknown part has a unique
+//    fixed point (callers collapse or exclude end components first). When the caller has no
+//    upper bound (rewards), one is guessed above the converged lower values and accepted only
+//    if one Bellman step does not increase it, which proves it is above the least fixed
+//    point (optimistic value iteration, Hartmanns & Kaminski, CAV 2020).
+#include "recur/solve/equations.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+#include "recur/solve/graph.h"
+
+namespace recur::solve {
+
+namespace {
+
+inline bool better(Direction dir, double a, double b) {
+  return dir == Direction::Max ? a > b : a < b;
+}
+
+inline double row_reward(const Equations& eq, uint32_t s, uint32_t r) {
+  double v = 0;
+  if (eq.state_reward && !eq.state_reward->empty()) v += (*eq.state_reward)[s];
+  if (eq.choice_reward && !eq.choice_reward->empty()) v += (*eq.choice_reward)[r];
+  return v;
+}
+
+inline double difference(double next, double prev, bool relative) {
+  if (next == prev) return 0;  // also both infinite
+  double d = std::fabs(next - prev);
+  if (relative && next != 0) d /= std::fabs(next);
+  return d;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A reverse topological order of the unknown states (successors first), or false if the
+// unknown part has a cycle other than a self-loop.
+bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint32_t>& order) {
+  const model::SparseMatrix& m = *eq.matrix;
+  uint32_t n = m.num_states();
+  std::vector<uint8_t> color(n, 0);  // 0 new, 1 open, 2 done
+  struct Frame {
+    uint32_t state, row;
+    uint64_t pos;
+  };
+  std::vector<Frame> frames;
+  order.clear();
+  order.reserve(eq.unknown.size());
+  for (uint32_t root : eq.unknown) {
+    if (color[root]) continue;
+    color[root] = 1;
+    frames.push_back({root, m.first_row(root), m.row_start[m.first_row(root)]});
+    while (!frames.empty()) {
+      Frame& f = frames.back();
+      uint32_t end = m.end_row(f.state);
+      uint32_t next = kNoState;
+      while (f.row < end) {
+        if ((eq.allowed && !eq.allowed->test(f.row)) || f.pos >= m.row_start[f.row + 1]) {
+          ++f.row;
+          if (f.row < end) f.pos = m.row_start[f.row];
+          continue;
+        }
+        uint32_t w = m.cols[f.pos++];
+        if (w == f.state || !unknown.test(w) || color[w] == 2) continue;
+        if (color[w] == 1) return false;
+        next = w;
+        break;
+      }
+      if (next != kNoState) {
+        color[next] = 1;
+        frames.push_back({next, m.first_row(next), m.row_start[m.first_row(next)]});
+        continue;
+      }
+      color[f.state] = 2;
+      order.push_back(f.state);
+      frames.pop_back();
+    }
+  }
+  return true;
+}
+
+// The exact value of s given final values of all its other successors.
+double exact_update(const Equations& eq, uint32_t s, const std::vector<double>& x) {
+  const model::SparseMatrix& m = *eq.matrix;
+  bool found = false;
+  double best = 0;
+  for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
+    if (eq.allowed && !eq.allowed->test(r)) continue;
+    double self = 0, rest = 0;
+    auto cols = m.row_cols(r);
+    auto vals = m.row_vals(r);
+    for (size_t i = 0; i < cols.size(); ++i) {
+      if (cols[i] == s)
+        self += vals[i];
+      else
+        rest += vals[i] * x[cols[i]];
+    }
+    double rew = row_reward(eq, s, r);
+    double q;
+    if (self >= 1.0 - 1e-15)
+      q = rew > 0 ? kInfinity : 0.0;
+    else
+      q = (rew + rest) / (1.0 - self);
+    if (!found || better(eq.dir, q, best)) best = q;
+    found = true;
+  }
+  if (!found) return eq.state_reward && !eq.state_reward->empty() ? (*eq.state_reward)[s] : 0;
+  return best;
+}
+
+// Plain value iteration; returns the stats (iterations accumulate onto `stats`).
+void value_iteration(const Equations& eq, std::vector<double>& x, double epsilon, bool relative,
+                     uint32_t max_iterations, bool gauss_seidel, SolveStats& stats) {
+  std::vector<double> y;
+  if (!gauss_seidel) y = x;
+  stats.converged = false;
+  for (uint32_t it = 0; it < max_iterations; ++it) {
+    double diff = 0;
+    if (gauss_seidel) {
+      for (uint32_t s : eq.unknown) {
+        double v = bellman(eq, s, x.data(), nullptr);
+        double d = difference(v, x[s], relative);
+        if (d > diff) diff = d;
+        x[s] = v;
+      }
+    } else {
+      for (uint32_t s : eq.unknown) {
+        double v = bellman(eq, s, x.data(), nullptr);
+        double d = difference(v, x[s], relative);
+        if (d > diff) diff = d;
+        y[s] = v;
+      }
+      x.swap(y);
+    }
+    ++stats.iterations;
+    stats.residual = diff;
+    if (diff < epsilon) {
+      stats.converged = true;
+      // Jacobi: y holds the previous iterate now; keep x, which is the newest.
+      return;
+    }
+  }
+}
+
+// One sweep for both bounds; returns the largest relative/absolute half-width.
+double interval_sweep(const Equations& eq, std::vector<double>& lo, std::vector<double>& hi,
+                      std::vector<double>& lo2, std::vector<double>& hi2, bool gauss_seidel,
+                      bool relative) {
+  double width = 0;
+  std::vector<double>& lo_out = gauss_seidel ? lo : lo2;
+  std::vector<double>& hi_out = gauss_seidel ? hi : hi2;
+  for (uint32_t s : eq.unknown) {
+    double l = bellman(eq, s, lo.data(), nullptr);
+    double h = bellman(eq, s, hi.data(), nullptr);
+    if (l < lo[s]) l = lo[s];  // keep both sequences monotone despite rounding
+    if (h > hi[s]) h = hi[s];
+    lo_out[s] = l;
+    hi_out[s] = h;
+    double half = (h - l) / 2;
+    if (relative) {
+      double mid = std::fabs(l + half);
+      half = mid > 0 ? half / mid : (half > 0 ? kInfinity : 0);
+    }
+    if (half > width) width = half;
+  }
+  if (!gauss_seidel) {
+    lo.swap(lo2);
+    hi.swap(hi2);
+  }
+  return width;
+}
+
+void interval_iteration(const Equations& eq, std::vector<double>& lo, std::vector<double>& hi,
+                        const SolveOptions& opts, SolveStats& stats) {
+  std::vector<double> lo2, hi2;
+  if (!opts.gauss_seidel) {
+    lo2 = lo;
+    hi2 = hi;
+  }
+  stats.converged = false;
+  for (uint32_t it = stats.iterations; it < opts.max_iterations; ++it) {
+    double width = interval_sweep(eq, lo, hi, lo2, hi2, opts.gauss_seidel, opts.relative);
+    ++stats.iterations;
+    stats.residual = width;
+    if (width <= opts.epsilon) {
+      stats.converged = true;
+      break;
+    }
+  }
+  for (uint32_t s : eq.unknown) lo[s] = lo[s] + (hi[s] - lo[s]) / 2;
+}
+
+// Optimistic guess of an upper bound above the converged lower values, and its check.
+bool guess_upper(const Equations& eq, const std::vector<double>& lo, double delta,
+                 std::vector<double>& hi) {
+  hi = lo;
+  for (uint32_t s : eq.unknown) hi[s] = lo[s] + std::max(std::fabs(lo[s]) * delta, delta);
+  for (uint32_t s : eq.unknown)
+    if (bellman(eq, s, hi.data(), nullptr) > hi[s]) return false;
+  return true;
+}
+
+}  // namespace
+
+double bellman(const Equations& eq, uint32_t s, const double* x, uint32_t* best_row) {
+  const model::SparseMatrix& m = *eq.matrix;
+  const double* vals = m.vals.data();
+  const uint32_t* cols = m.cols.data();
+  const double* cr = eq.choice_reward && !eq.choice_reward->empty() ? eq.choice_reward->data()
+                                                                    : nullptr;
+  double sr = eq.state_reward && !eq.state_reward->empty() ? (*eq.state_reward)[s] : 0;
+  bool found = false;
+  double best = 0;
+  for (uint32_t r = m.group_start[s], end = m.group_start[s + 1]; r < end; ++r) {
+    if (eq.allowed && !eq.allowed->test(r)) continue;
+    double v = cr ? cr[r] : 0;
+    for (uint64_t e = m.row_start[r], ee = m.row_start[r + 1]; e < ee; ++e)
+      v += vals[e] * x[cols[e]];
+    if (!found || better(eq.dir, v, best)) {
+      best = v;
+      if (best_row) *best_row = r;
+    }
+    found = true;
+  }
+  return best + sr;
+}
+
+SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
+                           const std::vector<double>* upper) {
+  auto t0 = std::chrono::steady_clock::now();
+  SolveStats stats;
+  if (eq.unknown.empty()) return stats;
+  uint32_t n = eq.matrix->num_states();
+  Bitset unknown(n);
+  for (uint32_t s : eq.unknown) unknown.set(s);
+
+  std::vector<uint32_t> order;
+  if (acyclic_order(eq, unknown, order)) {
+    for (uint32_t s : order) x[s] = exact_update(eq, s, x);
+    stats.iterations = 1;
+    stats.seconds = seconds_since(t0);
+    return stats;
+  }
+
+  if (!opts.sound) {
+    value_iteration(eq, x, opts.epsilon, opts.relative, opts.max_iterations, opts.gauss_seidel,
+                    stats);
+  } else if (upper) {
+    std::vector<double> hi = *upper;
+    for (uint32_t s = 0; s < n; ++s)
+      if (!unknown.test(s)) hi[s] = x[s];
+    interval_iteration(eq, x, hi, opts, stats);
+  } else {
+    // Optimistic value iteration: converge from below ever more tightly until a guessed
+    // upper bound verifies, then close the gap by interval iteration.
+    std::vector<double> hi;
+    double eps = opts.epsilon;
+    bool verified = false;
+    for (int attempt = 0; attempt < 10 && stats.iterations < opts.max_iterations; ++attempt) {
+      value_iteration(eq, x, eps, opts.relative, opts.max_iterations - stats.iterations,
+                      opts.gauss_seidel, stats);
+      if (guess_upper(eq, x, eps, hi)) {
+        verified = true;
+        break;
+      }
+      eps /= 10;
+    }
+    if (verified) {
+      interval_iteration(eq, x, hi, opts, stats);
+    } else {
+      stats.converged = false;
+    }
+  }
+  stats.seconds = seconds_since(t0);
+  return stats;
+}
+
+void choose(const Equations& eq, const std::vector<double>& x, double tolerance, bool relative,
+            const Bitset* progress, std::vector<int32_t>& choices) {
+  const model::SparseMatrix& m = *eq.matrix;
+  uint32_t n = m.num_states();
+  std::vector<uint32_t> best_row(n, kNoState);
+  std::vector<double> best_value(n, 0);
+  for (uint32_t s : eq.unknown) {
+    uint32_t r = kNoState;
+    best_value[s] = bellman(eq, s, x.data(), &r);
+    best_row[s] = r;
+  }
+  if (progress) {
+    // Attractor of `progress` over near-optimal rows, breadth first.
+    Bitset unknown(n);
+    for (uint32_t s : eq.unknown) unknown.set(s);
+    Bitset done = *progress;
+    Predecessors pre = predecessors(m);
+    std::deque<uint32_t> queue;
+    for (uint32_t s : progress->indices()) queue.push_back(s);
+    while (!queue.empty()) {
+      uint32_t t = queue.front();
+      queue.pop_front();
+      for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+        uint32_t r = pre.row[e];
+        uint32_t s = pre.owner(r);
+        if (done.test(s) || !unknown.test(s)) continue;
+        if (eq.allowed && !eq.allowed->test(r)) continue;
+        double q = row_reward(eq, s, r);
+        for (uint64_t k = m.row_start[r]; k < m.row_start[r + 1]; ++k) q += m.vals[k] * x[m.cols[k]];
+        double best = best_value[s];
+        double tol = relative ? tolerance * std::max(std::fabs(best), 1e-300) : tolerance;
+        if (std::fabs(q - best) > tol && !(q == best)) continue;
+        best_row[s] = r;
+        done.set(s);
+        queue.push_back(s);
+      }
+    }
+  }
+  for (uint32_t s : eq.unknown)
+    choices[s] = best_row[s] == kNoState ? -1 : static_cast<int32_t>(best_row[s] - m.first_row(s));
+}
+
+}  // namespace recur::solve

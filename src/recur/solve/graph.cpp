@@ -1,0 +1,260 @@
+// Graph precomputations for probabilistic model checking, after PRISM's explicit engine
+// (prob0/prob1 in explicit.MDPModelChecker) and Storm's utility/graph.h, with our own
+// formulation: every fixed point is a worklist over the backward graph, so each inner pass
+// is O(states + transitions) and nothing recurses.
+//
+//  - prob0A = complement of backward reachability of phi2 through phi1.
+//  - prob0E = complement of the "forced" attractor: s joins when every choice has a successor
+//    already in it.
+//  - prob1A = complement of the states that can reach prob0E through phi1 \ phi2 (an
+//    adversary that reaches a Pmin=0 state with positive probability spoils probability 1).
+//  - prob1E = greatest fixed point over U of the attractor of phi2 using choices that stay in
+//    U (de Alfaro's algorithm); the attractor layers give the progress choices.
+#include "recur/solve/graph.h"
+
+#include <deque>
+
+namespace recur::solve {
+
+using model::Model;
+using model::SparseMatrix;
+
+Predecessors predecessors(const SparseMatrix& m) {
+  Predecessors p;
+  uint32_t n = m.num_states();
+  p.start.assign(size_t{n} + 1, 0);
+  for (uint32_t c : m.cols) ++p.start[c + 1];
+  for (uint32_t s = 0; s < n; ++s) p.start[s + 1] += p.start[s];
+  p.row.resize(m.cols.size());
+  p.row_state.resize(m.num_rows());
+  std::vector<uint64_t> fill(p.start.begin(), p.start.end() - 1);
+  for (uint32_t s = 0; s < n; ++s) {
+    for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
+      p.row_state[r] = s;
+      for (uint32_t c : m.row_cols(r)) p.row[fill[c]++] = r;
+    }
+  }
+  return p;
+}
+
+namespace {
+
+// Backward closure: all states reaching `to` via states in `through` (to included).
+Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bitset& through,
+                        const Bitset& to) {
+  Bitset result = to;
+  std::vector<uint32_t> stack = to.indices();
+  while (!stack.empty()) {
+    uint32_t t = stack.back();
+    stack.pop_back();
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t s = pre.owner(pre.row[e]);
+      if (!result.test(s) && through.test(s)) {
+        result.set(s);
+        stack.push_back(s);
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+Bitset prob0(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction dir) {
+  if (!m.is_nondeterministic() || dir == Direction::Max) return prob0a(m, phi1, phi2);
+  return prob0e(m, phi1, phi2);
+}
+
+Bitset prob1(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction dir) {
+  if (!m.is_nondeterministic() || dir == Direction::Min) return prob1a(m, phi1, phi2);
+  return prob1e(m, phi1, phi2);
+}
+
+Bitset prob0a(const Model& m, const Bitset& phi1, const Bitset& phi2) {
+  Predecessors pre = predecessors(m.matrix);
+  return ~backward_closure(m.matrix, pre, phi1, phi2);
+}
+
+Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2,
+              std::vector<int32_t>* choices) {
+  const SparseMatrix& mx = m.matrix;
+  Predecessors pre = predecessors(mx);
+  uint32_t n = mx.num_states();
+  // unhit[s]: choices of s without a successor in the forced set yet.
+  std::vector<uint32_t> unhit(n);
+  for (uint32_t s = 0; s < n; ++s) unhit[s] = mx.num_choices(s);
+  std::vector<char> hit(mx.num_rows(), 0);
+  Bitset forced = phi2;
+  std::vector<uint32_t> stack = phi2.indices();
+  while (!stack.empty()) {
+    uint32_t t = stack.back();
+    stack.pop_back();
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t r = pre.row[e];
+      if (hit[r]) continue;
+      hit[r] = 1;
+      uint32_t s = pre.owner(r);
+      if (--unhit[s] == 0 && !forced.test(s) && phi1.test(s)) {
+        forced.set(s);
+        stack.push_back(s);
+      }
+    }
+  }
+  Bitset result = ~forced;
+  if (choices) {
+    for (uint32_t s = result.first(); s < n; s = result.next(s + 1)) {
+      int32_t c = mx.num_choices(s) > 0 ? 0 : -1;
+      for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
+        if (!hit[r]) {
+          c = static_cast<int32_t>(r - mx.first_row(s));
+          break;
+        }
+      (*choices)[s] = c;
+    }
+  }
+  return result;
+}
+
+Bitset prob1a(const Model& m, const Bitset& phi1, const Bitset& phi2) {
+  Bitset no = prob0e(m, phi1, phi2);
+  Predecessors pre = predecessors(m.matrix);
+  return ~backward_closure(m.matrix, pre, phi1 - phi2, no);
+}
+
+Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2,
+              std::vector<int32_t>* choices) {
+  const SparseMatrix& mx = m.matrix;
+  uint32_t n = mx.num_states();
+  Predecessors pre = predecessors(mx);
+  // Only states that can reach phi2 at all are candidates.
+  Bitset u = backward_closure(mx, pre, phi1, phi2);
+  std::vector<char> stays(mx.num_rows(), 0);  // row has all successors in u
+  std::vector<int32_t> layer_choice(n, -1);
+  std::vector<uint32_t> stack;
+  while (true) {
+    Bitset candidates = u - phi2;
+    for (uint32_t s = candidates.first(); s < n; s = candidates.next(s + 1)) {
+      for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r) {
+        bool all_in = true;
+        for (uint32_t c : mx.row_cols(r))
+          if (!u.test(c)) {
+            all_in = false;
+            break;
+          }
+        stays[r] = all_in;
+      }
+    }
+    // Attractor of phi2 within u, breadth first, so that choices follow the layers.
+    Bitset v = phi2;
+    std::deque<uint32_t> queue;
+    for (uint32_t s : phi2.indices()) queue.push_back(s);
+    while (!queue.empty()) {
+      uint32_t t = queue.front();
+      queue.pop_front();
+      for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+        uint32_t r = pre.row[e];
+        uint32_t s = pre.owner(r);
+        if (v.test(s) || !candidates.test(s) || !stays[r]) continue;
+        v.set(s);
+        layer_choice[s] = static_cast<int32_t>(r - mx.first_row(s));
+        queue.push_back(s);
+      }
+    }
+    if (v == u) break;
+    u = v;
+  }
+  if (choices) {
+    Bitset set = u - phi2;
+    for (uint32_t s = set.first(); s < n; s = set.next(s + 1)) (*choices)[s] = layer_choice[s];
+  }
+  return u;
+}
+
+Bitset reachable(const Model& m, const Bitset& from) {
+  const SparseMatrix& mx = m.matrix;
+  Bitset seen = from;
+  std::vector<uint32_t> stack = from.indices();
+  while (!stack.empty()) {
+    uint32_t s = stack.back();
+    stack.pop_back();
+    for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
+      for (uint32_t t : mx.row_cols(r))
+        if (!seen.test(t)) {
+          seen.set(t);
+          stack.push_back(t);
+        }
+  }
+  return seen;
+}
+
+Bitset backward_reachable(const Model& m, const Bitset& through, const Bitset& to) {
+  Predecessors pre = predecessors(m.matrix);
+  return backward_closure(m.matrix, pre, through, to);
+}
+
+Bitset exists_until(const Model& m, const Bitset& phi1, const Bitset& phi2) {
+  return backward_reachable(m, phi1, phi2);
+}
+
+Bitset forall_until(const Model& m, const Bitset& phi1, const Bitset& phi2) {
+  const SparseMatrix& mx = m.matrix;
+  uint32_t n = mx.num_states();
+  Predecessors pre = predecessors(mx);
+  // pending[s]: transitions of s (over all choices) not yet known to enter the result.
+  std::vector<uint64_t> pending(n);
+  for (uint32_t s = 0; s < n; ++s)
+    pending[s] = mx.row_start[mx.end_row(s)] - mx.row_start[mx.first_row(s)];
+  Bitset result = phi2;
+  std::vector<uint32_t> stack = phi2.indices();
+  while (!stack.empty()) {
+    uint32_t t = stack.back();
+    stack.pop_back();
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t s = pre.owner(pre.row[e]);
+      if (result.test(s)) continue;
+      if (--pending[s] == 0 && phi1.test(s)) {
+        result.set(s);
+        stack.push_back(s);
+      }
+    }
+  }
+  return result;
+}
+
+Bitset exists_globally(const Model& m, const Bitset& phi) {
+  return ~forall_until(m, Bitset(m.num_states(), true), ~phi);
+}
+
+Bitset exists_next(const Model& m, const Bitset& phi) {
+  const SparseMatrix& mx = m.matrix;
+  Bitset result(mx.num_states());
+  for (uint32_t s = 0; s < mx.num_states(); ++s) {
+    for (uint32_t r = mx.first_row(s); r < mx.end_row(s) && !result.test(s); ++r)
+      for (uint32_t t : mx.row_cols(r))
+        if (phi.test(t)) {
+          result.set(s);
+          break;
+        }
+  }
+  return result;
+}
+
+Bitset forall_next(const Model& m, const Bitset& phi) {
+  const SparseMatrix& mx = m.matrix;
+  Bitset result(mx.num_states());
+  for (uint32_t s = 0; s < mx.num_states(); ++s) {
+    bool any = false, all = true;
+    for (uint32_t r = mx.first_row(s); r < mx.end_row(s) && all; ++r)
+      for (uint32_t t : mx.row_cols(r)) {
+        any = true;
+        if (!phi.test(t)) {
+          all = false;
+          break;
+        }
+      }
+    if (any && all) result.set(s);
+  }
+  return result;
+}
+
+}  // namespace recur::solve

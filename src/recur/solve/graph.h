@@ -1,0 +1,64 @@
+#pragma once
+// Qualitative (graph-based) algorithms over explicit models: the prob0/prob1 precomputations
+// of PRISM (and Storm's utility/graph.h), CTL's existential and universal operators, and
+// forward reachability. All work on the graph "some choice has a transition s -> t".
+#include <cstdint>
+#include <vector>
+
+#include "recur/base/bitset.h"
+#include "recur/model/model.h"
+#include "recur/solve/solution.h"
+
+namespace recur::solve {
+
+/// The backward graph of a matrix: for each state the rows (choices) with a transition into
+/// it, and for each row the state it belongs to.
+struct Predecessors {
+  std::vector<uint64_t> start;      // per state + 1, into `row`
+  std::vector<uint32_t> row;        // rows entering the state (once per matrix entry)
+  std::vector<uint32_t> row_state;  // per row: the state owning it
+  uint32_t owner(uint32_t r) const { return row_state[r]; }
+};
+
+/// Builds the backward graph in O(states + entries).
+Predecessors predecessors(const model::SparseMatrix& m);
+
+/// States where P(phi1 U phi2) = 0: for Max, under every strategy (prob0A); for Min, under
+/// some strategy (prob0E). For a DTMC the direction is irrelevant.
+Bitset prob0(const model::Model& m, const Bitset& phi1, const Bitset& phi2, Direction dir);
+
+/// States where the min (Min: prob1A) or max (Max: prob1E) probability of phi1 U phi2 is 1.
+Bitset prob1(const model::Model& m, const Bitset& phi1, const Bitset& phi2, Direction dir);
+
+/// prob0A: P(phi1 U phi2) = 0 under all strategies (no path reaches phi2 through phi1).
+Bitset prob0a(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
+/// prob0E: some strategy gives probability 0. If `choices` is given (size num_states), it
+/// receives, for the result states, a local choice keeping the probability at 0.
+Bitset prob0e(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
+              std::vector<int32_t>* choices = nullptr);
+/// prob1A: every strategy gives probability 1.
+Bitset prob1a(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
+/// prob1E: some strategy gives probability 1. If `choices` is given (size num_states), it
+/// receives, for the result states outside phi2, a local choice that stays inside the result
+/// and moves one attractor layer closer to phi2: following these choices reaches phi2 with
+/// probability 1 (a plain argmax could loop in an end component forever).
+Bitset prob1e(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
+              std::vector<int32_t>* choices = nullptr);
+
+/// States reachable from `from` (included) in any number of steps.
+Bitset reachable(const model::Model& m, const Bitset& from);
+/// States that can reach `to` (included) through states of `through`.
+Bitset backward_reachable(const model::Model& m, const Bitset& through, const Bitset& to);
+
+/// CTL E[phi1 U phi2]: some path (through any choices) stays in phi1 until phi2.
+Bitset exists_until(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
+/// CTL A[phi1 U phi2]: every path does. States without successors satisfy it only in phi2.
+Bitset forall_until(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
+/// CTL E[G phi]: some infinite path stays in phi forever.
+Bitset exists_globally(const model::Model& m, const Bitset& phi);
+/// CTL EX phi: some successor (of any choice) is in phi.
+Bitset exists_next(const model::Model& m, const Bitset& phi);
+/// CTL AX phi: the state has successors, and all successors of all choices are in phi.
+Bitset forall_next(const model::Model& m, const Bitset& phi);
+
+}  // namespace recur::solve
