@@ -253,7 +253,8 @@ ReadResult Reader::run() {
   for (auto& r : s_.rooms) {
     if (!r.pr_given) r.pr = static_cast<double>(r.rate) / static_cast<double>(r.threshold);
   }
-  if (building_ok_ && !s_.rooms.empty()) {
+  // The sum is only meaningful once every room's threshold and pr read cleanly.
+  if (building_ok_ && !s_.rooms.empty() && !diag_.has_errors()) {
     double sum = 0;
     for (const auto& r : s_.rooms) sum += r.pr;
     if (sum > 1 + 1e-12)

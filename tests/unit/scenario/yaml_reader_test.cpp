@@ -1,1 +1,191 @@
+#include "recur/scenario/yaml_reader.h"
+
 #include <gtest/gtest.h>
+
+#include "test_util.h"
+
+namespace recur::scenario {
+namespace {
+
+using test::errors_of;
+using test::example;
+using test::from_text;
+
+// A valid scenario; tests replace one line to break it.
+const std::string kBase =
+    "format: 1\n"
+    "time: {step: 1h, period: 24}\n"
+    "building:\n"
+    "  chargers: [C1, C2]\n"
+    "  rooms:\n"
+    "    R1: {rate: 1, threshold: 12}\n"
+    "    R2: {rate: 1, threshold: 12}\n"
+    "  doors:\n"
+    "    - [C1, R1]\n"
+    "    - [R1, R2]\n"
+    "    - [R2, C2]\n"
+    "robots:\n"
+    "  B1: {start: C1, capacity: 8, charge: 2}\n"
+    "timetable:\n"
+    "  R1: [\"08:00-10:00\"]\n";
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kBase;
+  size_t p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  s.replace(p, from.size(), to);
+  return s;
+}
+
+TEST(YamlReader, BaseIsValid) { EXPECT_EQ(errors_of(kBase), ""); }
+
+TEST(YamlReader, Defaults) {
+  Scenario s = from_text(kBase);
+  EXPECT_EQ(s.time.step_minutes, 60);
+  EXPECT_EQ(s.time.start_minute, 0);
+  EXPECT_EQ(s.robots[0].discharge, 1);
+  EXPECT_FALSE(s.robots[0].omega);
+  EXPECT_FALSE(s.rooms[0].omega);
+  EXPECT_DOUBLE_EQ(s.rooms[0].pr, 1.0 / 12);
+  EXPECT_DOUBLE_EQ(s.synthesis.a_lot, 1e7);
+  EXPECT_DOUBLE_EQ(s.synthesis.a_bit, 316);
+  EXPECT_EQ(s.synthesis.grid, 2u);
+  EXPECT_EQ(s.rooms[0].blocked_steps, (std::vector<uint32_t>{8, 9}));
+  // Place order: first charger, rooms, other chargers.
+  EXPECT_EQ(s.places[0].name, "C1");
+  EXPECT_EQ(s.places[1].name, "R1");
+  EXPECT_EQ(s.places[3].name, "C2");
+  EXPECT_FALSE(scenario_defaults().empty());
+}
+
+TEST(YamlReader, Examples) {
+  for (const char* e : {"reduced", "school-one-robot", "school-two-robots", "eleven-rooms"})
+    EXPECT_NO_THROW(example(e)) << e;
+}
+
+TEST(YamlReader, HalfHourWindowCoversTheStepItStartsIn) {
+  Scenario s = from_text(with("R1: [\"08:00-10:00\"]", "R1: [\"11:30-12:00\"]"));
+  EXPECT_EQ(s.rooms[0].blocked_steps, std::vector<uint32_t>{11});
+}
+
+TEST(YamlReader, PeriodFromTheEvening) {
+  Scenario s = from_text(with("time: {step: 1h, period: 24}", "time: {step: 1h, period: 24, start: \"18:00\"}")
+                             .replace(0, 0, "") );
+  EXPECT_EQ(s.rooms[0].blocked_steps, (std::vector<uint32_t>{14, 15}));  // 08:00 next day
+}
+
+struct Case {
+  const char* name;
+  std::string yaml;
+  std::string message;  // the full rendered diagnostic
+};
+
+class BadScenario : public testing::TestWithParam<Case> {};
+
+TEST_P(BadScenario, ExactMessage) { EXPECT_EQ(errors_of(GetParam().yaml), GetParam().message); }
+
+std::vector<Case> bad_cases() {
+  return {
+      {"missing_format", kBase.substr(10),
+       "s.yaml:1:1: error: missing \"format: 1\" (the version of the scenario format)\n"
+       "time: {step: 1h, period: 24}\n^\n"},
+      {"wrong_format", with("format: 1", "format: 2"),
+       "s.yaml:1:9: error: unsupported format \"2\": this recur reads format 1\nformat: 2\n        ^\n"},
+      {"unknown_key", with("threshold: 12}\n    R2", "treshold: 12}\n    R2"),
+       "s.yaml:6:19: error: unknown key \"treshold\" in room \"R1\" (did you mean \"threshold\"?)\n"
+       "    R1: {rate: 1, treshold: 12}\n                  ^\n"
+       "s.yaml:6:5: error: room \"R1\" needs a \"threshold\"\n"
+       "    R1: {rate: 1, treshold: 12}\n    ^\n"},
+      {"unknown_top_key", with("timetable:", "timetabel:"),
+       "s.yaml:14:1: error: unknown key \"timetabel\" in the scenario (did you mean \"timetable\"?)\n"
+       "timetabel:\n^\n"},
+      {"wrong_type", with("capacity: 8", "capacity: big"),
+       "s.yaml:13:29: error: \"capacity\" of robot \"B1\" must be an integer, not \"big\"\n"
+       "  B1: {start: C1, capacity: big, charge: 2}\n                            ^\n"},
+      {"unknown_place", with("[R1, R2]", "[R1, R3]"),
+       "s.yaml:10:12: error: door to nowhere: unknown place \"R3\" (did you mean \"R1\"?)\n"
+       "    - [R1, R3]\n           ^\n"},
+      {"door_one_end", with("[R1, R2]", "[R1]"),
+       "s.yaml:10:7: error: a door must name the two places it joins, as [R1, R2]\n"
+       "    - [R1]\n      ^\n"},
+      {"unreachable", with("    - [R1, R2]\n    - [R2, C2]\n", ""),
+       "s.yaml:7:5: error: room \"R2\" cannot be reached from any charger\n"
+       "    R2: {rate: 1, threshold: 12}\n    ^\n"},
+      {"duplicate_room", with("R2: {rate", "R1: {rate"),
+       "s.yaml:7:5: error: duplicate name \"R1\" (first defined at line 6)\n"
+       "    R1: {rate: 1, threshold: 12}\n    ^\n"
+       "s.yaml:10:12: error: door to nowhere: unknown place \"R2\" (did you mean \"R1\"?)\n"
+       "    - [R1, R2]\n           ^\n"
+       "s.yaml:11:8: error: door to nowhere: unknown place \"R2\" (did you mean \"R1\"?)\n"
+       "    - [R2, C2]\n       ^\n"},
+      {"room_named_like_charger", with("R2: {rate", "C1: {rate"),
+       "s.yaml:7:5: error: duplicate name \"C1\" (first defined at line 4)\n"
+       "    C1: {rate: 1, threshold: 12}\n    ^\n"
+       "s.yaml:10:12: error: door to nowhere: unknown place \"R2\" (did you mean \"R1\"?)\n"
+       "    - [R1, R2]\n           ^\n"
+       "s.yaml:11:8: error: door to nowhere: unknown place \"R2\" (did you mean \"R1\"?)\n"
+       "    - [R2, C2]\n       ^\n"},
+      {"unknown_charger", with("start: C1", "start: C3"),
+       "s.yaml:13:15: error: unknown charger \"C3\" (did you mean \"C1\"?)\n"
+       "  B1: {start: C3, capacity: 8, charge: 2}\n              ^\n"},
+      {"start_in_room", with("start: C1", "start: R1"),
+       "s.yaml:13:15: error: robot \"B1\" must start on a charger, and \"R1\" is a room\n"
+       "  B1: {start: R1, capacity: 8, charge: 2}\n              ^\n"},
+      {"two_on_one_charger",
+       with("charge: 2}\n", "charge: 2}\n  B2: {start: C1, capacity: 8, charge: 2}\n"),
+       "s.yaml:14:15: error: robots \"B1\" and \"B2\" both start on charger \"C1\"\n"
+       "  B2: {start: C1, capacity: 8, charge: 2}\n              ^\n"},
+      {"more_robots_than_chargers",
+       with("charge: 2}\n", "charge: 2}\n  B2: {start: C2, capacity: 8, charge: 2}\n"
+                            "  B3: {start: C2, capacity: 8, charge: 2}\n"),
+       "s.yaml:15:15: error: robots \"B2\" and \"B3\" both start on charger \"C2\"\n"
+       "  B3: {start: C2, capacity: 8, charge: 2}\n              ^\n"
+       "s.yaml:12:1: error: 3 robots but only 2 chargers: every robot needs a charger of its own\n"
+       "robots:\n^\n"},
+      {"zero_capacity", with("capacity: 8", "capacity: 0"),
+       "s.yaml:13:29: error: \"capacity\" of robot \"B1\" must be positive, not 0\n"
+       "  B1: {start: C1, capacity: 0, charge: 2}\n                            ^\n"},
+      {"negative_rate", with("R1: {rate: 1", "R1: {rate: -1"),
+       "s.yaml:6:16: error: \"rate\" of room \"R1\" must be positive, not -1\n"
+       "    R1: {rate: -1, threshold: 12}\n               ^\n"},
+      {"threshold_zero", with("R1: {rate: 1, threshold: 12}", "R1: {rate: 1, threshold: 0}"),
+       "s.yaml:6:30: error: \"threshold\" of room \"R1\" must be at least 1, not 0\n"
+       "    R1: {rate: 1, threshold: 0}\n                             ^\n"},
+      {"pr_outside", with("R1: {rate: 1, threshold: 12}", "R1: {rate: 1, threshold: 12, pr: 1.5}"),
+       "s.yaml:6:38: error: \"pr\" of room \"R1\" must lie in [0, 1], not 1.5\n"
+       "    R1: {rate: 1, threshold: 12, pr: 1.5}\n                                     ^\n"},
+      {"pr_sum",
+       with("R1: {rate: 1, threshold: 12}\n    R2: {rate: 1, threshold: 12}",
+            "R1: {rate: 1, threshold: 12, pr: 0.6}\n    R2: {rate: 1, threshold: 12, pr: 0.5}"),
+       "s.yaml:5:3: error: the rooms' pr add up to 1.1, more than 1 (at most one flag is set per "
+       "step)\n  rooms:\n  ^\n"},
+      {"window_outside", with("time: {step: 1h, period: 24}", "time: {step: 1h, period: 8}"),
+       "s.yaml:15:8: error: window \"08:00-10:00\" lies outside the period 00:00-08:00 (8 steps of "
+       "60 min)\n  R1: [\"08:00-10:00\"]\n       ^\n"},
+      {"window_overlap", with("[\"08:00-10:00\"]", "[\"08:00-10:00\", \"09:00-11:00\"]"),
+       "s.yaml:15:23: error: window \"09:00-11:00\" overlaps window \"08:00-10:00\" of room "
+       "\"R1\"\n  R1: [\"08:00-10:00\", \"09:00-11:00\"]\n                      ^\n"},
+      {"window_malformed", with("[\"08:00-10:00\"]", "[\"8-10\"]"),
+       "s.yaml:15:8: error: malformed window \"8-10\": expected \"HH:MM-HH:MM\", as \"08:00-10:00\"\n"
+       "  R1: [\"8-10\"]\n       ^\n"},
+      {"timetable_unknown_room", with("  R1: [\"08", "  R9: [\"08"),
+       "s.yaml:15:3: error: unknown room \"R9\" (did you mean \"R1\"?)\n  R9: [\"08:00-10:00\"]\n  ^\n"},
+      {"period_one", with("period: 24", "period: 1"),
+       "s.yaml:2:26: error: the period T must be at least 2 steps, not 1\n"
+       "time: {step: 1h, period: 1}\n                         ^\n"},
+      {"bad_duration", with("step: 1h", "step: 1x"),
+       "s.yaml:2:14: error: malformed duration \"1x\": expected Nm or Nh, as 30m or 1h\n"
+       "time: {step: 1x, period: 24}\n             ^\n"},
+      {"bad_time", with("period: 24}", "period: 24, start: \"25:00\"}"),
+       "s.yaml:2:37: error: malformed time \"25:00\": expected HH:MM, as \"06:30\"\n"
+       "time: {step: 1h, period: 24, start: \"25:00\"}\n                                    ^\n"},
+      {"yaml_syntax", with("[C1, C2]", "[C1, C2"),
+       "s.yaml:5:8: error: YAML syntax: end of sequence flow not found\n  rooms:\n       ^\n"},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BadScenario, testing::ValuesIn(bad_cases()),
+                         [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
+
+}  // namespace
+}  // namespace recur::scenario

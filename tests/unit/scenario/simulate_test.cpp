@@ -1,0 +1,205 @@
+#include "recur/scenario/simulate.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "recur/scenario/generate.h"
+#include "recur/scenario/schedule.h"
+#include "support/recur_test.h"
+#include "test_util.h"
+
+namespace recur::scenario {
+namespace {
+
+using test::example;
+
+// The schedule PRISM's g = 2 strategy gives on reduced_frtrans.prism (case-study
+// msigma_frtrans_g2_omega.prism).
+const char* kCaseStudySchedule =
+    "C1 R1 C1 R1 R4 R1 R3 R1 C1 C1 R1 R2 R1 C1 C1 R1 R4 R1 R3 R1 C1 C1 R1 C1 C1";
+
+Schedule one_robot(const Scenario& s, const std::string& places) {
+  Schedule sc;
+  size_t pos = 0;
+  while (pos < places.size()) {
+    size_t e = places.find(' ', pos);
+    if (e == std::string::npos) e = places.size();
+    sc.place.push_back({*s.find_place(places.substr(pos, e - pos))});
+    pos = e + 1;
+  }
+  return sc;
+}
+
+Scenario reduced_charge2() {
+  std::string text = test::slurp(recur::test::source_path("examples/reduced.yaml"));
+  text.replace(text.find("charge: 3"), 9, "charge: 2");
+  return test::from_text(text);
+}
+
+const RequirementResult& find(const SimulationResult& r, const std::string& id,
+                              const std::string& subject) {
+  for (const auto& q : r.requirements)
+    if (q.id == id && q.subject == subject) return q;
+  throw std::runtime_error("no requirement " + id + " " + subject);
+}
+
+TEST(Simulate, CaseStudyScheduleFailsCtAsPrismSays) {
+  Scenario s = reduced_charge2();
+  Schedule sc = one_robot(s, kCaseStudySchedule);
+  Omega o{{6}, {2, 12, 6, 8}};
+  auto r = simulate(s, sc, o);
+  EXPECT_TRUE(r.legal);
+  EXPECT_EQ(r.energy, 52);
+  EXPECT_TRUE(find(r, "FR", "B1").holds);
+  EXPECT_TRUE(find(r, "omegaR", "B1").holds);
+  EXPECT_TRUE(find(r, "BC", "B1").holds);
+  EXPECT_TRUE(find(r, "UT", "R1").holds);
+  EXPECT_FALSE(find(r, "CT", "R2").holds);
+  EXPECT_EQ(find(r, "CT", "R2").first_step, 0u);
+  EXPECT_EQ(r.verdict, Verdict::Incorrect);
+}
+
+TEST(Simulate, AutoOmegaIsTheTightestFixedPoint) {
+  Scenario s = reduced_charge2();
+  Schedule sc = one_robot(s, kCaseStudySchedule);
+  Omega o = resolve_omega(s, sc);
+  EXPECT_EQ(o.robot_charge, std::vector<int64_t>{6});  // given in the file
+  // R1, R3, R4: contamination since the last visit; R2 reaches its threshold however clean
+  // it starts, so it starts clean and CT names the step.
+  EXPECT_EQ(o.room_contamination, (std::vector<int64_t>{2, 0, 6, 8}));
+  auto r = simulate(s, sc);
+  EXPECT_EQ(find(r, "CT", "R2").first_step, 23u);
+}
+
+TEST(Simulate, MovesAlongDoorsOnly) {
+  Scenario s = example("reduced");
+  Schedule sc = one_robot(s, kCaseStudySchedule);
+  sc.place[5] = {*s.find_place("R2")};  // R4 -> R2 has no door
+  auto r = simulate(s, sc);
+  EXPECT_FALSE(r.legal);
+  EXPECT_EQ(find(r, "MOVE", "B1").first_step, 5u);
+  EXPECT_EQ(find(r, "MOVE", "B1").detail, "B1 jumps from R4 to R2 without a door");
+  EXPECT_EQ(r.verdict, Verdict::Incorrect);
+}
+
+TEST(Simulate, CollisionsAndSwaps) {
+  Scenario s = example("school-two-robots");
+  PlaceId c1 = *s.find_place("C1"), r1 = *s.find_place("R1"), c2 = *s.find_place("C2");
+  Schedule sc;
+  sc.place.assign(s.period() + 1, {c1, c2});
+  sc.place[1] = {r1, c2};
+  sc.place[2] = {c1, r1};  // B1 R1->C1 while B2 C2->R1: fine
+  sc.place[3] = {r1, c1};  // swap through C1-R1
+  auto r = simulate(s, sc);
+  EXPECT_EQ(find(r, "MOVE", "B2").first_step, 3u);
+  EXPECT_EQ(find(r, "MOVE", "B2").detail, "B2 and B1 swap places through the door R1-C1");
+  sc.place[3] = {r1, r1};
+  r = simulate(s, sc);
+  EXPECT_EQ(find(r, "MOVE", "B2").detail, "B2 and B1 are both in R1");
+}
+
+// Random legal schedules: a random walk per robot that returns home.
+Schedule random_walk(const Scenario& s, std::mt19937& rng) {
+  const uint32_t T = s.period();
+  Schedule sc;
+  sc.place.assign(T + 1, std::vector<PlaceId>(s.robots.size()));
+  for (size_t r = 0; r < s.robots.size(); ++r) {
+    PlaceId p = s.robots[r].start;
+    sc.place[0][r] = p;
+    for (uint32_t t = 1; t <= T; ++t) {
+      auto mv = s.moves_from(p);
+      p = mv[rng() % mv.size()];
+      sc.place[t][r] = p;
+    }
+  }
+  return sc;
+}
+
+TEST(Simulate, WorstStateOfOmegaSuffices) {
+  // Monotonicity: if every requirement holds from the worst state of omega, it holds from
+  // every state of omega (robots home with charge >= omega, rooms with contamination <= omega).
+  std::mt19937 rng(7);
+  Scenario s = example("reduced");
+  int checked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Schedule sc = random_walk(s, rng);
+    auto worst = simulate(s, sc);
+    for (int k = 0; k < 5; ++k) {
+      Omega o = worst.omega;
+      Omega start = o;
+      for (size_t r = 0; r < s.robots.size(); ++r)
+        start.robot_charge[r] += static_cast<int64_t>(rng() % (s.robots[r].capacity - o.robot_charge[r] + 1));
+      for (size_t i = 0; i < s.rooms.size(); ++i)
+        start.room_contamination[i] = static_cast<int64_t>(rng() % (o.room_contamination[i] + 1));
+      Trace tr = run(s, sc, start);
+      Trace wt = worst.trace;
+      for (uint32_t t = 0; t <= s.period() && !wt.stopped; ++t) {
+        for (size_t r = 0; r < s.robots.size(); ++r) {
+          ASSERT_GE(tr.charge[t][r], wt.charge[t][r]);
+        }
+        for (size_t i = 0; i < s.rooms.size(); ++i) {
+          ASSERT_LE(tr.contamination[t][i], wt.contamination[t][i]);
+        }
+      }
+      if (worst.verdict == Verdict::Recurrent) {
+        // Judge the run from `start` against the same omega.
+        const uint32_t T = s.period();
+        for (size_t r = 0; r < s.robots.size(); ++r) {
+          EXPECT_GE(tr.charge[T][r], o.robot_charge[r]);
+          for (uint32_t t = 0; t <= T; ++t) EXPECT_GT(tr.charge[t][r], 0);
+        }
+        for (size_t i = 0; i < s.rooms.size(); ++i) {
+          EXPECT_LE(tr.contamination[T][i], o.room_contamination[i]);
+          for (uint32_t t = 0; t <= T; ++t) EXPECT_LT(tr.contamination[t][i], s.rooms[i].threshold);
+        }
+        ++checked;
+      }
+    }
+  }
+  RecordProperty("recurrent_checked", checked);
+}
+
+TEST(Simulate, Verdicts) {
+  std::vector<RequirementResult> r = {{"FR", "B1", true, {}, ""}, {"CT", "R1", true, {}, ""}};
+  EXPECT_EQ(classify(r), Verdict::Recurrent);
+  r[0].holds = false;
+  EXPECT_EQ(classify(r), Verdict::Correct);
+  r[1].holds = false;
+  EXPECT_EQ(classify(r), Verdict::Incorrect);
+  EXPECT_EQ(verdict_name(Verdict::Correct), "correct");
+}
+
+TEST(MSigma, MatchesCaseStudyModules) {
+  Scenario s = reduced_charge2();
+  Schedule sc = one_robot(s, kCaseStudySchedule);
+  Omega o{{6}, {2, 12, 6, 8}};
+  auto g = generate_msigma(s, sc, o);
+  std::string theirs = test::slurp(recur::test::shared_path("case-study/msigma_frtrans_g2_omega.prism"));
+  auto block = [](const std::string& text, const std::string& name) {
+    size_t a = text.find("module " + name);
+    size_t b = text.find("endmodule", a);
+    std::string out;
+    std::string body = text.substr(a, b - a);
+    // Drop comments.
+    size_t pos = 0;
+    while (pos < body.size()) {
+      size_t e = body.find('\n', pos);
+      if (e == std::string::npos) e = body.size();
+      std::string l = body.substr(pos, e - pos);
+      auto c = l.find("//");
+      if (c != std::string::npos) l = l.substr(0, c);
+      while (!l.empty() && l.back() == ' ') l.pop_back();
+      out += l + "\n";
+      pos = e + 1;
+    }
+    return out;
+  };
+  for (const char* m : {"cleaners", "contamination", "time"})
+    EXPECT_EQ(block(g.prism, m), block(theirs, m)) << m;
+  EXPECT_NE(g.props.find("\"CT_R2\": P<=0 [ F d2>=12 ]"), std::string::npos);
+  EXPECT_NE(g.props.find("\"omegaC_R1\": P<=0 [ F (t=T & d1>2) ]"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace recur::scenario
