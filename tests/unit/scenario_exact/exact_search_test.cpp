@@ -1,0 +1,197 @@
+// The exact search against an independent brute force: every joint schedule of a small
+// problem is enumerated and simulated literally (scenario-format.md), every ω value is
+// tried, and the least energy must equal solve_exact's optimum.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "recur/scenario/exact/example_problems.h"
+#include "recur/scenario/exact/exact_search.h"
+
+namespace recur::scenario {
+namespace {
+
+/// Energy of the best ω for a fixed joint schedule, or nullopt when no ω makes it
+/// recurrent. Written from the format's text, sharing no code with the search.
+std::optional<long> evaluate(const PlanProblem& pb, const std::vector<std::vector<int>>& pos,
+                             bool interchangeable) {
+  const int T = pb.period;
+  long energy = 0;
+  for (size_t r = 0; r < pb.robots.size(); ++r) {
+    const PlanRobot& robot = pb.robots[r];
+    const int end = pos[T][r];
+    bool home = end == robot.start;
+    for (const PlanRobot& o : pb.robots)
+      if (interchangeable && o.start == end && o.capacity == robot.capacity &&
+          o.charge == robot.charge && o.discharge == robot.discharge && o.omega == robot.omega)
+        home = true;
+    if (!home) return std::nullopt;
+    std::optional<long> best;
+    for (int w = 1; w <= robot.capacity; ++w) {
+      if (robot.omega && *robot.omega != w) continue;
+      int c = w;
+      long e = 0;
+      bool ok = true;
+      for (int t = 0; t <= T && ok; ++t) {
+        if (t > 0) {
+          const bool charger = pb.places[pos[t][r]].is_charger;
+          c = charger ? std::min(robot.capacity, c + robot.charge) : std::max(0, c - robot.discharge);
+        }
+        if (c == 0) ok = false;
+        if (t < T) e += robot.capacity - c;
+      }
+      if (ok && c >= w && (!best || e < *best)) best = e;
+    }
+    if (!best) return std::nullopt;
+    energy += *best;
+  }
+  for (const PlanRoom& room : pb.rooms) {
+    for (int t = 0; t <= T; ++t)
+      for (int p : pos[t])
+        if (p == room.place && std::count(room.blocked_steps.begin(), room.blocked_steps.end(), t % T))
+          return std::nullopt;
+    bool any = false;
+    for (int w = 0; w < room.threshold && !any; ++w) {
+      if (room.omega && *room.omega != w) continue;
+      int c = w;
+      bool ok = true;
+      for (int t = 1; t <= T && ok; ++t) {
+        const bool here = std::count(pos[t].begin(), pos[t].end(), room.place) > 0;
+        c = here ? 0 : c + room.rate;
+        if (c >= room.threshold) ok = false;
+      }
+      any = ok && c <= w;
+    }
+    if (!any) return std::nullopt;
+  }
+  return energy;
+}
+
+/// Least energy over all joint schedules (moves, no sharing, no swaps), or nullopt.
+std::optional<long> brute_force(const PlanProblem& pb, bool interchangeable = false) {
+  const int T = pb.period;
+  const size_t k = pb.robots.size();
+  std::vector<std::vector<int>> pos(T + 1, std::vector<int>(k));
+  for (size_t r = 0; r < k; ++r) pos[0][r] = pb.robots[r].start;
+  std::optional<long> best;
+  // recursive enumeration over (step, robot)
+  auto rec = [&](auto&& self, int t, size_t r) -> void {
+    if (t > T) {
+      auto e = evaluate(pb, pos, interchangeable);
+      if (e && (!best || *e < *best)) best = e;
+      return;
+    }
+    if (r == k) return self(self, t + 1, 0);
+    const int from = pos[t - 1][r];
+    std::vector<int> options = pb.doors[from];
+    options.push_back(from);
+    for (int q : options) {
+      bool ok = true;
+      for (size_t o = 0; o < r; ++o)
+        if (pos[t][o] == q || (q != from && pos[t][o] == from && pos[t - 1][o] == q)) ok = false;
+      if (!ok) continue;
+      pos[t][r] = q;
+      self(self, t, r + 1);
+    }
+  };
+  rec(rec, 1, 0);
+  return best;
+}
+
+PlanProblem random_problem(std::mt19937& rng, int robots) {
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  PlanProblem pb;
+  pb.period = pick(3, robots == 1 ? 8 : 5);
+  const int chargers = pick(robots, robots + 1);
+  const int rooms = pick(1, robots == 1 ? 3 : 3);
+  for (int c = 0; c < chargers; ++c) pb.add_place("C" + std::to_string(c), true);
+  for (int j = 0; j < rooms; ++j) {
+    const std::optional<int> no;
+    PlanRoom& room = pb.add_room("R" + std::to_string(j), pick(0, 2), pick(2, 7), no);
+    if (pick(0, 2) == 0) room.omega = pick(0, room.threshold - 1);
+    if (pick(0, 2) == 0) room.blocked_steps.push_back(pick(0, pb.period - 1));
+  }
+  const int n = static_cast<int>(pb.places.size());
+  // a spanning tree plus a few extra doors
+  for (int p = 1; p < n; ++p) pb.add_door(pb.places[p].name, pb.places[pick(0, p - 1)].name);
+  for (int e = pick(0, 2); e > 0; --e) {
+    const int a = pick(0, n - 1), b = pick(0, n - 1);
+    if (a != b) pb.add_door(pb.places[a].name, pb.places[b].name);
+  }
+  for (int r = 0; r < robots; ++r) {
+    PlanRobot& robot = pb.add_robot("B" + std::to_string(r), "C" + std::to_string(r), pick(2, 5),
+                                    pick(1, 3), pick(1, 2));
+    if (pick(0, 1) == 0) robot.omega = pick(1, robot.capacity);
+  }
+  return pb;
+}
+
+void expect_matches_brute_force(const PlanProblem& pb, const ExactOptions& opt, bool swap = false) {
+  const auto expected = brute_force(pb, swap);
+  const ExactResult got = solve_exact(pb, opt);
+  if (!expected) {
+    EXPECT_EQ(got.status, ExactStatus::Infeasible);
+    return;
+  }
+  ASSERT_EQ(got.status, ExactStatus::Optimal) << got.reason;
+  ASSERT_TRUE(got.schedule);
+  EXPECT_EQ(got.schedule->energy, *expected);
+  EXPECT_EQ(got.lower_bound, *expected);
+  // the returned schedule is recurrent by the brute force's own evaluator, at that energy
+  const auto again = evaluate(pb, got.schedule->place, swap);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(*again, *expected);
+}
+
+TEST(ExactSearch, MatchesBruteForceOneRobot) {
+  std::mt19937 rng(1);
+  int feasible = 0;
+  for (int i = 0; i < 150; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    const PlanProblem pb = random_problem(rng, 1);
+    ExactOptions opt;
+    opt.beam_width = i % 3 == 0 ? 0 : 4;
+    opt.threads = 1 + i % 2;
+    feasible += brute_force(pb).has_value();
+    expect_matches_brute_force(pb, opt);
+  }
+  EXPECT_GT(feasible, 20);  // the sample exercises both outcomes
+}
+
+TEST(ExactSearch, MatchesBruteForceTwoRobots) {
+  std::mt19937 rng(2);
+  int feasible = 0;
+  for (int i = 0; i < 60; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    const PlanProblem pb = random_problem(rng, 2);
+    ExactOptions opt;
+    opt.beam_width = i % 2 == 0 ? 0 : 3;
+    opt.visit_bound = i % 4 != 1;
+    feasible += brute_force(pb).has_value();
+    expect_matches_brute_force(pb, opt);
+  }
+  EXPECT_GT(feasible, 5);
+}
+
+TEST(ExactSearch, ReducedBuildingChargeRateTwoIsInfeasible) {
+  const ExactResult r = solve_exact(reduced_building(2));
+  EXPECT_EQ(r.status, ExactStatus::Infeasible) << r.reason;
+}
+
+TEST(ExactSearch, ReducedBuildingChargeRateThreeIsFeasible) {
+  const ExactResult r = solve_exact(reduced_building(3));
+  ASSERT_EQ(r.status, ExactStatus::Optimal) << r.reason;
+  ASSERT_TRUE(r.schedule);
+  const PlanProblem pb = reduced_building(3);
+  const ScheduleCheck c = check_schedule(pb, r.schedule->place, r.schedule->robot_omega,
+                                         r.schedule->room_omega);
+  EXPECT_TRUE(c.ok) << c.failure;
+  EXPECT_EQ(c.trajectory.energy, r.schedule->energy);
+}
+
+}  // namespace
+}  // namespace recur::scenario
