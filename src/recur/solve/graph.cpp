@@ -170,6 +170,26 @@ Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2,
   return u;
 }
 
+Bitset attractor_choices(const Model& m, const Bitset& from, const Bitset& within,
+                         const Bitset* rows, std::vector<int32_t>& choices) {
+  const SparseMatrix& mx = m.matrix;
+  Predecessors pre = predecessors(mx);
+  Bitset done = from;
+  std::vector<uint32_t> queue = from.indices();
+  for (size_t head = 0; head < queue.size(); ++head) {
+    uint32_t t = queue[head];
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t r = pre.row[e];
+      uint32_t s = pre.owner(r);
+      if (done.test(s) || !within.test(s) || (rows && !rows->test(r))) continue;
+      choices[s] = static_cast<int32_t>(r - mx.first_row(s));
+      done.set(s);
+      queue.push_back(s);
+    }
+  }
+  return done;
+}
+
 Bitset reachable(const Model& m, const Bitset& from) {
   const SparseMatrix& mx = m.matrix;
   Bitset seen = from;

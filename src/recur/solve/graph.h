@@ -45,6 +45,14 @@ Bitset prob1a(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
 Bitset prob1e(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
               std::vector<int32_t>* choices = nullptr);
 
+/// Breadth-first backward attractor of `from` inside `within`: each state of `within`
+/// outside `from` that can reach `from` (using rows in `rows`, all if null) gets in
+/// `choices` a row with a successor one layer closer. Returns `from` plus the attracted
+/// states. Following the choices from an attracted state reaches `from` with positive
+/// probability (with probability 1 if the rows stay inside the attracted set).
+Bitset attractor_choices(const model::Model& m, const Bitset& from, const Bitset& within,
+                         const Bitset* rows, std::vector<int32_t>& choices);
+
 /// States reachable from `from` (included) in any number of steps.
 Bitset reachable(const model::Model& m, const Bitset& from);
 /// States that can reach `to` (included) through states of `through`.

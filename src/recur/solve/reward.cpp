@@ -107,6 +107,16 @@ SolveStats solve_collapsing_zero_ecs(const Model& m, const RewardStructure& rew,
   return stats;
 }
 
+// Rmax: choices for the infinity states (outside prob1A) that really miss the target with
+// positive probability: prob0E states keep the probability of reaching it at 0, and the
+// other infinity states move towards them (a breadth-first walk backwards from prob0E).
+// PRISM picks any choice with a successor in "inf", which need not miss the target.
+void infinite_max_choices(const Model& m, const Bitset& target, const Bitset& inf,
+                          std::vector<int32_t>& choices) {
+  Bitset avoid = prob0e(m, Bitset(m.num_states(), true), target, &choices);
+  attractor_choices(m, avoid, inf, nullptr, choices);
+}
+
 // Finite-horizon iteration: `k` Bellman steps over all states, recording the last step's
 // choices (the first step of the horizon).
 Solution finite_horizon(const Model& m, std::vector<double> x, uint32_t k, Direction dir,
@@ -154,18 +164,7 @@ Solution reach_reward(const Model& m, const RewardStructure& rew, const Bitset& 
   sol.values.assign(n, 0.0);
   for (uint32_t s = inf.first(); s < n; s = inf.next(s + 1)) sol.values[s] = kInfinity;
   std::vector<int32_t> choices = default_choices(m);
-  if (opts.produce_choices && nondet && !min) {
-    // Rmax: an infinite state keeps some chance of staying infinite.
-    for (uint32_t s = inf.first(); s < n; s = inf.next(s + 1))
-      for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r) {
-        bool some = false;
-        for (uint32_t t : mx.row_cols(r)) some = some || inf.test(t);
-        if (some) {
-          choices[s] = static_cast<int32_t>(r - mx.first_row(s));
-          break;
-        }
-      }
-  }
+  if (opts.produce_choices && nondet && !min) infinite_max_choices(m, target, inf, choices);
   if (unknown.any()) {
     Bitset allowed;
     if (min) {
@@ -249,31 +248,27 @@ Solution total_reward(const Model& m, const RewardStructure& rew, Direction dir,
   Bitset inf = backward_reachable(m, all, positive);
   for (uint32_t s = inf.first(); s < n; s = inf.next(s + 1)) sol.values[s] = kInfinity;
   if (opts.produce_choices && nondet) {
-    // Stay able to reach a positive end component (inside one: stay in it).
+    // Inside a positive MEC, walk (on its rows) to one positive reward and collect it again
+    // and again; elsewhere in "inf", move towards the positive MECs.
     Bitset internal;
     Components pecs = maximal_end_components(mx, positive, nullptr, &internal);
-    std::vector<int32_t> attract(n, -1);
-    prob1e(m, all, positive, &attract);
-    for (uint32_t s = inf.first(); s < n; s = inf.next(s + 1)) {
-      if (pecs.of[s] != kNoComponent) {
-        for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
-          if (internal.test(r)) {
-            choices[s] = static_cast<int32_t>(r - mx.first_row(s));
-            break;
-          }
-      } else if (attract[s] >= 0) {
-        choices[s] = attract[s];
-      } else {
-        for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r) {
-          bool some = false;
-          for (uint32_t t : mx.row_cols(r)) some = some || inf.test(t);
-          if (some) {
-            choices[s] = static_cast<int32_t>(r - mx.first_row(s));
-            break;
-          }
+    std::vector<char> anchored(pecs.count, 0);
+    Bitset anchors(n);
+    for (uint32_t s = positive.first(); s < n; s = positive.next(s + 1)) {
+      uint32_t k = pecs.of[s];
+      if (anchored[k]) continue;
+      for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r) {
+        if (!internal.test(r)) continue;
+        if (step_reward(rew, s, r) > 0 || (!rew.state.empty() && rew.state[s] > 0)) {
+          choices[s] = static_cast<int32_t>(r - mx.first_row(s));
+          anchored[k] = 1;
+          anchors.set(s);
+          break;
         }
       }
     }
+    attractor_choices(m, anchors, positive, &internal, choices);
+    attractor_choices(m, positive, inf, nullptr, choices);
   }
   Bitset unknown = ~(inf | settled);
   if (unknown.any()) {

@@ -15,9 +15,10 @@
 //
 // Where recur departs from PRISM, only the effort changes, not the numbers: grid points are
 // created on demand (only those the initial belief and the strategy's beliefs depend on), and
-// when the observation graph is acyclic (time always advances) one backward pass by height
-// gives exactly the fixpoint PRISM's sweeps reach. On cyclic graphs the sweeps are PRISM's,
-// over the grid points needed, so results agree to within the convergence threshold.
+// values are computed backward over the strongly connected components of the observation
+// graph. Where that graph is acyclic (time always advances) one pass gives exactly the
+// fixpoint PRISM's sweeps reach; cyclic components get PRISM's Jacobi sweeps, component by
+// component rather than globally, so results agree to within the convergence threshold.
 #include "recur/solve/pomdp/grid_engine.h"
 
 #include <algorithm>
@@ -95,7 +96,7 @@ GridEngine::GridEngine(const model::Model& m, const GridOptions& options, Object
       updater_(m, layout_) {
   std::vector<bool> unknown(m.num_observations);
   for (uint32_t o = 0; o < m.num_observations; ++o) unknown[o] = kind_[o] == ObsKind::Unknown;
-  height_ = observation_heights(m, unknown);
+  levels_ = observation_levels(m, unknown);
 }
 
 double GridEngine::fixed_value(ObsKind kind) const {
@@ -226,49 +227,56 @@ void GridEngine::solve_points(std::vector<uint32_t> batch) {
              " points expanded");
   }
   check_memory(rows.bytes() + batch.capacity() * 4);
+  // Backward over the levels of the observation graph: a point's successors lie in lower
+  // levels or in its own component. Acyclic components take one pass; cyclic ones PRISM's
+  // Jacobi sweeps (all cyclic components of one level together: they are independent).
   const size_t n = batch.size();
-  if (height_) {
-    // One backward pass: the successors of a point have smaller height.
-    std::vector<std::pair<uint32_t, uint32_t>> order(n);  // (height, batch index)
-    for (size_t i = 0; i < n; ++i)
-      order[i] = {(*height_)[points_.key(batch[i])[0]], static_cast<uint32_t>(i)};
-    std::sort(order.begin(), order.end());
-    size_t lo = 0;
-    while (lo < n) {
-      size_t hi = lo;
-      while (hi < n && order[hi].first == order[lo].first) ++hi;
-      parallel_for(hi - lo, opt_.threads, [&](size_t b0, size_t e0) {
-        for (size_t k = lo + b0; k < lo + e0; ++k) {
-          uint32_t i = order[k].second;
-          value_[batch[i]] = backup(rows, i).first;
-        }
-      });
-      lo = hi;
+  std::vector<std::pair<uint32_t, uint32_t>> order(n);  // (level, batch index)
+  for (size_t i = 0; i < n; ++i)
+    order[i] = {levels_.level[points_.key(batch[i])[0]], static_cast<uint32_t>(i)};
+  std::sort(order.begin(), order.end());
+  uint32_t sweeps = 0;
+  std::vector<uint32_t> once, cyclic;
+  size_t lo = 0;
+  while (lo < n) {
+    size_t hi = lo;
+    once.clear();
+    cyclic.clear();
+    for (; hi < n && order[hi].first == order[lo].first; ++hi) {
+      uint32_t i = order[hi].second;
+      (levels_.cyclic[points_.key(batch[i])[0]] ? cyclic : once).push_back(i);
     }
-    uint32_t layers = order.back().first + 2;  // PRISM's sweeps: depth + 1, plus the check
-    iterations_ = std::max(iterations_, layers);
-  } else {
-    // PRISM's Jacobi sweeps from 0 until no value moves by epsilon (absolute).
-    std::vector<double> next(n);
-    uint32_t iters = 0;
-    bool done = false;
-    while (!done && iters < opt_.max_iterations) {
-      parallel_for(n, opt_.threads, [&](size_t b0, size_t e0) {
-        for (size_t i = b0; i < e0; ++i) next[i] = backup(rows, i).first;
-      });
-      done = true;
-      for (size_t i = 0; i < n && done; ++i)
-        done = close_abs(next[i], value_[batch[i]], opt_.epsilon);
-      for (size_t i = 0; i < n; ++i) value_[batch[i]] = next[i];
-      ++iters;
-      if (iters % 1000 == 0)
-        report("grid: value iteration " + std::to_string(iters) + " over " + std::to_string(n) +
-               " points");
-    }
-    if (!done) converged_ = false;
-    iterations_ = std::max(iterations_, iters);
+    parallel_for(once.size(), opt_.threads, [&](size_t b0, size_t e0) {
+      for (size_t k = b0; k < e0; ++k) value_[batch[once[k]]] = backup(rows, once[k]).first;
+    });
+    sweeps += cyclic.empty() ? 1 : iterate_points(rows, batch, cyclic);
+    lo = hi;
   }
+  iterations_ = std::max(iterations_, sweeps + 1);  // as PRISM counts: plus the final check
   for (uint32_t p : batch) status_[p] = 2;
+}
+
+uint32_t GridEngine::iterate_points(const BackupRows& rows, const std::vector<uint32_t>& batch,
+                                    const std::vector<uint32_t>& items) {
+  const size_t n = items.size();
+  std::vector<double> next(n);
+  uint32_t iters = 0;
+  bool done = false;
+  while (!done && iters < opt_.max_iterations) {
+    parallel_for(n, opt_.threads, [&](size_t b0, size_t e0) {
+      for (size_t i = b0; i < e0; ++i) next[i] = backup(rows, items[i]).first;
+    });
+    done = true;
+    for (size_t i = 0; i < n && done; ++i)
+      done = close_abs(next[i], value_[batch[items[i]]], opt_.epsilon);
+    for (size_t i = 0; i < n; ++i) value_[batch[items[i]]] = next[i];
+    ++iters;
+    if (iters % 1000 == 0)
+      report("grid: value iteration " + std::to_string(iters) + " over " + std::to_string(n) +
+             " points");
+  }
+  if (!done) converged_ = false;
+  return iters;
 }
 
 void GridEngine::build_strategy(uint32_t initial_state, BeliefStrategy& st) {
@@ -402,22 +410,37 @@ void GridEngine::solve_strategy(BeliefStrategy& st) {
     for (size_t k = 0; k < succ.size(); ++k) x += p[k] * v[succ[k]];
     return x;
   };
-  if (height_) {
-    // Acyclic: successors of a belief lie in lower observations (or are fixed).
-    std::sort(maybe.begin(), maybe.end(), [&](uint32_t a, uint32_t b) {
-      return (*height_)[st.observation[a]] < (*height_)[st.observation[b]];
-    });
-    for (uint32_t s : maybe) st.value[s] = step(s, st.value);
-    return;
-  }
-  // PRISM's value iteration from 0, Jacobi, to relative epsilon.
-  std::vector<double> next = st.value;
-  bool done = false;
-  for (uint32_t it = 0; !done && it < opt_.max_iterations; ++it) {
-    for (uint32_t s : maybe) next[s] = step(s, st.value);
-    done = true;
-    for (uint32_t s : maybe) done = done && close_rel(next[s], st.value[s], opt_.epsilon);
-    for (uint32_t s : maybe) st.value[s] = next[s];
+  // Backward over the observation levels, as for the grid; beliefs of cyclic components
+  // take PRISM's value iteration from 0, Jacobi, to relative epsilon.
+  std::stable_sort(maybe.begin(), maybe.end(), [&](uint32_t a, uint32_t b) {
+    return levels_.level[st.observation[a]] < levels_.level[st.observation[b]];
+  });
+  std::vector<double> next;
+  std::vector<uint32_t> cyclic;
+  bool done = true;
+  size_t lo = 0;
+  while (lo < maybe.size()) {
+    size_t hi = lo;
+    uint32_t lvl = levels_.level[st.observation[maybe[lo]]];
+    cyclic.clear();
+    for (; hi < maybe.size() && levels_.level[st.observation[maybe[hi]]] == lvl; ++hi) {
+      uint32_t s = maybe[hi];
+      if (levels_.cyclic[st.observation[s]])
+        cyclic.push_back(s);
+      else
+        st.value[s] = step(s, st.value);
+    }
+    next.assign(cyclic.size(), 0.0);
+    bool level_done = cyclic.empty();
+    for (uint32_t it = 0; !level_done && it < opt_.max_iterations; ++it) {
+      for (size_t k = 0; k < cyclic.size(); ++k) next[k] = step(cyclic[k], st.value);
+      level_done = true;
+      for (size_t k = 0; k < cyclic.size(); ++k)
+        level_done = level_done && close_rel(next[k], st.value[cyclic[k]], opt_.epsilon);
+      for (size_t k = 0; k < cyclic.size(); ++k) st.value[cyclic[k]] = next[k];
+    }
+    done = done && level_done;
+    lo = hi;
   }
   if (!done) converged_ = false;
 }
@@ -433,7 +456,7 @@ GridResult GridEngine::run(uint32_t initial_state) {
       res.stats.grid_points = res.stats.grid_points > UINT64_MAX - k ? UINT64_MAX
                                                                      : res.stats.grid_points + k;
     }
-  res.stats.acyclic = height_.has_value();
+  res.stats.acyclic = levels_.acyclic;
   // Outer bound: the grid value of the initial (point) belief.
   uint32_t obs0 = m_.observation[initial_state];
   double outer;

@@ -10,6 +10,7 @@
 #include "recur/solve/pomdp/fixed_grid.h"
 #include "recur/solve/pomdp/freudenthal.h"
 #include "recur/solve/pomdp/intern_table.h"
+#include "recur/solve/pomdp/qualitative.h"
 
 namespace recur::solve::pomdp {
 
@@ -46,6 +47,10 @@ class GridEngine {
   std::pair<double, int32_t> backup(const BackupRows& rows, uint64_t item) const;
   /// Computes the values of the given grid points and of every grid point they depend on.
   void solve_points(std::vector<uint32_t> seeds);
+  /// Jacobi sweeps from the current values over `items` (batch indices) until no value
+  /// moves by epsilon (PRISM's absolute test); returns the number of sweeps.
+  uint32_t iterate_points(const BackupRows& rows, const std::vector<uint32_t>& batch,
+                          const std::vector<uint32_t>& items);
   void grid_point_belief(uint32_t point, uint32_t& obs, std::vector<BeliefEntry>& b) const;
   void check_memory(size_t extra) const;
   void build_strategy(uint32_t initial_state, BeliefStrategy& st);
@@ -58,7 +63,7 @@ class GridEngine {
   const model::RewardStructure* rewards_;
   ObservationLayout layout_;
   std::vector<ObsKind> kind_;
-  std::optional<std::vector<uint32_t>> height_;  // set iff the observation graph is acyclic
+  ObservationLevels levels_;  // components of the observation graph, for backward passes
 
   InternTable points_;         // key: obs, then (local, count) for the non-zero counts
   std::vector<double> value_;  // per grid point

@@ -59,52 +59,83 @@ Bitset prob1e(const model::Model& m, const Bitset& target) {
   return result;
 }
 
-std::optional<std::vector<uint32_t>> observation_heights(const model::Model& m,
-                                                         const std::vector<bool>& unknown) {
+ObservationLevels observation_levels(const model::Model& m, const std::vector<bool>& unknown) {
   const auto& mx = m.matrix;
   const uint32_t nobs = m.num_observations;
   // Successor observations per observation, deduplicated.
   std::vector<std::vector<uint32_t>> succ(nobs);
+  ObservationLevels out;
+  out.level.assign(nobs, 0);
+  out.cyclic.assign(nobs, 0);
   for (uint32_t s = 0; s < m.num_states(); ++s) {
     uint32_t o = m.observation[s];
     if (!unknown[o]) continue;
     for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
       for (uint32_t t : mx.row_cols(r)) {
         uint32_t o2 = m.observation[t];
-        if (unknown[o2]) succ[o].push_back(o2);
+        if (!unknown[o2]) continue;
+        succ[o].push_back(o2);
+        if (o2 == o) out.cyclic[o] = 1;
       }
   }
   for (auto& v : succ) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
   }
-  // Iterative DFS computing heights; colour 1 = on stack, 2 = done.
-  std::vector<uint8_t> colour(nobs, 0);
-  std::vector<uint32_t> height(nobs, 0);
-  std::vector<std::pair<uint32_t, uint32_t>> stack;
+  // Tarjan's algorithm, iterative. Components complete in reverse topological order, so
+  // every successor component of a finished component already has its level.
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> index(nobs, kNone), low(nobs, 0), comp(nobs, kNone);
+  std::vector<uint32_t> comp_level;
+  std::vector<uint32_t> stack;
+  std::vector<std::pair<uint32_t, uint32_t>> dfs;
+  uint32_t counter = 0;
   for (uint32_t root = 0; root < nobs; ++root) {
-    if (!unknown[root] || colour[root]) continue;
-    stack.push_back({root, 0});
-    colour[root] = 1;
-    while (!stack.empty()) {
-      auto& [o, i] = stack.back();
+    if (!unknown[root] || index[root] != kNone) continue;
+    dfs.push_back({root, 0});
+    index[root] = low[root] = counter++;
+    stack.push_back(root);
+    while (!dfs.empty()) {
+      uint32_t o = dfs.back().first;
+      uint32_t& i = dfs.back().second;
       if (i < succ[o].size()) {
         uint32_t o2 = succ[o][i++];
-        if (colour[o2] == 1) return std::nullopt;
-        if (colour[o2] == 0) {
-          colour[o2] = 1;
-          stack.push_back({o2, 0});
+        if (index[o2] == kNone) {
+          index[o2] = low[o2] = counter++;
+          stack.push_back(o2);
+          dfs.push_back({o2, 0});
+        } else if (comp[o2] == kNone) {
+          low[o] = std::min(low[o], index[o2]);
         }
         continue;
       }
-      uint32_t h = 0;
-      for (uint32_t o2 : succ[o]) h = std::max(h, height[o2] + 1);
-      height[o] = h;
-      colour[o] = 2;
-      stack.pop_back();
+      dfs.pop_back();
+      if (!dfs.empty()) low[dfs.back().first] = std::min(low[dfs.back().first], low[o]);
+      if (low[o] != index[o]) continue;
+      // o roots a component: pop it, then give it a level above all its successors.
+      uint32_t c = static_cast<uint32_t>(comp_level.size());
+      std::vector<uint32_t> members;
+      while (true) {
+        uint32_t x = stack.back();
+        stack.pop_back();
+        comp[x] = c;
+        members.push_back(x);
+        if (x == o) break;
+      }
+      uint32_t lvl = 0;
+      for (uint32_t x : members)
+        for (uint32_t y : succ[x])
+          if (comp[y] != c) lvl = std::max(lvl, comp_level[comp[y]] + 1);
+      comp_level.push_back(lvl);
+      bool cyc = members.size() > 1;
+      for (uint32_t x : members) {
+        out.level[x] = lvl;
+        if (cyc) out.cyclic[x] = 1;
+        if (out.cyclic[x]) out.acyclic = false;
+      }
     }
   }
-  return height;
+  return out;
 }
 
 }  // namespace recur::solve::pomdp

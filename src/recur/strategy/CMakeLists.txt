@@ -1,0 +1,1 @@
+recur_layer(NAME recur_strategy SOURCES strategy.cpp strategy_io.cpp DEPS recur_solve)
