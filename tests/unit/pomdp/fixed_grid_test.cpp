@@ -22,9 +22,13 @@ using test::states_of;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Soundness holds up to PRISM's own cut-offs: belief mass and barycentric weights below 1e-6
+// are dropped and partial sums rounded to 6 decimals, so bounds may miss by ~1e-7.
+constexpr double kSound = 1e-6;
+
 void expect_sandwich(const GridResult& r, double exact, double tight, const std::string& what) {
-  EXPECT_LE(r.lower, exact + 1e-9) << what << ": lower bound " << r.lower << " above exact " << exact;
-  EXPECT_GE(r.upper, exact - 1e-9) << what << ": upper bound " << r.upper << " below exact " << exact;
+  EXPECT_LE(r.lower, exact + kSound) << what << ": lower bound " << r.lower << " above exact " << exact;
+  EXPECT_GE(r.upper, exact - kSound) << what << ": upper bound " << r.upper << " below exact " << exact;
   EXPECT_LE(r.upper - r.lower, tight) << what << ": gap [" << r.lower << ", " << r.upper
                                       << "] wider than " << tight;
 }
@@ -47,6 +51,8 @@ model::Model tiger(int peeks) {
   for (int l = 0; l <= peeks; ++l) {
     uint32_t b = level_base(l);
     uint32_t o_unknown = obs++, o_h = obs++, o_t = obs++;
+    // Peek comes first: PRISM's backup keeps the last choice within 1e-6 of the best, so a
+    // useless peek listed last would win ties and loop (see TiesPickTheLastChoice).
     auto guesses = [&](uint32_t s, bool heads) {
       std::vector<std::pair<std::string, std::vector<std::pair<uint32_t, double>>>> ch;
       ch.push_back({"guessH", {{heads ? win : lose, 1.0}}});
@@ -58,13 +64,13 @@ model::Model tiger(int peeks) {
       auto ch = guesses(b + k, heads);
       if (l < peeks) {
         uint32_t nb = level_base(l + 1);
-        ch.push_back({"peek", {{nb + 2 + k, 0.8}, {nb + k, 0.2}}});
+        ch.insert(ch.begin(), {"peek", {{nb + 2 + k, 0.8}, {nb + k, 0.2}}});
       } else {
-        ch.push_back({"peek", {{b + k, 1.0}}});  // no more information: a wasted step
+        ch.insert(ch.begin(), {"peek", {{b + k, 1.0}}});  // no more information: a wasted step
       }
       st[b + k] = {o_unknown, ch};
       auto ch2 = guesses(b + 2 + k, heads);
-      ch2.push_back({"peek", {{b + 2 + k, 1.0}}});
+      ch2.insert(ch2.begin(), {"peek", {{b + 2 + k, 1.0}}});
       st[b + 2 + k] = {heads ? o_h : o_t, ch2};
     }
   }
@@ -87,7 +93,6 @@ TEST(FixedGrid, TigerProbabilitySandwich) {
     expect_sandwich(r, exact, 0.3, "g=" + std::to_string(g));
     EXPECT_LE(r.upper - r.lower, prev_gap + 1e-12);
     prev_gap = r.upper - r.lower;
-    EXPECT_TRUE(r.stats.acyclic);
   }
   GridOptions opt;
   opt.resolution = 10;
@@ -96,6 +101,29 @@ TEST(FixedGrid, TigerProbabilitySandwich) {
   EXPECT_NEAR(r.lower, exact, 1e-9);
   EXPECT_NEAR(r.upper, exact, 1e-9);
   EXPECT_EQ(r.strategy.action_name(0), "toss");
+}
+
+TEST(FixedGrid, TiesPickTheLastChoice) {
+  // PRISM's tie rule: a later choice within 1e-6 of the best value found so far is chosen.
+  // State 0 (observation 0): "stay" loops with grid value 1 (the fixpoint from 0 is reached
+  // through "go"), "go" reaches the target. Listed [go, stay], the strategy picks "stay" and
+  // never arrives: inner bound 0, outer bound 1.
+  std::vector<StateSpec> st = {
+      {0, {{"go", {{1, 1.0}}}, {"stay", {{0, 1.0}}}}},
+      {1, {{"", {{1, 1.0}}}}},
+  };
+  model::Model m = make_pomdp(st);
+  GridOptions opt;
+  opt.min = false;
+  GridResult r = fixed_grid_reach(m, Bitset(), states_of(2, {1}), opt);
+  EXPECT_EQ(r.upper, 1.0);
+  EXPECT_EQ(r.lower, 0.0);
+  EXPECT_EQ(r.strategy.action_name(0), "stay");
+  std::swap(st[0].choices[0], st[0].choices[1]);
+  m = make_pomdp(st);
+  r = fixed_grid_reach(m, Bitset(), states_of(2, {1}), opt);
+  EXPECT_EQ(r.lower, 1.0);
+  EXPECT_EQ(r.strategy.action_name(0), "go");
 }
 
 TEST(FixedGrid, TigerMinProbability) {
@@ -327,7 +355,7 @@ TEST(FixedGrid, RandomAcyclicPomdpsAgainstExactBeliefSearch) {
           EXPECT_LE(r.upper - r.lower, std::max(0.1, prev_gap)) << what;
         }
         prev_gap = r.upper - r.lower;
-        EXPECT_TRUE(r.stats.acyclic);
+        EXPECT_FALSE(r.stats.acyclic);  // the fail sink is an unknown self-loop, as in PRISM
       }
     }
   }
