@@ -1,3 +1,4 @@
-# The recur executable. Command files join as their layers land.
-add_executable(recur main.cpp)
-target_link_libraries(recur PRIVATE recur_base)
+# The recur executable: the command table, the option table and one file per command.
+add_executable(recur main.cpp app.cpp commands.cpp options_table.cpp progress.cpp cmd_check.cpp)
+target_include_directories(recur PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(recur PRIVATE recur_logic recur_model_io recur_strategy CLI11::CLI11 nlohmann_json::nlohmann_json)

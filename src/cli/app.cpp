@@ -1,0 +1,84 @@
+#include "cli/app.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <new>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "cli/options_table.h"
+#include "recur/base/edit_distance.h"
+#include "recur/base/error.h"
+
+namespace recur::cli {
+
+namespace {
+
+constexpr const char* kExitCodes =
+    "Exit codes: 0 done (synth/verify: every requirement holds), 1 a requirement does not "
+    "hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal "
+    "error.";
+
+// CLI11's message for an unknown flag, with a "did you mean" from the option table.
+std::string explain_parse_error(const CLI::ParseError& e) {
+  std::string msg = e.what();
+  auto pos = msg.find("--");
+  if (pos != std::string::npos) {
+    auto end = msg.find_first_of(" \n", pos);
+    std::string word = msg.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    msg += did_you_mean(word, all_flag_names());
+  }
+  return msg;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  CLI::App app{"recur: synthesise and verify schedules for robot collectives with recurrent "
+               "tasks; a PRISM-language model checker (dtmc, mdp, pomdp)"};
+  app.footer(kExitCodes);
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "recur 0.1.0");
+  CliOptions opts;
+  const Command* chosen = nullptr;
+  for (const auto& cmd : commands()) {
+    CLI::App* sub = app.add_subcommand(cmd.name, cmd.summary);
+    sub->footer(kExitCodes);
+    if (std::string(cmd.name) == "check")
+      sub->add_option("model", opts.model_file, "PRISM model file")->required();
+    else if (std::string(cmd.name) == "report" || std::string(cmd.name) == "sweep-merge")
+      sub->add_option("dirs", opts.dirs, "output folders")->required();
+    else
+      sub->add_option("scenario", opts.scenario_file, "scenario YAML file")->required();
+    add_options(*sub, cmd.name, opts);
+    sub->callback([&chosen, &cmd] { chosen = &cmd; });
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "recur: error: " << explain_parse_error(e) << "\n";
+    return 2;
+  }
+  try {
+    return chosen->run(opts);
+  } catch (const Error& e) {
+    std::cerr << e.what();
+    std::string w = e.what();
+    if (w.empty() || w.back() != '\n') std::cerr << "\n";
+    return exit_code(e.kind());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "recur: out of memory; use --memory-limit or --max-states to stop earlier\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "recur: internal error: " << e.what() << " (this is a bug: please report)\n";
+    return 70;
+  }
+}
+
+}  // namespace recur::cli

@@ -1,0 +1,222 @@
+// `recur check MODEL --props FILE [--prop TEXT] [--const ...]`: PRISM-language model checking.
+// --const ranges (N=1:4, x=0:0.5:2) give one run per combination, as PRISM's experiments do.
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "recur/base/atomic_file.h"
+#include "recur/base/error.h"
+#include "recur/logic/session.h"
+#include "recur/model/io/explicit_export.h"
+#include "recur/strategy/strategy_io.h"
+
+namespace recur::cli {
+
+namespace {
+
+struct ConstRange {
+  std::string name;
+  std::vector<std::string> values;
+};
+
+std::string number_text(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+// "a=1,b=1:3,c=0:0.5:1" -> one entry per constant with every value it takes.
+std::vector<ConstRange> parse_ranges(const std::string& text) {
+  std::vector<ConstRange> out;
+  for (const auto& [name, value] : logic::parse_constants(text)) {
+    ConstRange r{name, {}};
+    size_t c1 = value.find(':');
+    if (c1 == std::string::npos) {
+      r.values.push_back(value);
+    } else {
+      size_t c2 = value.find(':', c1 + 1);
+      std::string a = value.substr(0, c1);
+      std::string step = c2 == std::string::npos ? "1" : value.substr(c1 + 1, c2 - c1 - 1);
+      std::string b = c2 == std::string::npos ? value.substr(c1 + 1) : value.substr(c2 + 1);
+      char* e1 = nullptr;
+      char* e2 = nullptr;
+      char* e3 = nullptr;
+      double lo = std::strtod(a.c_str(), &e1), st = std::strtod(step.c_str(), &e2),
+             hi = std::strtod(b.c_str(), &e3);
+      if (*e1 || *e2 || *e3 || a.empty() || b.empty() || !(st > 0))
+        throw Error::usage("error: --const " + name + "=" + value +
+                           ": expected a range low:high or low:step:high");
+      bool ints = a.find_first_of(".eE") == std::string::npos &&
+                  step.find_first_of(".eE") == std::string::npos &&
+                  b.find_first_of(".eE") == std::string::npos;
+      for (int k = 0;; ++k) {
+        double v = lo + k * st;
+        if (v > hi + 1e-12 * std::max(1.0, std::fabs(hi))) break;
+        r.values.push_back(ints ? std::to_string(static_cast<long long>(std::llround(v))) : number_text(v));
+        if (k > 1000000) throw Error::usage("error: --const " + name + ": range too long");
+      }
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// Per belief state of the strategy's unfolding: observation, belief support, action.
+std::string belief_strategy_text(const model::Model& m, const solve::pomdp::BeliefStrategy& bs) {
+  std::string out = "# belief state, observation, action, belief (state:probability ...), successors\n";
+  for (uint32_t i = 0; i < bs.num_states(); ++i) {
+    out += std::to_string(i) + " obs=" + std::to_string(bs.observation[i]);
+    if (!m.observable_names.empty() && bs.observation[i] < m.num_observations) {
+      out += " (";
+      for (size_t k = 0; k < m.observable_names.size(); ++k) {
+        if (k) out += ",";
+        out += m.observable_names[k] + "=" +
+               std::to_string(m.observation_valuations[size_t{bs.observation[i]} * m.observable_names.size() + k]);
+      }
+      out += ")";
+    }
+    out += " action=" + (bs.action[i] < 0 ? std::string("-") : bs.action_name(i)) + " belief=";
+    auto st = bs.belief_states(i);
+    auto pr = bs.belief_probs(i);
+    for (size_t k = 0; k < st.size(); ++k) out += (k ? " " : "") + std::to_string(st[k]) + ":" + number_text(pr[k]);
+    out += " ->";
+    auto su = bs.successors(i);
+    auto sp = bs.successor_probs(i);
+    for (size_t k = 0; k < su.size(); ++k) out += " " + std::to_string(su[k]) + ":" + number_text(sp[k]);
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json value_json(const logic::PropertyResult& r) {
+  auto num = [](double x) -> nlohmann::json {
+    if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
+    if (std::isnan(x)) return "NaN";
+    return x;
+  };
+  if (auto b = std::get_if<bool>(&r.value)) return *b;
+  if (auto d = std::get_if<double>(&r.value)) {
+    if (r.is_int && std::isfinite(*d)) return static_cast<int64_t>(*d);
+    return num(*d);
+  }
+  const auto& b = std::get<logic::Bounds>(r.value);
+  return {{"lower", num(b.lower)}, {"upper", num(b.upper)}};
+}
+
+}  // namespace
+
+int run_check(const CliOptions& o) {
+  SourceFile model_src{o.model_file, read_file(o.model_file)};
+  std::string props_text;
+  std::string props_name = o.props_file.empty() ? "<--prop>" : o.props_file;
+  if (!o.props_file.empty()) props_text = read_file(o.props_file);
+  size_t file_props_end = 0;
+  for (const auto& p : o.prop_texts) {
+    if (!props_text.empty() && props_text.back() != '\n') props_text += "\n";
+    props_text += p + "\n";
+  }
+  (void)file_props_end;
+  SourceFile props_src{props_name, props_text};
+
+  logic::EngineOptions eo;
+  eo.solve.epsilon = o.epsilon;
+  eo.solve.relative = !o.absolute;
+  eo.solve.max_iterations = o.max_iters;
+  eo.solve.sound = o.sound;
+  eo.solve.gauss_seidel = o.gauss_seidel;
+  eo.grid_resolution = o.grid_resolution;
+  eo.fix_deadlocks = !o.no_fix_deadlocks;
+  eo.max_states = o.max_states;
+  eo.memory_limit = parse_memory(o.memory_limit);
+  eo.timeout_seconds = o.timeout;
+  eo.want_strategy = !o.export_strategy.empty();
+  Progress progress(o);
+  eo.progress = progress.sink();
+
+  std::vector<ConstRange> ranges = parse_ranges(o.constants);
+  std::vector<size_t> pick(ranges.size(), 0);
+  nlohmann::json results = nlohmann::json::array();
+  nlohmann::json model_json;
+  bool first_run = true;
+  while (true) {
+    std::string consts;
+    for (size_t i = 0; i < ranges.size(); ++i) {
+      if (i) consts += ",";
+      consts += ranges[i].name + "=" + ranges[i].values[pick[i]];
+    }
+    logic::LoadedModel lm = logic::load_model(model_src, consts, eo);
+    for (const auto& w : lm.warnings) std::cerr << w << "\n";
+    if (first_run) {
+      model_json = {{"type", model::model_type_name(lm.model.type)},
+                    {"states", lm.model.num_states()},
+                    {"transitions", lm.model.num_transitions()},
+                    {"choices", lm.model.num_choices()},
+                    {"initial_states", lm.model.initial_states.size()},
+                    {"build_seconds", lm.stats.seconds}};
+      if (lm.model.type == model::ModelType::Pomdp) model_json["observations"] = lm.model.num_observations;
+      if (!o.json) {
+        std::cout << "Model: " << o.model_file << " (" << model::model_type_name(lm.model.type) << ")\n"
+                  << "States: " << lm.model.num_states() << " (" << lm.model.initial_states.size()
+                  << " initial)\nTransitions: " << lm.model.num_transitions() << "\n";
+        if (lm.model.is_nondeterministic()) std::cout << "Choices: " << lm.model.num_choices() << "\n";
+        if (lm.model.type == model::ModelType::Pomdp)
+          std::cout << "Observations: " << lm.model.num_observations << "\n";
+        std::cout << "Build time: " << lm.stats.seconds << " s\n";
+      }
+      if (!o.export_model.empty()) model::io::export_model(lm.model, o.export_model);
+      first_run = false;
+    }
+    if (!props_text.empty()) {
+      logic::PropertyList list = logic::parse_property_list(lm, props_src, consts);
+      std::vector<size_t> which;
+      size_t nfile = list.properties.size();
+      if (o.property_indices.empty()) {
+        for (size_t i = 0; i < nfile; ++i) which.push_back(i);
+      } else {
+        for (int k : o.property_indices) {
+          if (k < 1 || static_cast<size_t>(k) > nfile)
+            throw Error::usage("error: --property " + std::to_string(k) + ": " + props_name +
+                               " has " + std::to_string(nfile) + " properties");
+          which.push_back(static_cast<size_t>(k - 1));
+        }
+      }
+      for (size_t i : which) {
+        logic::PropertyResult r = logic::check_one(lm, list, i, eo);
+        for (const auto& w : r.warnings) std::cerr << w << "\n";
+        nlohmann::json jr = {{"property", r.text}, {"value", value_json(r)}, {"seconds", r.seconds}};
+        if (!r.name.empty()) jr["name"] = r.name;
+        if (!consts.empty()) jr["constants"] = consts;
+        if (r.grid_stats) {
+          jr["grid"] = {{"resolution", r.grid_resolution},
+                        {"observations", r.grid_stats->observations},
+                        {"grid_points", r.grid_stats->grid_points},
+                        {"strategy_states", r.grid_stats->strategy_states},
+                        {"iterations", r.grid_stats->iterations}};
+        }
+        results.push_back(jr);
+        if (!o.json) {
+          std::cout << "\n" << (r.name.empty() ? "" : "\"" + r.name + "\": ") << r.text;
+          if (!consts.empty()) std::cout << "  [" << consts << "]";
+          std::cout << "\nResult: " << logic::to_string(r);
+          if (r.grid_stats) std::cout << " (grid resolution " << r.grid_resolution << ")";
+          std::cout << "\nTime: " << r.seconds << " s\n";
+        }
+        if (!o.export_strategy.empty() && (!r.strategy.empty() || r.belief_strategy)) {
+          std::string text = r.belief_strategy
+                                 ? belief_strategy_text(lm.model, *r.belief_strategy)
+                                 : strategy::strategy_table(lm.model, strategy::MemorylessStrategy{r.strategy});
+          write_file_atomic(o.export_strategy, text);
+        }
+      }
+    }
+    size_t k = 0;
+    while (k < pick.size() && ++pick[k] == ranges[k].values.size()) pick[k++] = 0;
+    if (k == pick.size()) break;
+  }
+  if (o.json) std::cout << nlohmann::json{{"model", model_json}, {"results", results}}.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace recur::cli

@@ -1,0 +1,23 @@
+#pragma once
+// The command table (ninja's kTools habit): one row per subcommand.
+#include <string>
+#include <vector>
+
+#include "cli/options.h"
+
+namespace recur::cli {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const CliOptions&);
+};
+
+/// Every subcommand, in the order `recur --help` lists them.
+const std::vector<Command>& commands();
+
+/// Command handlers, one file each (cmd_<name>.cpp). They return the process exit code and
+/// throw recur::Error for bad input, unsupported features and limits.
+int run_check(const CliOptions&);
+
+}  // namespace recur::cli

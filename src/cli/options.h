@@ -1,0 +1,53 @@
+#pragma once
+// Every value a flag can set, in one plain struct. Only options_table.cpp knows flag names;
+// command handlers read this struct and pass layer-specific option structs on.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace recur::cli {
+
+struct CliOptions {
+  // Input files (positional).
+  std::string model_file;     // check: the PRISM model
+  std::string scenario_file;  // model/synth/verify/sweep: the YAML scenario
+  std::vector<std::string> dirs;  // report/sweep-merge: folders
+
+  // Properties.
+  std::string props_file;
+  std::vector<std::string> prop_texts;  // --prop, may repeat
+  std::vector<int> property_indices;    // --property N (1-based), may repeat
+  std::string constants;                // --const a=1,b=2:4
+
+  // Engine.
+  double epsilon = 1e-6;
+  bool absolute = false;        // --absolute: absolute convergence criterion
+  uint32_t max_iters = 100000;
+  bool sound = false;
+  bool gauss_seidel = false;
+  uint32_t grid_resolution = 10;
+  bool no_fix_deadlocks = false;
+
+  // Limits (0 = none).
+  uint64_t max_states = 0;
+  std::string memory_limit;  // "8g", "512m", bytes
+  double timeout = 0;
+
+  // Outputs.
+  bool json = false;
+  bool quiet = false;
+  std::string export_model;
+  std::string export_strategy;
+  std::string out_dir;
+
+  // Scenario pipeline.
+  std::string schedule_file;
+  std::string method;  // synth: grid | exact ("" = default)
+  bool explain = false;
+};
+
+/// Bytes from "8g", "512m", "100k" or a plain number; throws Error{Usage} when malformed.
+size_t parse_memory(const std::string& text);
+
+}  // namespace recur::cli

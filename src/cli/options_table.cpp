@@ -1,0 +1,117 @@
+#include "cli/options_table.h"
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <set>
+
+#include "cli/options.h"
+#include "recur/base/error.h"
+
+namespace recur::cli {
+
+namespace {
+
+struct OptionRow {
+  const char* flag;            // as on the command line, "--const"
+  const char* help;
+  std::set<std::string> commands;
+  std::function<CLI::Option*(CLI::App&, const char* flag, const char* help, CliOptions&)> bind;
+};
+
+template <typename T>
+auto value(T CliOptions::*field) {
+  return [field](CLI::App& app, const char* flag, const char* help, CliOptions& o) {
+    return app.add_option(flag, o.*field, help);
+  };
+}
+auto flag(bool CliOptions::*field) {
+  return [field](CLI::App& app, const char* f, const char* help, CliOptions& o) {
+    return app.add_flag(f, o.*field, help);
+  };
+}
+
+const std::set<std::string> kModelCommands = {"check"};
+const std::set<std::string> kScenarioCommands = {"model", "synth", "verify", "sweep"};
+const std::set<std::string> kSolvingCommands = {"check", "synth", "verify", "sweep"};
+
+std::set<std::string> all_of(std::initializer_list<std::set<std::string>> sets) {
+  std::set<std::string> out;
+  for (const auto& s : sets) out.insert(s.begin(), s.end());
+  return out;
+}
+
+const std::vector<OptionRow>& rows() {
+  static const std::vector<OptionRow> table = {
+      {"--props", "PRISM properties file", kModelCommands, value(&CliOptions::props_file)},
+      {"--prop", "a property given on the command line (may repeat)", kModelCommands,
+       value(&CliOptions::prop_texts)},
+      {"--property", "check only property N of the file (1-based; may repeat)", kModelCommands,
+       value(&CliOptions::property_indices)},
+      {"--const", "values of undefined constants: a=1,b=2 or ranges N=1:4, x=0:0.5:2",
+       kModelCommands, value(&CliOptions::constants)},
+      {"--epsilon", "convergence threshold of iterative methods (default 1e-6)", kSolvingCommands,
+       value(&CliOptions::epsilon)},
+      {"--absolute", "use the absolute instead of the relative convergence criterion",
+       kSolvingCommands, flag(&CliOptions::absolute)},
+      {"--max-iters", "iteration cap of iterative methods (default 100000)", kSolvingCommands,
+       value(&CliOptions::max_iters)},
+      {"--sound", "interval iteration: results guaranteed within epsilon", kSolvingCommands,
+       flag(&CliOptions::sound)},
+      {"--gauss-seidel", "Gauss-Seidel value iteration", kSolvingCommands,
+       flag(&CliOptions::gauss_seidel)},
+      {"--gridresolution", "POMDP fixed-grid resolution (default 10; synth: the scenario's)",
+       kSolvingCommands, value(&CliOptions::grid_resolution)},
+      {"--no-fix-deadlocks", "treat deadlock states as an error instead of adding self-loops",
+       kSolvingCommands, flag(&CliOptions::no_fix_deadlocks)},
+      {"--max-states", "stop (exit 4) when a model or belief space exceeds N states",
+       all_of({kSolvingCommands, {"model"}}), value(&CliOptions::max_states)},
+      {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g",
+       kSolvingCommands, value(&CliOptions::memory_limit)},
+      {"--timeout", "stop (exit 4) after this many seconds", kSolvingCommands,
+       value(&CliOptions::timeout)},
+      {"--json", "print one JSON document on stdout and nothing else",
+       all_of({kSolvingCommands, {"model", "report"}}), flag(&CliOptions::json)},
+      {"--quiet", "no progress on stderr", all_of({kSolvingCommands, {"model", "report"}}),
+       flag(&CliOptions::quiet)},
+      {"--export-model", "write the built model in PRISM's explicit formats (BASE.tra, ...)",
+       kModelCommands, value(&CliOptions::export_model)},
+      {"--export-strategy", "write the strategy of the (last) optimising property to FILE",
+       kModelCommands, value(&CliOptions::export_strategy)},
+  };
+  return table;
+}
+
+}  // namespace
+
+void add_options(CLI::App& app, const std::string& command, CliOptions& opts) {
+  for (const auto& row : rows())
+    if (row.commands.count(command)) row.bind(app, row.flag, row.help, opts);
+}
+
+std::vector<std::string> all_flag_names() {
+  std::vector<std::string> names;
+  for (const auto& row : rows()) names.emplace_back(row.flag);
+  return names;
+}
+
+size_t parse_memory(const std::string& text) {
+  if (text.empty()) return 0;
+  size_t pos = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &pos);
+  } catch (const std::exception&) {
+    throw Error::usage("error: --memory-limit: not a size: \"" + text + "\" (e.g. 8g, 512m)");
+  }
+  std::string unit = text.substr(pos);
+  double mult = 1;
+  if (unit == "k" || unit == "K" || unit == "kb" || unit == "KB") mult = 1024.0;
+  else if (unit == "m" || unit == "M" || unit == "mb" || unit == "MB") mult = 1024.0 * 1024;
+  else if (unit == "g" || unit == "G" || unit == "gb" || unit == "GB") mult = 1024.0 * 1024 * 1024;
+  else if (!unit.empty())
+    throw Error::usage("error: --memory-limit: unknown unit \"" + unit + "\" (use k, m or g)");
+  if (v <= 0) throw Error::usage("error: --memory-limit must be positive");
+  return static_cast<size_t>(v * mult);
+}
+
+}  // namespace recur::cli

@@ -1,0 +1,20 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace recur::cli {
+
+struct CliOptions;
+
+/// Declares every flag once: name, help, the commands that take it. Registers the flags of
+/// `command` on `app`, bound to fields of `opts`.
+void add_options(CLI::App& app, const std::string& command, CliOptions& opts);
+
+/// All flag names (for "did you mean").
+std::vector<std::string> all_flag_names();
+
+}  // namespace recur::cli

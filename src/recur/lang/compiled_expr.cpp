@@ -1,0 +1,139 @@
+#include "recur/lang/compiled_expr.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace recur::lang {
+
+std::string Value::to_string() const {
+  switch (type) {
+    case ast::Type::Bool:
+      return i ? "true" : "false";
+    case ast::Type::Int:
+      return std::to_string(i);
+    default: {
+      char buf[64];
+      auto r = std::to_chars(buf, buf + sizeof buf, d);
+      return std::string(buf, r.ptr);
+    }
+  }
+}
+
+CompiledExpr::CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range)
+    : code_(std::move(code)), type_(type), range_(range) {}
+
+bool CompiledExpr::is_constant() const {
+  for (const auto& in : code_)
+    if (in.op == Ins::Load) return false;
+  return true;
+}
+
+namespace {
+union Slot {
+  int64_t i;
+  double d;
+};
+
+// PRISM integers are Java ints: arithmetic wraps at 32 bits.
+inline int64_t wrap32(int64_t v) { return static_cast<int32_t>(static_cast<uint32_t>(v)); }
+
+int64_t int_pow(int64_t base, int64_t exp) {
+  if (exp < 0) throw EvalError{"negative exponent " + std::to_string(exp) + " in integer pow"};
+  int64_t r = 1;
+  for (int64_t k = 0; k < exp; ++k) {
+    r = wrap32(r * base);
+    if (r == 0 || r == 1) break;  // stays fixed
+  }
+  return r;
+}
+// floor/ceil/round give PRISM ints; a value outside the 32-bit range is an error, not UB.
+int64_t to_int(double v, const char* fn) {
+  if (!(v >= -2147483648.0 && v <= 2147483647.0))
+    throw EvalError{std::string(fn) + " of a value outside the integer range"};
+  return static_cast<int64_t>(v);
+}
+}  // namespace
+
+Value CompiledExpr::eval(std::span<const int32_t> vars) const {
+  Slot stack[64];
+  std::vector<Slot> big;
+  Slot* st = stack;
+  if (code_.size() > 60) {
+    big.resize(code_.size() + 4);
+    st = big.data();
+  }
+  int sp = -1;
+  const size_t n = code_.size();
+  for (size_t pc = 0; pc < n; ++pc) {
+    const Instr& in = code_[pc];
+    switch (in.op) {
+      case Ins::PushI: st[++sp].i = in.i; break;
+      case Ins::PushD: st[++sp].d = in.d; break;
+      case Ins::Load: st[++sp].i = vars[static_cast<size_t>(in.i)]; break;
+      case Ins::I2D: st[sp].d = static_cast<double>(st[sp].i); break;
+      case Ins::AddI: --sp; st[sp].i = wrap32(st[sp].i + st[sp + 1].i); break;
+      case Ins::SubI: --sp; st[sp].i = wrap32(st[sp].i - st[sp + 1].i); break;
+      case Ins::MulI: --sp; st[sp].i = wrap32(st[sp].i * st[sp + 1].i); break;
+      case Ins::NegI: st[sp].i = wrap32(-st[sp].i); break;
+      case Ins::AddD: --sp; st[sp].d = st[sp].d + st[sp + 1].d; break;
+      case Ins::SubD: --sp; st[sp].d = st[sp].d - st[sp + 1].d; break;
+      case Ins::MulD: --sp; st[sp].d = st[sp].d * st[sp + 1].d; break;
+      case Ins::DivD: --sp; st[sp].d = st[sp].d / st[sp + 1].d; break;
+      case Ins::NegD: st[sp].d = -st[sp].d; break;
+      case Ins::Not: st[sp].i = !st[sp].i; break;
+      case Ins::Iff: --sp; st[sp].i = (st[sp].i != 0) == (st[sp + 1].i != 0); break;
+      case Ins::EqI: --sp; st[sp].i = st[sp].i == st[sp + 1].i; break;
+      case Ins::NeqI: --sp; st[sp].i = st[sp].i != st[sp + 1].i; break;
+      case Ins::LtI: --sp; st[sp].i = st[sp].i < st[sp + 1].i; break;
+      case Ins::LeI: --sp; st[sp].i = st[sp].i <= st[sp + 1].i; break;
+      case Ins::GtI: --sp; st[sp].i = st[sp].i > st[sp + 1].i; break;
+      case Ins::GeI: --sp; st[sp].i = st[sp].i >= st[sp + 1].i; break;
+      case Ins::EqD: --sp; st[sp].i = st[sp].d == st[sp + 1].d; break;
+      case Ins::NeqD: --sp; st[sp].i = st[sp].d != st[sp + 1].d; break;
+      case Ins::LtD: --sp; st[sp].i = st[sp].d < st[sp + 1].d; break;
+      case Ins::LeD: --sp; st[sp].i = st[sp].d <= st[sp + 1].d; break;
+      case Ins::GtD: --sp; st[sp].i = st[sp].d > st[sp + 1].d; break;
+      case Ins::GeD: --sp; st[sp].i = st[sp].d >= st[sp + 1].d; break;
+      case Ins::JumpIfFalseKeep:
+        if (!st[sp].i) pc = static_cast<size_t>(in.i) - 1;
+        break;
+      case Ins::JumpIfTrueKeep:
+        if (st[sp].i) pc = static_cast<size_t>(in.i) - 1;
+        break;
+      case Ins::JumpIfFalse:
+        if (!st[sp--].i) pc = static_cast<size_t>(in.i) - 1;
+        break;
+      case Ins::Jump: pc = static_cast<size_t>(in.i) - 1; break;
+      case Ins::Pop: --sp; break;
+      case Ins::MinI: --sp; st[sp].i = std::min(st[sp].i, st[sp + 1].i); break;
+      case Ins::MaxI: --sp; st[sp].i = std::max(st[sp].i, st[sp + 1].i); break;
+      case Ins::MinD: --sp; st[sp].d = std::fmin(st[sp].d, st[sp + 1].d); break;
+      case Ins::MaxD: --sp; st[sp].d = std::fmax(st[sp].d, st[sp + 1].d); break;
+      case Ins::Floor: st[sp].i = to_int(std::floor(st[sp].d), "floor"); break;
+      case Ins::Ceil: st[sp].i = to_int(std::ceil(st[sp].d), "ceil"); break;
+      case Ins::Round: st[sp].i = to_int(std::floor(st[sp].d + 0.5), "round"); break;
+      case Ins::PowI: --sp; st[sp].i = int_pow(st[sp].i, st[sp + 1].i); break;
+      case Ins::PowD: --sp; st[sp].d = std::pow(st[sp].d, st[sp + 1].d); break;
+      case Ins::Mod: {
+        --sp;
+        int64_t a = st[sp].i, b = st[sp + 1].i;
+        if (b == 0) throw EvalError{"division by zero in mod(" + std::to_string(a) + ", 0)"};
+        int64_t r = a % b;
+        if (r < 0) r += (b < 0 ? -b : b);
+        st[sp].i = r;
+        break;
+      }
+      case Ins::Log: --sp; st[sp].d = std::log(st[sp].d) / std::log(st[sp + 1].d); break;
+    }
+  }
+  Value v;
+  v.type = type_;
+  if (type_ == ast::Type::Double)
+    v.d = st[0].d;
+  else
+    v.i = st[0].i;
+  return v;
+}
+
+}  // namespace recur::lang

@@ -1,0 +1,72 @@
+#pragma once
+// Expressions compiled to flat, typed postfix code, evaluated against a state (an array of
+// variable values) in the builder's hot loop; no AST is walked per state.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "recur/lang/ast.h"
+
+namespace recur::lang {
+
+/// A typed value: bools and ints in `i`, doubles in `d`.
+struct Value {
+  ast::Type type = ast::Type::Int;
+  int64_t i = 0;
+  double d = 0;
+  static Value of_bool(bool b) { return {ast::Type::Bool, b ? 1 : 0, 0}; }
+  static Value of_int(int64_t v) { return {ast::Type::Int, v, 0}; }
+  static Value of_double(double v) { return {ast::Type::Double, 0, v}; }
+  double as_double() const { return type == ast::Type::Double ? d : static_cast<double>(i); }
+  bool as_bool() const { return i != 0; }
+  /// PRISM's spelling: "true", "3", "0.5".
+  std::string to_string() const;
+};
+
+enum class Ins : uint8_t {
+  PushI, PushD, Load,  // operand: value / variable index
+  I2D,                 // convert top of stack from int to double
+  AddI, SubI, MulI, NegI, AddD, SubD, MulD, DivD, NegD,
+  Not, Iff,
+  EqI, NeqI, LtI, LeI, GtI, GeI, EqD, NeqD, LtD, LeD, GtD, GeD,
+  JumpIfFalseKeep, JumpIfTrueKeep, JumpIfFalse, Jump, Pop,  // control flow; operand: target
+  MinI, MaxI, MinD, MaxD,  // binary
+  Floor, Ceil, Round,      // double -> int
+  PowI, PowD, Mod, Log,
+};
+
+struct Instr {
+  Ins op;
+  int64_t i = 0;  // integer operand (literal, variable index, jump target)
+  double d = 0;   // double operand
+};
+
+/// Raised (as a message) when evaluation fails: integer division by zero, pow overflow, ...
+struct EvalError {
+  std::string message;
+};
+
+class CompiledExpr {
+ public:
+  CompiledExpr() = default;
+  CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range);
+
+  ast::Type type() const { return type_; }
+  SourceRange range() const { return range_; }
+  bool empty() const { return code_.empty(); }
+  bool is_constant() const;  // no variable loads
+
+  /// Evaluates against variable values; throws EvalError.
+  Value eval(std::span<const int32_t> vars) const;
+  bool eval_bool(std::span<const int32_t> vars) const { return eval(vars).i != 0; }
+  int64_t eval_int(std::span<const int32_t> vars) const { return eval(vars).i; }
+  double eval_double(std::span<const int32_t> vars) const { return eval(vars).as_double(); }
+
+ private:
+  std::vector<Instr> code_;
+  ast::Type type_ = ast::Type::Unknown;
+  SourceRange range_;
+};
+
+}  // namespace recur::lang

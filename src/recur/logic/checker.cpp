@@ -1,0 +1,817 @@
+// Property checking by recursion on the formula, as PRISM's StateModelChecker does: state
+// formulas evaluate to a value per state; P, R, S, E and A call the solvers on the sets their
+// operands denote; filters reduce to one value. Semantics follow PRISM, including MDP
+// thresholds (P>=p means "for all strategies": Pmin), qualitative thresholds (P>0, P>=1)
+// decided by graph algorithms, and G/W/R via the complement of an until.
+#include "recur/logic/checker.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "recur/base/edit_distance.h"
+#include "recur/base/error.h"
+#include "recur/base/timer.h"
+#include "recur/lang/compile.h"
+#include "recur/solve/graph.h"
+#include "recur/solve/pomdp/fixed_grid.h"
+#include "recur/solve/reach.h"
+#include "recur/solve/reward.h"
+#include "recur/solve/steady.h"
+
+namespace recur::logic {
+
+namespace {
+
+using lang::ast::Expr;
+using lang::ast::ExprKind;
+using lang::ast::ExprPtr;
+using lang::ast::MinMax;
+using lang::ast::Op;
+using lang::ast::Type;
+using solve::Direction;
+
+struct Values {
+  Type type = Type::Double;
+  std::vector<double> v;  // bools as 0/1
+  bool is_bounds = false;  // POMDP result: only at the initial state
+  Bounds bounds;
+};
+
+class Checker {
+ public:
+  Checker(const model::Model& m, const lang::CheckedProgram& p, const PropertyContext& c,
+          const EngineOptions& o, const std::vector<uint32_t>& disc)
+      : m_(m), prog_(p), ctx_(c), opts_(o), discovery_(disc), n_(m.num_states()) {
+    for (const auto& [k, v] : p.formulas) formulas_[k] = v;
+    for (const auto& [k, v] : c.formulas) formulas_[k] = v;
+    scope_.constants = &ctx_.constants;
+    scope_.formulas = &formulas_;
+    scope_.variables = &prog_.variable_refs;
+    scope_.forbidden = &ctx_.undefined;
+  }
+
+  PropertyResult check(const ExprPtr& e);
+
+ private:
+  [[noreturn]] void error(SourceRange r, const std::string& msg) const {
+    Diagnostic d{Severity::Error, r, msg};
+    throw Error::input(ctx_.source ? render(*ctx_.source, d) : "error: " + msg);
+  }
+  Values eval(const ExprPtr& e);
+  Bitset eval_set(const ExprPtr& e);
+  Values eval_plain(const ExprPtr& e);
+  Values eval_prob(const Expr& e);
+  Values eval_reward(const Expr& e);
+  Values eval_steady(const Expr& e);
+  Values eval_ctl(const Expr& e);
+  Values eval_filter(const Expr& e);
+  Values eval_label(const Expr& e);
+  Values combine(const Expr& e, const std::vector<Values>& args);
+  Direction direction(const Expr& e, const char* op);
+  int64_t const_int(const ExprPtr& e, const char* what);
+  double const_double(const ExprPtr& e);
+  void bounds_of(const Expr& path, uint32_t& lo, uint32_t& hi);
+  Values pomdp_query(const Expr& e, bool reward);
+  void note_solution(const solve::Solution& s, bool top);
+
+  const model::Model& m_;
+  const lang::CheckedProgram& prog_;
+  const PropertyContext& ctx_;
+  const EngineOptions& opts_;
+  const std::vector<uint32_t>& discovery_;
+  uint32_t n_;
+  std::map<std::string, ExprPtr> formulas_;
+  lang::Scope scope_;
+  std::vector<std::string> refs_;  // property references being evaluated (cycle check)
+  int depth_ = 0;                  // nesting depth of P/R operators (0 = top)
+  PropertyResult result_;
+};
+
+Values bool_values(const Bitset& b) {
+  Values v;
+  v.type = Type::Bool;
+  v.v.resize(b.size());
+  for (uint32_t i = 0; i < b.size(); ++i) v.v[i] = b.test(i) ? 1.0 : 0.0;
+  return v;
+}
+
+Bitset to_set(const Values& v) {
+  Bitset b(static_cast<uint32_t>(v.v.size()));
+  for (uint32_t i = 0; i < v.v.size(); ++i)
+    if (v.v[i] != 0) b.set(i);
+  return b;
+}
+
+Values numbers(std::vector<double> x) {
+  Values v;
+  v.type = Type::Double;
+  v.v = std::move(x);
+  return v;
+}
+
+bool compare(double x, Op op, double bound) {
+  switch (op) {
+    case Op::Lt: return x < bound;
+    case Op::Le: return x <= bound;
+    case Op::Gt: return x > bound;
+    case Op::Ge: return x >= bound;
+    default: return false;
+  }
+}
+
+void Checker::note_solution(const solve::Solution& s, bool top) {
+  if (!s.stats.converged)
+    result_.warnings.push_back("warning: iterative method did not converge within " +
+                               std::to_string(s.stats.iterations) +
+                               " iterations (residual " + std::to_string(s.stats.residual) +
+                               "); raise --max-iters");
+  if (top && !s.choices.empty()) result_.strategy = s.choices;
+}
+
+int64_t Checker::const_int(const ExprPtr& e, const char* what) {
+  Diagnostics d;
+  auto v = lang::evaluate_constant(e, scope_, d, Type::Unknown, what);
+  if (!v) error(d.all().empty() ? e->range : d.all().front().range,
+                d.all().empty() ? "bad constant" : d.all().front().message);
+  if (v->type == Type::Double) {
+    if (v->d != std::floor(v->d)) error(e->range, std::string(what) + " must be an integer for a discrete-time model");
+    return static_cast<int64_t>(v->d);
+  }
+  if (v->type == Type::Bool) error(e->range, std::string(what) + " must be a number");
+  return v->i;
+}
+
+double Checker::const_double(const ExprPtr& e) {
+  Diagnostics d;
+  auto v = lang::evaluate_constant(e, scope_, d, Type::Double, "a probability or reward bound");
+  if (!v) error(d.all().empty() ? e->range : d.all().front().range,
+                d.all().empty() ? "bad constant" : d.all().front().message);
+  return v->as_double();
+}
+
+void Checker::bounds_of(const Expr& p, uint32_t& lo, uint32_t& hi) {
+  lo = 0;
+  hi = solve::kUnbounded;
+  if (p.time.lower) {
+    int64_t l = const_int(p.time.lower, "a time bound");
+    if (p.time.lower_strict) ++l;
+    if (l < 0) error(p.time.lower->range, "time bound must not be negative");
+    lo = static_cast<uint32_t>(l);
+  }
+  if (p.time.upper) {
+    int64_t h = const_int(p.time.upper, "a time bound");
+    if (p.time.upper_strict) --h;
+    if (h < 0) error(p.time.upper->range, "time bound must not be negative");
+    hi = static_cast<uint32_t>(h);
+  }
+}
+
+Direction Checker::direction(const Expr& e, const char* op) {
+  if (e.minmax == MinMax::Min) return Direction::Min;
+  if (e.minmax == MinMax::Max) return Direction::Max;
+  if (!m_.is_nondeterministic()) return Direction::Max;
+  if (e.relop) return (*e.relop == Op::Gt || *e.relop == Op::Ge) ? Direction::Min : Direction::Max;
+  error(e.range, std::string("\"") + op + "=?\" needs \"" + op + "min=?\" or \"" + op +
+                     "max=?\" for nondeterministic models");
+}
+
+Values Checker::eval_plain(const ExprPtr& e) {
+  Diagnostics d;
+  auto c = lang::compile(e, scope_, d);
+  if (!c) {
+    const auto& first = d.all().front();
+    error(first.range, first.message);
+  }
+  Values v;
+  v.type = c->type();
+  v.v.resize(n_);
+  const size_t nv = m_.variable_names.size();
+  try {
+    if (c->is_constant()) {
+      double x = c->eval({}).as_double();
+      std::fill(v.v.begin(), v.v.end(), x);
+    } else {
+      for (uint32_t s = 0; s < n_; ++s)
+        v.v[s] = c->eval(std::span<const int32_t>(m_.valuations.data() + size_t{s} * nv, nv)).as_double();
+    }
+  } catch (const lang::EvalError& err) {
+    error(e->range, err.message);
+  }
+  return v;
+}
+
+Values Checker::eval_label(const Expr& e) {
+  auto it = m_.labels.find(e.name);
+  if (it != m_.labels.end() && (e.name == "init" || e.name == "deadlock" || prog_.label_index(e.name) >= 0))
+    return bool_values(it->second);
+  auto fl = ctx_.labels.find(e.name);
+  if (fl != ctx_.labels.end()) return eval(fl->second);
+  auto pr = ctx_.properties.find(e.name);
+  if (pr != ctx_.properties.end()) {
+    if (std::count(refs_.begin(), refs_.end(), e.name))
+      error(e.range, "property \"" + e.name + "\" refers to itself");
+    refs_.push_back(e.name);
+    Values v = eval(pr->second);
+    refs_.pop_back();
+    return v;
+  }
+  std::vector<std::string> names{"init", "deadlock"};
+  for (const auto& [k, v] : m_.labels) names.push_back(k);
+  for (const auto& [k, v] : ctx_.labels) names.push_back(k);
+  for (const auto& [k, v] : ctx_.properties) names.push_back(k);
+  error(e.range, "unknown label \"" + e.name + "\"" + did_you_mean(e.name, names));
+}
+
+Bitset Checker::eval_set(const ExprPtr& e) {
+  Values v = eval(e);
+  if (v.type != Type::Bool) error(e->range, std::string("expected a bool (state formula), found ") + lang::ast::type_name(v.type));
+  return to_set(v);
+}
+
+Values Checker::pomdp_query(const Expr& e, bool reward) {
+  if (depth_ > 1) throw Error::unsupported("nested property operators on a POMDP");
+  if (e.minmax == MinMax::None && !e.relop)
+    error(e.range, reward ? "POMDP queries need Rmin=? or Rmax=?" : "POMDP queries need Pmin=? or Pmax=?");
+  if (e.relop) throw Error::unsupported("probability/reward bounds (P~p) on a POMDP; use Pmin=?/Pmax=?");
+  const Expr& path = *e.args[0];
+  solve::pomdp::GridOptions go;
+  go.resolution = opts_.grid_resolution;
+  go.epsilon = opts_.solve.epsilon;
+  go.max_iterations = opts_.solve.max_iterations;
+  go.memory_limit_bytes = opts_.memory_limit;
+  if (opts_.max_states) go.max_grid_points = opts_.max_states;
+  go.progress = opts_.progress;
+  go.min = direction(e, reward ? "R" : "P") == Direction::Min;
+  go.unobservation = solve::pomdp::prism_unobservations(m_, discovery_);
+  solve::pomdp::GridResult gr;
+  if (!reward) {
+    Bitset remain, target;
+    if (path.kind == ExprKind::Finally && !path.time.present()) {
+      target = eval_set(path.args[0]);
+    } else if (path.kind == ExprKind::Until && !path.time.present()) {
+      remain = eval_set(path.args[0]);
+      target = eval_set(path.args[1]);
+    } else {
+      throw Error::unsupported("this path formula on a POMDP (recur's POMDP engine handles F and U)");
+    }
+    gr = solve::pomdp::fixed_grid_reach(m_, remain, target, go);
+  } else {
+    if (path.kind != ExprKind::Finally || path.time.present())
+      throw Error::unsupported("this reward query on a POMDP (recur's POMDP engine handles R[F phi])");
+    int r = 0;
+    if (!e.name.empty()) r = m_.reward_index(e.name);
+    else if (e.reward_index) r = static_cast<int>(const_int(e.reward_index, "a reward structure index")) - 1;
+    if (r < 0 || r >= static_cast<int>(m_.rewards.size())) error(e.range, "unknown reward structure");
+    Bitset target = eval_set(path.args[0]);
+    gr = solve::pomdp::fixed_grid_reward(m_, m_.rewards[static_cast<size_t>(r)], target, go);
+  }
+  Values v;
+  v.is_bounds = true;
+  v.bounds = {gr.lower, gr.upper};
+  v.v.assign(n_, gr.lower);
+  result_.grid_stats = gr.stats;
+  result_.grid_resolution = go.resolution;
+  if (!gr.stats.converged)
+    result_.warnings.push_back("warning: grid value iteration stopped at --max-iters before converging");
+  result_.belief_strategy = std::make_shared<solve::pomdp::BeliefStrategy>(std::move(gr.strategy));
+  return v;
+}
+
+Values Checker::eval_prob(const Expr& e) {
+  if (m_.type == model::ModelType::Pomdp) return pomdp_query(e, false);
+  Direction dir = direction(e, "P");
+  const ExprPtr& pp = e.args[0];
+  const Expr& path = *pp;
+  // Reduce every supported path formula to (negate?) P(phi1 U[lo,hi] phi2).
+  Bitset phi1, phi2;
+  bool negate = false;
+  bool is_next = false;
+  uint32_t lo = 0, hi = solve::kUnbounded;
+  auto is_temporal = [](const ExprPtr& x) {
+    switch (x->kind) {
+      case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
+      case ExprKind::WeakUntil: case ExprKind::Release: return true;
+      default: return false;
+    }
+  };
+  for (const auto& a : path.args)
+    if (is_temporal(a) || (a->kind == ExprKind::Unary && a->op == Op::Not && is_temporal(a->args[0])))
+      throw Error::unsupported("LTL path formulas (nested temporal operators) inside P");
+  switch (path.kind) {
+    case ExprKind::Next:
+      if (path.time.present()) throw Error::unsupported("time-bounded X");
+      phi2 = eval_set(path.args[0]);
+      is_next = true;
+      break;
+    case ExprKind::Finally:
+      phi1 = Bitset(n_, true);
+      phi2 = eval_set(path.args[0]);
+      bounds_of(path, lo, hi);
+      break;
+    case ExprKind::Until:
+      phi1 = eval_set(path.args[0]);
+      phi2 = eval_set(path.args[1]);
+      bounds_of(path, lo, hi);
+      break;
+    case ExprKind::Globally:  // G a = !(true U !a)
+      phi1 = Bitset(n_, true);
+      phi2 = ~eval_set(path.args[0]);
+      negate = true;
+      bounds_of(path, lo, hi);
+      break;
+    case ExprKind::WeakUntil: {  // a W b = !((a & !b) U (!a & !b))
+      Bitset a = eval_set(path.args[0]), b = eval_set(path.args[1]);
+      phi1 = a - b;
+      phi2 = ~(a | b);
+      negate = true;
+      bounds_of(path, lo, hi);
+      if (path.time.present()) throw Error::unsupported("time-bounded W");
+      break;
+    }
+    case ExprKind::Release: {  // a R b = !(!a U !b)
+      Bitset a = eval_set(path.args[0]), b = eval_set(path.args[1]);
+      phi1 = ~a;
+      phi2 = ~b;
+      negate = true;
+      bounds_of(path, lo, hi);
+      if (path.time.present()) throw Error::unsupported("time-bounded R (release)");
+      break;
+    }
+    default:
+      if (path.kind == ExprKind::Unary || path.kind == ExprKind::Binary)
+        throw Error::unsupported("LTL path formulas (boolean combinations of temporal operators) inside P");
+      // P[ state formula ]: probability 1 or 0 of the current state satisfying it.
+      {
+        Bitset s = eval_set(pp);
+        Values v = bool_values(s);
+        v.type = Type::Double;
+        if (e.relop) {
+          double b = const_double(e.bound);
+          for (auto& x : v.v) x = compare(x, *e.relop, b) ? 1 : 0;
+          v.type = Type::Bool;
+        }
+        return v;
+      }
+  }
+  Direction inner = negate ? (dir == Direction::Min ? Direction::Max : Direction::Min) : dir;
+  bool top = depth_ == 1 && opts_.want_strategy;
+  // Qualitative thresholds are decided exactly by graph algorithms, as PRISM does.
+  if (e.relop && !is_next && lo == 0 && hi == solve::kUnbounded) {
+    double b = const_double(e.bound);
+    Op op = *e.relop;
+    bool gt0 = (op == Op::Gt && b == 0), ge1 = (op == Op::Ge && b == 1);
+    bool le0 = (op == Op::Le && b == 0), lt1 = (op == Op::Lt && b == 1);
+    if (gt0 || ge1 || le0 || lt1) {
+      Bitset res;
+      // P(psi) > 0  <=>  P(core) < 1 (negated) or P(core) > 0; P(psi) = 1 likewise.
+      bool want_pos = gt0 || le0;  // the test is about "> 0" (le0 is its complement)
+      if (!negate)
+        res = want_pos ? ~solve::prob0(m_, phi1, phi2, inner) : solve::prob1(m_, phi1, phi2, inner);
+      else
+        res = want_pos ? ~solve::prob1(m_, phi1, phi2, inner) : solve::prob0(m_, phi1, phi2, inner);
+      if (le0 || lt1) res = ~res;
+      return bool_values(res);
+    }
+  }
+  solve::SolveOptions so = opts_.solve;
+  so.produce_choices = top;
+  solve::Solution sol;
+  if (is_next)
+    sol = solve::next(m_, phi2, inner);
+  else if (lo > hi)
+    sol.values.assign(n_, 0.0);
+  else if (lo == 0 && hi == solve::kUnbounded)
+    sol = solve::until(m_, phi1, phi2, inner, so);
+  else
+    sol = solve::bounded_until(m_, phi1, phi2, lo, hi, inner, so);
+  note_solution(sol, top);
+  std::vector<double> x = std::move(sol.values);
+  if (negate)
+    for (auto& y : x) y = 1.0 - y;
+  Values v = numbers(std::move(x));
+  if (e.relop) {
+    double b = const_double(e.bound);
+    for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
+    v.type = Type::Bool;
+  }
+  return v;
+}
+
+Values Checker::eval_reward(const Expr& e) {
+  if (m_.type == model::ModelType::Pomdp) return pomdp_query(e, true);
+  Direction dir = direction(e, "R");
+  int r = -1;
+  if (!e.name.empty()) {
+    r = m_.reward_index(e.name);
+    if (r < 0) {
+      std::vector<std::string> names;
+      for (const auto& rs : m_.rewards) names.push_back(rs.name);
+      error(e.range, "unknown reward structure \"" + e.name + "\"" + did_you_mean(e.name, names));
+    }
+  } else if (e.reward_index) {
+    r = static_cast<int>(const_int(e.reward_index, "a reward structure index")) - 1;
+    if (r < 0 || r >= static_cast<int>(m_.rewards.size()))
+      error(e.reward_index->range, "reward structure " + std::to_string(r + 1) + " does not exist");
+  } else {
+    if (m_.rewards.empty()) error(e.range, "the model has no reward structure");
+    r = 0;
+  }
+  const model::RewardStructure& rew = m_.rewards[static_cast<size_t>(r)];
+  const Expr& path = *e.args[0];
+  bool top = depth_ == 1 && opts_.want_strategy;
+  solve::SolveOptions so = opts_.solve;
+  so.produce_choices = top;
+  solve::Solution sol;
+  switch (path.kind) {
+    case ExprKind::Finally: {
+      if (path.time.present()) throw Error::unsupported("time-bounded F inside R");
+      const ExprPtr& t = path.args[0];
+      if (lang::has_property_operators(t) &&
+          (t->kind == ExprKind::Finally || t->kind == ExprKind::Globally || t->kind == ExprKind::Next ||
+           t->kind == ExprKind::Until))
+        throw Error::unsupported("co-safe LTL reward formulas");
+      sol = solve::reach_reward(m_, rew, eval_set(t), dir, so);
+      break;
+    }
+    case ExprKind::Cumul:
+      if (path.time.upper) {
+        int64_t k = const_int(path.time.upper, "a cumulative reward bound");
+        if (path.time.upper_strict) --k;
+        if (k < 0) k = 0;
+        sol = solve::cumulative_reward(m_, rew, static_cast<uint32_t>(k), dir);
+      } else {
+        sol = solve::total_reward(m_, rew, dir, so);
+      }
+      break;
+    case ExprKind::Inst: {
+      int64_t k = const_int(path.time.upper, "an instantaneous reward time");
+      if (k < 0) error(path.range, "time must not be negative");
+      sol = solve::instantaneous_reward(m_, rew, static_cast<uint32_t>(k), dir);
+      break;
+    }
+    case ExprKind::SteadyRew: {
+      if (m_.is_nondeterministic()) throw Error::unsupported("R[S] (long-run rewards) for MDPs");
+      std::vector<double> sr(n_, 0.0);
+      for (uint32_t s = 0; s < n_; ++s) {
+        if (rew.has_state()) sr[s] += rew.state[s];
+        if (rew.has_choice()) sr[s] += rew.choice[m_.matrix.first_row(s)];
+      }
+      sol = solve::steady_state(m_, sr, so);
+      break;
+    }
+    default:
+      throw Error::unsupported("co-safe LTL reward formulas (R[ path ] other than F, C, I, S)");
+  }
+  note_solution(sol, top);
+  Values v = numbers(std::move(sol.values));
+  if (e.relop) {
+    double b = const_double(e.bound);
+    for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
+    v.type = Type::Bool;
+  }
+  return v;
+}
+
+Values Checker::eval_steady(const Expr& e) {
+  if (m_.is_nondeterministic()) throw Error::unsupported("S (steady-state) for MDPs");
+  Bitset phi = eval_set(e.args[0]);
+  std::vector<double> ind(n_, 0.0);
+  for (uint32_t s = phi.first(); s < n_; s = phi.next(s + 1)) ind[s] = 1.0;
+  solve::Solution sol = solve::steady_state(m_, ind, opts_.solve);
+  note_solution(sol, false);
+  Values v = numbers(std::move(sol.values));
+  if (e.relop) {
+    double b = const_double(e.bound);
+    for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
+    v.type = Type::Bool;
+  }
+  return v;
+}
+
+Values Checker::eval_ctl(const Expr& e) {
+  const Expr& path = *e.args[0];
+  bool exists = e.kind == ExprKind::Exists;
+  if (path.time.present()) throw Error::unsupported("time-bounded CTL operators");
+  for (const auto& a : path.args)
+    if (a->kind == ExprKind::Next || a->kind == ExprKind::Until || a->kind == ExprKind::Finally ||
+        a->kind == ExprKind::Globally || a->kind == ExprKind::WeakUntil || a->kind == ExprKind::Release)
+      throw Error::unsupported("CTL* path formulas (nested temporal operators) inside E/A");
+  Bitset all(n_, true);
+  switch (path.kind) {
+    case ExprKind::Next: {
+      Bitset p = eval_set(path.args[0]);
+      return bool_values(exists ? solve::exists_next(m_, p) : solve::forall_next(m_, p));
+    }
+    case ExprKind::Finally: {
+      Bitset p = eval_set(path.args[0]);
+      return bool_values(exists ? solve::exists_until(m_, all, p) : solve::forall_until(m_, all, p));
+    }
+    case ExprKind::Until: {
+      Bitset a = eval_set(path.args[0]), b = eval_set(path.args[1]);
+      return bool_values(exists ? solve::exists_until(m_, a, b) : solve::forall_until(m_, a, b));
+    }
+    case ExprKind::Globally: {
+      Bitset p = eval_set(path.args[0]);
+      // A[G p] = !E[F !p]
+      return bool_values(exists ? solve::exists_globally(m_, p) : ~solve::exists_until(m_, all, ~p));
+    }
+    case ExprKind::WeakUntil: {
+      Bitset a = eval_set(path.args[0]), b = eval_set(path.args[1]);
+      // E[a W b] = E[a U b] | E[G a];  A[a W b] = !E[(a&!b) U (!a&!b)]
+      if (exists) return bool_values(solve::exists_until(m_, a, b) | solve::exists_globally(m_, a));
+      return bool_values(~solve::exists_until(m_, a - b, ~(a | b)));
+    }
+    case ExprKind::Release: {
+      Bitset a = eval_set(path.args[0]), b = eval_set(path.args[1]);
+      // a R b = !(!a U !b):  E[a R b] = !A[!a U !b];  A[a R b] = !E[!a U !b]
+      if (exists) return bool_values(~solve::forall_until(m_, ~a, ~b));
+      return bool_values(~solve::exists_until(m_, ~a, ~b));
+    }
+    default:
+      throw Error::unsupported("this path formula inside E/A");
+  }
+}
+
+Values Checker::eval_filter(const Expr& e) {
+  Values prop = eval(e.args[0]);
+  Bitset states = e.args.size() > 1 ? eval_set(e.args[1]) : Bitset(n_, true);
+  const std::string& op = e.name;
+  if (states.none() && op != "count" && op != "sum" && op != "+" && op != "forall" &&
+      op != "&" && op != "exists" && op != "|")
+    error(e.range, "filter(" + op + ", ...) over an empty set of states");
+  std::vector<uint32_t> idx = states.indices();
+  Values out;
+  out.v.assign(n_, 0.0);
+  auto fill = [&](double x, Type t) {
+    std::fill(out.v.begin(), out.v.end(), x);
+    out.type = t;
+  };
+  if (prop.is_bounds) {
+    if (op == "state" || op == "first" || op == "min" || op == "max" || op == "avg" || op == "sum") {
+      out = prop;
+      return out;
+    }
+  }
+  auto need_bool = [&]() {
+    if (prop.type != Type::Bool) error(e.range, "filter(" + op + ", ...) needs a bool property");
+  };
+  auto need_num = [&]() {
+    if (prop.type == Type::Bool) error(e.range, "filter(" + op + ", ...) needs a numeric property");
+  };
+  if (op == "min" || op == "max") {
+    need_num();
+    double x = op == "min" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (uint32_t s : idx) x = op == "min" ? std::min(x, prop.v[s]) : std::max(x, prop.v[s]);
+    fill(x, prop.type);
+  } else if (op == "argmin" || op == "argmax") {
+    need_num();
+    double x = op == "argmin" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (uint32_t s : idx) x = op == "argmin" ? std::min(x, prop.v[s]) : std::max(x, prop.v[s]);
+    out.type = Type::Bool;
+    for (uint32_t s : idx) out.v[s] = prop.v[s] == x ? 1 : 0;
+  } else if (op == "count") {
+    need_bool();
+    double c = 0;
+    for (uint32_t s : idx) c += prop.v[s] != 0;
+    fill(c, Type::Int);
+  } else if (op == "sum" || op == "+") {
+    need_num();
+    double c = 0;
+    for (uint32_t s : idx) c += prop.v[s];
+    fill(c, prop.type);
+  } else if (op == "avg") {
+    need_num();
+    double c = 0;
+    for (uint32_t s : idx) c += prop.v[s];
+    fill(c / static_cast<double>(idx.size()), Type::Double);
+  } else if (op == "first") {
+    fill(prop.v[idx.front()], prop.type);
+  } else if (op == "state") {
+    if (idx.size() != 1)
+      error(e.range, "filter(state, ...) needs exactly one state, but " + std::to_string(idx.size()) + " satisfy the filter");
+    fill(prop.v[idx.front()], prop.type);
+  } else if (op == "range") {
+    need_num();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (uint32_t s : idx) {
+      lo = std::min(lo, prop.v[s]);
+      hi = std::max(hi, prop.v[s]);
+    }
+    out.is_bounds = true;
+    out.bounds = {lo, hi};
+    fill(lo, Type::Double);
+  } else if (op == "forall" || op == "&") {
+    need_bool();
+    bool all = true;
+    for (uint32_t s : idx) all &= prop.v[s] != 0;
+    fill(all ? 1 : 0, Type::Bool);
+  } else if (op == "exists" || op == "|") {
+    need_bool();
+    bool any = false;
+    for (uint32_t s : idx) any |= prop.v[s] != 0;
+    fill(any ? 1 : 0, Type::Bool);
+  } else if (op == "print" || op == "printall") {
+    throw Error::unsupported("filter(" + op + ", ...)");
+  } else {
+    error(e.range, "unknown filter operator '" + op + "'" +
+                       did_you_mean(op, {"min", "max", "argmin", "argmax", "count", "sum", "avg", "first",
+                                         "range", "forall", "exists", "state", "print", "printall"}));
+  }
+  return out;
+}
+
+Values Checker::combine(const Expr& e, const std::vector<Values>& a) {
+  // Pointwise arithmetic/logic over per-state values (when an operand needed the solver).
+  for (const auto& x : a)
+    if (x.is_bounds) throw Error::unsupported("arithmetic over POMDP bounds");
+  Values out;
+  out.v.resize(n_);
+  auto isnum = [](Type t) { return t == Type::Int || t == Type::Double; };
+  switch (e.kind) {
+    case ExprKind::Unary:
+      if (e.op == Op::Not) {
+        if (a[0].type != Type::Bool) error(e.range, "operator '!' needs a bool operand");
+        out.type = Type::Bool;
+        for (uint32_t s = 0; s < n_; ++s) out.v[s] = a[0].v[s] == 0;
+      } else {
+        if (!isnum(a[0].type)) error(e.range, "unary '-' needs a numeric operand");
+        out.type = a[0].type;
+        for (uint32_t s = 0; s < n_; ++s) out.v[s] = -a[0].v[s];
+      }
+      return out;
+    case ExprKind::Binary: {
+      Type ta = a[0].type, tb = a[1].type;
+      bool logic = e.op == Op::And || e.op == Op::Or || e.op == Op::Implies || e.op == Op::Iff;
+      if (logic && (ta != Type::Bool || tb != Type::Bool))
+        error(e.range, std::string("operator '") + lang::ast::op_text(e.op) + "' needs bool operands");
+      bool rel = e.op == Op::Lt || e.op == Op::Le || e.op == Op::Gt || e.op == Op::Ge;
+      bool eq = e.op == Op::Eq || e.op == Op::Neq;
+      if ((rel || (!logic && !eq)) && (!isnum(ta) || !isnum(tb)))
+        error(e.range, std::string("operator '") + lang::ast::op_text(e.op) + "' needs numeric operands");
+      if (eq && ((ta == Type::Bool) != (tb == Type::Bool)))
+        error(e.range, "cannot compare a bool with a number");
+      out.type = logic || rel || eq ? Type::Bool
+                 : (e.op == Op::Div || ta == Type::Double || tb == Type::Double) ? Type::Double
+                                                                                : Type::Int;
+      for (uint32_t s = 0; s < n_; ++s) {
+        double x = a[0].v[s], y = a[1].v[s];
+        double r = 0;
+        switch (e.op) {
+          case Op::And: r = (x != 0) && (y != 0); break;
+          case Op::Or: r = (x != 0) || (y != 0); break;
+          case Op::Implies: r = (x == 0) || (y != 0); break;
+          case Op::Iff: r = (x != 0) == (y != 0); break;
+          case Op::Eq: r = x == y; break;
+          case Op::Neq: r = x != y; break;
+          case Op::Lt: r = x < y; break;
+          case Op::Le: r = x <= y; break;
+          case Op::Gt: r = x > y; break;
+          case Op::Ge: r = x >= y; break;
+          case Op::Add: r = x + y; break;
+          case Op::Sub: r = x - y; break;
+          case Op::Mul: r = x * y; break;
+          case Op::Div: r = x / y; break;
+          default: break;
+        }
+        out.v[s] = r;
+      }
+      return out;
+    }
+    case ExprKind::Ite: {
+      if (a[0].type != Type::Bool) error(e.range, "the condition of '? :' must be bool");
+      out.type = a[1].type == a[2].type ? a[1].type : Type::Double;
+      for (uint32_t s = 0; s < n_; ++s) out.v[s] = a[0].v[s] != 0 ? a[1].v[s] : a[2].v[s];
+      return out;
+    }
+    case ExprKind::Call: {
+      const std::string& f = e.name;
+      bool all_int = std::all_of(a.begin(), a.end(), [](const Values& x) { return x.type == Type::Int; });
+      for (uint32_t s = 0; s < n_; ++s) {
+        double r = 0;
+        if (f == "min" || f == "max") {
+          r = a[0].v[s];
+          for (size_t k = 1; k < a.size(); ++k) r = f == "min" ? std::min(r, a[k].v[s]) : std::max(r, a[k].v[s]);
+        } else if (f == "floor") r = std::floor(a[0].v[s]);
+        else if (f == "ceil") r = std::ceil(a[0].v[s]);
+        else if (f == "round") r = std::floor(a[0].v[s] + 0.5);
+        else if (f == "pow" && a.size() == 2) r = std::pow(a[0].v[s], a[1].v[s]);
+        else if (f == "log" && a.size() == 2) r = std::log(a[0].v[s]) / std::log(a[1].v[s]);
+        else if (f == "mod" && a.size() == 2) {
+          double y = a[1].v[s];
+          if (y == 0) error(e.range, "division by zero in mod");
+          r = std::fmod(a[0].v[s], y);
+          if (r < 0) r += std::fabs(y);
+        } else error(e.range, "unknown function '" + f + "' over property results");
+        out.v[s] = r;
+      }
+      out.type = (f == "floor" || f == "ceil" || f == "round" || f == "mod") ? Type::Int
+                 : (f == "log") ? Type::Double
+                 : all_int ? Type::Int : Type::Double;
+      return out;
+    }
+    default:
+      error(e.range, "unexpected expression");
+  }
+}
+
+Values Checker::eval(const ExprPtr& ep) {
+  const Expr& e = *ep;
+  if (!lang::has_property_operators(ep)) return eval_plain(ep);
+  switch (e.kind) {
+    case ExprKind::Label:
+      return eval_label(e);
+    case ExprKind::Prob:
+    case ExprKind::Reward:
+    case ExprKind::Steady: {
+      ++depth_;
+      Values v = e.kind == ExprKind::Prob ? eval_prob(e) : e.kind == ExprKind::Reward ? eval_reward(e) : eval_steady(e);
+      --depth_;
+      return v;
+    }
+    case ExprKind::Exists:
+    case ExprKind::Forall:
+      return eval_ctl(e);
+    case ExprKind::Filter:
+      return eval_filter(e);
+    case ExprKind::Ident: {
+      auto f = formulas_.find(e.name);
+      if (f != formulas_.end()) return eval(f->second);
+      return eval_plain(ep);
+    }
+    case ExprKind::Unary:
+    case ExprKind::Binary:
+    case ExprKind::Ite:
+    case ExprKind::Call: {
+      std::vector<Values> args;
+      for (const auto& a : e.args) args.push_back(eval(a));
+      return combine(e, args);
+    }
+    case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
+    case ExprKind::WeakUntil: case ExprKind::Release: case ExprKind::Cumul: case ExprKind::Inst:
+    case ExprKind::SteadyRew:
+      error(e.range, "a path formula must be inside P[ ], R[ ], E[ ] or A[ ]");
+    default:
+      return eval_plain(ep);
+  }
+}
+
+PropertyResult Checker::check(const ExprPtr& e) {
+  Timer timer;
+  Values v = eval(e);
+  const auto& init = m_.initial_states;
+  if (v.is_bounds) {
+    result_.value = v.bounds;
+  } else if (e->kind == ExprKind::Filter) {
+    uint32_t s = 0;
+    if (v.type == Type::Bool) result_.value = v.v[s] != 0;
+    else result_.value = v.v[s];
+  } else if (init.size() == 1 || v.type != Type::Bool) {
+    // PRISM's default filter: the value in the initial state; with several initial states,
+    // booleans must hold in all of them and numbers are reported as their range.
+    double lo = v.v[init.front()], hi = lo;
+    for (uint32_t s : init) {
+      lo = std::min(lo, v.v[s]);
+      hi = std::max(hi, v.v[s]);
+    }
+    if (v.type == Type::Bool) result_.value = lo != 0;
+    else if (lo == hi || std::isnan(lo)) result_.value = lo;
+    else result_.value = Bounds{lo, hi};
+  } else {
+    bool all = true;
+    for (uint32_t s : init) all &= v.v[s] != 0;
+    result_.value = all;
+  }
+  result_.is_int = v.type == Type::Int;
+  result_.seconds = timer.seconds();
+  return std::move(result_);
+}
+
+}  // namespace
+
+std::string to_string(const PropertyResult& r) {
+  auto num = [](double x) {
+    if (std::isinf(x)) return std::string(x > 0 ? "Infinity" : "-Infinity");
+    if (std::isnan(x)) return std::string("NaN");
+    char buf[64];
+    auto res = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, res.ptr);
+  };
+  if (auto b = std::get_if<bool>(&r.value)) return *b ? "true" : "false";
+  if (auto d = std::get_if<double>(&r.value)) {
+    if (r.is_int && std::isfinite(*d)) return std::to_string(static_cast<int64_t>(*d));
+    return num(*d);
+  }
+  const Bounds& b = std::get<Bounds>(r.value);
+  return "[" + num(b.lower) + ", " + num(b.upper) + "]";
+}
+
+PropertyResult check_property(const model::Model& model, const lang::CheckedProgram& prog,
+                              const PropertyContext& ctx, const ExprPtr& expr,
+                              const EngineOptions& opts, const std::vector<uint32_t>& discovery) {
+  Checker c(model, prog, ctx, opts, discovery);
+  return c.check(expr);
+}
+
+}  // namespace recur::logic

@@ -1,0 +1,56 @@
+#pragma once
+// The engine's front door: load a PRISM model from text and check a properties text against
+// it. The CLI, the scenario pipeline and tests all go through these two calls.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "recur/base/source.h"
+#include "recur/lang/program.h"
+#include "recur/logic/checker.h"
+#include "recur/logic/engine_options.h"
+#include "recur/logic/result.h"
+#include "recur/model/build/builder.h"
+#include "recur/model/model.h"
+
+namespace recur::logic {
+
+struct LoadedModel {
+  std::shared_ptr<const lang::CheckedProgram> program;
+  model::Model model;
+  model::build::BuildStats stats;
+  std::vector<std::string> warnings;
+  std::vector<uint32_t> discovery_order;
+  lang::ConstantOverrides constants;  // the --const values used
+  uint32_t states() const { return model.num_states(); }
+  uint64_t transitions() const { return model.num_transitions(); }
+};
+
+/// "a=1,b=2" -> {a:1, b:2}; throws Error{Usage} when malformed.
+lang::ConstantOverrides parse_constants(const std::string& text);
+
+/// Parses, checks and builds. Throws Error{Input} with every located diagnostic for a bad
+/// model, Error{Unsupported} and Error{Limit} as documented by the layers below.
+LoadedModel load_model(const SourceFile& model_text, const std::string& constants,
+                       const EngineOptions& opts);
+
+/// The parsed properties of a file, with their context (constants, labels, names).
+struct PropertyList {
+  PropertyContext context;
+  std::vector<lang::ast::Property> properties;
+};
+
+/// Parses a properties text against a loaded model. Throws Error{Input} (located).
+PropertyList parse_property_list(const LoadedModel& model, const SourceFile& props_text,
+                                 const std::string& constants);
+
+/// Checks the selected properties (1-based indices; empty = all).
+std::vector<PropertyResult> check_properties(const LoadedModel& model, const SourceFile& props_text,
+                                             const EngineOptions& opts,
+                                             const std::vector<int>& only = {});
+
+/// Checks one parsed property.
+PropertyResult check_one(const LoadedModel& model, const PropertyList& list, size_t index,
+                         const EngineOptions& opts);
+
+}  // namespace recur::logic

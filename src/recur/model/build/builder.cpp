@@ -1,0 +1,512 @@
+// Breadth-first exploration of a checked PRISM program. Each state is unpacked into an array
+// of variable values, guards and updates run as compiled code, and successors are packed and
+// interned. Commands are indexed by action, so a state only tests the commands of its own
+// modules' actions. For DTMCs the choices of a state are merged with equal weight, as PRISM
+// does; within a choice, transitions to the same successor are summed.
+#include "recur/model/build/builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+
+#include "recur/base/error.h"
+#include "recur/base/timer.h"
+#include "recur/model/build/state_store.h"
+
+namespace recur::model::build {
+
+namespace {
+
+using lang::CheckedProgram;
+using lang::CompiledCommand;
+
+size_t current_rss_bytes() {
+  std::ifstream f("/proc/self/statm");
+  size_t pages = 0, rss = 0;
+  if (f >> pages >> rss) return rss * 4096;
+  return 0;
+}
+
+std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> v) {
+  std::string s = "(";
+  for (size_t i = 0; i < prog.vars.size(); ++i) {
+    if (i) s += ",";
+    s += prog.vars[i].name + "=";
+    s += prog.vars[i].type == lang::ast::Type::Bool ? (v[i] ? "true" : "false") : std::to_string(v[i]);
+  }
+  return s + ")";
+}
+
+[[noreturn]] void located(const CheckedProgram& prog, SourceRange r, const std::string& msg) {
+  Diagnostic d{Severity::Error, r, msg};
+  throw Error::input(prog.source ? render(*prog.source, d) : prog.file_name + ": error: " + msg);
+}
+
+struct Branch {
+  std::vector<int32_t> vars;
+  double prob;
+};
+
+class Explorer {
+ public:
+  Explorer(const CheckedProgram& p, const BuildOptions& o)
+      : prog_(p), opts_(o), nvars_(p.vars.size()) {
+    std::vector<int32_t> lo, hi;
+    for (const auto& v : p.vars) {
+      lo.push_back(v.low);
+      hi.push_back(v.high);
+    }
+    enc_ = StateEncoding(lo, hi);
+    store_ = std::make_unique<StateStore>(enc_.words());
+    // Per action > 0, the modules that synchronise on it, each with its commands.
+    sync_.resize(p.action_names.size());
+    for (uint32_t a = 1; a < p.action_names.size(); ++a) {
+      for (uint32_t m = 0; m < p.module_names.size(); ++m) {
+        if (!p.alphabet[m][a]) continue;
+        std::vector<uint32_t> cmds;
+        for (uint32_t c : p.commands_by_action[a])
+          if (p.commands[c].module == m) cmds.push_back(c);
+        sync_[a].push_back(std::move(cmds));
+      }
+    }
+    trans_rewards_.resize(p.rewards.size());
+  }
+
+  BuildResult run();
+
+ private:
+  uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
+  void explore_state(uint32_t s, std::span<const int32_t> vars);
+  void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
+                            std::vector<Branch>& dist);
+  double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
+  void check_limits();
+  std::vector<uint32_t> initial_states();
+
+  const CheckedProgram& prog_;
+  const BuildOptions& opts_;
+  size_t nvars_;
+  StateEncoding enc_;
+  std::unique_ptr<StateStore> store_;
+  std::vector<std::vector<std::vector<uint32_t>>> sync_;
+  Timer timer_;
+
+  // Rows as built, in state-id order (BFS explores states in id order).
+  std::vector<uint32_t> group_start_{0};
+  std::vector<uint64_t> row_start_{0};
+  std::vector<uint32_t> cols_;
+  std::vector<double> vals_;
+  std::vector<uint32_t> actions_;
+  std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
+  std::vector<uint32_t> deadlocks_;
+  std::vector<uint64_t> key_;
+};
+
+double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars,
+                           SourceRange r) {
+  if (e.empty()) return 1.0;
+  double p;
+  try {
+    p = e.eval_double(vars);
+  } catch (const lang::EvalError& err) {
+    located(prog_, r, err.message + " in state " + valuation_text(prog_, vars));
+  }
+  if (!(p >= 0) || std::isinf(p))
+    located(prog_, r, "update probability " + std::to_string(p) + " is not a valid probability in state " +
+                          valuation_text(prog_, vars));
+  return p;
+}
+
+void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
+                                    std::vector<Branch>& dist) {
+  std::vector<Branch> out;
+  double sum = 0;
+  for (const auto& u : c.updates) {
+    double p = eval_prob(u.prob, src, u.range);
+    sum += p;
+    if (p == 0) continue;
+    // Assignments read the source state; modules write disjoint variables.
+    std::vector<std::pair<uint32_t, int32_t>> writes;
+    for (const auto& a : u.assignments) {
+      int64_t v;
+      try {
+        v = a.value.eval_int(src);
+      } catch (const lang::EvalError& err) {
+        located(prog_, a.range, err.message + " in state " + valuation_text(prog_, src));
+      }
+      const auto& var = prog_.vars[a.var];
+      if (v < var.low || v > var.high)
+        located(prog_, a.range,
+                "variable '" + var.name + "' would take value " + std::to_string(v) +
+                    ", outside its range [" + std::to_string(var.low) + ".." +
+                    std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
+      writes.emplace_back(a.var, static_cast<int32_t>(v));
+    }
+    for (const auto& b : dist) {
+      Branch nb{b.vars, b.prob * p};
+      for (auto [var, v] : writes) nb.vars[var] = v;
+      out.push_back(std::move(nb));
+    }
+  }
+  if (prog_.type != lang::ast::ModelType::Pomdp || true) {
+    if (std::fabs(sum - 1.0) > 1e-6)
+      located(prog_, c.range,
+              "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
+                  valuation_text(prog_, src));
+  }
+  dist = std::move(out);
+}
+
+uint32_t Explorer::intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue) {
+  key_.resize(enc_.words());
+  enc_.pack(vars, key_.data());
+  bool inserted = false;
+  uint32_t id = store_->intern(key_.data(), inserted);
+  (void)queue;
+  if (inserted) check_limits();
+  return id;
+}
+
+void Explorer::check_limits() {
+  uint32_t n = store_->size();
+  if (opts_.max_states && n > opts_.max_states)
+    throw Error::limit("limit reached: more than " + std::to_string(opts_.max_states) +
+                       " states while building the model (raise --max-states)");
+  if ((n & 0xFFFF) == 0) {
+    if (opts_.memory_limit && current_rss_bytes() > opts_.memory_limit)
+      throw Error::limit("limit reached: memory above --memory-limit after " + std::to_string(n) +
+                         " states while building the model (raise --memory-limit)");
+    if (opts_.timeout_seconds > 0 && timer_.seconds() > opts_.timeout_seconds)
+      throw Error::limit("limit reached: --timeout of " + std::to_string(opts_.timeout_seconds) +
+                         " s after " + std::to_string(n) + " states while building the model");
+    if (opts_.progress && (n & 0x3FFFF) == 0)
+      opts_.progress("building: " + std::to_string(n) + " states");
+  }
+}
+
+void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
+  struct Choice {
+    uint32_t action;
+    std::vector<Branch> dist;
+    std::vector<double> rewards;
+  };
+  std::vector<Choice> choices;
+  auto guard = [&](const CompiledCommand& c) {
+    try {
+      return c.guard.eval_bool(vars);
+    } catch (const lang::EvalError& err) {
+      located(prog_, c.guard.range(), err.message + " in state " + valuation_text(prog_, vars));
+    }
+  };
+  auto start = [&]() { return std::vector<Branch>{{std::vector<int32_t>(vars.begin(), vars.end()), 1.0}}; };
+  for (uint32_t ci : prog_.commands_by_action[0]) {
+    const auto& c = prog_.commands[ci];
+    if (!guard(c)) continue;
+    Choice ch{0, start(), {}};
+    add_command_branches(c, vars, ch.dist);
+    choices.push_back(std::move(ch));
+  }
+  for (uint32_t a = 1; a < sync_.size(); ++a) {
+    const auto& mods = sync_[a];
+    std::vector<std::vector<uint32_t>> enabled;
+    bool ok = !mods.empty();
+    for (const auto& cmds : mods) {
+      std::vector<uint32_t> en;
+      for (uint32_t c : cmds)
+        if (guard(prog_.commands[c])) en.push_back(c);
+      if (en.empty()) {
+        ok = false;
+        break;
+      }
+      enabled.push_back(std::move(en));
+    }
+    if (!ok) continue;
+    std::vector<size_t> pick(enabled.size(), 0);
+    while (true) {
+      Choice ch{a, start(), {}};
+      for (size_t m = 0; m < enabled.size(); ++m)
+        add_command_branches(prog_.commands[enabled[m][pick[m]]], vars, ch.dist);
+      choices.push_back(std::move(ch));
+      size_t m = 0;
+      while (m < pick.size() && ++pick[m] == enabled[m].size()) pick[m++] = 0;
+      if (m == pick.size()) break;
+    }
+  }
+  // Transition rewards of each choice, from the source state and the choice's action.
+  for (auto& ch : choices) {
+    ch.rewards.assign(prog_.rewards.size(), 0.0);
+    for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+      for (const auto& item : prog_.rewards[r].items) {
+        if (!item.transition || item.action != ch.action) continue;
+        try {
+          if (item.guard.eval_bool(vars)) ch.rewards[r] += item.value.eval_double(vars);
+        } catch (const lang::EvalError& err) {
+          located(prog_, item.range, err.message + " in state " + valuation_text(prog_, vars));
+        }
+      }
+    }
+  }
+  if (choices.empty()) {
+    deadlocks_.push_back(s);
+    if (!opts_.fix_deadlocks)
+      throw Error::input(prog_.file_name + ": error: deadlock in state " +
+                         valuation_text(prog_, vars) +
+                         " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
+    Choice ch{0, start(), std::vector<double>(prog_.rewards.size(), 0.0)};
+    choices.push_back(std::move(ch));
+  }
+  if (prog_.type == lang::ast::ModelType::Dtmc && choices.size() > 1) {
+    // PRISM resolves a DTMC's overlapping commands uniformly at random.
+    Choice merged{0, {}, std::vector<double>(prog_.rewards.size(), 0.0)};
+    double w = 1.0 / static_cast<double>(choices.size());
+    for (auto& ch : choices) {
+      for (auto& b : ch.dist) merged.dist.push_back({std::move(b.vars), b.prob * w});
+      for (size_t r = 0; r < ch.rewards.size(); ++r) merged.rewards[r] += ch.rewards[r] * w;
+    }
+    choices.clear();
+    choices.push_back(std::move(merged));
+  }
+  // Successors are numbered in generation order (PRISM's discovery order), before any
+  // reordering of the choices.
+  std::vector<std::vector<uint32_t>> succ_ids(choices.size());
+  for (size_t k = 0; k < choices.size(); ++k)
+    for (const auto& b : choices[k].dist) succ_ids[k].push_back(intern(b.vars, nullptr));
+  std::vector<size_t> choice_order(choices.size());
+  std::iota(choice_order.begin(), choice_order.end(), 0);
+  if (prog_.type == lang::ast::ModelType::Pomdp)
+    std::stable_sort(choice_order.begin(), choice_order.end(), [&](size_t x, size_t y) {
+      return choices[x].action < choices[y].action;
+    });
+  std::vector<std::pair<uint32_t, double>> row;
+  for (size_t ci : choice_order) {
+    auto& ch = choices[ci];
+    row.clear();
+    for (size_t b = 0; b < ch.dist.size(); ++b) row.emplace_back(succ_ids[ci][b], ch.dist[b].prob);
+    std::sort(row.begin(), row.end());
+    size_t w = 0;
+    for (size_t k = 0; k < row.size(); ++k) {
+      if (w > 0 && row[w - 1].first == row[k].first)
+        row[w - 1].second += row[k].second;
+      else
+        row[w++] = row[k];
+    }
+    row.resize(w);
+    for (auto [c, p] : row) {
+      cols_.push_back(c);
+      vals_.push_back(p);
+    }
+    row_start_.push_back(cols_.size());
+    actions_.push_back(ch.action);
+    for (size_t r = 0; r < trans_rewards_.size(); ++r) trans_rewards_[r].push_back(ch.rewards[r]);
+  }
+  group_start_.push_back(static_cast<uint32_t>(actions_.size()));
+}
+
+std::vector<uint32_t> Explorer::initial_states() {
+  std::vector<uint32_t> init;
+  std::vector<int32_t> vars(nvars_);
+  if (!prog_.has_init_block) {
+    for (size_t i = 0; i < nvars_; ++i) vars[i] = prog_.vars[i].init;
+    init.push_back(intern(vars, nullptr));
+    return init;
+  }
+  // Enumerate every valuation in the variables' ranges that satisfies the init block.
+  double combos = 1;
+  for (const auto& v : prog_.vars) combos *= static_cast<double>(v.high - v.low + 1);
+  if (combos > 1e8)
+    throw Error::unsupported("init ... endinit over more than 10^8 variable valuations");
+  for (size_t i = 0; i < nvars_; ++i) vars[i] = prog_.vars[i].low;
+  while (true) {
+    bool ok;
+    try {
+      ok = prog_.init.eval_bool(vars);
+    } catch (const lang::EvalError& err) {
+      located(prog_, prog_.init.range(), err.message);
+    }
+    if (ok) init.push_back(intern(vars, nullptr));
+    size_t i = nvars_;
+    while (i > 0) {
+      --i;
+      if (vars[i] < prog_.vars[i].high) {
+        ++vars[i];
+        break;
+      }
+      vars[i] = prog_.vars[i].low;
+      if (i == 0) i = SIZE_MAX;
+      if (i == SIZE_MAX) break;
+    }
+    if (i == SIZE_MAX || nvars_ == 0) break;
+  }
+  if (init.empty())
+    located(prog_, prog_.init.range(), "the init block is satisfied by no state");
+  return init;
+}
+
+BuildResult Explorer::run() {
+  BuildResult res;
+  std::vector<uint32_t> init = initial_states();
+  std::vector<int32_t> vars(nvars_);
+  std::vector<int32_t> valuations;
+  for (uint32_t s = 0; s < store_->size(); ++s) {
+    enc_.unpack(store_->key(s), vars);
+    valuations.insert(valuations.end(), vars.begin(), vars.end());
+    explore_state(s, vars);
+  }
+  const uint32_t n = store_->size();
+
+  // PRISM's state order: lexicographic in the variables' values.
+  std::vector<uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (opts_.sort_states && nvars_ > 0) {
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      const int32_t* va = valuations.data() + size_t{a} * nvars_;
+      const int32_t* vb = valuations.data() + size_t{b} * nvars_;
+      return std::lexicographical_compare(va, va + nvars_, vb, vb + nvars_);
+    });
+  }
+  std::vector<uint32_t> new_id(n);
+  for (uint32_t i = 0; i < n; ++i) new_id[order[i]] = i;
+
+  Model& m = res.model;
+  m.type = prog_.type == lang::ast::ModelType::Dtmc  ? ModelType::Dtmc
+           : prog_.type == lang::ast::ModelType::Pomdp ? ModelType::Pomdp
+                                                       : ModelType::Mdp;
+  m.action_names = prog_.action_names;
+  auto& mx = m.matrix;
+  mx.group_start.assign(1, 0);
+  mx.row_start.assign(1, 0);
+  mx.cols.reserve(cols_.size());
+  mx.vals.reserve(vals_.size());
+  m.rewards.resize(prog_.rewards.size());
+  for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+    m.rewards[r].name = prog_.rewards[r].name;
+    if (prog_.rewards[r].has_transition_items) m.rewards[r].choice.reserve(actions_.size());
+  }
+  std::vector<std::pair<uint32_t, double>> row;
+  for (uint32_t ns = 0; ns < n; ++ns) {
+    uint32_t os = order[ns];
+    for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
+      row.clear();
+      for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row.emplace_back(new_id[cols_[k]], vals_[k]);
+      std::sort(row.begin(), row.end());
+      for (auto [c, p] : row) {
+        mx.cols.push_back(c);
+        mx.vals.push_back(p);
+      }
+      mx.row_start.push_back(mx.cols.size());
+      m.choice_action.push_back(actions_[r]);
+      for (size_t rw = 0; rw < prog_.rewards.size(); ++rw)
+        if (prog_.rewards[rw].has_transition_items) m.rewards[rw].choice.push_back(trans_rewards_[rw][r]);
+    }
+    mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
+  }
+  cols_.clear();
+  cols_.shrink_to_fit();
+  vals_.clear();
+  vals_.shrink_to_fit();
+
+  for (const auto& v : prog_.vars) m.variable_names.push_back(v.name);
+  m.valuations.resize(valuations.size());
+  for (uint32_t ns = 0; ns < n; ++ns)
+    std::copy_n(valuations.data() + size_t{order[ns]} * nvars_, nvars_, m.valuations.data() + size_t{ns} * nvars_);
+  valuations.clear();
+  valuations.shrink_to_fit();
+
+  res.discovery_order.resize(n);
+  for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];
+  for (uint32_t s : init) m.initial_states.push_back(new_id[s]);
+  std::sort(m.initial_states.begin(), m.initial_states.end());
+  Bitset init_set(n), dead(n);
+  for (uint32_t s : m.initial_states) init_set.set(s);
+  for (uint32_t s : deadlocks_) dead.set(new_id[s]);
+  m.labels["init"] = init_set;
+  m.labels["deadlock"] = dead;
+
+  // State rewards and labels from each state's valuation.
+  for (size_t r = 0; r < prog_.rewards.size(); ++r)
+    if (prog_.rewards[r].has_state_items) m.rewards[r].state.assign(n, 0.0);
+  std::vector<Bitset> labels(prog_.labels.size(), Bitset(n));
+  for (uint32_t s = 0; s < n; ++s) {
+    std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
+    for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+      for (const auto& item : prog_.rewards[r].items) {
+        if (item.transition) continue;
+        try {
+          if (item.guard.eval_bool(v)) m.rewards[r].state[s] += item.value.eval_double(v);
+        } catch (const lang::EvalError& err) {
+          located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
+        }
+      }
+    }
+    for (size_t l = 0; l < prog_.labels.size(); ++l) {
+      try {
+        if (prog_.labels[l].second.eval_bool(v)) labels[l].set(s);
+      } catch (const lang::EvalError& err) {
+        located(prog_, prog_.labels[l].second.range(), err.message);
+      }
+    }
+  }
+  for (size_t l = 0; l < prog_.labels.size(); ++l) m.labels[prog_.labels[l].first] = labels[l];
+
+  if (m.type == ModelType::Pomdp) {
+    m.observable_names = prog_.observable_names;
+    std::map<std::vector<int32_t>, uint32_t> obs_ids;
+    m.observation.resize(n);
+    std::vector<int32_t> o(prog_.observables.size());
+    for (uint32_t s = 0; s < n; ++s) {
+      std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
+      for (size_t k = 0; k < o.size(); ++k) {
+        lang::Value val = prog_.observables[k].eval(v);
+        o[k] = static_cast<int32_t>(val.type == lang::ast::Type::Double ? std::lround(val.d) : val.i);
+      }
+      auto [it, inserted] = obs_ids.emplace(o, static_cast<uint32_t>(obs_ids.size()));
+      if (inserted) m.observation_valuations.insert(m.observation_valuations.end(), o.begin(), o.end());
+      m.observation[s] = it->second;
+    }
+    m.num_observations = static_cast<uint32_t>(obs_ids.size());
+    // States with one observation must offer the same actions (PRISM checks this too).
+    std::vector<int64_t> first_state(m.num_observations, -1);
+    for (uint32_t s = 0; s < n; ++s) {
+      uint32_t ob = m.observation[s];
+      if (first_state[ob] < 0) {
+        first_state[ob] = s;
+        continue;
+      }
+      uint32_t t = static_cast<uint32_t>(first_state[ob]);
+      bool same = mx.num_choices(s) == mx.num_choices(t);
+      for (uint32_t k = 0; same && k < mx.num_choices(s); ++k)
+        same = m.choice_action[mx.first_row(s) + k] == m.choice_action[mx.first_row(t) + k];
+      if (!same) {
+        std::span<const int32_t> vs(m.valuations.data() + size_t{s} * nvars_, nvars_);
+        std::span<const int32_t> vt(m.valuations.data() + size_t{t} * nvars_, nvars_);
+        throw Error::input(prog_.file_name + ": error: states " + valuation_text(prog_, vt) + " and " +
+                           valuation_text(prog_, vs) +
+                           " have the same observation but different available actions");
+      }
+    }
+  }
+
+  res.stats.states = n;
+  res.stats.choices = mx.num_rows();
+  res.stats.transitions = mx.num_entries();
+  res.stats.initial_states = static_cast<uint32_t>(m.initial_states.size());
+  res.stats.deadlocks = static_cast<uint32_t>(deadlocks_.size());
+  res.stats.seconds = timer_.seconds();
+  if (!deadlocks_.empty())
+    res.warnings.push_back("warning: " + std::to_string(deadlocks_.size()) +
+                           " deadlock state" + (deadlocks_.size() > 1 ? "s" : "") +
+                           " found and fixed by self-loops (first: " +
+                           valuation_text(prog_, std::span<const int32_t>(m.valuations.data() + size_t{new_id[deadlocks_[0]]} * nvars_, nvars_)) + ")");
+  return res;
+}
+
+}  // namespace
+
+BuildResult build_model(const CheckedProgram& prog, const BuildOptions& opts) {
+  Explorer e(prog, opts);
+  return e.run();
+}
+
+}  // namespace recur::model::build

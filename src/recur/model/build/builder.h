@@ -1,0 +1,44 @@
+#pragma once
+// Explicit-state construction of a checked PRISM program: reachable states from the initial
+// states, PRISM's synchronisation semantics, deadlock handling, labels, rewards, observations.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "recur/lang/program.h"
+#include "recur/model/model.h"
+
+namespace recur::model::build {
+
+struct BuildOptions {
+  bool fix_deadlocks = true;    // PRISM's default: self-loops, with a warning
+  uint64_t max_states = 0;      // 0: no limit
+  size_t memory_limit = 0;      // bytes; 0: no limit
+  double timeout_seconds = 0;   // 0: no limit
+  bool sort_states = true;      // PRISM numbers states in lexicographic order of valuations
+  std::function<void(const std::string&)> progress;
+};
+
+struct BuildStats {
+  uint32_t states = 0;
+  uint32_t choices = 0;
+  uint64_t transitions = 0;
+  uint32_t initial_states = 0;
+  uint32_t deadlocks = 0;
+  double seconds = 0;
+};
+
+struct BuildResult {
+  Model model;
+  BuildStats stats;
+  std::vector<std::string> warnings;
+  /// States (new ids) in the order exploration first met them (PRISM's construction order).
+  std::vector<uint32_t> discovery_order;
+};
+
+/// Builds the reachable part of `prog`. Throws Error{Input} with a located message for
+/// modelling errors found while exploring (a variable leaving its range, probabilities that do
+/// not sum to 1, a deadlock under fix_deadlocks=false), Error{Limit} when a limit is reached.
+BuildResult build_model(const lang::CheckedProgram& prog, const BuildOptions& opts);
+
+}  // namespace recur::model::build

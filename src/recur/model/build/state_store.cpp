@@ -1,0 +1,87 @@
+#include "recur/model/build/state_store.h"
+
+#include <bit>
+#include <cstring>
+
+namespace recur::model::build {
+
+StateEncoding::StateEncoding(const std::vector<int32_t>& low, const std::vector<int32_t>& high)
+    : low_(low) {
+  uint32_t bit = 0;
+  for (size_t i = 0; i < low.size(); ++i) {
+    uint64_t span = static_cast<uint64_t>(static_cast<int64_t>(high[i]) - low[i]);
+    uint32_t w = span == 0 ? 0 : static_cast<uint32_t>(64 - std::countl_zero(span));
+    // A variable never straddles two words: simpler and faster to pack.
+    if (bit / 64 != (bit + w - (w ? 1 : 0)) / 64) bit = (bit / 64 + 1) * 64;
+    offset_.push_back(bit);
+    width_.push_back(w);
+    bit += w;
+  }
+  words_ = std::max<uint32_t>(1, (bit + 63) / 64);
+}
+
+void StateEncoding::pack(std::span<const int32_t> vars, uint64_t* out) const {
+  std::memset(out, 0, words_ * 8);
+  for (size_t i = 0; i < low_.size(); ++i) {
+    if (!width_[i]) continue;
+    uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(vars[i]) - low_[i]);
+    out[offset_[i] / 64] |= v << (offset_[i] % 64);
+  }
+}
+
+void StateEncoding::unpack(const uint64_t* in, std::span<int32_t> vars) const {
+  for (size_t i = 0; i < low_.size(); ++i) {
+    if (!width_[i]) {
+      vars[i] = low_[i];
+      continue;
+    }
+    uint64_t mask = width_[i] == 64 ? ~uint64_t{0} : ((uint64_t{1} << width_[i]) - 1);
+    uint64_t v = (in[offset_[i] / 64] >> (offset_[i] % 64)) & mask;
+    vars[i] = static_cast<int32_t>(static_cast<int64_t>(v) + low_[i]);
+  }
+}
+
+StateStore::StateStore(uint32_t words) : words_(words), table_(1024, UINT32_MAX) {}
+
+uint64_t StateStore::hash(const uint64_t* key) const {
+  uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (uint32_t i = 0; i < words_; ++i) {
+    h ^= key[i] + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 31;
+  }
+  return h;
+}
+
+void StateStore::grow() {
+  std::vector<uint32_t> bigger(table_.size() * 2, UINT32_MAX);
+  const size_t mask = bigger.size() - 1;
+  for (uint32_t id = 0; id < count_; ++id) {
+    size_t pos = hash(key(id)) & mask;
+    while (bigger[pos] != UINT32_MAX) pos = (pos + 1) & mask;
+    bigger[pos] = id;
+  }
+  table_.swap(bigger);
+}
+
+uint32_t StateStore::intern(const uint64_t* k, bool& inserted) {
+  if ((size_t{count_} + 1) * 10 > table_.size() * 7) grow();
+  const size_t mask = table_.size() - 1;
+  size_t pos = hash(k) & mask;
+  while (true) {
+    uint32_t id = table_[pos];
+    if (id == UINT32_MAX) break;
+    if (std::memcmp(key(id), k, words_ * 8) == 0) {
+      inserted = false;
+      return id;
+    }
+    pos = (pos + 1) & mask;
+  }
+  uint32_t id = count_++;
+  keys_.insert(keys_.end(), k, k + words_);
+  table_[pos] = id;
+  inserted = true;
+  return id;
+}
+
+}  // namespace recur::model::build
