@@ -14,7 +14,8 @@ namespace recur::scenario {
 ScheduleCheck check_schedule(const PlanProblem& problem,
                              const std::vector<std::vector<int>>& place,
                              const std::vector<int>& robot_omega,
-                             const std::vector<int>& room_omega, bool interchangeable) {
+                             const std::vector<int>& room_omega, bool interchangeable,
+                             bool room_recurrence) {
   ScheduleCheck out;
   const int T = problem.period;
   const size_t k = problem.robots.size(), m = problem.rooms.size();
@@ -96,7 +97,7 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
     if (charge[r] < robot_omega[r]) return fail("omegaR " + problem.robots[r].name);
   }
   for (size_t j = 0; j < m; ++j)
-    if (cont[j] > room_omega[j]) return fail("omegaC " + name(problem.rooms[j].place));
+    if (room_recurrence && cont[j] > room_omega[j]) return fail("omegaC " + name(problem.rooms[j].place));
   out.ok = true;
   return out;
 }

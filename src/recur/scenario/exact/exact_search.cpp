@@ -187,7 +187,7 @@ bool Search::room_window(const uint8_t* s, int j, int t, int& d1, int& l2) const
     return d1 > t;
   }
   const int c = s[off_cont_ + j];
-  const int e = a >= 0 ? thr - 1 - s[off_code_ + a] : pre_.room_omega[j];
+  const int e = pre_.room_end_free ? 1 << 20 : a >= 0 ? thr - 1 - s[off_code_ + a] : pre_.room_omega[j];
   const int n_ct = (thr - c + rate - 1) / rate;
   if (t + n_ct <= T) d1 = t + n_ct;
   if (c + rate * (T - t) > e) {
@@ -602,7 +602,8 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
   std::vector<int> room_omega(m_);
   for (int j = 0; j < m_; ++j)
     room_omega[j] = auto_room_[j] >= 0 ? chain[T][off_cont_ + j] : pre_.room_omega[j];
-  ScheduleCheck check = check_schedule(problem, place, robot_omega, room_omega, opt_.interchangeable);
+  ScheduleCheck check = check_schedule(problem, place, robot_omega, room_omega,
+                                      opt_.interchangeable, opt_.room_recurrence);
   if (!check.ok) throw Error::internal("exact search: schedule fails its own check: " + check.failure);
   if (check.trajectory.energy != layers_[T].g[goal])
     throw Error::internal("exact search: energy mismatch in reconstruction");
@@ -613,7 +614,7 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
 
 ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options) {
   Timer timer;
-  const Prepared pre = prepare(problem, options.max_contamination);
+  const Prepared pre = prepare(problem, options.max_contamination, options.room_recurrence);
   ExactResult result;
   Search search(pre, options, timer);
   result.stats.threads = search.threads();

@@ -34,6 +34,10 @@ struct ExactOptions {
   /// When >= 0, every room's contamination must stay <= this value at every step (on top
   /// of its threshold); used for the energy / worst-contamination Pareto front.
   int max_contamination = -1;
+  /// ωC on: rooms start at their ω and must end within it (recurrence). Off: rooms start
+  /// at their fixed ω (auto: 0) and may end anywhere, i.e. the least-energy *correct*
+  /// schedule (BC, CT, UT, FR, ωR), the paper's "blue" strategies.
+  bool room_recurrence = true;
   /// Use the room-visit part of the bound (needs tables of T*places*capacity*rooms).
   bool visit_bound = true;
   /// Interchangeable robots: robots with equal capacity, charge, discharge and ω form a
@@ -87,10 +91,12 @@ struct ScheduleCheck {
 
 /// Simulates `place[t][robot]` (t = 0..T) from the worst state of the given ω (one value
 /// per robot and per room) and checks moves, BC, CT, UT, FR, ωR and ωC. With
-/// `interchangeable`, FR accepts robots of one class ending at each other's starts.
+/// `interchangeable`, FR accepts robots of one class ending at each other's starts;
+/// without `room_recurrence`, ωC is not checked.
 ScheduleCheck check_schedule(const PlanProblem& problem,
                              const std::vector<std::vector<int>>& place,
                              const std::vector<int>& robot_omega,
-                             const std::vector<int>& room_omega, bool interchangeable = false);
+                             const std::vector<int>& room_omega, bool interchangeable = false,
+                             bool room_recurrence = true);
 
 }  // namespace recur::scenario

@@ -19,13 +19,14 @@
 
 namespace recur::scenario::exact_detail {
 
-Prepared prepare(const PlanProblem& problem, int max_contamination) {
+Prepared prepare(const PlanProblem& problem, int max_contamination, bool room_recurrence) {
   validate(problem);
   Prepared pre;
   pre.T = problem.period;
   pre.P = static_cast<int>(problem.places.size());
   pre.k = static_cast<int>(problem.robots.size());
   pre.m = static_cast<int>(problem.rooms.size());
+  pre.room_end_free = !room_recurrence;
   pre.is_charger.resize(pre.P);
   pre.moves.resize(pre.P);
   pre.room_of_place.assign(pre.P, -1);
@@ -44,7 +45,7 @@ Prepared prepare(const PlanProblem& problem, int max_contamination) {
     if (max_contamination >= 0) thr = std::min(thr, max_contamination + 1);
     pre.thr.push_back(thr);
     int omega = room.omega ? *room.omega : -1;
-    if (omega < 0 && room.rate == 0) omega = 0;
+    if (omega < 0 && (room.rate == 0 || !room_recurrence)) omega = 0;
     pre.room_omega.push_back(omega);
     for (int t : room.blocked_steps) {
       pre.blocked[room.place * (pre.T + 1) + t] = 1;

@@ -23,6 +23,7 @@ struct Prepared {
   std::vector<uint8_t> blocked;             ///< [place * (T+1) + t]; step T repeats step 0
   std::vector<int> room_place, rate, thr;   ///< [room]
   std::vector<int> room_omega;              ///< [room]: fixed ω or -1 (auto)
+  bool room_end_free = false;               ///< ωC not required (correct schedules)
   std::vector<int> home, cap, chg, dis;     ///< [robot]
   std::vector<int> robot_omega;             ///< [robot]: fixed ω or -1 (auto)
 
@@ -34,8 +35,9 @@ struct Prepared {
 };
 
 /// Builds the index form; `max_contamination` >= 0 lowers every threshold to at most
-/// max_contamination + 1 (a Pareto sweep). Auto ω of a room with rate 0 becomes 0.
-Prepared prepare(const PlanProblem& problem, int max_contamination);
+/// max_contamination + 1 (a Pareto sweep). Auto ω of a room with rate 0, or of any room
+/// without room_recurrence, becomes 0.
+Prepared prepare(const PlanProblem& problem, int max_contamination, bool room_recurrence);
 
 /// Single-robot relaxations for one robot, for every end-charge requirement w it may have
 /// (w = its fixed ω, or every value 1..capacity when its ω is auto).

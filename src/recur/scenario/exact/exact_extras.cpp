@@ -1,0 +1,68 @@
+// min_robots and pareto_front: sequences of exact solves.
+//
+// min_robots enumerates robot subsets by increasing size; the first size with a feasible
+// subset is the least number (every smaller subset was proven infeasible, unless a budget
+// interrupted a solve, which the result reports). pareto_front is the epsilon-constraint
+// method on the worst contamination: solving "least energy subject to contamination <= K
+// everywhere" for K = (largest threshold - 1), then K = (worst reached - 1), and so on,
+// gives exactly the Pareto-optimal (worst contamination, energy) pairs, because each solve
+// is exact: no schedule with contamination <= K costs less, and a point whose successor
+// has equal energy is replaced by it.
+#include "recur/scenario/exact/exact_extras.h"
+
+#include <algorithm>
+
+namespace recur::scenario {
+
+MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& options) {
+  MinRobotsResult out;
+  const int k = static_cast<int>(problem.robots.size());
+  for (int size = 1; size <= k && !out.found; ++size) {
+    std::vector<int> pick(size);
+    for (int i = 0; i < size; ++i) pick[i] = i;
+    while (true) {
+      ExactResult r = solve_exact(with_robots(problem, pick), options);
+      ++out.subsets_solved;
+      if (r.status == ExactStatus::Unknown) out.complete = false;
+      if (r.schedule && (!out.found || r.schedule->energy < out.best.schedule->energy)) {
+        out.found = true;
+        out.count = size;
+        out.robots = pick;
+        out.best = std::move(r);
+      }
+      int i = size - 1;
+      while (i >= 0 && pick[i] == k - size + i) --i;
+      if (i < 0) break;
+      ++pick[i];
+      for (int j = i + 1; j < size; ++j) pick[j] = pick[j - 1] + 1;
+    }
+  }
+  return out;
+}
+
+ParetoFront pareto_front(const PlanProblem& problem, const ExactOptions& options) {
+  ParetoFront front;
+  int limit = 0;
+  for (const PlanRoom& room : problem.rooms) limit = std::max(limit, room.threshold - 1);
+  while (limit >= 0) {
+    ExactOptions opt = options;
+    opt.max_contamination = limit;
+    ExactResult r = solve_exact(problem, opt);
+    if (r.status == ExactStatus::Unknown) front.complete = false;
+    if (!r.schedule) break;
+    if (r.status != ExactStatus::Optimal) front.complete = false;
+    ParetoPoint point;
+    point.worst_contamination = r.schedule->worst_contamination;
+    point.energy = r.schedule->energy;
+    point.status = r.status;
+    point.schedule = std::move(*r.schedule);
+    if (!front.points.empty() && front.points.back().energy >= point.energy)
+      front.points.back() = std::move(point);
+    else
+      front.points.push_back(std::move(point));
+    limit = front.points.back().worst_contamination - 1;
+  }
+  return front;
+}
+
+}  // namespace recur::scenario
