@@ -208,14 +208,71 @@ void interval_iteration(const Equations& eq, std::vector<double>& lo, std::vecto
   for (uint32_t s : eq.unknown) lo[s] = lo[s] + (hi[s] - lo[s]) / 2;
 }
 
-// Optimistic guess of an upper bound above the converged lower values, and its check.
+// Optimistic guess of an upper bound above the converged lower values, then verification:
+// iterate hi <- F(hi) until one step decreases no state (then hi is a post-fixed point and
+// so above the least fixed point), for at most `budget` steps. A uniform guess alone can
+// fail where the optimal choice earns nothing; the iteration spreads the slack of the
+// rewarded states backwards.
 bool guess_upper(const Equations& eq, const std::vector<double>& lo, double delta,
-                 std::vector<double>& hi) {
+                 std::vector<double>& hi, uint32_t budget, SolveStats& stats) {
   hi = lo;
   for (uint32_t s : eq.unknown) hi[s] = lo[s] + std::max(std::fabs(lo[s]) * delta, delta);
+  std::vector<double> next = hi;
+  for (uint32_t k = 0; k < budget; ++k) {
+    bool decreasing = true;
+    for (uint32_t s : eq.unknown) {
+      double v = bellman(eq, s, hi.data(), nullptr);
+      if (v > hi[s]) decreasing = false;
+      next[s] = v;
+    }
+    ++stats.iterations;
+    hi.swap(next);
+    if (decreasing) return true;
+  }
+  return false;
+}
+
+// The unknown states whose least fixed point is positive (all others are exactly 0):
+// for Max, some allowed row earns or reaches a positive state; for Min, every allowed row
+// does. Interval iteration needs this, as a relative gap never closes at a true 0.
+std::vector<uint32_t> positive_unknown(const Equations& eq, const Bitset& unknown,
+                                       const std::vector<double>& x) {
+  const model::SparseMatrix& m = *eq.matrix;
+  uint32_t n = m.num_states();
+  Predecessors pre = predecessors(m);
+  std::vector<uint32_t> pending(n, 0);
   for (uint32_t s : eq.unknown)
-    if (bellman(eq, s, hi.data(), nullptr) > hi[s]) return false;
-  return true;
+    for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r)
+      if (!eq.allowed || eq.allowed->test(r)) ++pending[s];
+  std::vector<char> row_pos(m.num_rows(), 0);
+  Bitset pos(n);
+  std::vector<uint32_t> queue;
+  auto mark_row = [&](uint32_t r) {
+    if (row_pos[r]) return;
+    row_pos[r] = 1;
+    uint32_t s = pre.owner(r);
+    if (pos.test(s)) return;
+    if (eq.dir == Direction::Max || --pending[s] == 0) {
+      pos.set(s);
+      queue.push_back(s);
+    }
+  };
+  for (uint32_t t = 0; t < n; ++t)
+    if (!unknown.test(t) && x[t] > 0) queue.push_back(t);
+  for (uint32_t s : eq.unknown)
+    for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r)
+      if ((!eq.allowed || eq.allowed->test(r)) && row_reward(eq, s, r) > 0) mark_row(r);
+  for (size_t head = 0; head < queue.size(); ++head) {
+    uint32_t t = queue[head];
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t r = pre.row[e];
+      if (unknown.test(pre.owner(r)) && (!eq.allowed || eq.allowed->test(r))) mark_row(r);
+    }
+  }
+  std::vector<uint32_t> out;
+  for (uint32_t s : eq.unknown)
+    if (pos.test(s)) out.push_back(s);
+  return out;
 }
 
 }  // namespace
@@ -263,11 +320,20 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   if (!opts.sound) {
     value_iteration(eq, x, opts.epsilon, opts.relative, opts.max_iterations, opts.gauss_seidel,
                     stats);
-  } else if (upper) {
+    stats.seconds = seconds_since(t0);
+    return stats;
+  }
+  // Sound mode: states whose value is exactly 0 are fixed first.
+  Equations eq_pos = eq;
+  eq_pos.unknown = positive_unknown(eq, unknown, x);
+  for (uint32_t s : eq.unknown) x[s] = 0;
+  if (upper) {
+    Bitset live(n);
+    for (uint32_t s : eq_pos.unknown) live.set(s);
     std::vector<double> hi = *upper;
     for (uint32_t s = 0; s < n; ++s)
-      if (!unknown.test(s)) hi[s] = x[s];
-    interval_iteration(eq, x, hi, opts, stats);
+      if (!live.test(s)) hi[s] = x[s];
+    interval_iteration(eq_pos, x, hi, opts, stats);
   } else {
     // Optimistic value iteration: converge from below ever more tightly until a guessed
     // upper bound verifies, then close the gap by interval iteration.
@@ -275,16 +341,18 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     double eps = opts.epsilon;
     bool verified = false;
     for (int attempt = 0; attempt < 10 && stats.iterations < opts.max_iterations; ++attempt) {
-      value_iteration(eq, x, eps, opts.relative, opts.max_iterations - stats.iterations,
+      value_iteration(eq_pos, x, eps, opts.relative, opts.max_iterations - stats.iterations,
                       opts.gauss_seidel, stats);
-      if (guess_upper(eq, x, eps, hi)) {
+      uint32_t left = opts.max_iterations > stats.iterations ? opts.max_iterations - stats.iterations : 0;
+      if (guess_upper(eq_pos, x, eps, hi, std::min(left, std::max<uint32_t>(100, stats.iterations)),
+                      stats)) {
         verified = true;
         break;
       }
       eps /= 10;
     }
     if (verified) {
-      interval_iteration(eq, x, hi, opts, stats);
+      interval_iteration(eq_pos, x, hi, opts, stats);
     } else {
       stats.converged = false;
     }

@@ -139,5 +139,40 @@ TEST(Random, DtmcRewardMatchesLinearSolve) {
   }
 }
 
+TEST(Random, MdpIntervalIterationEnclosesTightValueIteration) {
+  std::mt19937 rng(99);
+  for (int round = 0; round < 100; ++round) {
+    uint32_t n = 3 + round % 10;
+    auto m = test::random_mdp(rng, n);
+    Bitset goal(n), all(n, true);
+    goal.set(n - 1);
+    for (Direction dir : {Direction::Max, Direction::Min}) {
+      SolveOptions tight;
+      tight.epsilon = 1e-13;
+      SolveOptions sound;
+      sound.sound = true;
+      sound.epsilon = 1e-6;
+      Solution p = until(m, all, goal, dir, tight);
+      Solution ps = until(m, all, goal, dir, sound);
+      EXPECT_TRUE(ps.stats.converged) << "round " << round;
+      Solution r = reach_reward(m, m.rewards[0], goal, dir, tight);
+      Solution rs = reach_reward(m, m.rewards[0], goal, dir, sound);
+      EXPECT_TRUE(rs.stats.converged)
+          << "round " << round << (dir == Direction::Max ? " max" : " min") << ", "
+          << rs.stats.iterations << " iterations, residual " << rs.stats.residual;
+      for (uint32_t s = 0; s < n; ++s) {
+        EXPECT_NEAR(ps.values[s], p.values[s], 1.0001e-6 * p.values[s] + 1e-12)
+            << "P round " << round << " state " << s;
+        if (std::isinf(r.values[s])) {
+          EXPECT_EQ(rs.values[s], r.values[s]);
+        } else {
+          EXPECT_NEAR(rs.values[s], r.values[s], 1.0001e-6 * r.values[s] + 1e-12)
+              << "R round " << round << " state " << s;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace recur::solve

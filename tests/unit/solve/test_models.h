@@ -2,6 +2,8 @@
 // Small hand-built models for the solve and strategy tests.
 #include <cstdint>
 #include <initializer_list>
+#include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -59,6 +61,38 @@ inline model::Model knuth_yao_die() {
       {{2, 0.5}, {12, 0.5}},  // 6
       {{7, 1}}, {{8, 1}}, {{9, 1}}, {{10, 1}}, {{11, 1}}, {{12, 1}},
   });
+}
+
+/// A random MDP with 1-3 choices per state, biased towards end components, with one
+/// reward structure (state and choice rewards, many zeros).
+inline model::Model random_mdp(std::mt19937& rng, uint32_t n) {
+  std::uniform_int_distribution<uint32_t> state(0, n - 1), fan(1, 3), nchoices(1, 3);
+  std::uniform_real_distribution<double> weight(0.1, 1.0), rew(0.0, 3.0);
+  std::bernoulli_distribution zero(0.4);
+  std::vector<std::vector<test::Row>> states(n);
+  for (uint32_t s = 0; s < n; ++s) {
+    uint32_t c = nchoices(rng);
+    for (uint32_t j = 0; j < c; ++j) {
+      test::Row row;
+      uint32_t k = fan(rng);
+      double total = 0;
+      for (uint32_t i = 0; i < k; ++i) {
+        double w = weight(rng);
+        // Bias towards self and neighbours to create end components.
+        uint32_t t = zero(rng) ? (s + i) % n : state(rng);
+        row.push_back({t, w});
+        total += w;
+      }
+      for (auto& e : row) e.second /= total;
+      states[s].push_back(row);
+    }
+  }
+  auto m = make_mdp(states);
+  model::RewardStructure r{"r", std::vector<double>(n), std::vector<double>(m.num_choices())};
+  for (uint32_t s = 0; s < n; ++s) r.state[s] = zero(rng) ? 0.0 : rew(rng);
+  for (auto& v : r.choice) v = zero(rng) ? 0.0 : rew(rng);
+  m.rewards.push_back(r);
+  return m;
 }
 
 }  // namespace recur::test

@@ -64,36 +64,6 @@ TEST(Recheck, RminZeroRewardEndComponent) {
   EXPECT_DOUBLE_EQ(d.values[0], 5.0);
 }
 
-model::Model random_mdp(std::mt19937& rng, uint32_t n) {
-  std::uniform_int_distribution<uint32_t> state(0, n - 1), fan(1, 3), nchoices(1, 3);
-  std::uniform_real_distribution<double> weight(0.1, 1.0), rew(0.0, 3.0);
-  std::bernoulli_distribution zero(0.4);
-  std::vector<std::vector<test::Row>> states(n);
-  for (uint32_t s = 0; s < n; ++s) {
-    uint32_t c = nchoices(rng);
-    for (uint32_t j = 0; j < c; ++j) {
-      test::Row row;
-      uint32_t k = fan(rng);
-      double total = 0;
-      for (uint32_t i = 0; i < k; ++i) {
-        double w = weight(rng);
-        // Bias towards self and neighbours to create end components.
-        uint32_t t = zero(rng) ? (s + i) % n : state(rng);
-        row.push_back({t, w});
-        total += w;
-      }
-      for (auto& e : row) e.second /= total;
-      states[s].push_back(row);
-    }
-  }
-  auto m = make_mdp(states);
-  model::RewardStructure r{"r", std::vector<double>(n), std::vector<double>(m.num_choices())};
-  for (uint32_t s = 0; s < n; ++s) r.state[s] = zero(rng) ? 0.0 : rew(rng);
-  for (auto& v : r.choice) v = zero(rng) ? 0.0 : rew(rng);
-  m.rewards.push_back(r);
-  return m;
-}
-
 TEST(Recheck, RandomMdps) {
   std::mt19937 rng(2024);
   SolveOptions opts;
@@ -104,7 +74,7 @@ TEST(Recheck, RandomMdps) {
   int checked = 0;
   for (int round = 0; round < 150; ++round) {
     uint32_t n = 3 + round % 10;
-    auto m = random_mdp(rng, n);
+    auto m = test::random_mdp(rng, n);
     Bitset goal(n);
     goal.set(n - 1);
     if (round % 4 == 0) goal.set(n / 2);
