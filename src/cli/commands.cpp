@@ -5,6 +5,10 @@ namespace recur::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"check", "model-check a PRISM model (dtmc, mdp, pomdp) against properties", run_check},
+      {"model", "write the PRISM models M and M' of a scenario (--out DIR)", run_model},
+      {"synth", "synthesise a schedule for a scenario and verify it (the paper's pipeline)",
+       run_synth},
+      {"verify", "check a schedule (--schedule FILE) against a scenario", run_verify},
   };
   return table;
 }

@@ -19,5 +19,8 @@ const std::vector<Command>& commands();
 /// Command handlers, one file each (cmd_<name>.cpp). They return the process exit code and
 /// throw recur::Error for bad input, unsupported features and limits.
 int run_check(const CliOptions&);
+int run_model(const CliOptions&);
+int run_verify(const CliOptions&);
+int run_synth(const CliOptions&);
 
 }  // namespace recur::cli

@@ -99,7 +99,14 @@ Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
     };
     int64_t c = b.capacity;
     while (c > 0 && f(c) < c) c = f(c);
-    o.robot_charge.push_back(c >= 1 && f(c) >= c ? c : b.capacity);
+    // Safe from the fixed point (the robot's own battery never empties)?
+    bool safe = c >= 1;
+    for (uint32_t t = 0, x = static_cast<uint32_t>(c); safe && t < T; ++t) {
+      int64_t y = step_charge(b, s.is_charger(schedule.place[t + 1][r]), x);
+      safe = y > 0;
+      x = static_cast<uint32_t>(y);
+    }
+    o.robot_charge.push_back(safe ? c : b.capacity);
   }
   for (uint32_t i = 0; i < s.rooms.size(); ++i) {
     const Room& room = s.rooms[i];
@@ -117,7 +124,16 @@ Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
     };
     int64_t d = 0;
     while (d < room.threshold && g(d) > d) d = g(d);
-    o.room_contamination.push_back(d < room.threshold ? d : 0);
+    // Safe from the fixed point (the room never reaches its threshold)?
+    bool safe = d < room.threshold;
+    for (uint32_t t = 0, x = static_cast<uint32_t>(d); safe && t < T; ++t) {
+      bool cleaned = false;
+      for (PlaceId p : schedule.place[t + 1]) cleaned = cleaned || p == room.place;
+      int64_t y = step_contamination(room, cleaned, x);
+      safe = y < room.threshold;
+      x = static_cast<uint32_t>(y);
+    }
+    o.room_contamination.push_back(safe ? d : 0);
   }
   return o;
 }

@@ -49,10 +49,11 @@ Trace run(const Scenario& s, const Schedule& schedule, const Omega& start);
 /// The tightest ω the schedule repeats from, for the robots and rooms whose ω is auto (the
 /// others keep theirs). A robot's ω is the greatest fixed point of its charge map over one
 /// period (iterated down from the capacity); a room's, the least fixed point of its
-/// contamination map (iterated up from 0). When no fixed point lies in the allowed range (a
-/// battery that loses charge every period, a room that reaches its threshold however clean it
-/// starts), the robot starts full or the room clean, so the check says what fails and where.
-/// docs/worst-state.md explains why the worst state suffices.
+/// contamination map (iterated up from 0). When the schedule is not safe from the fixed point
+/// (or none lies in the allowed range), no ω makes it recurrent for that subject; the robot
+/// then starts full or the room clean, the most favourable start, so that the verdict is
+/// "correct" (ωR or ωC fails) when the schedule is safe for one period and "incorrect" only
+/// when it is not safe from any start. docs/worst-state.md explains both choices.
 Omega resolve_omega(const Scenario& s, const Schedule& schedule);
 
 struct SimulationResult {

@@ -630,10 +630,10 @@ ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options)
     result.lower_bound = lower;
     result.reason = std::move(reason);
     const ExactStats& s = search.stats();
-    result.stats.states_expanded = s.states_expanded;
-    result.stats.states_generated = s.states_generated;
-    result.stats.states_kept = s.states_kept;
-    result.stats.largest_layer = s.largest_layer;
+    result.stats.states_expanded += s.states_expanded;
+    result.stats.states_generated += s.states_generated;
+    result.stats.states_kept += s.states_kept;
+    result.stats.largest_layer = std::max(result.stats.largest_layer, s.largest_layer);
     result.stats.time_s = timer.seconds();
     result.stats.peak_memory_bytes = peak_memory_bytes();
     return result;
@@ -644,7 +644,28 @@ ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options)
       return finish(ExactStatus::Infeasible, 0,
                     "room " + problem.places[pre.room_place[j]].name +
                         ": omega is not below the contamination limit");
-  if (options.beam_width > 0) {
+  // Auto robot ω multiplies the start states by up to capacity^robots; a schedule that
+  // repeats from full batteries is also a candidate for auto ω, so solve that first.
+  bool any_auto = false;
+  for (const PlanRobot& robot : problem.robots) any_auto = any_auto || !robot.omega;
+  if (any_auto) {
+    PlanProblem full = problem;
+    for (PlanRobot& robot : full.robots)
+      if (!robot.omega) robot.omega = robot.capacity;
+    ExactOptions sub = options;
+    if (sub.time_limit_s > 0) sub.time_limit_s = std::max(0.01, options.time_limit_s / 3);
+    ExactResult first = solve_exact(full, sub);
+    result.stats.states_expanded = first.stats.states_expanded;
+    result.stats.states_generated = first.stats.states_generated;
+    result.stats.states_kept = first.stats.states_kept;
+    result.stats.largest_layer = first.stats.largest_layer;
+    if (first.schedule) {
+      result.schedule = std::move(first.schedule);
+      upper = result.schedule->energy;
+      result.stats.incumbent_time_s = timer.seconds();
+    }
+  }
+  if (options.beam_width > 0 && !result.schedule) {
     search.run(PassKind::Beam, kInf);
     take();
   }

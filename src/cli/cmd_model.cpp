@@ -1,0 +1,29 @@
+// `recur model SCENARIO --out DIR`: writes the PRISM models of a scenario (M, M') and their
+// properties, so that anyone can check them in PRISM or Storm.
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/scenario_common.h"
+#include "recur/base/error.h"
+#include "recur/scenario/generate.h"
+
+namespace recur::cli {
+
+int run_model(const CliOptions& o) {
+  scenario::Scenario s = load_scenario(o.scenario_file);
+  if (o.out_dir.empty()) throw Error::usage("error: recur model needs --out DIR");
+  scenario::GeneratedModel m = scenario::generate_m(s);
+  scenario::GeneratedModel mp = scenario::generate_mprime(s);
+  make_dir(o.out_dir);
+  write_output(o.out_dir, "M.prism", m.prism);
+  write_output(o.out_dir, "M.props", m.props);
+  write_output(o.out_dir, "Mprime.prism", mp.prism);
+  write_output(o.out_dir, "Mprime.props", mp.props);
+  if (o.json)
+    std::cout << "{\"files\": [\"M.prism\", \"M.props\", \"Mprime.prism\", \"Mprime.props\"]}\n";
+  else if (!o.quiet)
+    std::cout << "wrote M.prism, M.props, Mprime.prism, Mprime.props to " << o.out_dir << "\n";
+  return 0;
+}
+
+}  // namespace recur::cli
