@@ -64,7 +64,8 @@ TEST(ScheduleTable, Figure4c) {
   EXPECT_EQ(t.substr(0, t.find('\n')),
             "t  | 0  1  2  3  4  5  6  7  8  9  10 11 12 13 14 15 16 17 18 19 20 21 22 23 24");
   EXPECT_NE(t.find("B1 | C1 R1 C1"), std::string::npos) << t;
-  EXPECT_EQ(schedule_json(s, sc).substr(0, 46), "[{\"step\": 0, \"robot\": \"B1\", \"place\": \"C1\"}, {");
+  const std::string head = "[{\"step\": 0, \"robot\": \"B1\", \"place\": \"C1\"}, {";
+  EXPECT_EQ(schedule_json(s, sc).substr(0, head.size()), head);
 }
 
 }  // namespace
