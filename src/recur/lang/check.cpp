@@ -377,6 +377,11 @@ CheckResult<CheckedProgram> check_program(const ast::Program& input, const Sourc
       if (c) {
         prog->observable_names.push_back(o.name);
         prog->observables.push_back(*c);
+        // PRISM makes a named boolean observable available as a label too.
+        if (o.value && c->type() == Type::Bool && prog->label_index(o.name) < 0) {
+          prog->labels.emplace_back(o.name, *c);
+          prog->label_exprs[o.name] = e;
+        }
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "recur/base/edit_distance.h"
+#include "recur/base/error.h"
 
 namespace recur::lang {
 
@@ -165,6 +166,7 @@ Type Compiler::gen_call(const ast::Expr& e) {
     emit(Ins::Log);
     return Type::Double;
   }
+  if (f == "multi") throw Error::unsupported("multi-objective queries (multi(...))");
   fail(e.range, "unknown function '" + f + "'" +
                     did_you_mean(f, {"min", "max", "floor", "ceil", "round", "pow", "mod", "log"}));
 }

@@ -29,6 +29,7 @@ const char* tok_name(Tok t) {
     case Tok::Minus: return "'-'";
     case Tok::Star: return "'*'";
     case Tok::Slash: return "'/'";
+    case Tok::Caret: return "'^'";
     case Tok::Not: return "'!'";
     case Tok::And: return "'&'";
     case Tok::Or: return "'|'";
@@ -155,6 +156,7 @@ std::vector<Token> tokenize(std::string_view s, Diagnostics& diags) {
         case '-': k = Tok::Minus; break;
         case '*': k = Tok::Star; break;
         case '/': k = Tok::Slash; break;
+        case '^': k = Tok::Caret; break;
         case '!': k = Tok::Not; break;
         case '&': k = Tok::And; break;
         case '|': k = Tok::Or; break;

@@ -101,6 +101,22 @@ class Parser {
     }
   }
 
+  // "R" followed by =?, a bound, {"name"}, [ or min/max is the reward operator, not release.
+  bool starts_reward_operator(size_t k) const {
+    Tok t = peek(k).kind;
+    return t == Tok::Eq || t == Tok::Lt || t == Tok::Le || t == Tok::Gt || t == Tok::Ge ||
+           t == Tok::LBrace || t == Tok::LBrack ||
+           (t == Tok::Ident && (peek(k).text == "min" || peek(k).text == "max"));
+  }
+
+  // True if the current token is on the line where the previous one ends (properties may be
+  // separated by new lines alone, so "]\nR=? [..]" starts a new property).
+  bool same_line_as_previous() const {
+    if (pos_ == 0) return true;
+    uint32_t a = toks_[pos_ - 1].range.end, b = peek().range.begin;
+    return file_.text.find('\n', a) >= b;
+  }
+
   // Declarations.
   ast::Type type_keyword();
   void constant(std::vector<ast::ConstDecl>& out);
@@ -413,7 +429,7 @@ ast::Program Parser::program() {
 ExprPtr Parser::temporal_binary() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = temporal_unary();
-  while (at_word("U") || at_word("W") || at_word("R")) {
+  while (at_word("U") || at_word("W") || (at_word("R") && (same_line_as_previous() || !starts_reward_operator(1)))) {
     std::string w = advance().text;
     auto e = std::make_shared<ast::Expr>();
     e->kind = w == "U" ? ExprKind::Until : w == "W" ? ExprKind::WeakUntil : ExprKind::Release;
@@ -443,8 +459,9 @@ ExprPtr Parser::temporal_unary() {
 }
 
 ExprPtr Parser::time_bound_value() {
-  if (at(Tok::Int) || at(Tok::Double) || at(Tok::Ident)) return primary();
-  if (at(Tok::LParen)) return primary();
+  // PRISM accepts sums in bounds (F>N+5 phi); a bound cannot contain comparisons, so the
+  // operand that follows is not swallowed.
+  if (at(Tok::Int) || at(Tok::Double) || at(Tok::Ident) || at(Tok::LParen)) return additive();
   fail(peek(), "expected a time bound (a number, a constant or a parenthesised expression), "
                "found " + describe(peek()));
 }
@@ -570,7 +587,17 @@ ExprPtr Parser::multiplicative() {
 ExprPtr Parser::unary_minus() {
   uint32_t b = peek().range.begin;
   if (accept(Tok::Minus)) return ast::make_unary(Op::Neg, unary_minus(), from(b));
-  return primary();
+  ExprPtr base = primary();
+  if (accept(Tok::Caret)) {
+    // a^b is pow(a, b); right-associative, and binds tighter than a leading minus.
+    auto e = std::make_shared<ast::Expr>();
+    e->kind = ExprKind::Call;
+    e->name = "pow";
+    e->args = {base, unary_minus()};
+    e->range = from(b);
+    return e;
+  }
+  return base;
 }
 
 ExprPtr Parser::prob_like(const Token& head) {
@@ -603,7 +630,7 @@ ExprPtr Parser::prob_like(const Token& head) {
     } else if (at(Tok::Lt) || at(Tok::Le) || at(Tok::Gt) || at(Tok::Ge)) {
       Tok k = advance().kind;
       e->relop = k == Tok::Lt ? Op::Lt : k == Tok::Le ? Op::Le : k == Tok::Gt ? Op::Gt : Op::Ge;
-      e->bound = unary_minus();
+      e->bound = additive();
     } else {
       fail(peek(), "expected '=?' or a bound (<, <=, >, >=) after '" + w + "', found " +
                        describe(peek()));
@@ -637,12 +664,13 @@ ExprPtr Parser::prob_like(const Token& head) {
     expect(Tok::RBrace, "after a state filter");
     std::string fop = "first";
     if (accept(Tok::LBrace)) {
-      std::string m = identifier("min or max");
-      if (m != "min" && m != "max") fail(toks_[pos_ - 1], "expected {min} or {max}");
+      if (!at_word("min") && !at_word("max")) fail(peek(), "expected {min} or {max}, found " + describe(peek()));
+      std::string m = advance().text;
       fop = m;
       expect(Tok::RBrace, "after {min}/{max}");
       if (accept(Tok::LBrace)) {
-        identifier("min or max");
+        if (!at_word("min") && !at_word("max")) fail(peek(), "expected {min} or {max}, found " + describe(peek()));
+        advance();
         expect(Tok::RBrace, "after {min}/{max}");
         fop = "range";
       }
@@ -721,7 +749,8 @@ ExprPtr Parser::primary() {
         return e;
       }
       if (w == "min" || w == "max" || w == "floor" || w == "ceil" || w == "round" ||
-          w == "pow" || w == "mod" || w == "log" || w == "func") {
+          w == "pow" || w == "mod" || w == "log" || w == "func" ||
+          (w == "multi" && peek(1).kind == Tok::LParen)) {
         advance();
         auto e = std::make_shared<ast::Expr>();
         e->kind = ExprKind::Call;

@@ -17,7 +17,7 @@ enum class Tok : uint8_t {
   // punctuation and operators
   LParen, RParen, LBrack, RBrack, LBrace, RBrace,
   Semi, Colon, Comma, Question, Prime, DotDot, Arrow,  // ->
-  Plus, Minus, Star, Slash,
+  Plus, Minus, Star, Slash, Caret,
   Not, And, Or, Implies, Iff,                          // ! & | => <=>
   Eq, Neq, Lt, Le, Gt, Ge,
   LBraceMin,  // {"  reserved; unused

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "recur/base/edit_distance.h"
@@ -75,6 +76,8 @@ class Checker {
   void bounds_of(const Expr& path, uint32_t& lo, uint32_t& hi);
   Values pomdp_query(const Expr& e, bool reward);
   void note_solution(const solve::Solution& s, bool top);
+  Values threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,
+                   solve::SolveOptions so, bool top);
 
   const model::Model& m_;
   const lang::CheckedProgram& prog_;
@@ -88,6 +91,25 @@ class Checker {
   int depth_ = 0;                  // nesting depth of P/R operators (0 = top)
   PropertyResult result_;
 };
+
+// A temporal operator inside a path formula's operand, not shielded by P/R/S/E/A: an LTL or
+// CTL* formula, which recur does not check yet.
+bool has_bare_temporal(const ExprPtr& e) {
+  if (!e) return false;
+  switch (e->kind) {
+    case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
+    case ExprKind::WeakUntil: case ExprKind::Release:
+      return true;
+    case ExprKind::Prob: case ExprKind::Reward: case ExprKind::Steady: case ExprKind::Exists:
+    case ExprKind::Forall:
+      return false;
+    default:
+      break;
+  }
+  for (const auto& a : e->args)
+    if (has_bare_temporal(a)) return true;
+  return false;
+}
 
 Values bool_values(const Bitset& b) {
   Values v;
@@ -269,7 +291,8 @@ Values Checker::pomdp_query(const Expr& e, bool reward) {
   }
   Values v;
   v.is_bounds = true;
-  v.bounds = {gr.lower, gr.upper};
+  // The two bounds come from different computations; round-off can cross them by an ulp.
+  v.bounds = {std::min(gr.lower, gr.upper), std::max(gr.lower, gr.upper)};
   v.v.assign(n_, gr.lower);
   result_.grid_stats = gr.stats;
   result_.grid_resolution = go.resolution;
@@ -296,8 +319,9 @@ Values Checker::eval_prob(const Expr& e) {
       default: return false;
     }
   };
+  (void)is_temporal;
   for (const auto& a : path.args)
-    if (is_temporal(a) || (a->kind == ExprKind::Unary && a->op == Op::Not && is_temporal(a->args[0])))
+    if (has_bare_temporal(a))
       throw Error::unsupported("LTL path formulas (nested temporal operators) inside P");
   switch (path.kind) {
     case ExprKind::Next:
@@ -377,25 +401,50 @@ Values Checker::eval_prob(const Expr& e) {
   }
   solve::SolveOptions so = opts_.solve;
   so.produce_choices = top;
-  solve::Solution sol;
-  if (is_next)
-    sol = solve::next(m_, phi2, inner);
-  else if (lo > hi)
-    sol.values.assign(n_, 0.0);
-  else if (lo == 0 && hi == solve::kUnbounded)
-    sol = solve::until(m_, phi1, phi2, inner, so);
-  else
-    sol = solve::bounded_until(m_, phi1, phi2, lo, hi, inner, so);
+  auto run = [&](const solve::SolveOptions& o) {
+    solve::Solution sol;
+    if (is_next)
+      sol = solve::next(m_, phi2, inner);
+    else if (lo > hi)
+      sol.values.assign(n_, 0.0);
+    else if (lo == 0 && hi == solve::kUnbounded)
+      sol = solve::until(m_, phi1, phi2, inner, o);
+    else
+      sol = solve::bounded_until(m_, phi1, phi2, lo, hi, inner, o);
+    if (negate)
+      for (auto& y : sol.values) y = 1.0 - y;
+    return sol;
+  };
+  return threshold(e, run, so, top);
+}
+
+Values Checker::threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,
+                          solve::SolveOptions so, bool top) {
+  solve::Solution sol = run(so);
   note_solution(sol, top);
-  std::vector<double> x = std::move(sol.values);
-  if (negate)
-    for (auto& y : x) y = 1.0 - y;
-  Values v = numbers(std::move(x));
-  if (e.relop) {
-    double b = const_double(e.bound);
-    for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
-    v.type = Type::Bool;
+  if (!e.relop) return numbers(std::move(sol.values));
+  // A value within the solver's accuracy of the bound cannot be decided from an approximate
+  // solution: solve again more precisely, and give up (rather than guess) if it stays close.
+  double b = const_double(e.bound);
+  auto ambiguous = [&](const solve::Solution& x) {
+    if (x.stats.iterations <= 1 && x.stats.converged) return false;  // exact one-pass result
+    double tol = 10 * so.epsilon * std::max(std::fabs(b), so.relative ? 0.0 : 1.0) + 1e-14;
+    for (double y : x.values)
+      if (std::isfinite(y) && std::fabs(y - b) <= tol && y != b) return true;
+    return false;
+  };
+  for (int attempt = 0; attempt < 2 && ambiguous(sol); ++attempt) {
+    so.epsilon = std::max(so.epsilon * 1e-4, 1e-15);
+    sol = run(so);
   }
+  if (ambiguous(sol))
+    throw Error::unsupported("deciding " + std::string(lang::ast::op_text(*e.relop)) + " " +
+                             std::to_string(b) +
+                             ": the computed value is too close to the bound for the solver's "
+                             "accuracy (try --sound)");
+  Values v = numbers(std::move(sol.values));
+  for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
+  v.type = Type::Bool;
   return v;
 }
 
@@ -424,15 +473,14 @@ Values Checker::eval_reward(const Expr& e) {
   solve::SolveOptions so = opts_.solve;
   so.produce_choices = top;
   solve::Solution sol;
+  std::function<solve::Solution(const solve::SolveOptions&)> run;
   switch (path.kind) {
     case ExprKind::Finally: {
       if (path.time.present()) throw Error::unsupported("time-bounded F inside R");
       const ExprPtr& t = path.args[0];
-      if (lang::has_property_operators(t) &&
-          (t->kind == ExprKind::Finally || t->kind == ExprKind::Globally || t->kind == ExprKind::Next ||
-           t->kind == ExprKind::Until))
-        throw Error::unsupported("co-safe LTL reward formulas");
-      sol = solve::reach_reward(m_, rew, eval_set(t), dir, so);
+      if (has_bare_temporal(t)) throw Error::unsupported("co-safe LTL reward formulas");
+      Bitset target = eval_set(t);
+      run = [&, target](const solve::SolveOptions& o) { return solve::reach_reward(m_, rew, target, dir, o); };
       break;
     }
     case ExprKind::Cumul:
@@ -440,15 +488,15 @@ Values Checker::eval_reward(const Expr& e) {
         int64_t k = const_int(path.time.upper, "a cumulative reward bound");
         if (path.time.upper_strict) --k;
         if (k < 0) k = 0;
-        sol = solve::cumulative_reward(m_, rew, static_cast<uint32_t>(k), dir);
+        run = [&, k](const solve::SolveOptions&) { return solve::cumulative_reward(m_, rew, static_cast<uint32_t>(k), dir); };
       } else {
-        sol = solve::total_reward(m_, rew, dir, so);
+        run = [&](const solve::SolveOptions& o) { return solve::total_reward(m_, rew, dir, o); };
       }
       break;
     case ExprKind::Inst: {
       int64_t k = const_int(path.time.upper, "an instantaneous reward time");
       if (k < 0) error(path.range, "time must not be negative");
-      sol = solve::instantaneous_reward(m_, rew, static_cast<uint32_t>(k), dir);
+      run = [&, k](const solve::SolveOptions&) { return solve::instantaneous_reward(m_, rew, static_cast<uint32_t>(k), dir); };
       break;
     }
     case ExprKind::SteadyRew: {
@@ -458,20 +506,14 @@ Values Checker::eval_reward(const Expr& e) {
         if (rew.has_state()) sr[s] += rew.state[s];
         if (rew.has_choice()) sr[s] += rew.choice[m_.matrix.first_row(s)];
       }
-      sol = solve::steady_state(m_, sr, so);
+      run = [&, sr](const solve::SolveOptions& o) { return solve::steady_state(m_, sr, o); };
       break;
     }
     default:
       throw Error::unsupported("co-safe LTL reward formulas (R[ path ] other than F, C, I, S)");
   }
-  note_solution(sol, top);
-  Values v = numbers(std::move(sol.values));
-  if (e.relop) {
-    double b = const_double(e.bound);
-    for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
-    v.type = Type::Bool;
-  }
-  return v;
+  (void)sol;
+  return threshold(e, run, so, top);
 }
 
 Values Checker::eval_steady(const Expr& e) {
@@ -479,15 +521,8 @@ Values Checker::eval_steady(const Expr& e) {
   Bitset phi = eval_set(e.args[0]);
   std::vector<double> ind(n_, 0.0);
   for (uint32_t s = phi.first(); s < n_; s = phi.next(s + 1)) ind[s] = 1.0;
-  solve::Solution sol = solve::steady_state(m_, ind, opts_.solve);
-  note_solution(sol, false);
-  Values v = numbers(std::move(sol.values));
-  if (e.relop) {
-    double b = const_double(e.bound);
-    for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
-    v.type = Type::Bool;
-  }
-  return v;
+  auto run = [&](const solve::SolveOptions& o) { return solve::steady_state(m_, ind, o); };
+  return threshold(e, run, opts_.solve, false);
 }
 
 Values Checker::eval_ctl(const Expr& e) {
@@ -495,8 +530,7 @@ Values Checker::eval_ctl(const Expr& e) {
   bool exists = e.kind == ExprKind::Exists;
   if (path.time.present()) throw Error::unsupported("time-bounded CTL operators");
   for (const auto& a : path.args)
-    if (a->kind == ExprKind::Next || a->kind == ExprKind::Until || a->kind == ExprKind::Finally ||
-        a->kind == ExprKind::Globally || a->kind == ExprKind::WeakUntil || a->kind == ExprKind::Release)
+    if (has_bare_temporal(a))
       throw Error::unsupported("CTL* path formulas (nested temporal operators) inside E/A");
   Bitset all(n_, true);
   switch (path.kind) {
@@ -742,8 +776,11 @@ Values Checker::eval(const ExprPtr& ep) {
     }
     case ExprKind::Unary:
     case ExprKind::Binary:
-    case ExprKind::Ite:
     case ExprKind::Call: {
+      if (e.name == "multi") throw Error::unsupported("multi-objective queries (multi(...))");
+      [[fallthrough]];
+    }
+    case ExprKind::Ite: {
       std::vector<Values> args;
       for (const auto& a : e.args) args.push_back(eval(a));
       return combine(e, args);

@@ -84,6 +84,15 @@ class Explorer {
   double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
   void check_limits();
   std::vector<uint32_t> initial_states();
+  // A reward must be a finite number; PRISM rejects infinite and NaN rewards at build time.
+  double reward_value(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
+    double x = item.value.eval_double(vars);
+    if (!std::isfinite(x))
+      located(prog_, item.value.range(),
+              std::string("reward is ") + (std::isnan(x) ? "NaN" : "infinite") + " in state " +
+                  valuation_text(prog_, vars));
+    return x;
+  }
 
   const CheckedProgram& prog_;
   const BuildOptions& opts_;
@@ -241,7 +250,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       for (const auto& item : prog_.rewards[r].items) {
         if (!item.transition || item.action != ch.action) continue;
         try {
-          if (item.guard.eval_bool(vars)) ch.rewards[r] += item.value.eval_double(vars);
+          if (item.guard.eval_bool(vars)) ch.rewards[r] += reward_value(item, vars);
         } catch (const lang::EvalError& err) {
           located(prog_, item.range, err.message + " in state " + valuation_text(prog_, vars));
         }
@@ -434,7 +443,7 @@ BuildResult Explorer::run() {
       for (const auto& item : prog_.rewards[r].items) {
         if (item.transition) continue;
         try {
-          if (item.guard.eval_bool(v)) m.rewards[r].state[s] += item.value.eval_double(v);
+          if (item.guard.eval_bool(v)) m.rewards[r].state[s] += reward_value(item, v);
         } catch (const lang::EvalError& err) {
           located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
         }
