@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "recur/base/edit_distance.h"
 #include "recur/base/error.h"
@@ -19,6 +20,7 @@
 #include "recur/solve/pomdp/fixed_grid.h"
 #include "recur/solve/reach.h"
 #include "recur/solve/reward.h"
+#include "recur/solve/scc.h"
 #include "recur/solve/steady.h"
 
 namespace recur::logic {
@@ -76,6 +78,7 @@ class Checker {
   void bounds_of(const Expr& path, uint32_t& lo, uint32_t& hi);
   Values pomdp_query(const Expr& e, bool reward);
   void note_solution(const solve::Solution& s, bool top);
+  std::optional<Values> eval_recurrence(const Expr& e, Direction dir, const ExprPtr& path);
   Values threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,
                    solve::SolveOptions so, bool top);
 
@@ -109,6 +112,28 @@ bool has_bare_temporal(const ExprPtr& e) {
   for (const auto& a : e->args)
     if (has_bare_temporal(a)) return true;
   return false;
+}
+
+bool is_const_bool(const ExprPtr& e, bool v) { return e->kind == ExprKind::Bool && e->bool_value == v; }
+
+// Removes `& true`, `| false` and double negation around path formulas, so that
+// `(F goal) & true` is recognised as `F goal`.
+ExprPtr simplify(const ExprPtr& e) {
+  if (!e) return e;
+  if (e->kind == ExprKind::Binary && (e->op == Op::And || e->op == Op::Or)) {
+    ExprPtr a = simplify(e->args[0]), b = simplify(e->args[1]);
+    bool unit = e->op == Op::And;  // true is the unit of &, false of |
+    if (is_const_bool(a, unit)) return b;
+    if (is_const_bool(b, unit)) return a;
+    if (a == e->args[0] && b == e->args[1]) return e;
+    auto c = std::make_shared<Expr>(*e);
+    c->args = {a, b};
+    return c;
+  }
+  if (e->kind == ExprKind::Unary && e->op == Op::Not && e->args[0]->kind == ExprKind::Unary &&
+      e->args[0]->op == Op::Not)
+    return simplify(e->args[0]->args[0]);
+  return e;
 }
 
 Values bool_values(const Bitset& b) {
@@ -305,7 +330,7 @@ Values Checker::pomdp_query(const Expr& e, bool reward) {
 Values Checker::eval_prob(const Expr& e) {
   if (m_.type == model::ModelType::Pomdp) return pomdp_query(e, false);
   Direction dir = direction(e, "P");
-  const ExprPtr& pp = e.args[0];
+  const ExprPtr pp = simplify(e.args[0]);
   const Expr& path = *pp;
   // Reduce every supported path formula to (negate?) P(phi1 U[lo,hi] phi2).
   Bitset phi1, phi2;
@@ -320,6 +345,18 @@ Values Checker::eval_prob(const Expr& e) {
     }
   };
   (void)is_temporal;
+  if (!has_bare_temporal(pp)) {
+    // P[ state formula ]: 1 where it holds now, else 0.
+    Values v = bool_values(eval_set(pp));
+    v.type = Type::Double;
+    if (e.relop) {
+      double b = const_double(e.bound);
+      for (auto& x : v.v) x = compare(x, *e.relop, b) ? 1 : 0;
+      v.type = Type::Bool;
+    }
+    return v;
+  }
+  if (auto rec = eval_recurrence(e, dir, pp)) return *rec;
   for (const auto& a : path.args)
     if (has_bare_temporal(a))
       throw Error::unsupported("LTL path formulas (nested temporal operators) inside P");
@@ -448,6 +485,73 @@ Values Checker::threshold(const Expr& e, const std::function<solve::Solution(con
   return v;
 }
 
+// Long-run patterns of LTL, decided on end components (for a DTMC these are its bottom SCCs):
+// G F a (some end component containing an a-state can be reached), F G a (an end component
+// inside a), and G a & G F b. Pmax is the maximal probability of reaching the union U of the
+// accepting components (Baier & Katoen, Thm. 10.127); Pmin uses the dual formula.
+std::optional<Values> Checker::eval_recurrence(const Expr& e, Direction dir, const ExprPtr& path) {
+  auto plain = [](const ExprPtr& x) { return !has_bare_temporal(x); };
+  auto gf = [&](const ExprPtr& x) -> ExprPtr {
+    if (x->kind == ExprKind::Globally && !x->time.present() && x->args[0]->kind == ExprKind::Finally &&
+        !x->args[0]->time.present() && plain(x->args[0]->args[0]))
+      return x->args[0]->args[0];
+    return nullptr;
+  };
+  auto fg = [&](const ExprPtr& x) -> ExprPtr {
+    if (x->kind == ExprKind::Finally && !x->time.present() && x->args[0]->kind == ExprKind::Globally &&
+        !x->args[0]->time.present() && plain(x->args[0]->args[0]))
+      return x->args[0]->args[0];
+    return nullptr;
+  };
+  auto g = [&](const ExprPtr& x) -> ExprPtr {
+    if (x->kind == ExprKind::Globally && !x->time.present() && plain(x->args[0])) return x->args[0];
+    return nullptr;
+  };
+  enum class Kind { GF, FG, SafeGF } kind;
+  ExprPtr a, b;
+  if ((a = gf(path))) {
+    kind = Kind::GF;
+  } else if ((a = fg(path))) {
+    kind = Kind::FG;
+  } else if (path->kind == ExprKind::Binary && path->op == Op::And &&
+             (((a = g(path->args[0])) && (b = gf(path->args[1]))) ||
+              ((a = g(path->args[1])) && (b = gf(path->args[0]))))) {
+    kind = Kind::SafeGF;
+  } else {
+    return std::nullopt;
+  }
+  Bitset sa = eval_set(a);
+  Bitset sb = b ? eval_set(b) : Bitset();
+  // Pmin of GF a = 1 - Pmax of FG !a, and vice versa.
+  bool complement = dir == Direction::Min;
+  if (complement) {
+    if (kind == Kind::SafeGF) throw Error::unsupported("Pmin of G a & G F b");
+    kind = kind == Kind::GF ? Kind::FG : Kind::GF;
+    sa = ~sa;
+  }
+  Bitset within = kind == Kind::GF ? Bitset(n_, true) : sa;
+  solve::Components mecs = solve::maximal_end_components(m_.matrix, within);
+  const Bitset& marker = kind == Kind::GF ? sa : kind == Kind::SafeGF ? sb : within;
+  std::vector<bool> good(mecs.count, kind == Kind::FG);
+  if (kind != Kind::FG)
+    for (uint32_t s = marker.first(); s < n_; s = marker.next(s + 1))
+      if (mecs.of[s] != solve::kNoComponent) good[mecs.of[s]] = true;
+  Bitset accept(n_);
+  for (uint32_t s = 0; s < n_; ++s)
+    if (mecs.of[s] != solve::kNoComponent && good[mecs.of[s]]) accept.set(s);
+  Bitset stay = kind == Kind::SafeGF ? sa : Bitset(n_, true);
+  auto run = [&, accept, stay](const solve::SolveOptions& o) {
+    solve::Solution sol = solve::until(m_, stay, accept, Direction::Max, o);
+    if (complement)
+      for (auto& y : sol.values) y = 1.0 - y;
+    if (complement) sol.choices.clear();
+    return sol;
+  };
+  solve::SolveOptions so = opts_.solve;
+  so.produce_choices = false;
+  return threshold(e, run, so, false);
+}
+
 Values Checker::eval_reward(const Expr& e) {
   if (m_.type == model::ModelType::Pomdp) return pomdp_query(e, true);
   Direction dir = direction(e, "R");
@@ -526,8 +630,10 @@ Values Checker::eval_steady(const Expr& e) {
 }
 
 Values Checker::eval_ctl(const Expr& e) {
-  const Expr& path = *e.args[0];
+  const ExprPtr pe = simplify(e.args[0]);
+  const Expr& path = *pe;
   bool exists = e.kind == ExprKind::Exists;
+  if (!has_bare_temporal(pe)) return bool_values(eval_set(pe));  // E[phi] = A[phi] = phi
   if (path.time.present()) throw Error::unsupported("time-bounded CTL operators");
   for (const auto& a : path.args)
     if (has_bare_temporal(a))
