@@ -15,10 +15,23 @@
 namespace recur::scenario {
 namespace {
 
-/// Energy of the best ω for a fixed joint schedule, or nullopt when no ω makes it
-/// recurrent. Written from the format's text, sharing no code with the search.
-std::optional<long> evaluate(const PlanProblem& pb, const std::vector<std::vector<int>>& pos,
-                             bool interchangeable) {
+struct Mode {
+  bool swap = false;            // interchangeable robots
+  bool room_recurrence = true;  // ωC required
+};
+
+struct Value {
+  long energy = 0;
+  int worst = 0;  // least worst contamination over the valid room ω
+};
+
+/// Energy of the best ω for a fixed joint schedule (and its least worst contamination), or
+/// nullopt when no ω makes it recurrent. Written from the format's text, sharing no code
+/// with the search.
+std::optional<Value> evaluate_full(const PlanProblem& pb, const std::vector<std::vector<int>>& pos,
+                                   Mode mode) {
+  const bool interchangeable = mode.swap;
+  int worst_all = 0;
   const int T = pb.period;
   long energy = 0;
   for (size_t r = 0; r < pb.robots.size(); ++r) {
@@ -54,35 +67,44 @@ std::optional<long> evaluate(const PlanProblem& pb, const std::vector<std::vecto
       for (int p : pos[t])
         if (p == room.place && std::count(room.blocked_steps.begin(), room.blocked_steps.end(), t % T))
           return std::nullopt;
-    bool any = false;
-    for (int w = 0; w < room.threshold && !any; ++w) {
+    std::optional<int> least_worst;
+    for (int w = 0; w < room.threshold; ++w) {
       if (room.omega && *room.omega != w) continue;
-      int c = w;
+      if (!mode.room_recurrence && !room.omega && w != 0) continue;
+      int c = w, worst = w;
       bool ok = true;
       for (int t = 1; t <= T && ok; ++t) {
         const bool here = std::count(pos[t].begin(), pos[t].end(), room.place) > 0;
         c = here ? 0 : c + room.rate;
         if (c >= room.threshold) ok = false;
+        worst = std::max(worst, c);
       }
-      any = ok && c <= w;
+      if (ok && (c <= w || !mode.room_recurrence) && (!least_worst || worst < *least_worst))
+        least_worst = worst;
     }
-    if (!any) return std::nullopt;
+    if (!least_worst) return std::nullopt;
+    worst_all = std::max(worst_all, *least_worst);
   }
-  return energy;
+  return Value{energy, worst_all};
 }
 
-/// Least energy over all joint schedules (moves, no sharing, no swaps), or nullopt.
-std::optional<long> brute_force(const PlanProblem& pb, bool interchangeable = false) {
+std::optional<long> evaluate(const PlanProblem& pb, const std::vector<std::vector<int>>& pos,
+                             bool interchangeable) {
+  auto v = evaluate_full(pb, pos, Mode{interchangeable, true});
+  if (!v) return std::nullopt;
+  return v->energy;
+}
+
+/// Every recurrent schedule's (worst contamination, energy), via the visitor.
+template <class F>
+void enumerate(const PlanProblem& pb, Mode mode, F&& visit) {
   const int T = pb.period;
   const size_t k = pb.robots.size();
   std::vector<std::vector<int>> pos(T + 1, std::vector<int>(k));
   for (size_t r = 0; r < k; ++r) pos[0][r] = pb.robots[r].start;
-  std::optional<long> best;
-  // recursive enumeration over (step, robot)
   auto rec = [&](auto&& self, int t, size_t r) -> void {
     if (t > T) {
-      auto e = evaluate(pb, pos, interchangeable);
-      if (e && (!best || *e < *best)) best = e;
+      if (auto v = evaluate_full(pb, pos, mode)) visit(*v);
       return;
     }
     if (r == k) return self(self, t + 1, 0);
@@ -99,6 +121,15 @@ std::optional<long> brute_force(const PlanProblem& pb, bool interchangeable = fa
     }
   };
   rec(rec, 1, 0);
+}
+
+/// Least energy over all joint schedules (moves, no sharing, no swaps), or nullopt.
+std::optional<long> brute_force(const PlanProblem& pb, bool interchangeable = false,
+                                bool room_recurrence = true) {
+  std::optional<long> best;
+  enumerate(pb, Mode{interchangeable, room_recurrence}, [&](const Value& v) {
+    if (!best || v.energy < *best) best = v.energy;
+  });
   return best;
 }
 

@@ -483,6 +483,7 @@ bool Search::expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t
     filter_partition(0, kind, src[0], idx[0]);
     for (auto& th : pool) th.join();
   }
+  if (stop_) return false;
   struct Pick {
     int32_t f, g;
     uint32_t src, idx;
@@ -542,7 +543,14 @@ void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_s
   const int D = S_ - k_;
   std::vector<const uint8_t*> kept;
   std::vector<uint32_t> kept_sum;
-  for (size_t i = 0; i < recs.size();) {
+  for (size_t i = 0, checked = 0; i < recs.size();) {
+    if (i - checked > 4096) {
+      checked = i;
+      if (stop_ || (kind != PassKind::Beam && over_budget())) {
+        stop_ = true;
+        return;
+      }
+    }
     size_t j = i;
     kept.clear();
     kept_sum.clear();
