@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "recur/scenario/exact/example_problems.h"
+#include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
 
 namespace recur::scenario {
@@ -88,13 +89,6 @@ std::optional<Value> evaluate_full(const PlanProblem& pb, const std::vector<std:
   return Value{energy, worst_all};
 }
 
-std::optional<long> evaluate(const PlanProblem& pb, const std::vector<std::vector<int>>& pos,
-                             bool interchangeable) {
-  auto v = evaluate_full(pb, pos, Mode{interchangeable, true});
-  if (!v) return std::nullopt;
-  return v->energy;
-}
-
 /// Every recurrent schedule's (worst contamination, energy), via the visitor.
 template <class F>
 void enumerate(const PlanProblem& pb, Mode mode, F&& visit) {
@@ -161,8 +155,8 @@ PlanProblem random_problem(std::mt19937& rng, int robots) {
   return pb;
 }
 
-void expect_matches_brute_force(const PlanProblem& pb, const ExactOptions& opt, bool swap = false) {
-  const auto expected = brute_force(pb, swap);
+void expect_matches_brute_force(const PlanProblem& pb, const ExactOptions& opt) {
+  const auto expected = brute_force(pb, opt.interchangeable, opt.room_recurrence);
   const ExactResult got = solve_exact(pb, opt);
   if (!expected) {
     EXPECT_EQ(got.status, ExactStatus::Infeasible);
@@ -173,9 +167,9 @@ void expect_matches_brute_force(const PlanProblem& pb, const ExactOptions& opt, 
   EXPECT_EQ(got.schedule->energy, *expected);
   EXPECT_EQ(got.lower_bound, *expected);
   // the returned schedule is recurrent by the brute force's own evaluator, at that energy
-  const auto again = evaluate(pb, got.schedule->place, swap);
+  const auto again = evaluate_full(pb, got.schedule->place, Mode{opt.interchangeable, opt.room_recurrence});
   ASSERT_TRUE(again);
-  EXPECT_EQ(*again, *expected);
+  EXPECT_EQ(again->energy, *expected);
 }
 
 TEST(ExactSearch, MatchesBruteForceOneRobot) {
@@ -208,16 +202,134 @@ TEST(ExactSearch, MatchesBruteForceTwoRobots) {
   EXPECT_GT(feasible, 5);
 }
 
-TEST(ExactSearch, ReducedBuildingChargeRateTwoIsInfeasible) {
-  const ExactResult r = solve_exact(reduced_building(2));
-  EXPECT_EQ(r.status, ExactStatus::Infeasible) << r.reason;
+TEST(ExactSearch, MatchesBruteForceCorrectSchedules) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 80; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    const PlanProblem pb = random_problem(rng, 1 + i % 2);
+    ExactOptions opt;
+    opt.room_recurrence = false;
+    expect_matches_brute_force(pb, opt);
+  }
 }
 
-TEST(ExactSearch, ReducedBuildingChargeRateThreeIsFeasible) {
-  const ExactResult r = solve_exact(reduced_building(3));
+TEST(ExactSearch, MatchesBruteForceInterchangeableRobots) {
+  std::mt19937 rng(4);
+  for (int i = 0; i < 60; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    PlanProblem pb = random_problem(rng, 2);
+    pb.robots[1].capacity = pb.robots[0].capacity;  // one class of two robots
+    pb.robots[1].charge = pb.robots[0].charge;
+    pb.robots[1].discharge = pb.robots[0].discharge;
+    pb.robots[1].omega = pb.robots[0].omega;
+    ExactOptions opt;
+    opt.interchangeable = true;
+    expect_matches_brute_force(pb, opt);
+    // exchanging roles can only help
+    const ExactResult strict = solve_exact(pb);
+    const ExactResult swapped = solve_exact(pb, opt);
+    if (strict.schedule) {
+      ASSERT_TRUE(swapped.schedule);
+      EXPECT_LE(swapped.schedule->energy, strict.schedule->energy);
+    }
+  }
+}
+
+TEST(ExactSearch, ParetoFrontMatchesBruteForce) {
+  std::mt19937 rng(5);
+  for (int i = 0; i < 40; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    const PlanProblem pb = random_problem(rng, 1 + i % 2);
+    std::vector<std::pair<int, long>> all;  // (worst, energy) of every recurrent schedule
+    enumerate(pb, Mode{}, [&](const Value& v) { all.emplace_back(v.worst, v.energy); });
+    std::sort(all.begin(), all.end(), [](auto& a, auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    // Pareto-optimal pairs by decreasing worst contamination: energy strictly increasing
+    std::vector<std::pair<int, long>> expected;
+    for (size_t a = 0; a < all.size(); ++a) {
+      bool dominated = false;
+      for (const auto& b : all)
+        if (b.first <= all[a].first && b.second <= all[a].second &&
+            (b.first < all[a].first || b.second < all[a].second))
+          dominated = true;
+      if (!dominated && (expected.empty() || expected.back() != all[a])) expected.push_back(all[a]);
+    }
+    const ParetoFront front = pareto_front(pb);
+    EXPECT_TRUE(front.complete);
+    std::vector<std::pair<int, long>> got;
+    for (const ParetoPoint& p : front.points) got.emplace_back(p.worst_contamination, p.energy);
+    EXPECT_EQ(got, expected);
+  }
+}
+
+TEST(ExactSearch, MinRobotsMatchesSubsetBruteForce) {
+  std::mt19937 rng(6);
+  for (int i = 0; i < 30; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    const PlanProblem pb = random_problem(rng, 2);
+    std::optional<int> least;
+    std::optional<long> energy;
+    for (const std::vector<int>& sub : {std::vector<int>{0}, std::vector<int>{1}}) {
+      if (auto e = brute_force(with_robots(pb, sub))) {
+        least = 1;
+        if (!energy || *e < *energy) energy = e;
+      }
+    }
+    if (!least)
+      if ((energy = brute_force(pb))) least = 2;
+    const MinRobotsResult got = min_robots(pb);
+    EXPECT_TRUE(got.complete);
+    ASSERT_EQ(got.found, least.has_value());
+    if (!least) continue;
+    EXPECT_EQ(got.count, *least);
+    ASSERT_TRUE(got.best.schedule);
+    EXPECT_EQ(got.best.schedule->energy, *energy);
+  }
+}
+
+TEST(ExactSearch, BudgetGivesBestFoundAndValidLowerBound) {
+  const PlanProblem pb = two_robot_building();
+  const ExactResult full = solve_exact(pb);
+  ASSERT_EQ(full.status, ExactStatus::Optimal);
+  ExactOptions opt;
+  opt.max_states = 2000;
+  const ExactResult cut = solve_exact(pb, opt);
+  ASSERT_TRUE(cut.status == ExactStatus::Feasible || cut.status == ExactStatus::Unknown);
+  EXPECT_LE(cut.lower_bound, full.schedule->energy);
+  if (cut.schedule) {
+    EXPECT_GE(cut.schedule->energy, full.schedule->energy);
+  }
+}
+
+// ../shared/case-study/README.md: "at charge rate 2 no schedule at all keeps every room
+// below its threshold (checked on the integer model), at 3 one does". That holds for
+// correct schedules (rooms start clean, ωC not required)...
+TEST(ExactSearch, ReducedBuildingCorrectScheduleNeedsChargeRateThree) {
+  ExactOptions opt;
+  opt.room_recurrence = false;
+  const ExactResult cr2 = solve_exact(reduced_building(2), opt);
+  EXPECT_EQ(cr2.status, ExactStatus::Infeasible) << cr2.reason;
+  const ExactResult cr3 = solve_exact(reduced_building(3), opt);
+  ASSERT_EQ(cr3.status, ExactStatus::Optimal) << cr3.reason;
+  const ScheduleCheck c = check_schedule(reduced_building(3), cr3.schedule->place,
+                                         cr3.schedule->robot_omega, cr3.schedule->room_omega,
+                                         false, false);
+  EXPECT_TRUE(c.ok) << c.failure;
+}
+
+// ... while a recurrent schedule (every ω auto or 6) needs charge rate 4: consistent with
+// the README's finding that no PRISM strategy at rate 3 was recurrent.
+TEST(ExactSearch, ReducedBuildingRecurrentScheduleNeedsChargeRateFour) {
+  for (int cr : {2, 3}) {
+    PlanProblem pb = reduced_building(cr);
+    EXPECT_EQ(solve_exact(pb).status, ExactStatus::Infeasible) << cr;
+    pb.robots[0].omega.reset();
+    EXPECT_EQ(solve_exact(pb).status, ExactStatus::Infeasible) << cr;
+  }
+  const PlanProblem pb = reduced_building(4);
+  const ExactResult r = solve_exact(pb);
   ASSERT_EQ(r.status, ExactStatus::Optimal) << r.reason;
-  ASSERT_TRUE(r.schedule);
-  const PlanProblem pb = reduced_building(3);
   const ScheduleCheck c = check_schedule(pb, r.schedule->place, r.schedule->robot_omega,
                                          r.schedule->room_omega);
   EXPECT_TRUE(c.ok) << c.failure;
