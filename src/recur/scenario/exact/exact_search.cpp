@@ -277,7 +277,8 @@ void Search::successors(const uint8_t* s, int t, F&& emit) const {
   }
   int choice[8];
   int places[8];
-  uint8_t child[256];
+  std::vector<uint8_t> child_store(S_);
+  uint8_t* child = child_store.data();
   uint8_t perm[8];
   std::vector<uint8_t> occupied(m_);
   int r = 0;

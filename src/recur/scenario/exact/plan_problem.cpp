@@ -68,13 +68,15 @@ void validate(const PlanProblem& problem) {
   if (problem.period < 1 || problem.period > 250) fail("period must be in 1..250");
   if (n < 1 || n > 250) fail("the number of places must be in 1..250");
   if (static_cast<int>(problem.doors.size()) != n) fail("doors must have one list per place");
-  for (int p = 0; p < n; ++p)
+  for (int p = 0; p < n; ++p) {
+    if (problem.doors[p].size() > 31) fail("place " + problem.places[p].name + " has more than 31 doors");
     for (int q : problem.doors[p]) {
       if (q < 0 || q >= n || q == p) fail("bad door at place " + problem.places[p].name);
       const auto& back = problem.doors[q];
       if (std::find(back.begin(), back.end(), p) == back.end())
         fail("door " + problem.places[p].name + "-" + problem.places[q].name + " is one-way");
     }
+  }
   std::vector<int> room_count(n, 0);
   for (const PlanRoom& room : problem.rooms) {
     if (room.place < 0 || room.place >= n) fail("room with a bad place index");
