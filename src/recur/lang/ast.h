@@ -79,6 +79,7 @@ struct Expr {
   bool query = false;       // =?
   TimeBound time;           // path operators
   bool primed = false;      // Ident in an update target (x')
+  uint32_t depth = 1;       // height of this subtree, as set by the parser (it limits nesting)
 
   Type type = Type::Unknown;  // filled by the type checker
 };

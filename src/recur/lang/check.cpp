@@ -3,6 +3,8 @@
 // model-type rules. Each step adds located diagnostics and carries on, so one run reports as
 // many errors as it can.
 #include <algorithm>
+#include <cerrno>
+#include <climits>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -35,8 +37,10 @@ std::optional<Value> parse_override(const std::string& text, Type type) {
   }
   char* end = nullptr;
   if (type == Type::Int) {
+    errno = 0;
     long long v = std::strtoll(text.c_str(), &end, 10);
     if (end == text.c_str() || *end != '\0') return std::nullopt;
+    if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX) return std::nullopt;  // PRISM ints are 32-bit
     return Value::of_int(v);
   }
   double d = std::strtod(text.c_str(), &end);

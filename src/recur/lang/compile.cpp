@@ -1,6 +1,7 @@
 #include "recur/lang/compile.h"
 
 #include <set>
+#include <unordered_map>
 
 #include "recur/base/edit_distance.h"
 #include "recur/base/error.h"
@@ -15,29 +16,30 @@ using ast::Type;
 
 struct Fail {};
 
+// Code is generated bottom-up: each operand into its own vector, then spliced with the
+// conversions its type needs. Jumps are relative, so splicing never moves a target, and every
+// subexpression is generated exactly once (nested ?: and min/max stay linear).
+using Code = std::vector<Instr>;
+
 class Compiler {
  public:
   Compiler(const Scope& s, Diagnostics& d) : scope_(s), diags_(d) {}
 
-  Type gen(const ast::ExprPtr& e);
-  std::vector<Instr> code;
+  Type gen(const ast::ExprPtr& e, Code& out);
 
   [[noreturn]] void fail(SourceRange r, const std::string& msg) {
     diags_.error(r, msg);
     throw Fail{};
   }
-  void coerce(Type from, Type to) {
-    if (from == Type::Int && to == Type::Double) code.push_back({Ins::I2D});
+  static void coerce(Code& c, Type from, Type to) {
+    if (from == Type::Int && to == Type::Double) c.push_back({Ins::I2D});
   }
 
  private:
-  Type numeric_binary(const ast::Expr& e);
-  Type gen_call(const ast::Expr& e);
-  size_t emit(Ins op, int64_t i = 0) {
-    code.push_back({op, i, 0});
-    return code.size() - 1;
-  }
-  void patch(size_t at) { code[at].i = static_cast<int64_t>(code.size()); }
+  Type numeric_binary(const ast::Expr& e, Code& out);
+  Type gen_call(const ast::Expr& e, Code& out);
+  static void append(Code& out, const Code& in) { out.insert(out.end(), in.begin(), in.end()); }
+  static void emit(Code& out, Ins op, int64_t i = 0) { out.push_back({op, i, 0}); }
   std::vector<std::string> candidates() const {
     std::vector<std::string> c = scope_.extra_names;
     if (scope_.constants) for (auto& [k, v] : *scope_.constants) c.push_back(k);
@@ -53,49 +55,37 @@ class Compiler {
 
 bool is_numeric(Type t) { return t == Type::Int || t == Type::Double; }
 
-Type Compiler::numeric_binary(const ast::Expr& e) {
-  // Generate both operands, then decide the type; an int left operand is converted in place
-  // by re-generating, so keep it simple: generate left, remember where right starts.
-  size_t left_start = code.size();
-  Type a = gen(e.args[0]);
-  size_t right_start = code.size();
-  Type b = gen(e.args[1]);
+Type Compiler::numeric_binary(const ast::Expr& e, Code& out) {
+  Code ca, cb;
+  Type a = gen(e.args[0], ca);
+  Type b = gen(e.args[1], cb);
   if (!is_numeric(a) || !is_numeric(b))
     fail(e.range, std::string("operator '") + ast::op_text(e.op) +
                       "' needs numeric operands, found " + ast::type_name(a) + " and " +
                       ast::type_name(b));
   bool dbl = a == Type::Double || b == Type::Double || e.op == Op::Div;
-  if (dbl) {
-    if (b == Type::Int) code.push_back({Ins::I2D});
-    if (a == Type::Int) {
-      // Insert the conversion after the left operand and shift jump targets beyond it.
-      code.insert(code.begin() + static_cast<long>(right_start), Instr{Ins::I2D});
-      for (size_t k = left_start; k < code.size(); ++k) {
-        auto op = code[k].op;
-        if ((op == Ins::JumpIfFalseKeep || op == Ins::JumpIfTrueKeep || op == Ins::JumpIfFalse ||
-             op == Ins::Jump) &&
-            code[k].i > static_cast<int64_t>(right_start))
-          code[k].i += 1;
-      }
-    }
-  }
+  Type t = dbl ? Type::Double : Type::Int;
+  append(out, ca);
+  coerce(out, a, t);
+  append(out, cb);
+  coerce(out, b, t);
   switch (e.op) {
-    case Op::Add: emit(dbl ? Ins::AddD : Ins::AddI); break;
-    case Op::Sub: emit(dbl ? Ins::SubD : Ins::SubI); break;
-    case Op::Mul: emit(dbl ? Ins::MulD : Ins::MulI); break;
-    case Op::Div: emit(Ins::DivD); break;
-    case Op::Lt: emit(dbl ? Ins::LtD : Ins::LtI); return Type::Bool;
-    case Op::Le: emit(dbl ? Ins::LeD : Ins::LeI); return Type::Bool;
-    case Op::Gt: emit(dbl ? Ins::GtD : Ins::GtI); return Type::Bool;
-    case Op::Ge: emit(dbl ? Ins::GeD : Ins::GeI); return Type::Bool;
-    case Op::Eq: emit(dbl ? Ins::EqD : Ins::EqI); return Type::Bool;
-    case Op::Neq: emit(dbl ? Ins::NeqD : Ins::NeqI); return Type::Bool;
+    case Op::Add: emit(out, dbl ? Ins::AddD : Ins::AddI); break;
+    case Op::Sub: emit(out, dbl ? Ins::SubD : Ins::SubI); break;
+    case Op::Mul: emit(out, dbl ? Ins::MulD : Ins::MulI); break;
+    case Op::Div: emit(out, Ins::DivD); break;
+    case Op::Lt: emit(out, dbl ? Ins::LtD : Ins::LtI); return Type::Bool;
+    case Op::Le: emit(out, dbl ? Ins::LeD : Ins::LeI); return Type::Bool;
+    case Op::Gt: emit(out, dbl ? Ins::GtD : Ins::GtI); return Type::Bool;
+    case Op::Ge: emit(out, dbl ? Ins::GeD : Ins::GeI); return Type::Bool;
+    case Op::Eq: emit(out, dbl ? Ins::EqD : Ins::EqI); return Type::Bool;
+    case Op::Neq: emit(out, dbl ? Ins::NeqD : Ins::NeqI); return Type::Bool;
     default: break;
   }
-  return dbl ? Type::Double : Type::Int;
+  return t;
 }
 
-Type Compiler::gen_call(const ast::Expr& e) {
+Type Compiler::gen_call(const ast::Expr& e, Code& out) {
   const std::string& f = e.name;
   auto need_args = [&](size_t lo, size_t hi) {
     if (e.args.size() < lo || e.args.size() > hi)
@@ -104,90 +94,78 @@ Type Compiler::gen_call(const ast::Expr& e) {
                         " argument" + (lo == 1 && hi == 1 ? "" : "s") + ", found " +
                         std::to_string(e.args.size()));
   };
-  if (f == "min" || f == "max") {
-    need_args(1, 1000);
-    // Determine the result type first (int unless some argument is double).
-    std::vector<Type> types;
-    {
-      std::vector<Instr> saved = code;
-      for (const auto& a : e.args) types.push_back(gen(a));
-      code = std::move(saved);
-    }
-    bool dbl = false;
-    for (size_t k = 0; k < types.size(); ++k) {
+  std::vector<Code> codes(e.args.size());
+  std::vector<Type> types(e.args.size());
+  for (size_t k = 0; k < e.args.size(); ++k) types[k] = gen(e.args[k], codes[k]);
+  auto need_numeric = [&]() {
+    for (size_t k = 0; k < types.size(); ++k)
       if (!is_numeric(types[k]))
         fail(e.args[k]->range, "function '" + f + "' needs numeric arguments, found " +
                                    ast::type_name(types[k]));
-      dbl |= types[k] == Type::Double;
+  };
+  bool any_double = false;
+  for (Type t : types) any_double |= t == Type::Double;
+  if (f == "min" || f == "max") {
+    need_args(1, 1000);
+    need_numeric();
+    Type t = any_double ? Type::Double : Type::Int;
+    for (size_t k = 0; k < codes.size(); ++k) {
+      append(out, codes[k]);
+      coerce(out, types[k], t);
+      if (k > 0) emit(out, f == "min" ? (any_double ? Ins::MinD : Ins::MinI) : (any_double ? Ins::MaxD : Ins::MaxI));
     }
-    for (size_t k = 0; k < e.args.size(); ++k) {
-      coerce(gen(e.args[k]), dbl ? Type::Double : Type::Int);
-      if (k > 0) emit(f == "min" ? (dbl ? Ins::MinD : Ins::MinI) : (dbl ? Ins::MaxD : Ins::MaxI));
-    }
-    return dbl ? Type::Double : Type::Int;
+    return t;
   }
   if (f == "floor" || f == "ceil" || f == "round") {
     need_args(1, 1);
-    Type a = gen(e.args[0]);
-    if (!is_numeric(a)) fail(e.args[0]->range, "function '" + f + "' needs a numeric argument");
-    coerce(a, Type::Double);
-    emit(f == "floor" ? Ins::Floor : f == "ceil" ? Ins::Ceil : Ins::Round);
+    need_numeric();
+    append(out, codes[0]);
+    coerce(out, types[0], Type::Double);
+    emit(out, f == "floor" ? Ins::Floor : f == "ceil" ? Ins::Ceil : Ins::Round);
     return Type::Int;
   }
-  if (f == "pow") {
+  if (f == "pow" || f == "log") {
     need_args(2, 2);
-    std::vector<Instr> saved = code;
-    Type a = gen(e.args[0]);
-    Type b = gen(e.args[1]);
-    code = std::move(saved);
-    if (!is_numeric(a) || !is_numeric(b)) fail(e.range, "function 'pow' needs numeric arguments");
-    bool dbl = a == Type::Double || b == Type::Double;
-    coerce(gen(e.args[0]), dbl ? Type::Double : Type::Int);
-    coerce(gen(e.args[1]), dbl ? Type::Double : Type::Int);
-    emit(dbl ? Ins::PowD : Ins::PowI);
-    return dbl ? Type::Double : Type::Int;
+    need_numeric();
+    bool dbl = f == "log" || any_double;
+    Type t = dbl ? Type::Double : Type::Int;
+    for (size_t k = 0; k < 2; ++k) {
+      append(out, codes[k]);
+      coerce(out, types[k], t);
+    }
+    emit(out, f == "log" ? Ins::Log : dbl ? Ins::PowD : Ins::PowI);
+    return t;
   }
   if (f == "mod") {
     need_args(2, 2);
-    Type a = gen(e.args[0]);
-    Type b = gen(e.args[1]);
-    if (a != Type::Int || b != Type::Int) fail(e.range, "function 'mod' needs int arguments");
-    emit(Ins::Mod);
+    if (types[0] != Type::Int || types[1] != Type::Int) fail(e.range, "function 'mod' needs int arguments");
+    append(out, codes[0]);
+    append(out, codes[1]);
+    emit(out, Ins::Mod);
     return Type::Int;
-  }
-  if (f == "log") {
-    need_args(2, 2);
-    Type a = gen(e.args[0]);
-    if (!is_numeric(a)) fail(e.args[0]->range, "function 'log' needs numeric arguments");
-    coerce(a, Type::Double);
-    Type b = gen(e.args[1]);
-    if (!is_numeric(b)) fail(e.args[1]->range, "function 'log' needs numeric arguments");
-    coerce(b, Type::Double);
-    emit(Ins::Log);
-    return Type::Double;
   }
   if (f == "multi") throw Error::unsupported("multi-objective queries (multi(...))");
   fail(e.range, "unknown function '" + f + "'" +
                     did_you_mean(f, {"min", "max", "floor", "ceil", "round", "pow", "mod", "log"}));
 }
 
-Type Compiler::gen(const ast::ExprPtr& ep) {
+Type Compiler::gen(const ast::ExprPtr& ep, Code& out) {
   const ast::Expr& e = *ep;
   switch (e.kind) {
     case ExprKind::Bool:
-      emit(Ins::PushI, e.bool_value ? 1 : 0);
+      emit(out, Ins::PushI, e.bool_value ? 1 : 0);
       return Type::Bool;
     case ExprKind::Int:
-      emit(Ins::PushI, e.int_value);
+      emit(out, Ins::PushI, e.int_value);
       return Type::Int;
     case ExprKind::Double:
-      code.push_back({Ins::PushD, 0, e.double_value});
+      out.push_back({Ins::PushD, 0, e.double_value});
       return Type::Double;
     case ExprKind::Ident: {
       if (scope_.variables) {
         auto it = scope_.variables->find(e.name);
         if (it != scope_.variables->end()) {
-          emit(Ins::Load, it->second.index);
+          emit(out, Ins::Load, it->second.index);
           return it->second.type;
         }
       }
@@ -196,9 +174,9 @@ Type Compiler::gen(const ast::ExprPtr& ep) {
         if (it != scope_.constants->end()) {
           const Value& v = it->second;
           if (v.type == Type::Double)
-            code.push_back({Ins::PushD, 0, v.d});
+            out.push_back({Ins::PushD, 0, v.d});
           else
-            emit(Ins::PushI, v.i);
+            emit(out, Ins::PushI, v.i);
           return v.type;
         }
       }
@@ -208,7 +186,7 @@ Type Compiler::gen(const ast::ExprPtr& ep) {
           for (const auto& n : expanding_)
             if (n == e.name) fail(e.range, "formula '" + e.name + "' is defined in terms of itself");
           expanding_.push_back(e.name);
-          Type t = gen(it->second);
+          Type t = gen(it->second, out);
           expanding_.pop_back();
           return t;
         }
@@ -222,14 +200,14 @@ Type Compiler::gen(const ast::ExprPtr& ep) {
     case ExprKind::Label:
       fail(e.range, "label \"" + e.name + "\" cannot be used here");
     case ExprKind::Unary: {
-      Type a = gen(e.args[0]);
+      Type a = gen(e.args[0], out);
       if (e.op == Op::Not) {
         if (a != Type::Bool) fail(e.range, std::string("operator '!' needs a bool operand, found ") + ast::type_name(a));
-        emit(Ins::Not);
+        emit(out, Ins::Not);
         return Type::Bool;
       }
       if (!is_numeric(a)) fail(e.range, std::string("unary '-' needs a numeric operand, found ") + ast::type_name(a));
-      emit(a == Type::Int ? Ins::NegI : Ins::NegD);
+      emit(out, a == Type::Int ? Ins::NegI : Ins::NegD);
       return a;
     }
     case ExprKind::Binary: {
@@ -237,62 +215,65 @@ Type Compiler::gen(const ast::ExprPtr& ep) {
         case Op::And:
         case Op::Or:
         case Op::Implies: {
-          Type a = gen(e.args[0]);
+          // Short-circuit: a; [not]; jump-if-decided over (pop; b).
+          Type a = gen(e.args[0], out);
           if (a != Type::Bool) fail(e.args[0]->range, std::string("operator '") + ast::op_text(e.op) + "' needs bool operands, found " + ast::type_name(a));
-          if (e.op == Op::Implies) emit(Ins::Not);
-          size_t j = emit(e.op == Op::And ? Ins::JumpIfFalseKeep : Ins::JumpIfTrueKeep);
-          emit(Ins::Pop);
-          Type b = gen(e.args[1]);
+          if (e.op == Op::Implies) emit(out, Ins::Not);
+          Code cb;
+          Type b = gen(e.args[1], cb);
           if (b != Type::Bool) fail(e.args[1]->range, std::string("operator '") + ast::op_text(e.op) + "' needs bool operands, found " + ast::type_name(b));
-          patch(j);
+          emit(out, e.op == Op::And ? Ins::JumpIfFalseKeep : Ins::JumpIfTrueKeep, static_cast<int64_t>(cb.size()) + 2);
+          emit(out, Ins::Pop);
+          append(out, cb);
           return Type::Bool;
         }
         case Op::Iff: {
-          Type a = gen(e.args[0]);
-          Type b = gen(e.args[1]);
+          Type a = gen(e.args[0], out);
+          Type b = gen(e.args[1], out);
           if (a != Type::Bool || b != Type::Bool) fail(e.range, "operator '<=>' needs bool operands");
-          emit(Ins::Iff);
+          emit(out, Ins::Iff);
           return Type::Bool;
         }
         case Op::Eq:
         case Op::Neq: {
-          std::vector<Instr> saved = code;
-          Type a = gen(e.args[0]);
-          Type b = gen(e.args[1]);
+          Code ca, cb;
+          Type a = gen(e.args[0], ca);
+          Type b = gen(e.args[1], cb);
           if (a == Type::Bool && b == Type::Bool) {
-            emit(e.op == Op::Eq ? Ins::EqI : Ins::NeqI);
+            append(out, ca);
+            append(out, cb);
+            emit(out, e.op == Op::Eq ? Ins::EqI : Ins::NeqI);
             return Type::Bool;
           }
           if (a == Type::Bool || b == Type::Bool)
             fail(e.range, std::string("cannot compare ") + ast::type_name(a) + " with " + ast::type_name(b));
-          code = std::move(saved);
-          return numeric_binary(e);
+          return numeric_binary(e, out);
         }
         default:
-          return numeric_binary(e);
+          return numeric_binary(e, out);
       }
     }
     case ExprKind::Ite: {
-      Type c = gen(e.args[0]);
+      Type c = gen(e.args[0], out);
       if (c != Type::Bool) fail(e.args[0]->range, std::string("the condition of '? :' must be bool, found ") + ast::type_name(c));
-      std::vector<Instr> saved = code;
-      Type a = gen(e.args[1]);
-      Type b = gen(e.args[2]);
-      code = std::move(saved);
+      Code ct, cf;
+      Type a = gen(e.args[1], ct);
+      Type b = gen(e.args[2], cf);
       Type r;
       if (a == Type::Bool && b == Type::Bool) r = Type::Bool;
       else if (is_numeric(a) && is_numeric(b)) r = (a == Type::Double || b == Type::Double) ? Type::Double : Type::Int;
       else fail(e.range, std::string("the branches of '? :' have incompatible types ") + ast::type_name(a) + " and " + ast::type_name(b));
-      size_t jf = emit(Ins::JumpIfFalse);
-      coerce(gen(e.args[1]), r);
-      size_t jend = emit(Ins::Jump);
-      patch(jf);
-      coerce(gen(e.args[2]), r);
-      patch(jend);
+      coerce(ct, a, r);
+      coerce(cf, b, r);
+      // cond; JumpIfFalse -> else; then; Jump -> end; else
+      emit(out, Ins::JumpIfFalse, static_cast<int64_t>(ct.size()) + 2);
+      append(out, ct);
+      emit(out, Ins::Jump, static_cast<int64_t>(cf.size()) + 1);
+      append(out, cf);
       return r;
     }
     case ExprKind::Call:
-      return gen_call(e);
+      return gen_call(e, out);
     default:
       fail(e.range, "a property operator (P, R, S, E, A, filter or a temporal operator) "
                     "cannot be used here");
@@ -305,15 +286,16 @@ std::optional<CompiledExpr> compile(const ast::ExprPtr& e, const Scope& scope, D
                                     ast::Type expected, const char* what) {
   Compiler c(scope, diags);
   try {
-    Type t = c.gen(e);
+    Code code;
+    Type t = c.gen(e, code);
     if (expected == Type::Double && is_numeric(t)) {
-      c.coerce(t, Type::Double);
+      Compiler::coerce(code, t, Type::Double);
       t = Type::Double;
     } else if (expected != Type::Unknown && expected != t) {
       c.fail(e->range, std::string(what) + " must be " + ast::type_name(expected) + ", found " +
                            ast::type_name(t));
     }
-    return CompiledExpr(std::move(c.code), t, e->range);
+    return CompiledExpr(std::move(code), t, e->range);
   } catch (Fail&) {
     return std::nullopt;
   }

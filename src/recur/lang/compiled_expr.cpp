@@ -35,15 +35,24 @@ union Slot {
   double d;
 };
 
-// PRISM integers are Java ints: arithmetic wraps at 32 bits.
-inline int64_t wrap32(int64_t v) { return static_cast<int32_t>(static_cast<uint32_t>(v)); }
+// PRISM integers are Java ints, and PRISM evaluates + - * with Math.addExact and friends:
+// leaving the 32-bit range is an error, not a silent wrap. Operands are 32-bit, so the
+// int64 result is exact before the check.
+inline int64_t check32(int64_t v, const char* op) {
+  if (v < INT32_MIN || v > INT32_MAX) throw EvalError{std::string("integer overflow in '") + op + "'"};
+  return v;
+}
 
+// PRISM: Math.pow, then an exact conversion to int (overflow is an error).
 int64_t int_pow(int64_t base, int64_t exp) {
   if (exp < 0) throw EvalError{"negative exponent " + std::to_string(exp) + " in integer pow"};
-  int64_t r = 1;
+  if (base == 0) return exp == 0 ? 1 : 0;
+  if (base == 1) return 1;
+  if (base == -1) return exp % 2 ? -1 : 1;
+  int64_t r = 1;  // |base| >= 2: at most 31 steps before leaving the int range
   for (int64_t k = 0; k < exp; ++k) {
-    r = wrap32(r * base);
-    if (r == 0 || r == 1) break;  // stays fixed
+    r *= base;
+    if (r < INT32_MIN || r > INT32_MAX) throw EvalError{"overflow evaluating integer power"};
   }
   return r;
 }
@@ -56,11 +65,12 @@ int64_t to_int(double v, const char* fn) {
 }  // namespace
 
 Value CompiledExpr::eval(std::span<const int32_t> vars) const {
+  // The stack never holds more values than there are instructions.
   Slot stack[64];
-  std::vector<Slot> big;
+  thread_local std::vector<Slot> big;
   Slot* st = stack;
   if (code_.size() > 60) {
-    big.resize(code_.size() + 4);
+    if (big.size() < code_.size() + 4) big.resize(code_.size() + 4);
     st = big.data();
   }
   int sp = -1;
@@ -72,10 +82,10 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
       case Ins::PushD: st[++sp].d = in.d; break;
       case Ins::Load: st[++sp].i = vars[static_cast<size_t>(in.i)]; break;
       case Ins::I2D: st[sp].d = static_cast<double>(st[sp].i); break;
-      case Ins::AddI: --sp; st[sp].i = wrap32(st[sp].i + st[sp + 1].i); break;
-      case Ins::SubI: --sp; st[sp].i = wrap32(st[sp].i - st[sp + 1].i); break;
-      case Ins::MulI: --sp; st[sp].i = wrap32(st[sp].i * st[sp + 1].i); break;
-      case Ins::NegI: st[sp].i = wrap32(-st[sp].i); break;
+      case Ins::AddI: --sp; st[sp].i = check32(st[sp].i + st[sp + 1].i, "+"); break;
+      case Ins::SubI: --sp; st[sp].i = check32(st[sp].i - st[sp + 1].i, "-"); break;
+      case Ins::MulI: --sp; st[sp].i = check32(st[sp].i * st[sp + 1].i, "*"); break;
+      case Ins::NegI: st[sp].i = check32(-st[sp].i, "-"); break;
       case Ins::AddD: --sp; st[sp].d = st[sp].d + st[sp + 1].d; break;
       case Ins::SubD: --sp; st[sp].d = st[sp].d - st[sp + 1].d; break;
       case Ins::MulD: --sp; st[sp].d = st[sp].d * st[sp + 1].d; break;
@@ -95,16 +105,17 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
       case Ins::LeD: --sp; st[sp].i = st[sp].d <= st[sp + 1].d; break;
       case Ins::GtD: --sp; st[sp].i = st[sp].d > st[sp + 1].d; break;
       case Ins::GeD: --sp; st[sp].i = st[sp].d >= st[sp + 1].d; break;
+      // Jumps are relative to the jump instruction.
       case Ins::JumpIfFalseKeep:
-        if (!st[sp].i) pc = static_cast<size_t>(in.i) - 1;
+        if (!st[sp].i) pc += static_cast<size_t>(in.i) - 1;
         break;
       case Ins::JumpIfTrueKeep:
-        if (st[sp].i) pc = static_cast<size_t>(in.i) - 1;
+        if (st[sp].i) pc += static_cast<size_t>(in.i) - 1;
         break;
       case Ins::JumpIfFalse:
-        if (!st[sp--].i) pc = static_cast<size_t>(in.i) - 1;
+        if (!st[sp--].i) pc += static_cast<size_t>(in.i) - 1;
         break;
-      case Ins::Jump: pc = static_cast<size_t>(in.i) - 1; break;
+      case Ins::Jump: pc += static_cast<size_t>(in.i) - 1; break;
       case Ins::Pop: --sp; break;
       case Ins::MinI: --sp; st[sp].i = std::min(st[sp].i, st[sp + 1].i); break;
       case Ins::MaxI: --sp; st[sp].i = std::max(st[sp].i, st[sp + 1].i); break;
@@ -118,9 +129,12 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
       case Ins::Mod: {
         --sp;
         int64_t a = st[sp].i, b = st[sp + 1].i;
-        if (b == 0) throw EvalError{"division by zero in mod(" + std::to_string(a) + ", 0)"};
+        // PRISM: "Attempt to compute modulo with non-positive divisor".
+        if (b <= 0)
+          throw EvalError{"modulo with non-positive divisor in mod(" + std::to_string(a) + ", " +
+                          std::to_string(b) + ")"};
         int64_t r = a % b;
-        if (r < 0) r += (b < 0 ? -b : b);
+        if (r < 0) r += b;
         st[sp].i = r;
         break;
       }

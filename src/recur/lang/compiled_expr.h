@@ -30,7 +30,7 @@ enum class Ins : uint8_t {
   AddI, SubI, MulI, NegI, AddD, SubD, MulD, DivD, NegD,
   Not, Iff,
   EqI, NeqI, LtI, LeI, GtI, GeI, EqD, NeqD, LtD, LeD, GtD, GeD,
-  JumpIfFalseKeep, JumpIfTrueKeep, JumpIfFalse, Jump, Pop,  // control flow; operand: target
+  JumpIfFalseKeep, JumpIfTrueKeep, JumpIfFalse, Jump, Pop,  // control flow; operand: relative offset
   MinI, MaxI, MinD, MaxD,  // binary
   Floor, Ceil, Round,      // double -> int
   PowI, PowD, Mod, Log,

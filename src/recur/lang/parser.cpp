@@ -102,6 +102,42 @@ class Parser {
     }
   }
 
+  // Deeply nested input (((((... or a chain of 10^5 '+') would overflow the stack of every
+  // recursive pass after the parser (and of the AST's destructor), so both the parser's own
+  // recursion and the depth of the tree it builds are limited.
+  // A parenthesis level passes about 7 guarded calls (expr, temporal_unary, ite, implies,
+  // not_expr, unary_minus, negation), so 4000 guarded calls allow some 570 open parentheses.
+  static constexpr uint32_t kMaxDepth = 1000;
+  static constexpr uint32_t kMaxNesting = 4000;
+  struct Nest {
+    Parser& p;
+    explicit Nest(Parser& parser) : p(parser) {
+      if (++p.nesting_ > kMaxNesting) {
+        --p.nesting_;
+        p.fail(p.peek(), "expression nested too deeply");
+      }
+    }
+    ~Nest() { --p.nesting_; }
+  };
+  // Sets the depth of a new composite node from its children and enforces the limit.
+  ExprPtr node(ExprPtr e) {
+    uint32_t d = 0;
+    for (const auto& a : e->args) if (a) d = std::max(d, a->depth);
+    for (const auto* c : {&e->time.lower, &e->time.upper, &e->bound, &e->reward_index})
+      if (*c) d = std::max(d, (*c)->depth);
+    e->depth = d + 1;
+    if (e->depth > kMaxDepth) {
+      diags_.error(e->range, "expression nested more than " + std::to_string(kMaxDepth) +
+                                 " levels deep");
+      throw Recover{};
+    }
+    return e;
+  }
+  ExprPtr binary(Op op, ExprPtr a, ExprPtr b, SourceRange r) {
+    return node(ast::make_binary(op, std::move(a), std::move(b), r));
+  }
+  ExprPtr unary(Op op, ExprPtr a, SourceRange r) { return node(ast::make_unary(op, std::move(a), r)); }
+
   // "R" followed by =?, a bound, {"name"}, [ or min/max is the reward operator, not release.
   bool starts_reward_operator(size_t k) const {
     Tok t = peek(k).kind;
@@ -128,7 +164,10 @@ class Parser {
   ast::RewardStruct reward_struct();
 
   // Expressions, lowest precedence first.
-  ExprPtr expr() { return temporal_binary(); }
+  ExprPtr expr() {
+    Nest n(*this);
+    return temporal_binary();
+  }
   ExprPtr temporal_binary();
   ExprPtr temporal_unary();
   ExprPtr ite();
@@ -142,6 +181,7 @@ class Parser {
   ExprPtr additive();
   ExprPtr multiplicative();
   ExprPtr unary_minus();
+  ExprPtr negation();
   ExprPtr primary();
   ExprPtr prob_like(const Token& head);
   ExprPtr time_bound_value();
@@ -151,6 +191,7 @@ class Parser {
   Diagnostics& diags_;
   std::vector<Token> toks_;
   size_t pos_ = 0;
+  uint32_t nesting_ = 0;
 };
 
 ast::Type Parser::type_keyword() {
@@ -437,12 +478,13 @@ ExprPtr Parser::temporal_binary() {
     time_bound(e->time, true);
     e->args = {lhs, temporal_unary()};
     e->range = from(b);
-    lhs = e;
+    lhs = node(e);
   }
   return lhs;
 }
 
 ExprPtr Parser::temporal_unary() {
+  Nest n(*this);
   uint32_t b = peek().range.begin;
   if ((at_word("X") || at_word("F") || at_word("G")) &&
       !(peek(1).kind == Tok::LParen && false)) {
@@ -454,7 +496,7 @@ ExprPtr Parser::temporal_unary() {
     time_bound(e->time, true);
     e->args = {temporal_unary()};
     e->range = from(b);
-    return e;
+    return node(e);
   }
   return ite();
 }
@@ -491,6 +533,7 @@ void Parser::time_bound(ast::TimeBound& tb, bool allow_range) {
 }
 
 ExprPtr Parser::ite() {
+  Nest n(*this);
   uint32_t b = peek().range.begin;
   ExprPtr c = implies();
   if (accept(Tok::Question)) {
@@ -501,42 +544,44 @@ ExprPtr Parser::ite() {
     e->kind = ExprKind::Ite;
     e->args = {c, t, f};
     e->range = from(b);
-    return e;
+    return node(e);
   }
   return c;
 }
 
 ExprPtr Parser::implies() {
+  Nest n(*this);
   uint32_t b = peek().range.begin;
   ExprPtr lhs = iff();
-  if (accept(Tok::Implies)) return ast::make_binary(Op::Implies, lhs, implies(), from(b));
+  if (accept(Tok::Implies)) return binary(Op::Implies, lhs, implies(), from(b));
   return lhs;
 }
 
 ExprPtr Parser::iff() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = or_expr();
-  while (accept(Tok::Iff)) lhs = ast::make_binary(Op::Iff, lhs, or_expr(), from(b));
+  while (accept(Tok::Iff)) lhs = binary(Op::Iff, lhs, or_expr(), from(b));
   return lhs;
 }
 
 ExprPtr Parser::or_expr() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = and_expr();
-  while (accept(Tok::Or)) lhs = ast::make_binary(Op::Or, lhs, and_expr(), from(b));
+  while (accept(Tok::Or)) lhs = binary(Op::Or, lhs, and_expr(), from(b));
   return lhs;
 }
 
 ExprPtr Parser::and_expr() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = not_expr();
-  while (accept(Tok::And)) lhs = ast::make_binary(Op::And, lhs, not_expr(), from(b));
+  while (accept(Tok::And)) lhs = binary(Op::And, lhs, not_expr(), from(b));
   return lhs;
 }
 
 ExprPtr Parser::not_expr() {
+  Nest n(*this);
   uint32_t b = peek().range.begin;
-  if (accept(Tok::Not)) return ast::make_unary(Op::Not, not_expr(), from(b));
+  if (accept(Tok::Not)) return unary(Op::Not, not_expr(), from(b));
   return equality();
 }
 
@@ -545,7 +590,7 @@ ExprPtr Parser::equality() {
   ExprPtr lhs = relational();
   while (at(Tok::Eq) || at(Tok::Neq)) {
     Op op = advance().kind == Tok::Eq ? Op::Eq : Op::Neq;
-    lhs = ast::make_binary(op, lhs, relational(), from(b));
+    lhs = binary(op, lhs, relational(), from(b));
   }
   return lhs;
 }
@@ -556,7 +601,7 @@ ExprPtr Parser::relational() {
   while (at(Tok::Lt) || at(Tok::Le) || at(Tok::Gt) || at(Tok::Ge)) {
     Tok k = advance().kind;
     Op op = k == Tok::Lt ? Op::Lt : k == Tok::Le ? Op::Le : k == Tok::Gt ? Op::Gt : Op::Ge;
-    lhs = ast::make_binary(op, lhs, additive(), from(b));
+    lhs = binary(op, lhs, additive(), from(b));
   }
   return lhs;
 }
@@ -570,7 +615,7 @@ ExprPtr Parser::additive() {
     if (peek(1).kind == Tok::LParen && peek(2).kind == Tok::Ident && peek(3).kind == Tok::Prime)
       break;
     Op op = advance().kind == Tok::Plus ? Op::Add : Op::Sub;
-    lhs = ast::make_binary(op, lhs, multiplicative(), from(b));
+    lhs = binary(op, lhs, multiplicative(), from(b));
   }
   return lhs;
 }
@@ -580,25 +625,33 @@ ExprPtr Parser::multiplicative() {
   ExprPtr lhs = unary_minus();
   while (at(Tok::Star) || at(Tok::Slash)) {
     Op op = advance().kind == Tok::Star ? Op::Mul : Op::Div;
-    lhs = ast::make_binary(op, lhs, unary_minus(), from(b));
+    lhs = binary(op, lhs, unary_minus(), from(b));
   }
   return lhs;
 }
 
+// The power level: a^b is pow(a, b), right-associative. As in PRISM's grammar
+// (ExpressionPower over ExpressionUnaryMinus), a leading minus binds tighter: -2^2 is 4.
 ExprPtr Parser::unary_minus() {
+  Nest n(*this);
   uint32_t b = peek().range.begin;
-  if (accept(Tok::Minus)) return ast::make_unary(Op::Neg, unary_minus(), from(b));
-  ExprPtr base = primary();
+  ExprPtr base = negation();
   if (accept(Tok::Caret)) {
-    // a^b is pow(a, b); right-associative, and binds tighter than a leading minus.
     auto e = std::make_shared<ast::Expr>();
     e->kind = ExprKind::Call;
     e->name = "pow";
     e->args = {base, unary_minus()};
     e->range = from(b);
-    return e;
+    return node(e);
   }
   return base;
+}
+
+ExprPtr Parser::negation() {
+  Nest n(*this);
+  uint32_t b = peek().range.begin;
+  if (accept(Tok::Minus)) return unary(Op::Neg, negation(), from(b));
+  return primary();
 }
 
 ExprPtr Parser::prob_like(const Token& head) {
@@ -655,6 +708,7 @@ ExprPtr Parser::prob_like(const Token& head) {
       inner->time.upper = time_bound_value();
     }
     inner->range = from(pb);
+    inner = node(inner);
   } else {
     inner = expr();
   }
@@ -681,13 +735,13 @@ ExprPtr Parser::prob_like(const Token& head) {
     auto f = std::make_shared<ast::Expr>();
     f->kind = ExprKind::Filter;
     f->name = fop;
-    f->args = {e, states};
+    f->args = {node(e), states};
     f->range = from(b);
-    return f;
+    return node(f);
   }
   expect(Tok::RBrack, ("to close '" + w + "[ ... ]'").c_str());
   e->range = from(b);
-  return e;
+  return node(e);
 }
 
 ExprPtr Parser::primary() {
@@ -769,7 +823,7 @@ ExprPtr Parser::primary() {
         if (accept(Tok::Comma)) e->args.push_back(expr());
         expect(Tok::RParen, "to close 'filter('");
         e->range = from(b);
-        return e;
+        return node(e);
       }
       if (w == "min" || w == "max" || w == "floor" || w == "ceil" || w == "round" ||
           w == "pow" || w == "mod" || w == "log" || w == "func" ||
@@ -789,7 +843,7 @@ ExprPtr Parser::primary() {
         } while (accept(Tok::Comma));
         expect(Tok::RParen, ("to close '" + w + "('").c_str());
         e->range = from(b);
-        return e;
+        return node(e);
       }
       if (reserved().count(w))
         fail(t, "unexpected keyword '" + w + "' in an expression");
@@ -836,13 +890,15 @@ ast::PropertiesFile Parser::properties() {
       }
       uint32_t b = peek().range.begin;
       ast::Property p;
+      uint32_t text_begin = b;
       if (at(Tok::String) && peek(1).kind == Tok::Colon) {
         p.name = advance().text;
         advance();
+        text_begin = peek().range.begin;  // the text is the formula alone, without "name":
       }
       p.expr = expr();
       p.range = from(b);
-      p.text = file_.text.substr(p.range.begin, p.range.end - p.range.begin);
+      p.text = file_.text.substr(text_begin, p.range.end - std::min(text_begin, p.range.end));
       if (!at(Tok::End) && !accept(Tok::Semi)) {
         // Properties may be separated by newlines alone; the next one must start on a new line.
         uint32_t prev_end = toks_[pos_ - 1].range.end;
