@@ -1,3 +1,7 @@
 # Benchmarks: plain executables printing tables (never run by ctest).
 add_executable(recur_exact_bench exact_bench.cpp)
 target_link_libraries(recur_exact_bench PRIVATE recur_scenario_exact)
+
+add_executable(recur_engine_bench engine_bench.cpp)
+target_link_libraries(recur_engine_bench PRIVATE recur_logic benchmark::benchmark)
+target_compile_definitions(recur_engine_bench PRIVATE RECUR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
