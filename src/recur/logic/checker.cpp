@@ -16,6 +16,7 @@
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
 #include "recur/lang/compile.h"
+#include "recur/logic/ltl/ltl_check.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/pomdp/fixed_grid.h"
 #include "recur/solve/reach.h"
@@ -358,8 +359,13 @@ Values Checker::eval_prob(const Expr& e) {
   }
   if (auto rec = eval_recurrence(e, dir, pp)) return *rec;
   for (const auto& a : path.args)
-    if (has_bare_temporal(a))
-      throw Error::unsupported("LTL path formulas (nested temporal operators) inside P");
+    if (has_bare_temporal(a)) {  // general LTL: automaton product (recur/logic/ltl)
+      auto ltl_run = [&](const solve::SolveOptions& o) {
+        return ltl::ltl_probability(m_, pp, [this](const ExprPtr& x) { return eval_set(x); }, dir, o,
+                                    [this](const ExprPtr& x) { return const_int(x, "a time bound"); });
+      };
+      return threshold(e, ltl_run, opts_.solve, false);
+    }
   switch (path.kind) {
     case ExprKind::Next:
       if (path.time.present()) throw Error::unsupported("time-bounded X");
@@ -582,7 +588,13 @@ Values Checker::eval_reward(const Expr& e) {
     case ExprKind::Finally: {
       if (path.time.present()) throw Error::unsupported("time-bounded F inside R");
       const ExprPtr& t = path.args[0];
-      if (has_bare_temporal(t)) throw Error::unsupported("co-safe LTL reward formulas");
+      if (has_bare_temporal(t)) {  // co-safe LTL: DFA product (recur/logic/ltl)
+        run = [&](const solve::SolveOptions& o) {
+          return ltl::cosafe_reward(m_, rew, e.args[0], [this](const ExprPtr& x) { return eval_set(x); }, dir, o,
+                                    [this](const ExprPtr& x) { return const_int(x, "a time bound"); });
+        };
+        break;
+      }
       Bitset target = eval_set(t);
       run = [&, target](const solve::SolveOptions& o) { return solve::reach_reward(m_, rew, target, dir, o); };
       break;
@@ -613,8 +625,12 @@ Values Checker::eval_reward(const Expr& e) {
       run = [&, sr](const solve::SolveOptions& o) { return solve::steady_state(m_, sr, o); };
       break;
     }
-    default:
-      throw Error::unsupported("co-safe LTL reward formulas (R[ path ] other than F, C, I, S)");
+    default:  // co-safe LTL: DFA product (recur/logic/ltl)
+      run = [&](const solve::SolveOptions& o) {
+        return ltl::cosafe_reward(m_, rew, e.args[0], [this](const ExprPtr& x) { return eval_set(x); }, dir, o,
+                                  [this](const ExprPtr& x) { return const_int(x, "a time bound"); });
+      };
+      break;
   }
   (void)sol;
   return threshold(e, run, so, top);
@@ -636,8 +652,11 @@ Values Checker::eval_ctl(const Expr& e) {
   if (!has_bare_temporal(pe)) return bool_values(eval_set(pe));  // E[phi] = A[phi] = phi
   if (path.time.present()) throw Error::unsupported("time-bounded CTL operators");
   for (const auto& a : path.args)
-    if (has_bare_temporal(a))
-      throw Error::unsupported("CTL* path formulas (nested temporal operators) inside E/A");
+    if (has_bare_temporal(a)) {  // CTL*: Büchi product (recur/logic/ltl)
+      auto atom = [this](const ExprPtr& x) { return eval_set(x); };
+      auto bound = [this](const ExprPtr& x) { return const_int(x, "a time bound"); };
+      return bool_values(exists ? ltl::ctl_star_exists(m_, pe, atom, bound) : ltl::ctl_star_forall(m_, pe, atom, bound));
+    }
   Bitset all(n_, true);
   switch (path.kind) {
     case ExprKind::Next: {
