@@ -248,6 +248,10 @@ class Converter {
 
   // The inclusive step window [lo, hi] of a bounded operator (hi = kInf: unbounded).
   std::pair<int64_t, int64_t> window(const Expr& e) {
+    // PRISM accepts time bounds only in simple path formulas (LTLModelChecker.
+    // isSupportedLTLFormula), so a bounded operator inside LTL has no reference answer.
+    if (e.time.present())
+      throw Error::unsupported("time-bounded operators inside LTL formulas (not supported by PRISM either)");
     int64_t lo = 0, hi = kInf;
     if (e.time.lower) lo = value(e.time.lower) + (e.time.lower_strict ? 1 : 0);
     if (e.time.upper) hi = value(e.time.upper) - (e.time.upper_strict ? 1 : 0);

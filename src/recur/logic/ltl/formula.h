@@ -73,8 +73,9 @@ using AtomFn = std::function<Bitset(const lang::ast::ExprPtr&)>;
 
 /// Converts a PRISM path formula. Maximal state subformulas become atoms, merged as PRISM
 /// does: an empty set is false, a full set true, equal sets share an atom and a complement
-/// set is its negation. Time-bounded F, G and U are unrolled into X (at most
-/// kMaxUnroll steps). Error{Unsupported} for other operators or bounds.
+/// set is its negation. Error{Unsupported} for time bounds (PRISM rejects them in LTL; the
+/// unrolling into X is kept for when it is wanted, limited to kMaxUnroll steps) and for
+/// operators other than X, U, F, G, W, R, !, &, |, =>, <=>.
 Formula convert(const lang::ast::ExprPtr& path, const AtomFn& atom, const BoundFn& bound);
 
 /// Largest step bound unrolled into nested X.

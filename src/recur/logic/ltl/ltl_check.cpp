@@ -264,8 +264,8 @@ Solution cosafe_reward(const model::Model& m, const model::RewardStructure& rew,
                        const lang::ast::ExprPtr& path, const AtomFn& atom, Direction dir,
                        const solve::SolveOptions& opts, const BoundFn& bound) {
   if (!syntactically_cosafe(path))
-    throw Error::unsupported("reward of a path formula that is not co-safe LTL (as in PRISM, R[ ] "
-                             "needs a syntactically co-safe LTL formula)");
+    throw Error::input("error: R[ path ] needs a syntactically co-safe LTL formula (as in PRISM); "
+                       "this one is not co-safe");
   Formula f = convert(path, atom, bound);
   uint32_t root = f.root;
   if (has_next(f.store, root)) {
