@@ -227,6 +227,44 @@ TEST(LtlRandom, LassoSemantics) {
   }
 }
 
+// Random MDPs: Pmin <= P(induced DTMC) <= Pmax for random memoryless strategies, and on
+// DTMCs P(psi) + P(!psi) = 1 (the two use different automata).
+TEST(LtlRandom, MdpBoundsAndComplement) {
+  std::mt19937 g(777);
+  solve::SolveOptions o;
+  o.epsilon = 1e-10;
+  for (int round = 0; round < 150; ++round) {
+    ExprPtr f = random_formula(g, 3);
+    uint32_t n = 3 + g() % 4;
+    Labels l{{"a", Bitset(n)}, {"b", Bitset(n)}};
+    std::vector<std::vector<Row>> rows(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      if (g() % 2) l["a"].set(i);
+      if (g() % 2) l["b"].set(i);
+      uint32_t k = 1 + g() % 2;
+      for (uint32_t c = 0; c < k; ++c) {
+        uint32_t t1 = g() % n, t2 = g() % n;
+        rows[i].push_back(t1 == t2 ? Row{{t1, 1.0}} : Row{{t1, 0.5}, {t2, 0.5}});
+      }
+    }
+    auto m = mdp(rows);
+    auto hi = ltl_probability(m, f, atoms_of(l), Direction::Max, o).values;
+    auto lo = ltl_probability(m, f, atoms_of(l), Direction::Min, o).values;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<std::vector<Row>> d(n);
+      for (uint32_t i = 0; i < n; ++i) d[i] = {rows[i][g() % rows[i].size()]};
+      auto mc = mdp(d, model::ModelType::Dtmc);
+      auto v = ltl_probability(mc, f, atoms_of(l), Direction::Max, o).values;
+      auto w = ltl_probability(mc, not_(f), atoms_of(l), Direction::Max, o).values;
+      for (uint32_t i = 0; i < n; ++i) {
+        ASSERT_LE(lo[i], v[i] + 1e-6) << round;
+        ASSERT_LE(v[i], hi[i] + 1e-6) << round;
+        ASSERT_NEAR(v[i] + w[i], 1.0, 1e-6) << round;
+      }
+    }
+  }
+}
+
 // Safra directly: every lasso word is accepted by the DRA iff the formula holds.
 TEST(LtlAutomaton, DraOfRecurrence) {
   Formula f;
