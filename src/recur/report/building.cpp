@@ -1,0 +1,80 @@
+// The strategy on the building (the paper's Figure 4a/4b) through Graphviz neato.
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "recur/base/atomic_file.h"
+#include "recur/report/pictures.h"
+#include "recur/report/tools.h"
+
+namespace recur::report {
+
+Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& schedule,
+                        const std::string& dir) {
+  auto in = [&](const std::string& name) { return (std::filesystem::path(dir) / name).string(); };
+  Picture pic{"building", "", in("building.svg"), in("building.png"), in("building.csv"),
+              in("building.dot")};
+  pic.title = "The strategy on the building (" + s.name +
+              "): doors grey, each robot's moves in its colour, labelled with the steps t";
+  // Moves per robot and (from, to), with the steps at which they are taken.
+  std::map<std::tuple<size_t, scenario::PlaceId, scenario::PlaceId>, std::vector<uint32_t>> moves;
+  for (uint32_t t = 0; t + 1 < schedule.place.size(); ++t)
+    for (size_t b = 0; b < s.robots.size(); ++b) {
+      const scenario::PlaceId from = schedule.place[t][b], to = schedule.place[t + 1][b];
+      if (from != to) moves[{b, from, to}].push_back(t);
+    }
+  std::string csv = "kind,robot,from,to,steps\n";
+  for (const auto& d : s.doors)
+    csv += "door,," + s.places[d.a].name + "," + s.places[d.b].name + ",\n";
+  for (const auto& [key, steps] : moves) {
+    std::string list;
+    for (uint32_t t : steps) list += (list.empty() ? "" : " ") + std::to_string(t);
+    csv += "move," + s.robots[std::get<0>(key)].name + "," + s.places[std::get<1>(key)].name +
+           "," + s.places[std::get<2>(key)].name + "," + list + "\n";
+  }
+  write_file_atomic(pic.csv, csv);
+
+  std::ostringstream d;
+  d << "digraph building {\n"
+    << "  graph [layout=neato, overlap=false, splines=true, sep=\"+18\", esep=\"+6\", "
+       "fontname=\"DejaVu Sans\", label=" << dot_quote(s.name) << ", labelloc=t, pad=0.3];\n"
+    << "  node [fontname=\"DejaVu Sans\", style=filled, penwidth=1.2];\n"
+    << "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n";
+  for (const auto& p : s.places) {
+    if (p.kind == scenario::PlaceKind::Charger)
+      d << "  " << dot_quote(p.name) << " [shape=box, fillcolor=\"" << charger_colour(p.index)
+        << "\", label=" << dot_quote(p.name + "\ncharger") << "];\n";
+    else
+      d << "  " << dot_quote(p.name) << " [shape=ellipse, fillcolor=\"" << room_colour(p.index)
+        << "\"];\n";
+  }
+  for (const auto& door : s.doors)
+    d << "  " << dot_quote(s.places[door.a].name) << " -> " << dot_quote(s.places[door.b].name)
+      << " [dir=none, color=\"#b0b0b0\", penwidth=5, len=1.6];\n";
+  for (const auto& [key, steps] : moves) {
+    std::string list;
+    for (uint32_t t : steps) list += (list.empty() ? "" : ",") + std::to_string(t);
+    const std::string colour = robot_colour(std::get<0>(key));
+    const std::string who = s.robots.size() > 1 ? s.robots[std::get<0>(key)].name + ": " : "";
+    d << "  " << dot_quote(s.places[std::get<1>(key)].name) << " -> "
+      << dot_quote(s.places[std::get<2>(key)].name) << " [color=\"" << colour
+      << "\", fontcolor=\"" << colour << "\", penwidth=1.6, arrowsize=0.8, label="
+      << dot_quote(who + list) << "];\n";
+  }
+  // A legend: one entry per robot.
+  if (!s.robots.empty()) {
+    d << "  legend [shape=plaintext, style=\"\", pos=\"0,0\", label=<<table border=\"0\" "
+         "cellspacing=\"2\">";
+    for (size_t b = 0; b < s.robots.size(); ++b)
+      d << "<tr><td><font color=\"" << robot_colour(b) << "\">&#9632; "
+        << html_escape(s.robots[b].name) << "</font></td></tr>";
+    d << "</table>>];\n";
+  }
+  d << "}\n";
+  write_file_atomic(pic.source, d.str());
+  run_tool({"dot", "-Kneato", "-Tsvg", pic.source, "-o", pic.svg}, "graphviz");
+  run_tool({"dot", "-Kneato", "-Tpng", "-Gdpi=110", pic.source, "-o", pic.png}, "graphviz");
+  return pic;
+}
+
+}  // namespace recur::report

@@ -1,0 +1,266 @@
+// The two gnuplot pictures: the study's figure and the schedule chart. Each script holds its
+// data as datablocks, so it can be rerun by hand (gnuplot study.gp); it draws the picture
+// twice, once per terminal (svg, pngcairo).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "recur/base/atomic_file.h"
+#include "recur/report/pictures.h"
+#include "recur/report/tools.h"
+
+namespace recur::report {
+
+namespace {
+
+std::string path_in(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / name).string();
+}
+
+// The script: datablocks, then the body once per terminal.
+std::string two_terminals(const std::string& data, const std::string& body, int w, int h,
+                          const std::string& svg, const std::string& png) {
+  std::ostringstream o;
+  o << "# written by recur report; rerun with: gnuplot " << "<this file>\n" << data;
+  o << "set terminal svg size " << w << "," << h
+    << " dynamic noenhanced font 'DejaVu Sans,11' background rgb 'white'\n";
+  o << "set output " << gnuplot_quote(svg) << "\n" << body << "unset multiplot\n";
+  o << "set terminal pngcairo size " << w << "," << h
+    << " noenhanced font 'DejaVu Sans,10' background rgb 'white'\n";
+  o << "set output " << gnuplot_quote(png) << "\n" << body << "unset multiplot\nset output\n";
+  return o.str();
+}
+
+void run_gnuplot(const std::string& script_path) { run_tool({"gnuplot", script_path}, "gnuplot-nox"); }
+
+std::string rgb_int(const std::string& hex) {
+  return std::to_string(std::stoul(hex.substr(1), nullptr, 16));
+}
+
+// gnuplot wants "quoted" strings in datablocks; names are plain here but may hold spaces.
+std::string data_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' ? '\'' : c);
+  return out + "\"";
+}
+
+const char* kClassColour[] = {"#d62728", "#1f77b4", "#2ca02c", "#7f7f7f"};
+const char* kClassName[] = {"incorrect", "correct", "recurrent", "stopped (limit or error)"};
+
+int class_index(const std::string& cls) {
+  if (cls == "incorrect") return 0;
+  if (cls == "correct") return 1;
+  if (cls == "recurrent") return 2;
+  return 3;
+}
+
+}  // namespace
+
+Picture study_figure(const SweepSummary& s, const std::string& dir) {
+  Picture pic{"study", "", path_in(dir, "study.svg"), path_in(dir, "study.png"),
+              path_in(dir, "study.csv"), path_in(dir, "study.gp")};
+  pic.title = "Class of the synthesised strategy per setting (" + s.scenario + ")";
+  // The data beside the picture.
+  std::string csv = "grid,a_bit,pr,cumulative_pr,class,energy,best,border\n";
+  for (const auto& r : s.results)
+    csv += std::to_string(r.grid) + "," + number_text(r.a_bit) + "," + number_text(r.pr) + "," +
+           number_text(r.cumulative_pr) + "," + r.cls + "," +
+           (r.energy ? std::to_string(*r.energy) : "") + "," + (r.best ? "1" : "0") + "," +
+           (r.border ? "1" : "0") + "\n";
+  write_file_atomic(pic.csv, csv);
+
+  double amin = 1, amax = 10, cmin = 0, cmax = 1;
+  if (!s.spec.a_bits.empty()) {
+    amin = *std::min_element(s.spec.a_bits.begin(), s.spec.a_bits.end());
+    amax = *std::max_element(s.spec.a_bits.begin(), s.spec.a_bits.end());
+  }
+  if (!s.spec.prs.empty()) {
+    cmin = *std::min_element(s.spec.prs.begin(), s.spec.prs.end()) * static_cast<double>(s.rooms);
+    cmax = *std::max_element(s.spec.prs.begin(), s.spec.prs.end()) * static_cast<double>(s.rooms);
+  }
+  amin = std::max(amin, 1e-9);
+  const double cpad = cmax > cmin ? (cmax - cmin) * 0.08 : 0.05;
+  std::ostringstream data, body;
+  data << "$DUMMY << EOD\n" << amax * 1e6 << " " << cmax * 1e6 << "\nEOD\n";
+  const size_t n = s.grids.size();
+  const size_t cols = n > 1 ? 2 : 1, rows = (n + cols - 1) / cols;
+  body << "set multiplot layout " << rows << "," << cols << " title "
+       << gnuplot_quote(pic.title) << "\n";
+  body << "set logscale x\nset xrange [" << amin / 1.8 << ":" << amax * 1.8 << "]\n";
+  body << "set yrange [" << cmin - cpad << ":" << cmax + cpad << "]\n";
+  body << "set xlabel 'a_bit (log scale)'\nset ylabel 'cumulative contamination probability'\n";
+  body << "set grid\nset key below horizontal font ',9'\nset format y '%g'\n";
+  for (size_t gi = 0; gi < n; ++gi) {
+    const GridSummary& g = s.grids[gi];
+    std::ostringstream blocks[4], border, best;
+    for (const auto& r : s.results) {
+      if (r.grid != g.grid) continue;
+      blocks[class_index(r.cls)] << number_text(r.a_bit) << " " << number_text(r.cumulative_pr)
+                                 << "\n";
+      if (r.border) border << number_text(r.a_bit) << " " << number_text(r.cumulative_pr) << "\n";
+    }
+    std::string title = "g = " + std::to_string(g.grid);
+    body << "unset label\n";
+    if (g.best) {
+      const PointResult& b = s.results[*g.best];
+      best << number_text(b.a_bit) << " " << number_text(b.cumulative_pr) << "\n";
+      title += ": least energy " + std::to_string(*b.energy);
+      body << "set label 1 " << gnuplot_quote(std::to_string(*b.energy)) << " at "
+           << number_text(b.a_bit) << "," << number_text(b.cumulative_pr)
+           << " offset char 1.4,0.9 front font ',10'\n";
+    } else {
+      title += ": no recurrent strategy";
+    }
+    body << "set title " << gnuplot_quote(title) << "\n";
+    body << "plot $DUMMY using 1:2 notitle with points pt 7 lc rgb 'white'";
+    for (int c = 0; c < 4; ++c) {
+      const std::string text = blocks[c].str();
+      if (text.empty()) continue;
+      const std::string name = "$G" + std::to_string(gi) + "C" + std::to_string(c);
+      data << name << " << EOD\n" << text << "EOD\n";
+      body << ", \\\n  " << name << " using 1:2 with points pt 7 ps 1.5 lc rgb '" << kClassColour[c]
+           << "' title '" << kClassName[c] << "'";
+    }
+    if (!border.str().empty()) {
+      const std::string name = "$G" + std::to_string(gi) + "BORDER";
+      data << name << " << EOD\n" << border.str() << "EOD\n";
+      body << ", \\\n  " << name
+           << " using 1:2 with points pt 6 ps 2.0 lw 1 lc rgb '#444444' title 'border'";
+    }
+    if (!best.str().empty()) {
+      const std::string name = "$G" + std::to_string(gi) + "BEST";
+      data << name << " << EOD\n" << best.str() << "EOD\n";
+      body << ", \\\n  " << name
+           << " using 1:2 with points pt 12 ps 3.2 lw 2.5 lc rgb 'black' title 'least-energy "
+              "recurrent'";
+    }
+    body << "\n";
+  }
+  const int w = cols == 1 ? 640 : 1100;
+  const int h = static_cast<int>(rows) * 430 + 40;
+  write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
+  run_gnuplot(pic.source);
+  return pic;
+}
+
+Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationResult& sim,
+                       const std::string& dir) {
+  Picture pic{"schedule", "", path_in(dir, "schedule.svg"), path_in(dir, "schedule.png"),
+              path_in(dir, "schedule.csv"), path_in(dir, "schedule.gp")};
+  pic.title = "One period from the worst state of omega (" + s.name + ", verdict " +
+              scenario::verdict_name(sim.verdict) + ", energy " + std::to_string(sim.energy) + ")";
+  const scenario::Trace& tr = sim.trace;
+  const uint32_t T = s.period();
+  const size_t steps = tr.position.size();
+  // The data beside the picture: one row per step.
+  std::string csv = "step,clock";
+  for (const auto& b : s.robots) csv += "," + b.name + "_place," + b.name + "_charge";
+  for (const auto& r : s.rooms) csv += "," + r.name + "_contamination," + r.name + "_in_use";
+  csv += "\n";
+  for (size_t t = 0; t < steps; ++t) {
+    csv += std::to_string(t) + "," +
+           scenario::clock_text(s.time.start_minute + static_cast<int64_t>(t) * s.time.step_minutes);
+    for (size_t b = 0; b < s.robots.size(); ++b)
+      csv += "," + s.places[tr.position[t][b]].name + "," + std::to_string(tr.charge[t][b]);
+    for (size_t r = 0; r < s.rooms.size(); ++r)
+      csv += "," + std::to_string(tr.contamination[t][r]) + "," +
+             (t < T && s.blocked(static_cast<uint32_t>(r), static_cast<uint32_t>(t)) ? "1" : "0");
+    csv += "\n";
+  }
+  write_file_atomic(pic.csv, csv);
+
+  const size_t k = s.robots.size(), m = s.rooms.size(), nrows = k + m;
+  std::ostringstream data, body;
+  // Cells: x y xlow xhigh ylow yhigh colour label. Robots on top, then the rooms' use rows.
+  data << "$CELLS << EOD\n";
+  for (size_t b = 0; b < k; ++b) {
+    const double y = static_cast<double>(nrows - b);
+    for (uint32_t t = 0; t < T && t < steps; ++t) {
+      const scenario::Place& p = s.places[tr.position[t][b]];
+      const std::string colour =
+          p.kind == scenario::PlaceKind::Charger ? charger_colour(p.index) : room_colour(p.index);
+      data << t + 0.5 << " " << y << " " << t << " " << t + 1 << " " << y - 0.4 << " " << y + 0.4
+           << " " << rgb_int(colour) << " " << data_string(p.name) << "\n";
+    }
+  }
+  bool any_use = false;
+  for (size_t r = 0; r < m; ++r) {
+    const double y = static_cast<double>(m - r);
+    for (uint32_t t : s.rooms[r].blocked_steps) {
+      any_use = true;
+      data << t + 0.5 << " " << y << " " << t << " " << t + 1 << " " << y - 0.3 << " " << y + 0.3
+           << " " << rgb_int("#9a9a9a") << " " << data_string("use") << "\n";
+    }
+  }
+  if (!any_use) data << "-10 -10 -11 -10 -11 -10 0 \"\"\n";
+  data << "EOD\n$TRACE << EOD\n";
+  for (size_t t = 0; t < steps; ++t) {
+    data << t;
+    for (size_t r = 0; r < m; ++r) data << " " << tr.contamination[t][r];
+    for (size_t b = 0; b < k; ++b) data << " " << tr.charge[t][b];
+    data << "\n";
+  }
+  data << "EOD\n";
+
+  const double lm = 0.11, rm = 0.83;
+  body << "set multiplot title " << gnuplot_quote(pic.title) << "\n";
+  body << "set lmargin at screen " << lm << "\nset rmargin at screen " << rm << "\n";
+  body << "set xrange [0:" << T << "]\nset xtics 0,1 font ',8'\nset grid xtics\n";
+  body << "set key outside right top font ',9'\n";
+  // Panel 1: places and room use.
+  body << "set tmargin at screen 0.92\nset bmargin at screen 0.64\n";
+  body << "set yrange [0.4:" << nrows + 0.6 << "]\nset ytics (";
+  for (size_t b = 0; b < k; ++b) body << (b ? ", " : "") << gnuplot_quote(s.robots[b].name) << " " << nrows - b;
+  for (size_t r = 0; r < m; ++r)
+    body << ", " << gnuplot_quote(s.rooms[r].name + " in use") << " " << m - r;
+  body << ")\nset title 'place of each robot at step t (until t+1); rooms in use shaded' font ',10'\n";
+  body << "unset xlabel\nset ylabel ''\n";
+  body << "plot $CELLS using 1:2:3:4:5:6:7 with boxxyerror fs solid 0.9 noborder lc rgb variable "
+          "notitle, \\\n  $CELLS using 1:2:8 with labels font ',7' notitle\n";
+  // Panel 2: contamination.
+  int64_t cmax = 1;
+  for (const auto& r : s.rooms) cmax = std::max(cmax, r.threshold);
+  body << "set tmargin at screen 0.555\nset bmargin at screen 0.35\n";
+  body << "set yrange [0:" << cmax + 1 << "]\nset ytics autofreq font ',8'\nset ylabel 'contamination'\n";
+  body << "set title 'contamination of each room, from its omega; CT threshold dashed, omega dotted' font ',10'\n";
+  body << "plot ";
+  for (size_t r = 0; r < m; ++r)
+    body << (r ? ", \\\n  " : "") << "$TRACE using 1:" << r + 2 << " with linespoints pt 7 ps 0.5 lw 2 lc rgb '"
+         << robot_colour(r) << "' title " << gnuplot_quote(s.rooms[r].name);
+  for (size_t r = 0; r < m; ++r) {
+    body << ", \\\n  " << s.rooms[r].threshold << " with lines dt 2 lw 1.5 lc rgb '" << robot_colour(r)
+         << "' title " << gnuplot_quote(s.rooms[r].name + " threshold " + std::to_string(s.rooms[r].threshold));
+    if (r < sim.omega.room_contamination.size())
+      body << ", \\\n  " << sim.omega.room_contamination[r] << " with lines dt 3 lw 1 lc rgb '"
+           << robot_colour(r) << "' title "
+           << gnuplot_quote(s.rooms[r].name + " omega " + std::to_string(sim.omega.room_contamination[r]));
+  }
+  body << "\n";
+  // Panel 3: charge.
+  int64_t qmax = 1;
+  for (const auto& b : s.robots) qmax = std::max(qmax, b.capacity);
+  body << "set tmargin at screen 0.265\nset bmargin at screen 0.07\n";
+  body << "set yrange [-0.5:" << qmax + 1 << "]\nset ylabel 'charge'\nset xlabel 'step t'\n";
+  body << "set title 'charge of each battery, from its omega; capacity dashed, omega dotted, empty (BC) red' font ',10'\n";
+  body << "plot ";
+  for (size_t b = 0; b < k; ++b)
+    body << (b ? ", \\\n  " : "") << "$TRACE using 1:" << m + b + 2 << " with linespoints pt 7 ps 0.5 lw 2 lc rgb '"
+         << robot_colour(b) << "' title " << gnuplot_quote(s.robots[b].name);
+  for (size_t b = 0; b < k; ++b) {
+    body << ", \\\n  " << s.robots[b].capacity << " with lines dt 2 lw 1.5 lc rgb '" << robot_colour(b)
+         << "' title " << gnuplot_quote(s.robots[b].name + " capacity " + std::to_string(s.robots[b].capacity));
+    if (b < sim.omega.robot_charge.size())
+      body << ", \\\n  " << sim.omega.robot_charge[b] << " with lines dt 3 lw 1 lc rgb '" << robot_colour(b)
+           << "' title " << gnuplot_quote(s.robots[b].name + " omega " + std::to_string(sim.omega.robot_charge[b]));
+  }
+  body << ", \\\n  0 with lines lw 1.5 lc rgb '#d62728' title 'empty'\n";
+  const int w = std::max(900, static_cast<int>(T) * 34 + 360);
+  const int h = 720 + static_cast<int>(nrows) * 18;
+  write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
+  run_gnuplot(pic.source);
+  return pic;
+}
+
+}  // namespace recur::report

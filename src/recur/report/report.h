@@ -1,0 +1,43 @@
+#pragma once
+// `recur report DIR`: a self-contained HTML page (every image inline as a data URI, no
+// network) and the pictures as SVG and PNG files with their CSV data, for a synth folder (one
+// schedule) or a sweep folder (the study's figure and the featured point's schedule).
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "recur/report/sweep.h"
+#include "recur/scenario/scenario.h"
+
+namespace recur::report {
+
+/// One schedule to draw: the scenario it was made for and a sentence saying which it is.
+struct StrategyView {
+  scenario::Scenario scenario;
+  scenario::Schedule schedule;
+  std::string label;
+};
+
+struct ReportInput {
+  std::string title;
+  std::optional<SweepSummary> sweep;
+  std::optional<StrategyView> strategy;
+  std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
+};
+
+struct ReportOutput {
+  std::string html_path;
+  std::vector<std::string> files;  ///< every file written, index.html last
+};
+
+/// Writes the pictures, their data, verdicts.csv and index.html into `dir` (created when
+/// missing). Throws Error{Unsupported} when gnuplot or Graphviz is missing.
+ReportOutput write_report(const ReportInput& in, const std::string& dir);
+
+/// The sweep point to feature in a sweep's report: the least-energy recurrent point (lowest
+/// grid resolution first among equals), else the least-energy correct one, else the first
+/// with a schedule; nullopt when no result has a schedule.
+std::optional<size_t> featured_point(const SweepSummary& s);
+
+}  // namespace recur::report
