@@ -22,5 +22,8 @@ int run_check(const CliOptions&);
 int run_model(const CliOptions&);
 int run_verify(const CliOptions&);
 int run_synth(const CliOptions&);
+int run_sweep(const CliOptions&);
+int run_sweep_merge(const CliOptions&);
+int run_report(const CliOptions&);
 
 }  // namespace recur::cli

@@ -45,6 +45,14 @@ struct CliOptions {
   std::string schedule_file;
   std::string method;  // synth: grid | exact ("" = default)
   bool explain = false;
+
+  // Parameter study (sweep).
+  std::string a_bit_values;          // --a-bit 1,3,6 or from:to:step
+  std::string pr_values;             // --pr: per-room probabilities
+  std::string cumulative_pr_values;  // --cumulative-pr: spread evenly over the rooms
+  std::string grid_values;           // --grid 1:4
+  uint32_t jobs = 0;                 // 0 = every core
+  std::string shard;                 // "i/n"
 };
 
 /// Bytes from "8g", "512m", "100k" or a plain number; throws Error{Usage} when malformed.
