@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/scenario_common.h"
+#include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/pipeline.h"
@@ -39,6 +40,8 @@ int run_synth(const CliOptions& o) {
     write_output(o.out_dir, "schedule.json", scenario::schedule_json(s, r.summary.schedule) + "\n");
     write_output(o.out_dir, "verdicts.json", scenario::verdicts_json(s, r.summary));
     write_output(o.out_dir, "report.md", scenario::report_markdown(s, r.summary));
+    // The scenario beside its results, for `recur report DIR`.
+    write_output(o.out_dir, "scenario.yaml", read_file(o.scenario_file));
   }
   if (o.json)
     std::cout << scenario::summary_json(s, r.summary);
