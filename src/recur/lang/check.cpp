@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <set>
 
 #include "recur/base/edit_distance.h"
@@ -61,6 +62,65 @@ void expand_module(ast::Module& m, const std::map<std::string, ast::ExprPtr>& f,
       for (auto& a : u.assignments) a.value = expand_formulas(a.value, f, d);
     }
   }
+}
+
+// The variable and values of `v = c`, `c = v`, a bool `v`, `!v`, or a disjunction of such over
+// one variable; nothing otherwise.
+std::optional<GuardConstraint> equality_constraint(const ast::ExprPtr& e, const CheckedProgram& prog) {
+  auto constant = [&](const ast::ExprPtr& x) -> std::optional<int64_t> {
+    if (x->kind == ast::ExprKind::Int) return x->int_value;
+    if (x->kind == ast::ExprKind::Bool) return x->bool_value ? 1 : 0;
+    if (x->kind == ast::ExprKind::Ident) {
+      auto it = prog.constants.find(x->name);
+      if (it != prog.constants.end() && it->second.type != Type::Double) return it->second.i;
+    }
+    return std::nullopt;
+  };
+  auto variable = [&](const ast::ExprPtr& x) -> std::optional<uint32_t> {
+    if (x->kind != ast::ExprKind::Ident) return std::nullopt;
+    auto it = prog.variable_refs.find(x->name);
+    if (it == prog.variable_refs.end()) return std::nullopt;
+    return it->second.index;
+  };
+  if (e->kind == ast::ExprKind::Ident) {
+    auto v = variable(e);
+    if (v && prog.vars[*v].type == Type::Bool) return GuardConstraint{*v, {1}};
+    return std::nullopt;
+  }
+  if (e->kind == ast::ExprKind::Unary && e->op == ast::Op::Not) {
+    auto v = variable(e->args[0]);
+    if (v && prog.vars[*v].type == Type::Bool) return GuardConstraint{*v, {0}};
+    return std::nullopt;
+  }
+  if (e->kind != ast::ExprKind::Binary) return std::nullopt;
+  if (e->op == ast::Op::Eq) {
+    auto v = variable(e->args[0]);
+    auto c = constant(e->args[1]);
+    if (!v || !c) {
+      v = variable(e->args[1]);
+      c = constant(e->args[0]);
+    }
+    if (v && c) return GuardConstraint{*v, {static_cast<int32_t>(*c)}};
+    return std::nullopt;
+  }
+  if (e->op == ast::Op::Or) {
+    auto a = equality_constraint(e->args[0], prog);
+    auto b = equality_constraint(e->args[1], prog);
+    if (!a || !b || a->var != b->var) return std::nullopt;
+    a->values.insert(a->values.end(), b->values.begin(), b->values.end());
+    return a;
+  }
+  return std::nullopt;
+}
+
+void collect_constraints(const ast::ExprPtr& e, const CheckedProgram& prog,
+                         std::vector<GuardConstraint>& out) {
+  if (e->kind == ast::ExprKind::Binary && e->op == ast::Op::And) {
+    collect_constraints(e->args[0], prog, out);
+    collect_constraints(e->args[1], prog, out);
+    return;
+  }
+  if (auto c = equality_constraint(e, prog)) out.push_back(std::move(*c));
 }
 
 }  // namespace
@@ -284,6 +344,7 @@ CheckResult<CheckedProgram> check_program(const ast::Program& input, const Sourc
       if (cc.action) prog->alphabet[m][cc.action] = true;
       auto g = compile(c.guard, scope, diags, Type::Bool, "a guard");
       if (g) cc.guard = *g;
+      collect_constraints(c.guard, *prog, cc.constraints);
       for (const auto& u : c.updates) {
         CompiledUpdate cu;
         cu.range = u.range;

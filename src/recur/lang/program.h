@@ -33,10 +33,19 @@ struct CompiledUpdate {
   SourceRange range;
 };
 
+/// A necessary condition read off a guard: the guard can only hold when variable `var` has
+/// one of `values` (from top-level conjuncts `v=c` or `(v=c1 | v=c2 ...)`). The builder uses
+/// it to index commands by that variable's value.
+struct GuardConstraint {
+  uint32_t var;
+  std::vector<int32_t> values;
+};
+
 struct CompiledCommand {
   uint32_t action = 0;  // 0: unlabelled
   uint32_t module = 0;
   CompiledExpr guard;
+  std::vector<GuardConstraint> constraints;
   std::vector<CompiledUpdate> updates;
   SourceRange range;
 };

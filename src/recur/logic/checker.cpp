@@ -531,7 +531,7 @@ std::optional<Values> Checker::eval_recurrence(const Expr& e, Direction dir, con
   // Pmin of GF a = 1 - Pmax of FG !a, and vice versa.
   bool complement = dir == Direction::Min;
   if (complement) {
-    if (kind == Kind::SafeGF) throw Error::unsupported("Pmin of G a & G F b");
+    if (kind == Kind::SafeGF) return std::nullopt;  // the general LTL path handles it
     kind = kind == Kind::GF ? Kind::FG : Kind::GF;
     sa = ~sa;
   }

@@ -60,16 +60,30 @@ class Explorer {
     }
     enc_ = StateEncoding(lo, hi);
     store_ = std::make_unique<StateStore>(enc_.words());
-    // Per action > 0, the modules that synchronise on it, each with its commands.
-    sync_.resize(p.action_names.size());
-    for (uint32_t a = 1; a < p.action_names.size(); ++a) {
-      for (uint32_t m = 0; m < p.module_names.size(); ++m) {
-        if (!p.alphabet[m][a]) continue;
-        std::vector<uint32_t> cmds;
-        for (uint32_t c : p.commands_by_action[a])
-          if (p.commands[c].module == m) cmds.push_back(c);
-        sync_[a].push_back(std::move(cmds));
+    // Per action > 0, the modules that synchronise on it.
+    const uint32_t nmod = static_cast<uint32_t>(p.module_names.size());
+    sync_modules_.resize(p.action_names.size());
+    for (uint32_t a = 1; a < p.action_names.size(); ++a)
+      for (uint32_t m = 0; m < nmod; ++m)
+        if (p.alphabet[m][a]) sync_modules_[a].push_back(m);
+    enabled_.resize(p.action_names.size() * size_t{nmod});
+    stamp_.assign(p.action_names.size(), 0);
+    build_index();
+    module_action_cmds_.resize(p.action_names.size() * size_t{nmod});
+    for (uint32_t c = 0; c < p.commands.size(); ++c)
+      module_action_cmds_[size_t{p.commands[c].action} * nmod + p.commands[c].module].push_back(c);
+    covered_.assign(nmod, false);
+    for (uint32_t m = 1; m < nmod; ++m) {
+      bool cov = true;
+      for (uint32_t c = 0; c < p.commands.size() && cov; ++c) {
+        const auto& cmd = p.commands[c];
+        if (cmd.module != m) continue;
+        if (cmd.action == 0) cov = false;
+        bool earlier = false;
+        for (uint32_t e = 0; e < m && !earlier; ++e) earlier = p.alphabet[e][cmd.action];
+        cov = cov && earlier;
       }
+      covered_[m] = cov;
     }
     trans_rewards_.resize(p.rewards.size());
   }
@@ -99,7 +113,22 @@ class Explorer {
   size_t nvars_;
   StateEncoding enc_;
   std::unique_ptr<StateStore> store_;
-  std::vector<std::vector<std::vector<uint32_t>>> sync_;
+  // Commands of one module, indexed by the value of the variable most of its guards test
+  // with `v = c` conjuncts, so a state only evaluates the guards that can hold.
+  struct ModuleIndex {
+    int var = -1;
+    int32_t low = 0;
+    std::vector<std::vector<uint32_t>> by_value;
+    std::vector<uint32_t> all;
+  };
+  void build_index();
+  std::vector<ModuleIndex> index_;
+  std::vector<std::vector<uint32_t>> sync_modules_;
+  std::vector<std::vector<uint32_t>> enabled_;  // per (action, module): enabled commands
+  std::vector<uint32_t> stamp_;                 // per action: state id + 1 when touched
+  std::vector<uint32_t> touched_, unlabelled_, follow_;
+  std::vector<bool> covered_;                          // per module: see explore_state
+  std::vector<std::vector<uint32_t>> module_action_cmds_;  // per (action, module)
   Timer timer_;
 
   // Rows as built, in state-id order (BFS explores states in id order).
@@ -112,6 +141,41 @@ class Explorer {
   std::vector<uint32_t> deadlocks_;
   std::vector<uint64_t> key_;
 };
+
+void Explorer::build_index() {
+  const uint32_t nmod = static_cast<uint32_t>(prog_.module_names.size());
+  index_.assign(nmod, {});
+  for (uint32_t c = 0; c < prog_.commands.size(); ++c) index_[prog_.commands[c].module].all.push_back(c);
+  for (uint32_t m = 0; m < nmod; ++m) {
+    ModuleIndex& ix = index_[m];
+    if (ix.all.size() < 8 || prog_.vars.empty()) continue;
+    std::vector<uint32_t> count(prog_.vars.size(), 0);
+    for (uint32_t c : ix.all)
+      for (const auto& k : prog_.commands[c].constraints) ++count[k.var];
+    uint32_t best = 0;
+    for (uint32_t v = 1; v < count.size(); ++v)
+      if (count[v] > count[best]) best = v;
+    if (count[best] < ix.all.size() / 2) continue;
+    const auto& var = prog_.vars[best];
+    if (static_cast<int64_t>(var.high) - var.low > 4096) continue;
+    ix.var = static_cast<int>(best);
+    ix.low = var.low;
+    ix.by_value.assign(static_cast<size_t>(var.high - var.low + 1), {});
+    for (uint32_t c : ix.all) {
+      // A command may have several constraints on the variable: it needs all of them.
+      std::vector<bool> allowed(ix.by_value.size(), true);
+      for (const auto& k : prog_.commands[c].constraints) {
+        if (k.var != best) continue;
+        std::vector<bool> these(ix.by_value.size(), false);
+        for (int32_t val : k.values)
+          if (val >= var.low && val <= var.high) these[static_cast<size_t>(val - var.low)] = true;
+        for (size_t i = 0; i < allowed.size(); ++i) allowed[i] = allowed[i] && these[i];
+      }
+      for (size_t i = 0; i < allowed.size(); ++i)
+        if (allowed[i]) ix.by_value[i].push_back(c);
+    }
+  }
+}
 
 double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars,
                            SourceRange r) {
@@ -210,38 +274,69 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
   };
   auto start = [&]() { return std::vector<Branch>{{std::vector<int32_t>(vars.begin(), vars.end()), 1.0}}; };
-  for (uint32_t ci : prog_.commands_by_action[0]) {
-    const auto& c = prog_.commands[ci];
-    if (!guard(c)) continue;
+  // Enabled commands, found through each module's index on one variable's value.
+  unlabelled_.clear();
+  touched_.clear();
+  const uint32_t nmod = static_cast<uint32_t>(prog_.module_names.size());
+  for (uint32_t m = 0; m < nmod; ++m) {
+    const ModuleIndex& ix = index_[m];
+    const std::vector<uint32_t>* cands =
+        ix.var < 0 ? &ix.all : &ix.by_value[static_cast<size_t>(vars[static_cast<size_t>(ix.var)] - ix.low)];
+    if (covered_[m]) {
+      // Every action of this module synchronises with an earlier one: only actions some
+      // earlier module enabled can fire, so only their commands need their guards tested.
+      follow_.clear();
+      for (uint32_t a : touched_) {
+        const auto& mine = module_action_cmds_[size_t{a} * nmod + m];
+        follow_.insert(follow_.end(), mine.begin(), mine.end());
+      }
+      if (follow_.size() < cands->size()) cands = &follow_;
+    }
+    for (uint32_t ci : *cands) {
+      const auto& c = prog_.commands[ci];
+      if (!guard(c)) continue;
+      if (c.action == 0) {
+        unlabelled_.push_back(ci);
+        continue;
+      }
+      auto& list = enabled_[size_t{c.action} * nmod + m];
+      if (stamp_[c.action] != s + 1) {
+        stamp_[c.action] = s + 1;
+        touched_.push_back(c.action);
+      }
+      list.push_back(ci);
+    }
+  }
+  for (uint32_t ci : unlabelled_) {
     Choice ch{0, start(), {}};
-    add_command_branches(c, vars, ch.dist);
+    add_command_branches(prog_.commands[ci], vars, ch.dist);
     choices.push_back(std::move(ch));
   }
-  for (uint32_t a = 1; a < sync_.size(); ++a) {
-    const auto& mods = sync_[a];
-    std::vector<std::vector<uint32_t>> enabled;
-    bool ok = !mods.empty();
-    for (const auto& cmds : mods) {
-      std::vector<uint32_t> en;
-      for (uint32_t c : cmds)
-        if (guard(prog_.commands[c])) en.push_back(c);
-      if (en.empty()) {
+  std::sort(touched_.begin(), touched_.end());
+  for (uint32_t a : touched_) {
+    std::vector<const std::vector<uint32_t>*> enabled;
+    bool ok = !sync_modules_[a].empty();
+    for (uint32_t m : sync_modules_[a]) {
+      const auto& list = enabled_[size_t{a} * nmod + m];
+      if (list.empty()) {
         ok = false;
         break;
       }
-      enabled.push_back(std::move(en));
+      enabled.push_back(&list);
     }
-    if (!ok) continue;
-    std::vector<size_t> pick(enabled.size(), 0);
-    while (true) {
-      Choice ch{a, start(), {}};
-      for (size_t m = 0; m < enabled.size(); ++m)
-        add_command_branches(prog_.commands[enabled[m][pick[m]]], vars, ch.dist);
-      choices.push_back(std::move(ch));
-      size_t m = 0;
-      while (m < pick.size() && ++pick[m] == enabled[m].size()) pick[m++] = 0;
-      if (m == pick.size()) break;
+    if (ok) {
+      std::vector<size_t> pick(enabled.size(), 0);
+      while (true) {
+        Choice ch{a, start(), {}};
+        for (size_t k = 0; k < enabled.size(); ++k)
+          add_command_branches(prog_.commands[(*enabled[k])[pick[k]]], vars, ch.dist);
+        choices.push_back(std::move(ch));
+        size_t k = 0;
+        while (k < pick.size() && ++pick[k] == enabled[k]->size()) pick[k++] = 0;
+        if (k == pick.size()) break;
+      }
     }
+    for (uint32_t m : sync_modules_[a]) enabled_[size_t{a} * nmod + m].clear();
   }
   // Transition rewards of each choice, from the source state and the choice's action.
   for (auto& ch : choices) {
@@ -467,7 +562,12 @@ BuildResult Explorer::run() {
     for (uint32_t s = 0; s < n; ++s) {
       std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
       for (size_t k = 0; k < o.size(); ++k) {
-        lang::Value val = prog_.observables[k].eval(v);
+        lang::Value val;
+        try {
+          val = prog_.observables[k].eval(v);
+        } catch (const lang::EvalError& err) {
+          located(prog_, prog_.observables[k].range(), err.message + " in state " + valuation_text(prog_, v));
+        }
         o[k] = static_cast<int32_t>(val.type == lang::ast::Type::Double ? std::lround(val.d) : val.i);
       }
       auto [it, inserted] = obs_ids.emplace(o, static_cast<uint32_t>(obs_ids.size()));
