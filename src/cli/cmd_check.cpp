@@ -90,6 +90,64 @@ std::string belief_strategy_text(const model::Model& m, const solve::pomdp::Beli
   return out;
 }
 
+// The strategy of an optimising query, in three forms: FILE (readable table), FILE.dot (the
+// strategy's unfolding as a graph) and FILE.tra (the induced DTMC in PRISM's explicit format).
+// An MDP strategy is re-checked on its induced DTMC: the value must be the reported one.
+void export_strategy(const std::string& file, const logic::LoadedModel& lm,
+                     const logic::PropertyList& list, size_t index, const logic::PropertyResult& r,
+                     const logic::EngineOptions& eo, bool quiet) {
+  if (r.belief_strategy) {
+    const auto& bs = *r.belief_strategy;
+    write_file_atomic(file, belief_strategy_text(lm.model, bs));
+    std::string dot = "digraph strategy {\n  node [shape=box];\n";
+    std::string tra = std::to_string(bs.num_states()) + " " + std::to_string(bs.succ.size()) + "\n";
+    for (uint32_t b = 0; b < bs.num_states(); ++b) {
+      dot += "  b" + std::to_string(b) + " [label=\"" + std::to_string(b) + ": obs " +
+             std::to_string(bs.observation[b]) + "\\n" + (bs.action[b] < 0 ? "-" : bs.action_name(b)) + "\"];\n";
+      auto su = bs.successors(b);
+      auto sp = bs.successor_probs(b);
+      for (size_t k = 0; k < su.size(); ++k) {
+        dot += "  b" + std::to_string(b) + " -> b" + std::to_string(su[k]) + " [label=\"" + number_text(sp[k]) + "\"];\n";
+        tra += std::to_string(b) + " " + std::to_string(su[k]) + " " + number_text(sp[k]) + "\n";
+      }
+    }
+    write_file_atomic(file + ".dot", dot + "}\n");
+    write_file_atomic(file + ".tra", tra);
+    return;
+  }
+  strategy::MemorylessStrategy st{r.strategy};
+  write_file_atomic(file, strategy::strategy_table(lm.model, st));
+  strategy::InducedModel induced = strategy::induce_mapped(lm.model, st, true);
+  write_file_atomic(file + ".tra", model::io::tra_text(induced.dtmc));
+  std::string dot = "digraph strategy {\n";
+  const auto& mx = induced.dtmc.matrix;
+  for (uint32_t s = 0; s < induced.dtmc.num_states(); ++s)
+    for (uint32_t row = mx.first_row(s); row < mx.end_row(s); ++row) {
+      auto c = mx.row_cols(row);
+      auto v = mx.row_vals(row);
+      const std::string& a = induced.dtmc.action_names[induced.dtmc.choice_action[row]];
+      for (size_t k = 0; k < c.size(); ++k)
+        dot += "  s" + std::to_string(s) + " -> s" + std::to_string(c[k]) + " [label=\"" +
+               (a.empty() ? "" : a + " ") + number_text(v[k]) + "\"];\n";
+    }
+  write_file_atomic(file + ".dot", dot + "}\n");
+  // Re-check: the same property on the induced DTMC gives the value the solver claimed.
+  logic::PropertyResult again = logic::check_property(induced.dtmc, *lm.program, list.context,
+                                                      list.properties[index].expr, eo);
+  auto num = [](const logic::PropertyResult& x) {
+    if (auto d = std::get_if<double>(&x.value)) return *d;
+    if (auto b = std::get_if<bool>(&x.value)) return *b ? 1.0 : 0.0;
+    return std::get<logic::Bounds>(x.value).lower;
+  };
+  double a = num(r), b = num(again);
+  bool same = a == b || std::fabs(a - b) <= 1e-6 * std::max(1.0, std::fabs(a));
+  if (!same)
+    std::cerr << "warning: the exported strategy gives " << b << " on its induced DTMC, not " << a << "\n";
+  else if (!quiet)
+    std::cerr << "strategy re-checked on its induced DTMC (" << induced.dtmc.num_states()
+              << " states): " << b << "\n";
+}
+
 nlohmann::json value_json(const logic::PropertyResult& r) {
   auto num = [](double x) -> nlohmann::json {
     if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
@@ -114,8 +172,10 @@ int run_check(const CliOptions& o) {
   if (!o.props_file.empty()) props_text = read_file(o.props_file);
   size_t file_props_end = 0;
   for (const auto& p : o.prop_texts) {
+    // ';' ends each --prop, so a following one that starts with '-' or '(' is not read as
+    // the continuation of the previous expression (properties files may omit semicolons).
     if (!props_text.empty() && props_text.back() != '\n') props_text += "\n";
-    props_text += p + "\n";
+    props_text += p + ";\n";
   }
   (void)file_props_end;
   SourceFile props_src{props_name, props_text};
@@ -203,12 +263,8 @@ int run_check(const CliOptions& o) {
           if (r.grid_stats) std::cout << " (grid resolution " << r.grid_resolution << ")";
           std::cout << "\nTime: " << r.seconds << " s\n";
         }
-        if (!o.export_strategy.empty() && (!r.strategy.empty() || r.belief_strategy)) {
-          std::string text = r.belief_strategy
-                                 ? belief_strategy_text(lm.model, *r.belief_strategy)
-                                 : strategy::strategy_table(lm.model, strategy::MemorylessStrategy{r.strategy});
-          write_file_atomic(o.export_strategy, text);
-        }
+        if (!o.export_strategy.empty() && (!r.strategy.empty() || r.belief_strategy))
+          export_strategy(o.export_strategy, lm, list, i, r, eo, o.json);
       }
     }
     size_t k = 0;
