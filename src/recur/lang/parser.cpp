@@ -133,10 +133,14 @@ class Parser {
     }
     return e;
   }
-  ExprPtr binary(Op op, ExprPtr a, ExprPtr b, SourceRange r) {
-    return node(ast::make_binary(op, std::move(a), std::move(b), r));
+  // The range is taken here, after the operands are parsed: as an argument next to them,
+  // from(begin) may be evaluated first and end the range at the operator.
+  ExprPtr binary(Op op, ExprPtr a, ExprPtr b, uint32_t begin) {
+    return node(ast::make_binary(op, std::move(a), std::move(b), from(begin)));
   }
-  ExprPtr unary(Op op, ExprPtr a, SourceRange r) { return node(ast::make_unary(op, std::move(a), r)); }
+  ExprPtr unary(Op op, ExprPtr a, uint32_t begin) {
+    return node(ast::make_unary(op, std::move(a), from(begin)));
+  }
 
   // "R" followed by =?, a bound, {"name"}, [ or min/max is the reward operator, not release.
   bool starts_reward_operator(size_t k) const {
@@ -376,6 +380,7 @@ ast::RewardStruct Parser::reward_struct() {
 ast::Program Parser::program() {
   ast::Program p;
   while (!at(Tok::End)) {
+    size_t start = pos_;
     try {
       const Token& t = peek();
       if (t.kind != Tok::Ident) fail(t, "expected a declaration, found " + describe(t));
@@ -459,6 +464,9 @@ ast::Program Parser::program() {
                 "found " + describe(t));
       }
     } catch (Recover&) {
+      // An error at a declaration keyword itself (a second "mdp") would otherwise resync to
+      // that same keyword forever.
+      if (pos_ == start) advance();
       resync({"module", "const", "formula", "label", "rewards", "global", "init", "dtmc", "mdp",
               "pomdp", "observables"});
     }
@@ -553,35 +561,35 @@ ExprPtr Parser::implies() {
   Nest n(*this);
   uint32_t b = peek().range.begin;
   ExprPtr lhs = iff();
-  if (accept(Tok::Implies)) return binary(Op::Implies, lhs, implies(), from(b));
+  if (accept(Tok::Implies)) return binary(Op::Implies, lhs, implies(), b);
   return lhs;
 }
 
 ExprPtr Parser::iff() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = or_expr();
-  while (accept(Tok::Iff)) lhs = binary(Op::Iff, lhs, or_expr(), from(b));
+  while (accept(Tok::Iff)) lhs = binary(Op::Iff, lhs, or_expr(), b);
   return lhs;
 }
 
 ExprPtr Parser::or_expr() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = and_expr();
-  while (accept(Tok::Or)) lhs = binary(Op::Or, lhs, and_expr(), from(b));
+  while (accept(Tok::Or)) lhs = binary(Op::Or, lhs, and_expr(), b);
   return lhs;
 }
 
 ExprPtr Parser::and_expr() {
   uint32_t b = peek().range.begin;
   ExprPtr lhs = not_expr();
-  while (accept(Tok::And)) lhs = binary(Op::And, lhs, not_expr(), from(b));
+  while (accept(Tok::And)) lhs = binary(Op::And, lhs, not_expr(), b);
   return lhs;
 }
 
 ExprPtr Parser::not_expr() {
   Nest n(*this);
   uint32_t b = peek().range.begin;
-  if (accept(Tok::Not)) return unary(Op::Not, not_expr(), from(b));
+  if (accept(Tok::Not)) return unary(Op::Not, not_expr(), b);
   return equality();
 }
 
@@ -590,7 +598,7 @@ ExprPtr Parser::equality() {
   ExprPtr lhs = relational();
   while (at(Tok::Eq) || at(Tok::Neq)) {
     Op op = advance().kind == Tok::Eq ? Op::Eq : Op::Neq;
-    lhs = binary(op, lhs, relational(), from(b));
+    lhs = binary(op, lhs, relational(), b);
   }
   return lhs;
 }
@@ -601,7 +609,7 @@ ExprPtr Parser::relational() {
   while (at(Tok::Lt) || at(Tok::Le) || at(Tok::Gt) || at(Tok::Ge)) {
     Tok k = advance().kind;
     Op op = k == Tok::Lt ? Op::Lt : k == Tok::Le ? Op::Le : k == Tok::Gt ? Op::Gt : Op::Ge;
-    lhs = binary(op, lhs, additive(), from(b));
+    lhs = binary(op, lhs, additive(), b);
   }
   return lhs;
 }
@@ -615,7 +623,7 @@ ExprPtr Parser::additive() {
     if (peek(1).kind == Tok::LParen && peek(2).kind == Tok::Ident && peek(3).kind == Tok::Prime)
       break;
     Op op = advance().kind == Tok::Plus ? Op::Add : Op::Sub;
-    lhs = binary(op, lhs, multiplicative(), from(b));
+    lhs = binary(op, lhs, multiplicative(), b);
   }
   return lhs;
 }
@@ -625,7 +633,7 @@ ExprPtr Parser::multiplicative() {
   ExprPtr lhs = unary_minus();
   while (at(Tok::Star) || at(Tok::Slash)) {
     Op op = advance().kind == Tok::Star ? Op::Mul : Op::Div;
-    lhs = binary(op, lhs, unary_minus(), from(b));
+    lhs = binary(op, lhs, unary_minus(), b);
   }
   return lhs;
 }
@@ -650,7 +658,7 @@ ExprPtr Parser::unary_minus() {
 ExprPtr Parser::negation() {
   Nest n(*this);
   uint32_t b = peek().range.begin;
-  if (accept(Tok::Minus)) return unary(Op::Neg, negation(), from(b));
+  if (accept(Tok::Minus)) return unary(Op::Neg, negation(), b);
   return primary();
 }
 
