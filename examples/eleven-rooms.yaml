@@ -1,5 +1,9 @@
 # The paper's scaling case (Section 5): three robots, eleven rooms, T = 12, capacity 6. The
 # paper gives no layout; this is the building of ../shared/case-study/scaled_3r11.prism.
+# Robot omega 6 (full batteries at the end of the period, as in scaled_3r11.prism): with
+# omega on auto the exact method must also choose every robot's start charge, which
+# multiplies its search by up to 6^3 and leaves the optimum unproven after 20 s; at
+# omega 6 it is proven optimal (energy 78) in seconds.
 format: 1
 name: eleven-rooms
 time:
@@ -37,9 +41,9 @@ building:
     - [R4, R6]
     - [R8, R7]
 robots:
-  B1: {start: C1, capacity: 6, charge: 2, discharge: 1}
-  B2: {start: C2, capacity: 6, charge: 2, discharge: 1}
-  B3: {start: C3, capacity: 6, charge: 2, discharge: 1}
+  B1: {start: C1, capacity: 6, charge: 2, discharge: 1, omega: 6}
+  B2: {start: C2, capacity: 6, charge: 2, discharge: 1, omega: 6}
+  B3: {start: C3, capacity: 6, charge: 2, discharge: 1, omega: 6}
 timetable:
   R1: ["02:00-04:00"]
   R2: ["04:00-06:00"]

@@ -1,5 +1,8 @@
 # The paper's school building with two robots and halved batteries (Section 4.1, Figure 4b
-# and c), with the parameters of ../shared/case-study/two_robots_frtrans.prism.
+# and c), with the parameters of ../shared/case-study/two_robots_frtrans.prism, including
+# its omega charge threshold 4 (chgthres, full batteries). With omega on auto the least
+# energy is the same (36), but the exact method then also chooses both start charges,
+# which makes its search a hundred times larger.
 format: 1
 name: school-two-robots
 time:
@@ -23,8 +26,8 @@ building:
     - [C2, R5]
     - [R5, R4]
 robots:
-  B1: {start: C1, capacity: 4, charge: 3, discharge: 1}
-  B2: {start: C2, capacity: 4, charge: 3, discharge: 1}
+  B1: {start: C1, capacity: 4, charge: 3, discharge: 1, omega: 4}
+  B2: {start: C2, capacity: 4, charge: 3, discharge: 1, omega: 4}
 timetable:
   R1: ["08:00-10:00"]
   R2: ["12:00-14:00"]

@@ -1,8 +1,17 @@
-// `recur synth SCENARIO [--out DIR] [--json] [--explain]`: the paper's pipeline. Generate M,
-// synthesise with the POMDP engine at grid resolution g, read the schedule off the strategy,
-// build M^sigma, check every requirement from the worst state of omega (cross-checked with the
-// simulator), classify. Exit 0 only when the schedule is correct and recurrent.
+// `recur synth SCENARIO [--method exact|grid] [--objective ...] [--min-robots] [--out DIR]
+// [--json] [--explain]`: synthesise a schedule and verify it. The exact method (default)
+// searches for the optimal recurrent schedule (docs/exact-method.md); the grid method is
+// the paper's pipeline (generate M, synthesise with the POMDP engine at grid resolution g,
+// read the schedule off the strategy). Both schedules then go through the same
+// verification: M^sigma built and model-checked from the worst state of omega,
+// cross-checked with the simulator, classified.
+//
+// Exit 0 only when the schedule is correct and recurrent; 1 when it is not, or when the
+// exact method proved that no recurrent schedule exists; 4 when a budget (--timeout,
+// --max-states) stopped the exact method before it found any schedule.
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
@@ -15,38 +24,88 @@
 
 namespace recur::cli {
 
+namespace {
+
+void write_outputs(const std::string& dir, const scenario::Scenario& s,
+                   const scenario::SynthResult& r) {
+  make_dir(dir);
+  write_output(dir, "M.prism", r.m.prism);
+  write_output(dir, "M.props", r.m.props);
+  // Files of a previous run that this one does not produce would contradict its verdict.
+  auto drop = [&](const char* name) {
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(dir) / name, ec);
+  };
+  if (r.summary.has_schedule()) {
+    write_output(dir, "strategy", r.strategy);
+    write_output(dir, "schedule.csv", scenario::write_schedule_csv(s, r.summary.schedule));
+    write_output(dir, "schedule.json", scenario::schedule_json(s, r.summary.schedule) + "\n");
+  } else {
+    for (const char* name : {"strategy", "schedule.csv", "schedule.json"}) drop(name);
+  }
+  if (!r.msigma.prism.empty()) {
+    write_output(dir, "Msigma.prism", r.msigma.prism);
+    write_output(dir, "Msigma.props", r.msigma.props);
+  } else {
+    for (const char* name : {"Msigma.prism", "Msigma.props"}) drop(name);
+  }
+  write_output(dir, "verdicts.json", scenario::verdicts_json(s, r.summary));
+  write_output(dir, "report.md", scenario::report_markdown(s, r.summary));
+}
+
+}  // namespace
+
 int run_synth(const CliOptions& o) {
   if (o.explain) {
     std::cout << scenario::defaults_text();
     return 0;
   }
+  const std::string method = o.method.empty() ? "exact" : o.method;
+  if (method != "exact" && method != "grid")
+    throw Error::usage("error: --method " + method + ": unknown method (exact or grid)");
+  const std::string objective = o.objective.empty() ? "energy" : o.objective;
+  if (objective != "energy" && objective != "max-contamination" && objective != "pareto")
+    throw Error::usage("error: --objective " + objective +
+                       ": unknown objective (energy, max-contamination or pareto)");
+  if (method == "grid" && (objective != "energy" || o.min_robots))
+    throw Error::usage(std::string("error: ") +
+                       (o.min_robots ? "--min-robots" : "--objective " + objective) +
+                       " needs --method exact (the grid method minimises the paper's "
+                       "combined reward)");
   scenario::Scenario s = load_scenario(o.scenario_file);
-  if (!o.method.empty() && o.method != "grid")
-    throw Error::unsupported("--method " + o.method + " in recur synth (available: grid)");
   logic::EngineOptions eo = engine_options(o, s);
   Progress progress(o);
   eo.progress = progress.sink();
-  scenario::SynthResult r = scenario::synthesise(s, eo);
+  scenario::SynthResult r;
+  if (method == "grid") {
+    r = scenario::synthesise(s, eo);
+    r.summary.method = "grid";
+  } else {
+    scenario::ExactSynthOptions xo;
+    xo.objective = objective;
+    xo.min_robots = o.min_robots;
+    xo.time_limit_s = o.timeout;
+    xo.max_states = o.max_states;
+    r = scenario::synthesise_exact(s, xo, eo);
+  }
+  const scenario::Scenario& used = r.subset ? *r.subset : s;
   if (!o.out_dir.empty()) {
-    make_dir(o.out_dir);
-    write_output(o.out_dir, "M.prism", r.m.prism);
-    write_output(o.out_dir, "M.props", r.m.props);
-    write_output(o.out_dir, "strategy", r.strategy);
-    if (!r.msigma.prism.empty()) {
-      write_output(o.out_dir, "Msigma.prism", r.msigma.prism);
-      write_output(o.out_dir, "Msigma.props", r.msigma.props);
-    }
-    write_output(o.out_dir, "schedule.csv", scenario::write_schedule_csv(s, r.summary.schedule));
-    write_output(o.out_dir, "schedule.json", scenario::schedule_json(s, r.summary.schedule) + "\n");
-    write_output(o.out_dir, "verdicts.json", scenario::verdicts_json(s, r.summary));
-    write_output(o.out_dir, "report.md", scenario::report_markdown(s, r.summary));
+    write_outputs(o.out_dir, used, r);
     // The scenario beside its results, for `recur report DIR`.
     write_output(o.out_dir, "scenario.yaml", read_file(o.scenario_file));
   }
   if (o.json)
-    std::cout << scenario::summary_json(s, r.summary);
+    std::cout << scenario::summary_json(used, r.summary);
   else if (!o.quiet)
-    std::cout << scenario::summary_text(s, r.summary);
+    std::cout << scenario::summary_text(used, r.summary);
+  if (!r.summary.has_schedule()) {
+    const bool unknown = r.summary.exact && r.summary.exact->status == "unknown";
+    if (!o.json)
+      std::cerr << (unknown ? "recur: a limit was reached before any schedule was found\n"
+                            : "recur: no recurrent schedule exists for this scenario at its "
+                              "omega values (the exact search was complete)\n");
+    return unknown ? exit_code(ErrorKind::Limit) : 1;
+  }
   return r.summary.simulation.verdict == scenario::Verdict::Recurrent ? 0 : 1;
 }
 

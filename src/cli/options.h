@@ -43,7 +43,9 @@ struct CliOptions {
 
   // Scenario pipeline.
   std::string schedule_file;
-  std::string method;  // synth: grid | exact ("" = default)
+  std::string method;     // synth: exact | grid ("" = default: exact)
+  std::string objective;  // synth --method exact: energy | max-contamination | pareto
+  bool min_robots = false;  // synth --method exact: least number of robots first
   bool explain = false;
 
   // Parameter study (sweep).

@@ -67,8 +67,10 @@ const std::vector<OptionRow>& rows() {
        all_of({kSolvingCommands, {"model"}}), value(&CliOptions::max_states)},
       {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g",
        kSolvingCommands, value(&CliOptions::memory_limit)},
-      {"--timeout", "stop (exit 4) after this many seconds", kSolvingCommands,
-       value(&CliOptions::timeout)},
+      {"--timeout",
+       "stop (exit 4) after this many seconds; synth --method exact: per search, the best "
+       "schedule found with a lower bound (exit 4 only when none was found)",
+       kSolvingCommands, value(&CliOptions::timeout)},
       {"--json", "print one JSON document on stdout and nothing else",
        all_of({kSolvingCommands, {"model", "report", "sweep-merge"}}), flag(&CliOptions::json)},
       {"--quiet", "no progress on stderr",
@@ -80,8 +82,18 @@ const std::vector<OptionRow>& rows() {
        value(&CliOptions::out_dir)},
       {"--schedule", "the schedule CSV (step,robot,place) to verify", {"verify"},
        value(&CliOptions::schedule_file)},
-      {"--method", "synthesis method: grid (the POMDP fixed-grid method; default)", {"synth"},
-       value(&CliOptions::method)},
+      {"--method",
+       "synthesis method: exact (default; the optimal schedule, or a proof that none exists) "
+       "or grid (the paper's POMDP fixed-grid method)",
+       {"synth"}, value(&CliOptions::method)},
+      {"--objective",
+       "exact method: energy (default), max-contamination (least worst contamination, then "
+       "least energy) or pareto (the front of both)",
+       {"synth"}, value(&CliOptions::objective)},
+      {"--min-robots",
+       "exact method: the least number of the scenario's robots with a recurrent schedule, "
+       "and its energy",
+       {"synth"}, flag(&CliOptions::min_robots)},
       {"--explain", "print every default of the scenario format and exit", {"synth"},
        flag(&CliOptions::explain)},
       {"--a-bit", "sweep: a_bit values, e.g. 1,3,6 or 1:100:10 (default: the paper's ten)",

@@ -6,6 +6,8 @@ recur_layer(NAME recur_scenario
 
 # The pipeline needs the engine; it is its own library so that the reader, the generators and
 # the simulator build and test without it.
+# The exact search (issue 6) needs only the scenario's data; the pipeline runs both methods.
+add_subdirectory(exact)
 recur_layer(NAME recur_scenario_pipeline
-  SOURCES pipeline.cpp
-  DEPS recur_scenario recur_logic)
+  SOURCES pipeline.cpp pipeline_exact.cpp
+  DEPS recur_scenario recur_scenario_exact recur_logic)

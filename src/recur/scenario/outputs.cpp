@@ -1,6 +1,7 @@
 #include "recur/scenario/outputs.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "recur/scenario/format_number.h"
 #include "recur/scenario/schedule.h"
@@ -37,14 +38,138 @@ std::string omega_json(const Scenario& s, const Omega& w) {
   return o + "}}";
 }
 
+std::string megabytes(size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", static_cast<double>(bytes) / 1048576.0);
+  return buf;
+}
+
+std::string str_list(const std::vector<std::string>& v) {
+  std::string o = "[";
+  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + json_string(v[i]);
+  return o + "]";
+}
+
+std::string exact_json(const ExactReport& x) {
+  std::string o = "{\"status\": " + json_string(x.status) + ", \"objective\": " +
+                  json_string(x.objective) + ", \"reason\": " + json_string(x.reason) +
+                  ", \"omega_settings\": " + json_string(x.omega_settings);
+  o += ", \"energy\": " + (x.energy ? num(*x.energy) : std::string("null"));
+  o += ", \"lower_bound\": " + num(x.lower_bound);
+  o += ", \"worst_contamination\": " +
+       (x.worst_contamination >= 0 ? num(x.worst_contamination) : std::string("null"));
+  o += ", \"states_expanded\": " + num(static_cast<int64_t>(x.states_expanded)) +
+       ", \"states_kept\": " + num(static_cast<int64_t>(x.states_kept)) +
+       ", \"peak_memory_mb\": " + megabytes(x.peak_memory_bytes) +
+       ", \"solves\": " + num(x.solves);
+  if (x.time_limit_s > 0) o += ", \"time_limit_s\": " + format_number(x.time_limit_s);
+  if (x.min_robots)
+    o += ", \"min_robots\": {\"count\": " +
+         (x.robot_count ? num(x.robot_count) : std::string("null")) +
+         ", \"robots\": " + str_list(x.robots_used) +
+         ", \"complete\": " + (x.min_robots_complete ? "true" : "false") + "}";
+  if (!x.pareto.empty() || x.objective != "energy") {
+    o += ", \"pareto\": {\"complete\": " + std::string(x.pareto_complete ? "true" : "false") +
+         ", \"points\": [";
+    for (size_t i = 0; i < x.pareto.size(); ++i)
+      o += (i ? ", " : "") + std::string("{\"worst_contamination\": ") +
+           num(x.pareto[i].worst_contamination) + ", \"energy\": " + num(x.pareto[i].energy) +
+           ", \"status\": " + json_string(x.pareto[i].status) +
+           ", \"verdict\": " + json_string(x.pareto[i].verdict) + "}";
+    o += "]}";
+  }
+  return o + "}";
+}
+
+// The exact method's answer in a sentence, for the terminal and report.md.
+std::string exact_sentence(const ExactReport& x) {
+  if (x.status == "optimal")
+    return "optimal: the search was complete, so no recurrent schedule uses less energy (" +
+           (x.energy ? num(*x.energy) : std::string("-")) + ")";
+  if (x.status == "infeasible")
+    return "infeasible: no recurrent schedule exists at these omega values (" +
+           x.omega_settings + "): " + x.reason +
+           "; this is a proof, the search over every schedule was complete";
+  if (x.status == "feasible")
+    return "best found within the budget (" + x.reason + "): energy " +
+           (x.energy ? num(*x.energy) : std::string("-")) + ", and no recurrent schedule uses "
+           "less than " + num(x.lower_bound) + " (lower bound)";
+  return "unknown: " + x.reason + ", before any schedule was found";
+}
+
+std::string pareto_markdown(const ExactReport& x) {
+  std::string o = "| worst contamination | energy | status | verdict |\n| --- | --- | --- | --- |\n";
+  for (const auto& p : x.pareto)
+    o += "| " + num(p.worst_contamination) + " | " + num(p.energy) + " | " + p.status + " | " +
+         p.verdict + " |\n";
+  return o;
+}
+
+std::string pareto_text(const ExactReport& x) {
+  std::string o = "Pareto front (energy against worst contamination)" +
+                  std::string(x.pareto_complete ? "" : ", incomplete (budget)") + ":\n";
+  o += "  worst contamination  energy  status    verdict\n";
+  for (const auto& p : x.pareto) {
+    std::string a = num(p.worst_contamination), b = num(p.energy), c = p.status;
+    a.resize(19, ' ');
+    b.resize(6, ' ');
+    c.resize(8, ' ');
+    o += "  " + a + "  " + b + "  " + c + "  " + p.verdict + "\n";
+  }
+  return o;
+}
+
+std::string method_markdown(const RunSummary& r) {
+  if (r.method.empty()) return "";
+  std::string o = "## Method\n\n";
+  if (!r.exact) {
+    o += "The paper's method: the POMDP M solved with the fixed-grid approximation at g = " +
+         num(r.grid) + ", the schedule read off the strategy.\n\n";
+    return o;
+  }
+  const ExactReport& x = *r.exact;
+  o += "Exact search (docs/exact-method.md), objective " + x.objective + ": **" +
+       exact_sentence(x) + "**.\n\n";
+  if (x.min_robots && x.robot_count) {
+    std::string names;
+    for (size_t i = 0; i < x.robots_used.size(); ++i) names += (i ? ", " : "") + x.robots_used[i];
+    o += "Least number of robots with a recurrent schedule: **" + num(x.robot_count) + "** (" +
+         names + ")" +
+         (x.min_robots_complete ? ", every smaller subset proven infeasible"
+                                : ", but a budget left a smaller subset undecided") +
+         ".\n\n";
+  } else if (x.min_robots) {
+    o += "No subset of the robots admits a recurrent schedule.\n\n";
+  }
+  if (!x.pareto.empty())
+    o += "Pareto front of energy against the worst contamination" +
+         std::string(x.pareto_complete ? " (complete: every point optimal, the next limit "
+                                         "proven infeasible)"
+                                       : " (incomplete: a budget cut a solve)") +
+         ":\n\n" + pareto_markdown(x) + "\n";
+  o += "- search: " + num(static_cast<int64_t>(x.states_expanded)) + " states expanded, " +
+       num(static_cast<int64_t>(x.states_kept)) + " kept, " + num(x.solves) +
+       " solve(s), peak memory " + megabytes(x.peak_memory_bytes) + " MB\n";
+  if (x.time_limit_s > 0) o += "- time limit: " + format_number(x.time_limit_s) + " s per solve\n";
+  return o + "\n";
+}
+
 }  // namespace
 
+std::string run_verdict(const RunSummary& r) {
+  if (!r.has_schedule() && r.exact) return r.exact->status;
+  return verdict_name(r.simulation.verdict);
+}
+
 std::string summary_json(const Scenario& s, const RunSummary& r) {
-  std::string o = "{\"verdict\": " + json_string(verdict_name(r.simulation.verdict));
-  o += ", \"energy\": " + num(r.simulation.energy);
+  const bool sched = r.has_schedule();
+  std::string o = "{\"verdict\": " + json_string(run_verdict(r));
+  if (!r.method.empty()) o += ", \"method\": " + json_string(r.method);
+  o += ", \"energy\": " + (sched ? num(r.simulation.energy) : std::string("null"));
   o += ", \"requirements\": " + requirements_json(r);
-  o += ", \"schedule\": " + schedule_json(s, r.schedule);
-  o += ", \"omega\": " + omega_json(s, r.simulation.omega);
+  o += ", \"schedule\": " + (sched ? schedule_json(s, r.schedule) : std::string("null"));
+  o += ", \"omega\": " + (sched ? omega_json(s, r.simulation.omega) : std::string("null"));
+  if (r.exact) o += ", \"exact\": " + exact_json(*r.exact);
   o += ", \"model\": {\"states\": " + num(static_cast<int64_t>(r.model_states)) +
        ", \"transitions\": " + num(static_cast<int64_t>(r.model_transitions)) + "}";
   o += ", \"msigma\": {\"states\": " + num(static_cast<int64_t>(r.msigma_states)) +
@@ -59,10 +184,13 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
 }
 
 std::string verdicts_json(const Scenario& s, const RunSummary& r) {
+  const bool sched = r.has_schedule();
   std::string o = "{\"scenario\": " + json_string(s.name);
-  o += ", \"verdict\": " + json_string(verdict_name(r.simulation.verdict));
-  o += ", \"energy\": " + num(r.simulation.energy);
-  o += ", \"omega\": " + omega_json(s, r.simulation.omega);
+  o += ", \"verdict\": " + json_string(run_verdict(r));
+  if (!r.method.empty()) o += ", \"method\": " + json_string(r.method);
+  o += ", \"energy\": " + (sched ? num(r.simulation.energy) : std::string("null"));
+  o += ", \"omega\": " + (sched ? omega_json(s, r.simulation.omega) : std::string("null"));
+  if (r.exact) o += ", \"exact\": " + exact_json(*r.exact);
   o += ", \"requirements\": " + requirements_json(r);
   if (r.model_checked) {
     o += ", \"model_checker\": {";
@@ -75,6 +203,12 @@ std::string verdicts_json(const Scenario& s, const RunSummary& r) {
 }
 
 std::string summary_text(const Scenario& s, const RunSummary& r) {
+  if (!r.has_schedule()) {
+    std::string o = r.exact ? "exact method: " + exact_sentence(*r.exact) + "\n" : "";
+    if (r.exact && r.exact->min_robots && !r.exact->robot_count)
+      o += "no subset of the robots admits a recurrent schedule\n";
+    return o + "verdict: " + run_verdict(r) + "\n";
+  }
   std::string o = schedule_table(s, r.schedule);
   int failing = 0;
   for (const auto& q : r.simulation.requirements) {
@@ -95,18 +229,32 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
        (r.model_checked ? "agrees with the simulator on every requirement"
                         : "not run (simulator only)") +
        "\n";
+  if (r.exact) {
+    if (r.exact->min_robots)
+      o += "least number of robots: " + num(r.exact->robot_count) +
+           (r.exact->min_robots_complete ? "" : " (a smaller subset is undecided: budget)") + "\n";
+    if (!r.exact->pareto.empty()) o += pareto_text(*r.exact);
+    o += "exact method: " + exact_sentence(*r.exact) + "\n";
+  }
   o += "verdict: " + verdict_name(r.simulation.verdict) + "\n";
   return o;
 }
 
 std::string report_markdown(const Scenario& s, const RunSummary& r) {
   std::string o = "# recur report" + (s.name.empty() ? std::string() : ": " + s.name) + "\n\n";
+  if (!r.has_schedule()) {
+    o += "Verdict: **" + run_verdict(r) + "** (no schedule).\n\n" + method_markdown(r);
+    o += "- time: synthesis " + format_number(r.synthesis_seconds) + " s\n";
+    for (const auto& n : r.notes) o += "- " + n + "\n";
+    return o;
+  }
   o += "Verdict: **" + verdict_name(r.simulation.verdict) + "**";
   o += r.simulation.verdict == Verdict::Recurrent
            ? " (safe, and the schedule can repeat every period).\n\n"
        : r.simulation.verdict == Verdict::Correct
            ? " (safe for one period, but it does not end in omega, so it cannot repeat).\n\n"
            : " (a safety requirement fails).\n\n";
+  o += method_markdown(r);
   o += "## Schedule (the paper's Figure 4c)\n\n" + schedule_markdown(s, r.schedule) + "\n";
   o += "## Requirements (the paper's Table 2), from the worst state of omega\n\n";
   o += "| id | subject | holds | first failing step | detail |\n| --- | --- | --- | --- | --- |\n";

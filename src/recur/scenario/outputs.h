@@ -12,6 +12,41 @@
 
 namespace recur::scenario {
 
+/// One point of the energy / worst-contamination Pareto front (--objective pareto).
+struct ParetoRow {
+  int64_t worst_contamination = 0;  ///< max over steps and rooms, from the worst state of ω
+  int64_t energy = 0;
+  std::string status;   ///< "optimal", or "feasible" when a budget cut the solve
+  std::string verdict;  ///< the verification's verdict on the point's schedule
+};
+
+/// What the exact method (`recur synth --method exact`) established, as plain data.
+struct ExactReport {
+  /// "optimal" (the search was complete), "infeasible" (the complete search proved that no
+  /// recurrent schedule exists at these ω values), "feasible" (a budget was hit: the best
+  /// schedule found, with a lower bound) or "unknown" (a budget was hit before any schedule).
+  std::string status;
+  std::string objective = "energy";  ///< "energy", "max-contamination" or "pareto"
+  std::string reason;                ///< what was proven or which budget was hit
+  std::string omega_settings;        ///< the ω values searched at, "B1 = 6, rooms auto"
+  int64_t lower_bound = 0;           ///< on the optimal energy (== energy when optimal)
+  std::optional<int64_t> energy;     ///< the schedule's energy, when one was found
+  int64_t worst_contamination = -1;  ///< of the schedule, -1 when none
+  uint64_t states_expanded = 0, states_kept = 0;
+  size_t peak_memory_bytes = 0;
+  double time_limit_s = 0;           ///< per solve; 0 = none
+  int solves = 1;                    ///< exact solves behind the answer
+  /// --min-robots: the least number of robots with a recurrent schedule (0 = none found),
+  /// the robots of the cheapest such subset, and whether every smaller subset was decided.
+  bool min_robots = false;
+  int robot_count = 0;
+  std::vector<std::string> robots_used;
+  bool min_robots_complete = true;
+  /// --objective pareto / max-contamination: the front, by decreasing worst contamination.
+  std::vector<ParetoRow> pareto;
+  bool pareto_complete = true;
+};
+
 /// Everything one run found out about one schedule.
 struct RunSummary {
   Schedule schedule;
@@ -24,7 +59,16 @@ struct RunSummary {
   uint32_t grid = 0;
   double synthesis_seconds = 0, verification_seconds = 0;
   std::vector<std::string> notes;  ///< sentences for the report (e.g. why M^sigma was skipped)
+  std::string method;               ///< synth: "grid" or "exact"; "" for verify
+  std::optional<ExactReport> exact; ///< synth --method exact
+  /// False when the exact method found no schedule (infeasible or unknown): then only
+  /// `exact`, `method` and the times are meaningful.
+  bool has_schedule() const { return !schedule.place.empty(); }
 };
+
+/// The run's verdict word: the simulator's ("incorrect", "correct", "recurrent"), or the
+/// exact method's status when it found no schedule ("infeasible", "unknown").
+std::string run_verdict(const RunSummary& r);
 
 /// The --json document: verdict, energy, requirements, schedule, omega, model, time_s.
 std::string summary_json(const Scenario& s, const RunSummary& r);

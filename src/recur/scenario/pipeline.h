@@ -4,6 +4,8 @@
 // it is one joint action per step), build M^sigma and check Table 2 on it from the worst state
 // of ω, and cross-check every verdict with the plain simulator. The CLI's `synth` and `verify`
 // are thin wrappers around these calls.
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "recur/logic/engine_options.h"
@@ -39,9 +41,34 @@ struct SynthResult {
   GeneratedModel msigma;
   std::string strategy;
   RunSummary summary;
+  /// The scenario the schedule and the models belong to when it is not the input one:
+  /// --min-robots keeps only the robots of the least subset.
+  std::optional<Scenario> subset;
 };
 
 /// Generates M, synthesises at `opts.grid_resolution`, extracts the schedule, verifies it.
 SynthResult synthesise(const Scenario& s, const logic::EngineOptions& opts);
+
+/// Options of the exact method (docs/exact-method.md) in `recur synth`.
+struct ExactSynthOptions {
+  /// "energy" (least energy), "max-contamination" (least worst contamination, then least
+  /// energy) or "pareto" (the front of both; the schedule shown is its least-energy point).
+  std::string objective = "energy";
+  /// First find the least number of robots with a recurrent schedule (the paper's k_min)
+  /// and keep the cheapest subset of that size; the objective then applies to it.
+  bool min_robots = false;
+  double time_limit_s = 0;  ///< per exact solve; 0 = none
+  uint64_t max_states = 0;  ///< per exact solve; 0 = none
+  int threads = 0;          ///< 0 = every core
+};
+
+/// The exact method: the optimal recurrent schedule, or a proof that none exists, or under a
+/// budget the best found with a lower bound; the schedule goes through exactly the
+/// verification of the grid method's (verify_schedule: M^sigma model-checked, simulator).
+/// `summary.exact` says what was established; without a schedule `summary.has_schedule()` is
+/// false and `msigma` is empty. M is generated (for the outputs) but not built or solved.
+/// Throws Error{Internal} when verification rejects a schedule the search returned.
+SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
+                             const logic::EngineOptions& opts);
 
 }  // namespace recur::scenario

@@ -27,7 +27,11 @@ std::string code_of(const std::string& text) {
 }
 
 TEST(Generate, OneRobotMatchesCaseStudyUpToComments) {
-  Scenario s = example("reduced");
+  // reduced.yaml charges at rate 4 (the least with a recurrent schedule); the case study's
+  // model charges at rate 3.
+  std::string text = slurp(recur::test::source_path("examples/reduced.yaml"));
+  text.replace(text.find("charge: 4"), 9, "charge: 3");
+  Scenario s = test::from_text(text);
   std::string ours = code_of(generate_m(s).prism);
   std::string theirs = code_of(slurp(recur::test::shared_path("case-study/reduced_cr3_frtrans.prism")));
   ASSERT_FALSE(theirs.empty());

@@ -33,7 +33,7 @@ Schedule one_robot(const Scenario& s, const std::string& places) {
 
 Scenario reduced_charge2() {
   std::string text = test::slurp(recur::test::source_path("examples/reduced.yaml"));
-  text.replace(text.find("charge: 3"), 9, "charge: 2");
+  text.replace(text.find("charge: 4"), 9, "charge: 2");  // the example's rate is 4
   return test::from_text(text);
 }
 

@@ -53,8 +53,18 @@ TEST(ExactScenario, SchoolExampleIsSolvedAndRecurrent) {
   }
 }
 
-TEST(ExactScenario, ReducedExampleIsCorrectButNeverRecurrent) {
+TEST(ExactScenario, ReducedExampleIsRecurrentAtRateFour) {
   const Scenario s = load("reduced.yaml");
+  const ExactResult r = solve_exact(plan_problem_from(s));
+  ASSERT_EQ(r.status, ExactStatus::Optimal) << r.reason;
+  EXPECT_EQ(r.schedule->energy, 53);
+  expect_recurrent_in_simulator(s, r);
+}
+
+TEST(ExactScenario, ReducedAtRateThreeIsCorrectButNeverRecurrent) {
+  Scenario s = load("reduced.yaml");
+  ASSERT_EQ(s.robots.size(), 1u);
+  s.robots[0].charge = 3;  // the case study's rate; reduced.yaml charges at 4
   const PlanProblem p = plan_problem_from(s);
   EXPECT_EQ(solve_exact(p).status, ExactStatus::Infeasible);
   ExactOptions opt;

@@ -1,0 +1,180 @@
+// `recur synth --method exact`: the exact search (scenario/exact, docs/exact-method.md) in
+// place of the grid method, followed by exactly the grid method's verification: the
+// schedule goes through verify_schedule (the simulator, M^sigma generated and
+// model-checked, the two cross-checked), and the search's own answer (optimal, infeasible,
+// best found with a lower bound) is kept beside the verdict for the report.
+#include <chrono>
+
+#include "recur/base/error.h"
+#include "recur/base/timer.h"
+#include "recur/scenario/exact/exact_extras.h"
+#include "recur/scenario/exact/exact_search.h"
+#include "recur/scenario/exact/plan_from_scenario.h"
+#include "recur/scenario/pipeline.h"
+
+namespace recur::scenario {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void absorb(ExactReport& x, const ExactResult& r) {
+  x.status = to_string(r.status);
+  x.reason = r.reason;
+  x.lower_bound = r.lower_bound;
+  x.states_expanded += r.stats.states_expanded;
+  x.states_kept += r.stats.states_kept;
+}
+
+// The scenario restricted to the listed robots (in that order).
+Scenario subset_of(const Scenario& s, const std::vector<int>& robots) {
+  Scenario out = s;
+  out.robots.clear();
+  for (int r : robots) out.robots.push_back(s.robots[r]);
+  return out;
+}
+
+// Verifies one schedule of the search exactly as the grid method's schedules are verified.
+// The search re-simulated it already (check_schedule); the scenario layer must agree.
+RunSummary verify_exact(const Scenario& s, const ExactSchedule& x, ExactStatus status,
+                        const logic::EngineOptions& opts, GeneratedModel* msigma) {
+  RunSummary r = verify_schedule(s, to_schedule(x), opts, true, msigma);
+  if (r.simulation.verdict != Verdict::Recurrent) {
+    std::string failing;
+    for (const auto& q : r.simulation.requirements)
+      if (!q.holds) failing += " " + q.id + " " + q.subject;
+    throw Error::internal("the exact method's schedule is not recurrent in verification:" +
+                          failing);
+  }
+  // With auto robot ω the simulator takes the greatest fixed point, which can only lower
+  // the energy of a schedule that is not optimal; an optimal one must match exactly.
+  if (r.simulation.energy > x.energy ||
+      (status == ExactStatus::Optimal && r.simulation.energy != x.energy))
+    throw Error::internal("the exact method's energy " + std::to_string(x.energy) +
+                          " differs from the simulator's " +
+                          std::to_string(r.simulation.energy));
+  if (r.simulation.energy != x.energy)
+    r.notes.push_back("the search's energy " + std::to_string(x.energy) +
+                      " drops to " + std::to_string(r.simulation.energy) +
+                      " with the tightest omega of its schedule");
+  return r;
+}
+
+// "B1 = 6, B2 auto; rooms auto" (or each room's value when some are fixed).
+std::string omega_settings(const Scenario& s) {
+  std::string o;
+  for (size_t i = 0; i < s.robots.size(); ++i)
+    o += (i ? ", " : "") + s.robots[i].name +
+         (s.robots[i].omega ? " = " + std::to_string(*s.robots[i].omega) : " auto");
+  bool any_fixed = false;
+  for (const Room& room : s.rooms) any_fixed = any_fixed || room.omega.has_value();
+  if (!any_fixed) return o + "; rooms auto";
+  o += ";";
+  for (const Room& room : s.rooms)
+    o += " " + room.name + (room.omega ? " = " + std::to_string(*room.omega) : " auto");
+  return o;
+}
+
+}  // namespace
+
+SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
+                             const logic::EngineOptions& opts) {
+  if (xo.objective != "energy" && xo.objective != "max-contamination" && xo.objective != "pareto")
+    throw Error::usage("error: unknown objective \"" + xo.objective +
+                       "\" (energy, max-contamination or pareto)");
+  auto t0 = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& line) {
+    if (opts.progress) opts.progress(line);
+  };
+  SynthResult out;
+  ExactReport x;
+  x.objective = xo.objective;
+  x.time_limit_s = xo.time_limit_s;
+  x.omega_settings = omega_settings(s);
+  ExactOptions eo;
+  eo.time_limit_s = xo.time_limit_s;
+  eo.max_states = xo.max_states;
+  eo.threads = xo.threads;
+  PlanProblem problem = plan_problem_from(s);
+
+  std::optional<ExactSchedule> best;
+  ExactStatus best_status = ExactStatus::Unknown;
+  if (xo.min_robots) {
+    say("exact: the least number of robots");
+    MinRobotsResult m = min_robots(problem, eo);
+    x.min_robots = true;
+    x.min_robots_complete = m.complete;
+    x.solves = m.subsets_solved;
+    if (m.found) {
+      x.robot_count = m.count;
+      for (int r : m.robots) x.robots_used.push_back(s.robots[r].name);
+      out.subset = subset_of(s, m.robots);
+      problem = with_robots(problem, m.robots);
+      absorb(x, m.best);
+      best = m.best.schedule;
+      best_status = m.best.status;
+    } else {
+      x.status = m.complete ? "infeasible" : "unknown";
+      x.reason = m.complete ? "every subset of the robots was searched completely, all of "
+                              "them included"
+                            : "a budget stopped a solve before a schedule was found";
+    }
+  }
+  const Scenario& used = out.subset ? *out.subset : s;
+  const bool front = xo.objective != "energy";
+  if (front && (best || !xo.min_robots)) {
+    say("exact: the Pareto front of energy and worst contamination");
+    ParetoFront f = pareto_front(problem, eo);
+    x.pareto_complete = f.complete;
+    x.solves += static_cast<int>(f.points.size()) + 1;
+    best.reset();
+    for (const ParetoPoint& p : f.points) {
+      RunSummary v = verify_exact(used, p.schedule, p.status, opts, nullptr);
+      x.pareto.push_back({p.worst_contamination, p.energy, to_string(p.status),
+                          verdict_name(v.simulation.verdict)});
+    }
+    if (!f.points.empty()) {
+      const ParetoPoint& p = xo.objective == "pareto" ? f.points.front() : f.points.back();
+      best = p.schedule;
+      best_status = p.status;
+      x.status = to_string(p.status);
+      x.lower_bound = p.status == ExactStatus::Optimal ? p.energy : 0;
+      x.reason = f.complete ? "every solve of the front was complete"
+                            : "a budget cut a solve of the front";
+    } else {
+      x.status = f.complete ? "infeasible" : "unknown";
+      x.reason = f.complete ? "the complete search found no schedule keeping BC, CT, UT that "
+                              "ends in omega"
+                            : "a budget stopped the first solve before a schedule was found";
+    }
+  } else if (!xo.min_robots) {
+    say("exact: searching for the least-energy recurrent schedule");
+    ExactResult r = solve_exact(problem, eo);
+    absorb(x, r);
+    best = r.schedule;
+    best_status = r.status;
+  }
+  x.peak_memory_bytes = peak_memory_bytes();
+  out.m = generate_m(used);
+  out.summary.method = "exact";
+  if (!best) {
+    out.summary.synthesis_seconds = seconds_since(t0);
+    out.summary.exact = x;
+    return out;
+  }
+  x.energy = best->energy;
+  x.worst_contamination = best->worst_contamination;
+  const double synth_s = seconds_since(t0);
+  const Schedule schedule = to_schedule(*best);
+  out.strategy = strategy_text(used, schedule);
+  say("verifying the schedule on M^sigma");
+  out.summary = verify_exact(used, *best, best_status, opts, &out.msigma);
+  out.summary.method = "exact";
+  out.summary.exact = x;
+  out.summary.synthesis_seconds = synth_s;
+  return out;
+}
+
+}  // namespace recur::scenario
