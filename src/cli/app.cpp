@@ -3,6 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <new>
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <unistd.h>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -29,6 +34,20 @@ std::string explain_parse_error(const CLI::ParseError& e) {
     msg += did_you_mean(word, all_flag_names());
   }
   return msg;
+}
+
+// --timeout for every command: a watchdog ends the process with exit 4 when time is up. Every
+// output is written to a temporary file and renamed, so stopping at any point leaves no
+// half-written file behind.
+void start_watchdog(double seconds) {
+  std::thread([seconds] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    std::string msg = "limit reached: --timeout of " + std::to_string(seconds) +
+                      " s expired before the command finished (raise --timeout)\n";
+    ssize_t ignored = ::write(2, msg.data(), msg.size());
+    (void)ignored;
+    std::_Exit(4);
+  }).detach();
 }
 
 }  // namespace
@@ -65,6 +84,11 @@ int run(int argc, char** argv) {
     std::cerr << "recur: error: " << explain_parse_error(e) << "\n";
     return 2;
   }
+  if (opts.timeout < 0) {
+    std::cerr << "recur: error: --timeout must be positive\n";
+    return 2;
+  }
+  if (opts.timeout > 0) start_watchdog(opts.timeout);
   try {
     return chosen->run(opts);
   } catch (const Error& e) {

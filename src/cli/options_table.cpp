@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <set>
+#include <unistd.h>
 
 #include "cli/options.h"
 #include "recur/base/error.h"
@@ -65,7 +66,7 @@ const std::vector<OptionRow>& rows() {
        kSolvingCommands, flag(&CliOptions::no_fix_deadlocks)},
       {"--max-states", "stop (exit 4) when a model or belief space exceeds N states",
        all_of({kSolvingCommands, {"model"}}), value(&CliOptions::max_states)},
-      {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g",
+      {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)",
        kSolvingCommands, value(&CliOptions::memory_limit)},
       {"--timeout",
        "stop (exit 4) after this many seconds; synth --method exact: per search, the best "
@@ -128,7 +129,12 @@ std::vector<std::string> all_flag_names() {
 }
 
 size_t parse_memory(const std::string& text) {
-  if (text.empty()) return 0;
+  // Without --memory-limit, stop at 80% of the machine's memory: a clean exit 4 with a
+  // message beats being killed by the kernel with nothing said.
+  if (text.empty()) {
+    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? static_cast<size_t>(static_cast<double>(pages) * static_cast<double>(page) * 0.8) : 0;
+  }
   size_t pos = 0;
   double v = 0;
   try {
