@@ -506,6 +506,25 @@ std::string summary_text(const SweepSummary& s) {
       o << "; no recurrent point";
     o << "\n";
   }
+  // The times (only here: the documents stay identical between runs).
+  o << "  g  points  wall s (sum)  synthesis s (mean, max)  verification s (mean)\n";
+  for (const auto& g : s.grids) {
+    double wall = 0, syn = 0, syn_max = 0, ver = 0;
+    size_t n = 0;
+    for (const auto& r : s.results) {
+      if (r.grid != g.grid) continue;
+      ++n;
+      wall += r.wall_s;
+      syn += r.synthesis_s;
+      syn_max = std::max(syn_max, r.synthesis_s);
+      ver += r.verification_s;
+    }
+    const double d = n ? static_cast<double>(n) : 1.0;
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-2u %6zu  %12.1f  %10.3f %10.3f  %12.4f\n", g.grid, n,
+                  wall, syn / d, syn_max, ver / d);
+    o << line;
+  }
   return o.str();
 }
 
