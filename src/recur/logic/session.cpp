@@ -103,7 +103,10 @@ PropertyResult check_one(const LoadedModel& lm, const PropertyList& list, size_t
 std::vector<PropertyResult> check_properties(const LoadedModel& lm, const SourceFile& props,
                                              const EngineOptions& opts,
                                              const std::vector<int>& only) {
-  PropertyList list = parse_property_list(lm, props, "");
+  // The --const values given to load_model also define the properties file's constants.
+  std::string consts;
+  for (const auto& [name, value] : lm.constants) consts += (consts.empty() ? "" : ",") + name + "=" + value;
+  PropertyList list = parse_property_list(lm, props, consts);
   std::vector<PropertyResult> out;
   std::vector<size_t> which;
   if (only.empty()) {

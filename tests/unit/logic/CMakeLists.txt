@@ -1,0 +1,1 @@
+recur_test(NAME recur_logic_tests SOURCES session_test.cpp DEPS recur_logic)
