@@ -9,12 +9,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <thread>
 
 #include "cli/commands.h"
@@ -63,6 +65,12 @@ std::string duration_text(double s) {
   if (t < 60) return std::to_string(t) + "s";
   if (t < 3600) return std::to_string(t / 60) + "m" + std::to_string(t % 60) + "s";
   return std::to_string(t / 3600) + "h" + std::to_string(t % 3600 / 60) + "m";
+}
+
+std::string rate_text(double points_per_second) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", points_per_second);
+  return buf;
 }
 
 report::PointResult run_point(const CliOptions& o, const scenario::Scenario& base,
@@ -130,7 +138,7 @@ int run_sweep(const CliOptions& o) {
 
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<size_t>(jobs, std::max<size_t>(1, pending.size())));
-  Progress progress(o);
+  std::optional<Progress> progress(std::in_place, o);
   std::mutex mu;
   std::atomic<size_t> next{0};
   std::atomic<bool> stop{false};
@@ -141,9 +149,9 @@ int run_sweep(const CliOptions& o) {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = el > 0 ? static_cast<double>(finished) / el : 0;
     const size_t left = pending.size() - finished;
-    progress.show("sweep: " + std::to_string(resumed + finished) + "/" + std::to_string(in_slice) +
+    progress->show("sweep: " + std::to_string(resumed + finished) + "/" + std::to_string(in_slice) +
                   " points" + (resumed ? " (" + std::to_string(resumed) + " resumed)" : "") + ", " +
-                  (rate > 0 ? std::to_string(rate).substr(0, 4) : std::string("?")) +
+                  (rate > 0 ? rate_text(rate) : std::string("?")) +
                   " points/s, ETA " + (finished ? duration_text(static_cast<double>(left) / rate)
                                                 : std::string("?")) +
                   ", " + std::to_string(jobs) + " jobs");
@@ -175,6 +183,7 @@ int run_sweep(const CliOptions& o) {
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  progress.reset();  // clears the progress line
   if (failure) throw *failure;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

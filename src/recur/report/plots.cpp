@@ -219,43 +219,55 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   body << "unset xlabel\nset ylabel ''\n";
   body << "plot $CELLS using 1:2:3:4:5:6:7 with boxxyerror fs solid 0.9 noborder lc rgb variable "
           "notitle, \\\n  $CELLS using 1:2:8 with labels font ',7' notitle\n";
-  // Panel 2: contamination.
-  int64_t cmax = 1;
-  for (const auto& r : s.rooms) cmax = std::max(cmax, r.threshold);
+  // Panels 2 and 3: one line per room (robot) with its omega in the key, omega dotted in its
+  // colour, the thresholds grey and dashed with a label naming who shares them.
+  auto levels = [&](const std::map<int64_t, std::string>& by_value, const std::string& what) {
+    int n = 0;
+    for (const auto& [v, names] : by_value) {
+      body << "set label " << ++n << " " << gnuplot_quote(what + " " + std::to_string(v) + ": " + names)
+           << " at graph 0.005, first " << v << " offset 0,0.55 left font ',8' textcolor rgb '#444444'\n";
+    }
+  };
+  auto plot_lines = [&](size_t first_column, const std::vector<std::string>& names,
+                        const std::vector<int64_t>& omega, const std::map<int64_t, std::string>& lv) {
+    body << "plot ";
+    for (size_t i = 0; i < names.size(); ++i) {
+      const std::string om = i < omega.size() ? std::to_string(omega[i]) : "?";
+      body << (i ? ", \\\n  " : "") << "$TRACE using 1:" << first_column + i
+           << " with linespoints pt 7 ps 0.5 lw 2 lc rgb '" << robot_colour(i) << "' title "
+           << gnuplot_quote(names[i] + " (omega " + om + ")");
+    }
+    for (size_t i = 0; i < names.size() && i < omega.size(); ++i)
+      body << ", \\\n  " << omega[i] << " with lines dt 3 lw 1 lc rgb '" << robot_colour(i)
+           << "' notitle";
+    for (const auto& level : lv)
+      body << ", \\\n  " << level.first << " with lines dt 2 lw 1.5 lc rgb '#555555' notitle";
+  };
+  std::map<int64_t, std::string> thresholds, capacities;
+  std::vector<std::string> room_names, robot_names;
+  int64_t cmax = 1, qmax = 1;
+  for (const auto& r : s.rooms) {
+    thresholds[r.threshold] += (thresholds[r.threshold].empty() ? "" : " ") + r.name;
+    room_names.push_back(r.name);
+    cmax = std::max(cmax, r.threshold);
+  }
+  for (const auto& b : s.robots) {
+    capacities[b.capacity] += (capacities[b.capacity].empty() ? "" : " ") + b.name;
+    robot_names.push_back(b.name);
+    qmax = std::max(qmax, b.capacity);
+  }
   body << "set tmargin at screen 0.555\nset bmargin at screen 0.35\n";
-  body << "set yrange [0:" << cmax + 1 << "]\nset ytics autofreq font ',8'\nset ylabel 'contamination'\n";
-  body << "set title 'contamination of each room, from its omega; CT threshold dashed, omega dotted' font ',10'\n";
-  body << "plot ";
-  for (size_t r = 0; r < m; ++r)
-    body << (r ? ", \\\n  " : "") << "$TRACE using 1:" << r + 2 << " with linespoints pt 7 ps 0.5 lw 2 lc rgb '"
-         << robot_colour(r) << "' title " << gnuplot_quote(s.rooms[r].name);
-  for (size_t r = 0; r < m; ++r) {
-    body << ", \\\n  " << s.rooms[r].threshold << " with lines dt 2 lw 1.5 lc rgb '" << robot_colour(r)
-         << "' title " << gnuplot_quote(s.rooms[r].name + " threshold " + std::to_string(s.rooms[r].threshold));
-    if (r < sim.omega.room_contamination.size())
-      body << ", \\\n  " << sim.omega.room_contamination[r] << " with lines dt 3 lw 1 lc rgb '"
-           << robot_colour(r) << "' title "
-           << gnuplot_quote(s.rooms[r].name + " omega " + std::to_string(sim.omega.room_contamination[r]));
-  }
-  body << "\n";
-  // Panel 3: charge.
-  int64_t qmax = 1;
-  for (const auto& b : s.robots) qmax = std::max(qmax, b.capacity);
+  body << "set yrange [0:" << cmax + 2 << "]\nset ytics autofreq font ',8'\nset ylabel 'contamination'\n";
+  body << "set title 'contamination of each room from its omega (dotted); CT thresholds dashed' font ',10'\n";
+  levels(thresholds, "threshold");
+  plot_lines(2, room_names, sim.omega.room_contamination, thresholds);
+  body << "\nunset label\n";
   body << "set tmargin at screen 0.265\nset bmargin at screen 0.07\n";
-  body << "set yrange [-0.5:" << qmax + 1 << "]\nset ylabel 'charge'\nset xlabel 'step t'\n";
-  body << "set title 'charge of each battery, from its omega; capacity dashed, omega dotted, empty (BC) red' font ',10'\n";
-  body << "plot ";
-  for (size_t b = 0; b < k; ++b)
-    body << (b ? ", \\\n  " : "") << "$TRACE using 1:" << m + b + 2 << " with linespoints pt 7 ps 0.5 lw 2 lc rgb '"
-         << robot_colour(b) << "' title " << gnuplot_quote(s.robots[b].name);
-  for (size_t b = 0; b < k; ++b) {
-    body << ", \\\n  " << s.robots[b].capacity << " with lines dt 2 lw 1.5 lc rgb '" << robot_colour(b)
-         << "' title " << gnuplot_quote(s.robots[b].name + " capacity " + std::to_string(s.robots[b].capacity));
-    if (b < sim.omega.robot_charge.size())
-      body << ", \\\n  " << sim.omega.robot_charge[b] << " with lines dt 3 lw 1 lc rgb '" << robot_colour(b)
-           << "' title " << gnuplot_quote(s.robots[b].name + " omega " + std::to_string(sim.omega.robot_charge[b]));
-  }
-  body << ", \\\n  0 with lines lw 1.5 lc rgb '#d62728' title 'empty'\n";
+  body << "set yrange [-0.5:" << qmax + 2 << "]\nset ylabel 'charge'\nset xlabel 'step t'\n";
+  body << "set title 'charge of each battery from its omega (dotted); capacity dashed, empty (BC) red' font ',10'\n";
+  levels(capacities, "capacity");
+  plot_lines(m + 2, robot_names, sim.omega.robot_charge, capacities);
+  body << ", \\\n  0 with lines lw 1.5 lc rgb '#d62728' title 'empty'\nunset label\n";
   const int w = std::max(900, static_cast<int>(T) * 34 + 360);
   const int h = 720 + static_cast<int>(nrows) * 18;
   write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
