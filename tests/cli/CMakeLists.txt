@@ -1,0 +1,9 @@
+# Golden tests of the recur binary: each cases/*.t gives the command line, the exit code and
+# the expected stdout and stderr (timings masked); run-golden.sh diffs them.
+file(GLOB recur_cli_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.t)
+foreach(case IN LISTS recur_cli_cases)
+  add_test(NAME cli/${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-golden.sh $<TARGET_FILE:recur>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cases/${case})
+  set_tests_properties(cli/${case} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()

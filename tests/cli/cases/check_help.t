@@ -1,0 +1,33 @@
+# args: check --help
+# exit: 0
+--- stdout
+model-check a PRISM model (dtmc, mdp, pomdp) against properties
+Usage: recur check [OPTIONS] model
+
+Positionals:
+  model TEXT REQUIRED         PRISM model file
+
+Options:
+  -h,--help                   Print this help message and exit
+  --props TEXT                PRISM properties file
+  --prop TEXT ...             a property given on the command line (may repeat)
+  --property INT ...          check only property N of the file (1-based; may repeat)
+  --const TEXT                values of undefined constants: a=1,b=2 or ranges N=1:4, x=0:0.5:2
+  --epsilon FLOAT             convergence threshold of iterative methods (default 1e-6)
+  --absolute                  use the absolute instead of the relative convergence criterion
+  --max-iters UINT            iteration cap of iterative methods (default 100000)
+  --sound                     interval iteration: results guaranteed within epsilon
+  --gauss-seidel              Gauss-Seidel value iteration
+  --gridresolution UINT       POMDP fixed-grid resolution (default 10; synth: the scenario's)
+  --no-fix-deadlocks          treat deadlock states as an error instead of adding self-loops
+  --max-states UINT           stop (exit 4) when a model or belief space exceeds N states
+  --memory-limit TEXT         stop (exit 4) before exceeding this much memory, e.g. 8g
+  --timeout FLOAT             stop (exit 4) after this many seconds; synth --method exact: per search, the best schedule found with a lower bound (exit 4 only when none was found)
+  --json                      print one JSON document on stdout and nothing else
+  --quiet                     no progress on stderr
+  --export-model TEXT         write the built model in PRISM's explicit formats (BASE.tra, ...)
+  --export-strategy TEXT      write the strategy of the (last) optimising property to FILE
+
+Exit codes: 0 done (synth/verify: every requirement holds), 1 a requirement does not hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal error.
+--- stderr
+

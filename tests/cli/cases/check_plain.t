@@ -1,0 +1,25 @@
+# args: check die.prism --props die.props
+# exit: 0
+--- stdout
+Model: die.prism (dtmc)
+States: 13 (1 initial)
+Transitions: 20
+Build time: <t> s
+
+"one": P=? [ F s=7 & d=k ]
+Result: 0.16666650772094727
+Time: <t> s
+
+1 - "one"
+Result: 0.8333334922790527
+Time: <t> s
+
+P>=1 [ F "done" ]
+Result: true
+Time: <t> s
+
+R{"coin_flips"}=? [ F "done" ]
+Result: 3.6666650772094727
+Time: <t> s
+--- stderr
+

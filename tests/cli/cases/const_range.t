@@ -1,0 +1,21 @@
+# args: check die.prism --props die_k.props --const K=1:3
+# exit: 0
+--- stdout
+Model: die.prism (dtmc)
+States: 13 (1 initial)
+Transitions: 20
+Build time: <t> s
+
+P=? [ F s=7 & d=K ]  [K=1]
+Result: 0.16666650772094727
+Time: <t> s
+
+P=? [ F s=7 & d=K ]  [K=2]
+Result: 0.16666650772094727
+Time: <t> s
+
+P=? [ F s=7 & d=K ]  [K=3]
+Result: 0.16666650772094727
+Time: <t> s
+--- stderr
+
