@@ -166,3 +166,16 @@ TEST(Session, BadConstantsText) {
 
 }  // namespace
 }  // namespace recur::logic
+
+namespace recur::logic {
+namespace {
+
+// Known bug in logic/checker.cpp (owned elsewhere): PRISM rejects a probability bound outside
+// [0,1] ("Invalid probability bound"); recur answers instead. Enable once the checker checks.
+TEST(Session, DISABLED_ProbabilityBoundOutsideZeroOneIsAnError) {
+  EXPECT_NE(error_of(kDie, "P>=1.5 [ F \"done\" ]\n"), "no error");
+  EXPECT_NE(error_of(kDie, "P<-0.1 [ F \"done\" ]\n"), "no error");
+}
+
+}  // namespace
+}  // namespace recur::logic
