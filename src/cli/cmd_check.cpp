@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/engine_options.h"
 #include "cli/progress.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
@@ -180,17 +181,7 @@ int run_check(const CliOptions& o) {
   (void)file_props_end;
   SourceFile props_src{props_name, props_text};
 
-  logic::EngineOptions eo;
-  eo.solve.epsilon = o.epsilon;
-  eo.solve.relative = !o.absolute;
-  eo.solve.max_iterations = o.max_iters;
-  eo.solve.sound = o.sound;
-  eo.solve.gauss_seidel = o.gauss_seidel;
-  eo.grid_resolution = o.grid_resolution;
-  eo.fix_deadlocks = !o.no_fix_deadlocks;
-  eo.max_states = o.max_states;
-  eo.memory_limit = parse_memory(o.memory_limit);
-  eo.timeout_seconds = o.timeout;
+  logic::EngineOptions eo = engine_options(o);
   eo.want_strategy = !o.export_strategy.empty();
   Progress progress(o);
   eo.progress = progress.sink();

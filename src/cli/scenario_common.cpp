@@ -1,5 +1,7 @@
 #include "cli/scenario_common.h"
 
+#include "cli/engine_options.h"
+
 #include <filesystem>
 #include <system_error>
 
@@ -26,18 +28,9 @@ scenario::Schedule load_schedule(const scenario::Scenario& s, const std::string&
 }
 
 logic::EngineOptions engine_options(const CliOptions& o, const scenario::Scenario& s) {
-  logic::EngineOptions eo;
-  eo.solve.epsilon = o.epsilon;
-  eo.solve.relative = !o.absolute;
-  eo.solve.max_iterations = o.max_iters;
-  eo.solve.sound = o.sound;
-  eo.solve.gauss_seidel = o.gauss_seidel;
+  logic::EngineOptions eo = engine_options(o);
   // CliOptions' default (10) is PRISM's; a scenario names its own grid.
   eo.grid_resolution = o.grid_resolution != 10 ? o.grid_resolution : s.synthesis.grid;
-  eo.fix_deadlocks = !o.no_fix_deadlocks;
-  eo.max_states = o.max_states;
-  eo.memory_limit = parse_memory(o.memory_limit);
-  eo.timeout_seconds = o.timeout;
   return eo;
 }
 

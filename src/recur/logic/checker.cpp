@@ -95,24 +95,9 @@ class Checker {
   PropertyResult result_;
 };
 
-// A temporal operator inside a path formula's operand, not shielded by P/R/S/E/A: an LTL or
-// CTL* formula, which recur does not check yet.
-bool has_bare_temporal(const ExprPtr& e) {
-  if (!e) return false;
-  switch (e->kind) {
-    case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
-    case ExprKind::WeakUntil: case ExprKind::Release:
-      return true;
-    case ExprKind::Prob: case ExprKind::Reward: case ExprKind::Steady: case ExprKind::Exists:
-    case ExprKind::Forall:
-      return false;
-    default:
-      break;
-  }
-  for (const auto& a : e->args)
-    if (has_bare_temporal(a)) return true;
-  return false;
-}
+// A temporal operator not shielded by P/R/S/E/A marks an LTL (or CTL*) path formula.
+using ltl::has_temporal;
+inline bool has_bare_temporal(const ExprPtr& e) { return has_temporal(e); }
 
 bool is_const_bool(const ExprPtr& e, bool v) { return e->kind == ExprKind::Bool && e->bool_value == v; }
 
