@@ -9,6 +9,3 @@ foreach(name IN LISTS recur_bad_input_files)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases.tsv ${name})
   set_tests_properties(bad_input/${name} PROPERTIES LABELS bad_input TIMEOUT 30)
 endforeach()
-# A probability bound outside [0,1] is accepted by the property checker (logic/checker.cpp,
-# owned elsewhere); PRISM rejects it. Kept here, disabled, until the checker validates bounds.
-set_tests_properties(bad_input/prop_bound_out_of_range.props PROPERTIES DISABLED TRUE)

@@ -282,6 +282,12 @@ Values Checker::pomdp_query(const Expr& e, bool reward) {
 }
 
 Values Checker::eval_prob(const Expr& e) {
+  if (e.relop) {
+    double b = const_double(e.bound);
+    if (!(b >= 0 && b <= 1))
+      error(e.bound->range, "probability bound " + lang::Value::of_double(b).to_string() +
+                                " is outside [0,1]");
+  }
   if (m_.type == model::ModelType::Pomdp) return pomdp_query(e, false);
   Direction dir = direction(e, "P");
   const ExprPtr pp = simplify(e.args[0]);

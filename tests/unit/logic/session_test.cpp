@@ -170,9 +170,8 @@ TEST(Session, BadConstantsText) {
 namespace recur::logic {
 namespace {
 
-// Known bug in logic/checker.cpp (owned elsewhere): PRISM rejects a probability bound outside
-// [0,1] ("Invalid probability bound"); recur answers instead. Enable once the checker checks.
-TEST(Session, DISABLED_ProbabilityBoundOutsideZeroOneIsAnError) {
+// PRISM rejects a probability bound outside [0,1] ("Invalid probability bound").
+TEST(Session, ProbabilityBoundOutsideZeroOneIsAnError) {
   EXPECT_NE(error_of(kDie, "P>=1.5 [ F \"done\" ]\n"), "no error");
   EXPECT_NE(error_of(kDie, "P<-0.1 [ F \"done\" ]\n"), "no error");
 }
