@@ -67,6 +67,7 @@ struct Model {
 
   /// Variable values per state, row-major (bools as 0/1); may be empty.
   std::vector<std::string> variable_names;
+  std::vector<uint8_t> variable_is_bool;  // per variable (may be empty: all ints)
   std::vector<int32_t> valuations;
 
   /// POMDP only: observation id per state, and the observables' values per observation.

@@ -117,6 +117,7 @@ InducedModel induce_mapped(const Model& mdp, const MemorylessStrategy& strategy,
   }
 
   d.variable_names = mdp.variable_names;
+  d.variable_is_bool = mdp.variable_is_bool;
   size_t nv = mdp.variable_names.size();
   if (nv > 0 && mdp.valuations.size() == size_t{n} * nv) {
     d.valuations.reserve(size_t{k} * nv);

@@ -23,8 +23,8 @@ const char* kDtmc =
 TEST(ExplicitExport, DtmcTraStaLab) {
   auto r = build(kDtmc);
   EXPECT_EQ(tra_text(r.model), "3 4\n0 1 0.25\n0 2 0.75\n1 1 1\n2 2 1\n");
-  // (x=2,b=false) is unreachable; states are in valuation order; bools print as 0/1 here.
-  EXPECT_EQ(sta_text(r.model), "(x,b)\n0:(0,0)\n1:(1,0)\n2:(2,1)\n");
+  // (x=2,b=false) is unreachable; states are in valuation order; bools print as PRISM does.
+  EXPECT_EQ(sta_text(r.model), "(x,b)\n0:(0,false)\n1:(1,false)\n2:(2,true)\n");
   EXPECT_EQ(lab_text(r.model), "0=\"init\" 1=\"deadlock\" 2=\"two\"\n0: 0\n2: 2\n");
 }
 

@@ -511,7 +511,10 @@ BuildResult Explorer::run() {
   vals_.clear();
   vals_.shrink_to_fit();
 
-  for (const auto& v : prog_.vars) m.variable_names.push_back(v.name);
+  for (const auto& v : prog_.vars) {
+    m.variable_names.push_back(v.name);
+    m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
+  }
   m.valuations.resize(valuations.size());
   for (uint32_t ns = 0; ns < n; ++ns)
     std::copy_n(valuations.data() + size_t{order[ns]} * nvars_, nvars_, m.valuations.data() + size_t{ns} * nvars_);

@@ -52,7 +52,11 @@ std::string sta_text(const Model& m) {
   const size_t nv = m.variable_names.size();
   for (uint32_t s = 0; s < m.num_states(); ++s) {
     out += std::to_string(s) + ":(";
-    for (size_t i = 0; i < nv; ++i) out += (i ? "," : "") + std::to_string(m.value(s, static_cast<uint32_t>(i)));
+    for (size_t i = 0; i < nv; ++i) {
+      int32_t v = m.value(s, static_cast<uint32_t>(i));
+      bool is_bool = i < m.variable_is_bool.size() && m.variable_is_bool[i];
+      out += (i ? "," : "") + (is_bool ? std::string(v ? "true" : "false") : std::to_string(v));
+    }
     out += ")\n";
   }
   return out;
