@@ -84,7 +84,9 @@ int run_synth(const CliOptions& o) {
     scenario::ExactSynthOptions xo;
     xo.objective = objective;
     xo.min_robots = o.min_robots;
-    xo.time_limit_s = o.timeout;
+    // --timeout's watchdog (app.cpp) ends the process at o.timeout; the search stops well
+    // before, so that its best schedule is still verified and written.
+    xo.time_limit_s = o.timeout > 0 ? 0.75 * o.timeout : 0;
     xo.max_states = o.max_states;
     r = scenario::synthesise_exact(s, xo, eo);
   }

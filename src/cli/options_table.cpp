@@ -69,8 +69,8 @@ const std::vector<OptionRow>& rows() {
       {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)",
        kSolvingCommands, value(&CliOptions::memory_limit)},
       {"--timeout",
-       "stop (exit 4) after this many seconds; synth --method exact: per search, the best "
-       "schedule found with a lower bound (exit 4 only when none was found)",
+       "stop (exit 4) after this many seconds; synth --method exact: the search stops at 3/4 "
+       "of it with the best schedule found and a lower bound (exit 4 only when none was found)",
        kSolvingCommands, value(&CliOptions::timeout)},
       {"--json", "print one JSON document on stdout and nothing else",
        all_of({kSolvingCommands, {"model", "report", "sweep-merge"}}), flag(&CliOptions::json)},

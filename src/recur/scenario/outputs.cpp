@@ -150,7 +150,7 @@ std::string method_markdown(const RunSummary& r) {
   o += "- search: " + num(static_cast<int64_t>(x.states_expanded)) + " states expanded, " +
        num(static_cast<int64_t>(x.states_kept)) + " kept, " + num(x.solves) +
        " solve(s), peak memory " + megabytes(x.peak_memory_bytes) + " MB\n";
-  if (x.time_limit_s > 0) o += "- time limit: " + format_number(x.time_limit_s) + " s per solve\n";
+  if (x.time_limit_s > 0) o += "- search budget: " + format_number(x.time_limit_s) + " s\n";
   return o + "\n";
 }
 

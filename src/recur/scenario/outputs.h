@@ -34,7 +34,7 @@ struct ExactReport {
   int64_t worst_contamination = -1;  ///< of the schedule, -1 when none
   uint64_t states_expanded = 0, states_kept = 0;
   size_t peak_memory_bytes = 0;
-  double time_limit_s = 0;           ///< per solve; 0 = none
+  double time_limit_s = 0;           ///< the search's budget (all solves); 0 = none
   int solves = 1;                    ///< exact solves behind the answer
   /// --min-robots: the least number of robots with a recurrent schedule (0 = none found),
   /// the robots of the cheapest such subset, and whether every smaller subset was decided.

@@ -57,7 +57,7 @@ struct ExactSynthOptions {
   /// First find the least number of robots with a recurrent schedule (the paper's k_min)
   /// and keep the cheapest subset of that size; the objective then applies to it.
   bool min_robots = false;
-  double time_limit_s = 0;  ///< per exact solve; 0 = none
+  double time_limit_s = 0;  ///< budget of all exact solves together; 0 = none
   uint64_t max_states = 0;  ///< per exact solve; 0 = none
   int threads = 0;          ///< 0 = every core
 };

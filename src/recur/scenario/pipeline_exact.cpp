@@ -168,7 +168,12 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
   x.worst_contamination = best->worst_contamination;
   const double synth_s = seconds_since(t0);
   const Schedule schedule = to_schedule(*best);
+  // strategy_text's header speaks of M's strategy; this one is the search's plan, which is
+  // a strategy of M too (one joint action per step, whatever the hidden contamination).
   out.strategy = strategy_text(used, schedule);
+  const std::string header = "// The synthesised strategy on M";
+  if (out.strategy.rfind(header, 0) == 0)
+    out.strategy.replace(0, header.size(), "// The exact method's plan, as a strategy of M");
   say("verifying the schedule on M^sigma");
   out.summary = verify_exact(used, *best, best_status, opts, &out.msigma);
   out.summary.method = "exact";

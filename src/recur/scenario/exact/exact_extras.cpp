@@ -12,16 +12,30 @@
 
 #include <algorithm>
 
+#include "recur/base/timer.h"
+
 namespace recur::scenario {
 
+namespace {
+
+// options.time_limit_s is the budget of the whole sequence: each solve gets what is left.
+ExactOptions remaining(const ExactOptions& options, const Timer& timer) {
+  ExactOptions o = options;
+  if (o.time_limit_s > 0) o.time_limit_s = std::max(0.01, options.time_limit_s - timer.seconds());
+  return o;
+}
+
+}  // namespace
+
 MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& options) {
+  const Timer timer;
   MinRobotsResult out;
   const int k = static_cast<int>(problem.robots.size());
   for (int size = 1; size <= k && !out.found; ++size) {
     std::vector<int> pick(size);
     for (int i = 0; i < size; ++i) pick[i] = i;
     while (true) {
-      ExactResult r = solve_exact(with_robots(problem, pick), options);
+      ExactResult r = solve_exact(with_robots(problem, pick), remaining(options, timer));
       ++out.subsets_solved;
       if (r.status == ExactStatus::Unknown) out.complete = false;
       if (r.schedule && (!out.found || r.schedule->energy < out.best.schedule->energy)) {
@@ -41,11 +55,12 @@ MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& optio
 }
 
 ParetoFront pareto_front(const PlanProblem& problem, const ExactOptions& options) {
+  const Timer timer;
   ParetoFront front;
   int limit = 0;
   for (const PlanRoom& room : problem.rooms) limit = std::max(limit, room.threshold - 1);
   while (limit >= 0) {
-    ExactOptions opt = options;
+    ExactOptions opt = remaining(options, timer);
     opt.max_contamination = limit;
     ExactResult r = solve_exact(problem, opt);
     if (r.status == ExactStatus::Unknown) front.complete = false;

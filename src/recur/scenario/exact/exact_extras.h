@@ -21,7 +21,8 @@ struct MinRobotsResult {
 
 /// Tries the subsets of the problem's robots by increasing size (every subset of a size
 /// before the next size) and returns the first size with a recurrent schedule, with the
-/// least-energy subset of that size. Each solve gets `options`.
+/// least-energy subset of that size. Each solve gets `options`; `time_limit_s` is the
+/// budget of all solves together.
 MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& options = {});
 
 /// One point of the energy / worst-contamination front.
@@ -41,7 +42,8 @@ struct ParetoFront {
 /// Sweeps the contamination limit down from the thresholds: each solve minimises energy
 /// with every room at most K at every step, K then drops below the worst value reached;
 /// the sweep ends when no recurrent schedule remains. Points of equal energy keep the
-/// least contaminated one, so every point is Pareto-optimal.
+/// least contaminated one, so every point is Pareto-optimal. `options.time_limit_s` is the
+/// budget of all solves together.
 ParetoFront pareto_front(const PlanProblem& problem, const ExactOptions& options = {});
 
 }  // namespace recur::scenario
