@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdlib>
 
+#include "recur/base/edit_distance.h"
 #include "recur/base/error.h"
 #include "recur/lang/parser_impl.h"
 
@@ -389,6 +390,9 @@ ExprPtr Parser::primary() {
       }
       if (reserved().count(w))
         fail(t, "unexpected keyword '" + w + "' in an expression");
+      if (peek(1).kind == Tok::LParen)
+        fail(t, "unknown function '" + w + "'" +
+                    did_you_mean(w, {"min", "max", "floor", "ceil", "round", "pow", "mod", "log"}));
       advance();
       return ast::make_ident(w, t.range);
     }

@@ -197,7 +197,7 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
   std::vector<Branch> out;
   double sum = 0;
   for (const auto& u : c.updates) {
-    double p = eval_prob(u.prob, src, u.range);
+    double p = eval_prob(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
     sum += p;
     if (p == 0) continue;
     // Assignments read the source state; modules write disjoint variables.
