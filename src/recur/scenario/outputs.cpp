@@ -147,9 +147,12 @@ std::string method_markdown(const RunSummary& r) {
                                          "proven infeasible)"
                                        : " (incomplete: a budget cut a solve)") +
          ":\n\n" + pareto_markdown(x) + "\n";
-  o += "- search: " + num(static_cast<int64_t>(x.states_expanded)) + " states expanded, " +
-       num(static_cast<int64_t>(x.states_kept)) + " kept, " + num(x.solves) +
-       " solve(s), peak memory " + megabytes(x.peak_memory_bytes) + " MB\n";
+  // (The Pareto front's solves report no state counts.)
+  o += "- search: " +
+       (x.states_expanded ? num(static_cast<int64_t>(x.states_expanded)) + " states expanded, " +
+                                num(static_cast<int64_t>(x.states_kept)) + " kept, "
+                          : std::string()) +
+       num(x.solves) + " solve(s), peak memory " + megabytes(x.peak_memory_bytes) + " MB\n";
   if (x.time_limit_s > 0) o += "- search budget: " + format_number(x.time_limit_s) + " s\n";
   return o + "\n";
 }
