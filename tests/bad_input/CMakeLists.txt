@@ -9,3 +9,6 @@ foreach(name IN LISTS recur_bad_input_files)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases.tsv ${name})
   set_tests_properties(bad_input/${name} PROPERTIES LABELS bad_input TIMEOUT 30)
 endforeach()
+# The error catalogue in docs/ is generated from this table and must match it.
+add_test(NAME bad_input/error_catalogue
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/error-catalogue.py --check)
