@@ -90,6 +90,10 @@ report::PointResult run_point(const CliOptions& o, const scenario::Scenario& bas
     return report::stopped_result(s, p, limit ? "limit" : "error", e.what(), wall());
   } catch (const std::bad_alloc&) {
     return report::stopped_result(s, p, "limit", "out of memory", wall());
+  } catch (const std::exception& e) {
+    // A bug in one point must not take the others down; its record says what happened.
+    return report::stopped_result(s, p, "error", std::string("internal error: ") + e.what(),
+                                  wall());
   }
 }
 

@@ -91,7 +91,7 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
   body << "set logscale x\nset xrange [" << amin / 1.8 << ":" << amax * 1.8 << "]\n";
   body << "set yrange [" << cmin - cpad << ":" << cmax + cpad << "]\n";
   body << "set xlabel 'a_bit (log scale)'\nset ylabel 'cumulative contamination probability'\n";
-  body << "set grid\nset key below horizontal font ',9'\nset format y '%g'\n";
+  body << "set grid\nset key outside right top vertical font ',9' samplen 1\nset format y '%g'\n";
   for (size_t gi = 0; gi < n; ++gi) {
     const GridSummary& g = s.grids[gi];
     std::ostringstream blocks[4], border, best;
@@ -138,7 +138,7 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
     }
     body << "\n";
   }
-  const int w = cols == 1 ? 640 : 1100;
+  const int w = cols == 1 ? 720 : 1240;
   const int h = static_cast<int>(rows) * 430 + 40;
   write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
   run_gnuplot(pic.source);

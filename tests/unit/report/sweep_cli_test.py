@@ -70,11 +70,17 @@ def same_results(a, b, what):
     print(f"ok: {what}")
 
 
+_reference = []
+
+
 def reference():
+    """An uninterrupted run of the grid, made once per invocation (never reused from an earlier
+    build's run)."""
     d = os.path.join(WORK, "reference")
-    if not os.path.exists(os.path.join(d, "summary.json")):
+    if not _reference:
         shutil.rmtree(d, ignore_errors=True)
         run(["sweep", SCENARIO, *GRID, "--out", d, "--quiet"])
+        _reference.append(d)
     n = len(open(os.path.join(d, "results.jsonl")).read().splitlines())
     if n != POINTS:
         sys.exit(f"FAIL: the reference sweep has {n} results, not {POINTS}")
