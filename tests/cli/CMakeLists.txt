@@ -7,3 +7,9 @@ foreach(case IN LISTS recur_cli_cases)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/${case})
   set_tests_properties(cli/${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# Limits (exit 4) and SIGKILL during output.
+add_test(NAME cli/limits_and_kill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_and_kill.sh $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(cli/limits_and_kill PROPERTIES LABELS "cli;slow" TIMEOUT 120)

@@ -1,10 +1,13 @@
 #include "recur/base/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -13,8 +16,40 @@
 
 namespace recur {
 
+namespace {
+
+// "dir/.name.recur-tmp." for "dir/name": the prefix of the hidden temporary files.
+std::string temp_prefix(const std::string& path) {
+  size_t slash = path.rfind('/');
+  std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return dir + "." + name + ".recur-tmp.";
+}
+
+// A run killed while writing leaves its hidden temporary file; the next write of the same file
+// removes those whose process is gone, so nothing partial accumulates.
+void remove_stale_temps(const std::string& path) {
+  std::string prefix = temp_prefix(path);
+  size_t slash = prefix.rfind('/');
+  std::string dir = slash == std::string::npos ? "." : prefix.substr(0, slash);
+  std::string base = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return;
+  while (dirent* e = ::readdir(d)) {
+    std::string n = e->d_name;
+    if (n.rfind(base, 0) != 0) continue;
+    long pid = std::strtol(n.c_str() + base.size(), nullptr, 10);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      ::unlink((dir + "/" + n).c_str());
+  }
+  ::closedir(d);
+}
+
+}  // namespace
+
 void write_file_atomic(const std::string& path, std::string_view content) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  remove_stale_temps(path);
+  std::string tmp = temp_prefix(path) + std::to_string(::getpid());
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw Error::input(path + ": error: cannot write: " + std::strerror(errno));
   size_t done = 0;

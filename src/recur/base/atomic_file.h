@@ -6,7 +6,8 @@
 
 namespace recur {
 
-/// Writes `content` to `path` atomically; throws Error{Input} naming the path on failure.
+/// Writes `content` to `path` atomically (via the hidden file `.name.recur-tmp.PID` beside it,
+/// fsync'd and renamed); throws Error{Input} naming the path on failure.
 void write_file_atomic(const std::string& path, std::string_view content);
 
 /// Reads a whole file; throws Error{Input} naming the path on failure.
