@@ -100,9 +100,9 @@ TEST(Build, ProbabilitiesMustSumToOne) {
             "  [] x=0 -> 0.5:(x'=1) + 0.3:(x'=2);\n"
             "  ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n");
   EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..2];\n  [] true -> -0.5:(x'=1) + 1.5:(x'=0);\nendmodule\n"),
-            "m.prism:4:19: error: update probability -0.500000 is not a valid probability in state (x=0)\n"
+            "m.prism:4:14: error: update probability -0.500000 is not a valid probability in state (x=0)\n"
             "  [] true -> -0.5:(x'=1) + 1.5:(x'=0);\n"
-            "                  ^~~~~~\n");
+            "             ^~~~\n");
 }
 
 TEST(Build, EvaluationErrorsInGuardsAreLocated) {
