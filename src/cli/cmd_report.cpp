@@ -1,5 +1,6 @@
 // `recur report DIR [--out OUT]`: the HTML page and the pictures for a synth folder (written
-// by `recur synth --out DIR`) or a sweep folder (written by `recur sweep` or `sweep-merge`).
+// by `recur synth --out DIR`; with its Pareto front when synth computed one) or a sweep
+// folder (written by `recur sweep` or `sweep-merge`).
 // The pictures go to OUT (default DIR/report), made with gnuplot and Graphviz.
 #include <filesystem>
 #include <iostream>
@@ -50,6 +51,10 @@ int run_report(const CliOptions& o) {
     input.title = "Schedule for " + s.name;
     input.strategy = report::StrategyView{s, load_schedule(s, in("schedule.csv")),
                                           "The schedule of " + in("schedule.csv") + "."};
+    if (std::filesystem::exists(in("verdicts.json"))) {
+      input.pareto = report::read_pareto(in("verdicts.json"), read_file(in("verdicts.json")));
+      if (input.pareto && input.pareto->scenario.empty()) input.pareto->scenario = s.name;
+    }
   } else {
     throw Error::input("error: " + dir +
                        " holds neither a sweep (sweep.json) nor a schedule (schedule.csv)");

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
 
@@ -84,6 +85,34 @@ constexpr const char* kStyle =
 
 }  // namespace
 
+std::optional<ParetoView> read_pareto(const std::string& path, const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw Error::input(path + ": error: not a JSON document (verdicts.json of recur synth)");
+  try {
+    if (!j.contains("exact") || !j.at("exact").is_object() || !j.at("exact").contains("pareto"))
+      return std::nullopt;
+    const nlohmann::json& x = j.at("exact");
+    const nlohmann::json& front = x.at("pareto");
+    ParetoView v;
+    v.scenario = j.value("scenario", std::string());
+    v.complete = front.at("complete").get<bool>();
+    for (const auto& q : front.at("points"))
+      v.points.push_back({q.at("worst_contamination").get<int64_t>(), q.at("energy").get<int64_t>(),
+                          q.at("status").get<std::string>(), q.at("verdict").get<std::string>()});
+    if (v.points.empty()) return std::nullopt;
+    if (x.at("energy").is_number_integer() && x.at("worst_contamination").is_number_integer()) {
+      const int64_t energy = x.at("energy").get<int64_t>();
+      const int64_t worst = x.at("worst_contamination").get<int64_t>();
+      for (size_t i = 0; i < v.points.size(); ++i)
+        if (v.points[i].energy == energy && v.points[i].worst_contamination == worst) v.chosen = i;
+    }
+    return v;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error::input(path + ": error: malformed Pareto front: " + e.what());
+  }
+}
+
 std::optional<size_t> featured_point(const SweepSummary& s) {
   std::optional<size_t> best;
   auto better = [&](size_t i, const std::string& cls) {
@@ -119,6 +148,13 @@ ReportOutput write_report(const ReportInput& in, const std::string& dir) {
   if (in.sweep) {
     body << "<h2>The study</h2>\n" << sweep_table(*in.sweep);
     add(study_figure(*in.sweep, dir));
+  }
+  if (in.pareto) {
+    body << "<h2>The Pareto front</h2>\n<p>Energy against the worst contamination: each point "
+            "is the least energy of a recurrent schedule whose rooms never get more contaminated "
+            "than its worst contamination"
+         << (in.pareto->complete ? "" : " (incomplete: a budget cut a solve)") << ".</p>\n";
+    add(pareto_plot(*in.pareto, dir));
   }
   if (in.strategy) {
     const scenario::Scenario& s = in.strategy->scenario;

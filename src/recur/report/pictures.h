@@ -1,9 +1,11 @@
 #pragma once
 // The report's pictures. Each writes its data (CSV), its source (a gnuplot script or a DOT
 // file) and the picture as SVG and PNG into a folder, running gnuplot or Graphviz as a
-// subprocess (tools.h): the study's figure, the strategy on the building, the schedule chart.
+// subprocess (tools.h): the study's figure, the Pareto front, the strategy on the building,
+// the schedule chart.
 #include <string>
 
+#include "recur/report/report.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/scenario.h"
 #include "recur/scenario/simulate.h"
@@ -12,7 +14,7 @@ namespace recur::report {
 
 /// The files of one picture (absolute or relative paths as given by the folder).
 struct Picture {
-  std::string name;     ///< "study", "building", "schedule"
+  std::string name;     ///< "study", "pareto", "building", "schedule"
   std::string title;    ///< a caption
   std::string svg, png, csv, source;
 };
@@ -22,6 +24,13 @@ struct Picture {
 /// (incorrect red, correct blue, recurrent green), border points ringed, the least-energy
 /// recurrent point marked with its energy. Files study.{csv,gp,svg,png}.
 Picture study_figure(const SweepSummary& s, const std::string& dir);
+
+/// The Pareto front of `recur synth --objective pareto`: worst contamination (the maximum over
+/// rooms and steps from the worst state of omega) across, energy up, the points joined as the
+/// front's staircase (the boundary of what they dominate), points whose solve a budget cut
+/// hollow, each labelled with its energy, the folder's schedule ringed. Files
+/// pareto.{csv,gp,svg,png}.
+Picture pareto_plot(const ParetoView& p, const std::string& dir);
 
 /// The strategy on the building (the paper's Figure 4a/4b), laid out by Graphviz neato:
 /// chargers as boxes, rooms as ellipses, doors as undirected grey edges, each robot's moves as

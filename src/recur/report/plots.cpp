@@ -1,13 +1,15 @@
-// The two gnuplot pictures: the study's figure and the schedule chart. Each script holds its
-// data as datablocks, so it can be rerun by hand (gnuplot study.gp); it draws the picture
-// twice, once per terminal (svg, pngcairo).
+// The three gnuplot pictures: the study's figure, the Pareto front and the schedule chart.
+// Each script holds its data as datablocks, so it can be rerun by hand (gnuplot study.gp); it
+// draws the picture twice, once per terminal (svg, pngcairo).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 #include "recur/base/atomic_file.h"
+#include "recur/base/error.h"
 #include "recur/report/pictures.h"
 #include "recur/report/tools.h"
 
@@ -141,6 +143,72 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
   const int w = cols == 1 ? 720 : 1240;
   const int h = static_cast<int>(rows) * 430 + 40;
   write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
+  run_gnuplot(pic.source);
+  return pic;
+}
+
+Picture pareto_plot(const ParetoView& p, const std::string& dir) {
+  if (p.points.empty()) throw Error::internal("pareto_plot: the front has no point");
+  Picture pic{"pareto", "", path_in(dir, "pareto.svg"), path_in(dir, "pareto.png"),
+              path_in(dir, "pareto.csv"), path_in(dir, "pareto.gp")};
+  pic.title = "Pareto front of energy against worst contamination (" + p.scenario + ")" +
+              (p.complete ? "" : ", incomplete: a budget cut a solve");
+  // The data beside the picture, in the front's order (decreasing worst contamination).
+  std::string csv = "worst_contamination,energy,status,verdict,chosen\n";
+  for (size_t i = 0; i < p.points.size(); ++i) {
+    const scenario::ParetoRow& r = p.points[i];
+    csv += std::to_string(r.worst_contamination) + "," + std::to_string(r.energy) + "," +
+           r.status + "," + r.verdict + "," + (p.chosen == i ? "1" : "0") + "\n";
+  }
+  write_file_atomic(pic.csv, csv);
+
+  // By increasing worst contamination, so that `with steps` draws the staircase: from each
+  // point across to the next one's contamination, then down to its energy.
+  std::vector<size_t> order(p.points.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return p.points[a].worst_contamination < p.points[b].worst_contamination;
+  });
+  int64_t xmin = p.points[order.front()].worst_contamination;
+  int64_t xmax = p.points[order.back()].worst_contamination;
+  int64_t ymin = p.points.front().energy, ymax = ymin;
+  std::ostringstream data, body, hollow, chosen;
+  data << "$FRONT << EOD\n";
+  for (size_t i : order) {
+    const scenario::ParetoRow& r = p.points[i];
+    ymin = std::min(ymin, r.energy);
+    ymax = std::max(ymax, r.energy);
+    const std::string xy = std::to_string(r.worst_contamination) + " " + std::to_string(r.energy);
+    data << xy << " " << data_string("energy " + std::to_string(r.energy)) << "\n";
+    if (r.status != "optimal") hollow << xy << "\n";
+    if (p.chosen == i) chosen << xy << "\n";
+  }
+  data << "EOD\n";
+  const double ypad = std::max(1.0, static_cast<double>(ymax - ymin) * 0.15);
+  body << "set title " << gnuplot_quote(pic.title) << "\n";
+  body << "set xrange [" << xmin - 1 << ":" << xmax + 1 << "]\n";
+  body << "set yrange [" << static_cast<double>(ymin) - ypad << ":"
+       << static_cast<double>(ymax) + ypad << "]\n";
+  if (xmax - xmin <= 30) body << "set xtics 1\n";
+  body << "set xlabel 'worst contamination (max over rooms and steps, from the worst state of "
+          "omega)'\nset ylabel 'energy'\n";
+  body << "set grid\nset key outside right top vertical font ',9' samplen 1\nset format y '%g'\n";
+  body << "plot $FRONT using 1:2 with steps lw 2 lc rgb '#1f77b4' title 'Pareto front', \\\n"
+          "  $FRONT using 1:2 with points pt 7 ps 1.5 lc rgb '#1f77b4' title 'optimal point', \\\n"
+          "  $FRONT using 1:2:3 with labels offset char 0,1.8 font ',9' notitle";
+  if (!hollow.str().empty()) {
+    data << "$HOLLOW << EOD\n" << hollow.str() << "EOD\n";
+    body << ", \\\n  $HOLLOW using 1:2 with points pt 7 ps 1.2 lc rgb 'white' notitle, \\\n"
+            "  $HOLLOW using 1:2 with points pt 6 ps 1.5 lw 1.5 lc rgb '#1f77b4' "
+            "title 'best found (budget)'";
+  }
+  if (!chosen.str().empty()) {
+    data << "$CHOSEN << EOD\n" << chosen.str() << "EOD\n";
+    body << ", \\\n  $CHOSEN using 1:2 with points pt 12 ps 3.2 lw 2.5 lc rgb 'black' "
+            "title 'the schedule shown'";
+  }
+  body << "\n";
+  write_file_atomic(pic.source, two_terminals(data.str(), body.str(), 900, 480, pic.svg, pic.png));
   run_gnuplot(pic.source);
   return pic;
 }

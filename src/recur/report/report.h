@@ -1,13 +1,15 @@
 #pragma once
 // `recur report DIR`: a self-contained HTML page (every image inline as a data URI, no
 // network) and the pictures as SVG and PNG files with their CSV data, for a synth folder (one
-// schedule) or a sweep folder (the study's figure and the featured point's schedule).
+// schedule, and the Pareto front when synth computed one) or a sweep folder (the study's
+// figure and the featured point's schedule).
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "recur/report/sweep.h"
+#include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
 
 namespace recur::report {
@@ -19,9 +21,25 @@ struct StrategyView {
   std::string label;
 };
 
+/// The energy / worst-contamination front of a synth folder (`recur synth --objective pareto`
+/// or max-contamination), and which of its points is the folder's schedule.
+struct ParetoView {
+  std::string scenario;                     ///< the scenario's name, for the caption
+  std::vector<scenario::ParetoRow> points;  ///< by decreasing worst contamination
+  bool complete = true;                     ///< every solve of the front was complete
+  std::optional<size_t> chosen;             ///< the point whose schedule the folder holds
+};
+
+/// The front in the verdicts.json that `recur synth --out` writes (its "exact"."pareto"), the
+/// chosen point being the one with the schedule's energy and worst contamination; nullopt when
+/// the document holds no front or an empty one. `path` names the file in errors. Throws
+/// Error{Input} when the text is not such a document.
+std::optional<ParetoView> read_pareto(const std::string& path, const std::string& text);
+
 struct ReportInput {
   std::string title;
   std::optional<SweepSummary> sweep;
+  std::optional<ParetoView> pareto;
   std::optional<StrategyView> strategy;
   std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
 };
@@ -31,7 +49,8 @@ struct ReportOutput {
   std::vector<std::string> files;  ///< every file written, index.html last
 };
 
-/// Writes the pictures, their data, verdicts.csv and index.html into `dir` (created when
+/// Writes the pictures (the study, the Pareto front, the strategy, the period: those whose
+/// input is given), their data, verdicts.csv and index.html into `dir` (created when
 /// missing). Throws Error{Unsupported} when gnuplot or Graphviz is missing.
 ReportOutput write_report(const ReportInput& in, const std::string& dir);
 

@@ -3,12 +3,12 @@ recur_test(NAME recur_report_tests
   DEPS recur_report recur_scenario)
 
 # End-to-end tests through the recur executable (build the `recur` target first), on a reduced
-# sweep grid of examples/reduced.yaml; artefacts (sweep folders, reports, the screenshot) stay in
-# the build folder under report-artefacts/.
+# sweep grid of examples/reduced.yaml and on synth --objective pareto folders of it; artefacts
+# (sweep folders, reports, the screenshot) stay in the build folder under report-artefacts/.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/report-artefacts)
-  foreach(part kill shard report)
+  foreach(part kill shard report pareto)
     add_test(NAME sweep_cli_${part}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.py
               $<TARGET_FILE:recur> ${PROJECT_SOURCE_DIR} ${_work}/${part} ${part})

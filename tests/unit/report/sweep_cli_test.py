@@ -2,9 +2,10 @@
 """End-to-end tests of `recur sweep`, `recur sweep-merge` and `recur report` on a reduced grid of
 the paper's reduced building (12 points): a sweep killed with SIGKILL halfway and rerun gives the
 results of an uninterrupted run; three shards merged give the same files as one run; a report
-on a synth folder and on a sweep folder writes every file.
+on a synth folder and on a sweep folder writes every file; a report on a synth --objective
+pareto folder draws the front.
 
-usage: sweep_cli_test.py RECUR SOURCE_DIR WORK_DIR [kill|shard|report]..."""
+usage: sweep_cli_test.py RECUR SOURCE_DIR WORK_DIR [kill|shard|report|pareto]..."""
 import json
 import os
 import shutil
@@ -14,7 +15,7 @@ import sys
 import time
 
 RECUR, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
-WHICH = sys.argv[4:] or ["kill", "shard", "report"]
+WHICH = sys.argv[4:] or ["kill", "shard", "report", "pareto"]
 SCENARIO = os.path.join(SRC, "examples", "reduced.yaml")
 GRID = ["--grid", "1:2", "--a-bit", "10,316", "--pr", "0.04,0.1,0.16"]
 POINTS = 12
@@ -192,6 +193,60 @@ def test_report():
     print("ok: missing folder contents and missing tools are reported")
 
 
+PARETO_FILES = ["pareto.svg", "pareto.png", "pareto.csv", "pareto.gp"]
+
+
+def pareto_report(scenario, name):
+    """synth --objective pareto then report: the front's files, its rows, the page's figure."""
+    synth = fresh(name)
+    run(["synth", scenario, "--objective", "pareto", "--out", synth, "--quiet"])
+    front = json.load(open(os.path.join(synth, "verdicts.json")))["exact"]["pareto"]["points"]
+    out = json.loads(run(["report", synth, "--json"]).stdout)
+    folder = os.path.join(synth, "report")
+    expect_files(folder, STRATEGY_FILES + PARETO_FILES)
+    if len(out["files"]) != len(STRATEGY_FILES) + len(PARETO_FILES):
+        sys.exit(f"FAIL: report --json lists {out['files']}")
+    rows = open(os.path.join(folder, "pareto.csv")).read().splitlines()
+    if rows[0] != "worst_contamination,energy,status,verdict,chosen":
+        sys.exit(f"FAIL: pareto.csv header {rows[0]}")
+    points = [r.split(",") for r in rows[1:]]
+    if [(int(p[0]), int(p[1])) for p in points] != \
+            [(p["worst_contamination"], p["energy"]) for p in front]:
+        sys.exit(f"FAIL: pareto.csv {rows[1:]} is not the front of verdicts.json {front}")
+    # The chosen point (--objective pareto: the least-energy one, first) is the one shown.
+    if [p[4] for p in points] != ["1"] + ["0"] * (len(points) - 1):
+        sys.exit(f"FAIL: pareto.csv marks {[p[4] for p in points]} as chosen")
+    if "with steps" not in open(os.path.join(folder, "pareto.gp")).read():
+        sys.exit("FAIL: pareto.gp does not join the points as a step line")
+    html = open(os.path.join(folder, "index.html")).read()
+    for needle in ['<figure id="pareto">', 'href="pareto.csv"', 'href="pareto.svg"',
+                   "data:image/svg+xml;base64,"]:
+        if needle not in html:
+            sys.exit(f"FAIL: index.html lacks {needle}")
+    if html.count("<figure ") != 3:
+        sys.exit(f"FAIL: index.html has {html.count('<figure ')} figures, not 3")
+    print(f"ok: Pareto plot of {os.path.basename(scenario)}: {len(points)} point(s)")
+    return len(points)
+
+
+def test_pareto():
+    # The bundled reduced building has a one-point front; with thresholds 14 it has two
+    # (worst contamination 12 at energy 40, 11 at 53), which the step line joins.
+    pareto_report(SCENARIO, "pareto-reduced")
+    wider = os.path.join(fresh("pareto-wider-scenario"), "reduced-14.yaml")
+    os.makedirs(os.path.dirname(wider))
+    open(wider, "w").write(open(SCENARIO).read().replace("threshold: 12", "threshold: 14"))
+    if pareto_report(wider, "pareto-wider") < 2:
+        sys.exit("FAIL: the wider reduced building's front has fewer than two points")
+    # A synth folder without a front (the energy objective) has no Pareto plot.
+    synth = fresh("pareto-none")
+    run(["synth", SCENARIO, "--out", synth, "--quiet"])
+    run(["report", synth, "--quiet"])
+    if os.path.exists(os.path.join(synth, "report", "pareto.csv")):
+        sys.exit("FAIL: a report without a front drew one")
+    print("ok: no Pareto plot without a front")
+
+
 os.makedirs(WORK, exist_ok=True)
 for name in WHICH:
-    {"kill": test_kill, "shard": test_shard, "report": test_report}[name]()
+    {"kill": test_kill, "shard": test_shard, "report": test_report, "pareto": test_pareto}[name]()

@@ -1,5 +1,6 @@
 // The sweep's data: value lists and ranges, the point order, shards, the journal's records and
-// its torn lines, best and border points, the summary documents.
+// its torn lines, best and border points, the summary documents; the Pareto front read back
+// from synth's verdicts.json.
 #include "recur/report/sweep.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 
 #include "recur/base/error.h"
 #include "recur/report/journal.h"
+#include "recur/report/report.h"
 #include "recur/report/tools.h"
 #include "recur/scenario/yaml_reader.h"
 #include "support/recur_test.h"
@@ -182,6 +184,35 @@ TEST(SweepManifest, RoundTrips) {
   EXPECT_EQ(m.spec.prs, paper_spec().prs);
   EXPECT_EQ(m.spec.grids, paper_spec().grids);
   EXPECT_THROW(read_manifest("x.json", "{}"), Error);
+}
+
+TEST(ReportPareto, ReadsTheFrontOfSynthsVerdictsAndItsChosenPoint) {
+  const scenario::Scenario s = reduced();
+  scenario::RunSummary r;
+  r.method = "exact";
+  r.exact.emplace();
+  r.exact->status = "optimal";
+  r.exact->objective = "pareto";
+  r.exact->pareto = {{12, 40, "optimal", "recurrent"}, {11, 53, "feasible", "recurrent"}};
+  r.exact->energy = 53;
+  r.exact->worst_contamination = 11;
+  const auto v = read_pareto("verdicts.json", scenario::verdicts_json(s, r));
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(v->scenario, "reduced");
+  ASSERT_EQ(v->points.size(), 2u);
+  EXPECT_EQ(v->points[0].worst_contamination, 12);
+  EXPECT_EQ(v->points[1].energy, 53);
+  EXPECT_EQ(v->points[1].status, "feasible");
+  EXPECT_EQ(v->chosen, std::optional<size_t>(1));
+  EXPECT_TRUE(v->complete);
+  // The energy objective writes no front; an empty front (infeasible) draws nothing.
+  r.exact->objective = "energy";
+  r.exact->pareto.clear();
+  EXPECT_FALSE(read_pareto("verdicts.json", scenario::verdicts_json(s, r)).has_value());
+  r.exact->objective = "pareto";
+  EXPECT_FALSE(read_pareto("verdicts.json", scenario::verdicts_json(s, r)).has_value());
+  EXPECT_THROW(read_pareto("verdicts.json", "{\"exact\": {\"pareto\": {}}}"), Error);
+  EXPECT_THROW(read_pareto("verdicts.json", "not json"), Error);
 }
 
 TEST(ReportTools, Base64AndQuoting) {
