@@ -24,14 +24,24 @@ constexpr const char* kExitCodes =
     "hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal "
     "error.";
 
-// CLI11's message for an unknown flag, with a "did you mean" from the option table.
-std::string explain_parse_error(const CLI::ParseError& e) {
+// CLI11's message for an unknown flag, with a "did you mean" from the flags of the command
+// given. A flag that exists but belongs to other commands says which: "did you mean
+// --gridresolution" for --gridresolution itself would only confuse.
+std::string explain_parse_error(const CLI::ParseError& e, const std::string& command) {
   std::string msg = e.what();
   auto pos = msg.find("--");
   if (pos != std::string::npos) {
     auto end = msg.find_first_of(" \n", pos);
     std::string word = msg.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    msg += did_you_mean(word, all_flag_names());
+    const auto owners = commands_taking(word);
+    if (!owners.empty()) {
+      msg += " (" + word + " is not an option of `recur " + command + "`; it is one of";
+      for (size_t i = 0; i < owners.size(); ++i) msg += (i ? ", " : " ") + owners[i];
+      if (command == "sweep" && word == "--gridresolution") msg += "; sweep takes --grid";
+      msg += ")";
+    } else {
+      msg += did_you_mean(word, command.empty() ? all_flag_names() : flag_names_of(command));
+    }
   }
   return msg;
 }
@@ -81,7 +91,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "recur: error: " << explain_parse_error(e) << "\n";
+    const std::string command = argc > 1 && argv[1][0] != '-' ? argv[1] : "";
+    std::cerr << "recur: error: " << explain_parse_error(e, command) << "\n";
     return 2;
   }
   if (opts.timeout < 0) {

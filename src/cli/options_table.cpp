@@ -60,8 +60,10 @@ const std::vector<OptionRow>& rows() {
        flag(&CliOptions::sound)},
       {"--gauss-seidel", "Gauss-Seidel value iteration", kSolvingCommands,
        flag(&CliOptions::gauss_seidel)},
+      // Not on sweep (its resolutions are --grid) nor verify (no synthesis): a flag that a
+      // command would silently ignore must not be accepted by it.
       {"--gridresolution", "POMDP fixed-grid resolution (default 10; synth: the scenario's)",
-       kSolvingCommands, value(&CliOptions::grid_resolution)},
+       {"check", "synth"}, value(&CliOptions::grid_resolution)},
       {"--no-fix-deadlocks", "treat deadlock states as an error instead of adding self-loops",
        kSolvingCommands, flag(&CliOptions::no_fix_deadlocks)},
       {"--max-states", "stop (exit 4) when a model or belief space exceeds N states",
@@ -126,6 +128,19 @@ std::vector<std::string> all_flag_names() {
   std::vector<std::string> names;
   for (const auto& row : rows()) names.emplace_back(row.flag);
   return names;
+}
+
+std::vector<std::string> flag_names_of(const std::string& command) {
+  std::vector<std::string> names;
+  for (const auto& row : rows())
+    if (row.commands.count(command)) names.emplace_back(row.flag);
+  return names;
+}
+
+std::vector<std::string> commands_taking(const std::string& flag) {
+  for (const auto& row : rows())
+    if (flag == row.flag) return {row.commands.begin(), row.commands.end()};
+  return {};
 }
 
 size_t parse_memory(const std::string& text) {

@@ -14,7 +14,13 @@ struct CliOptions;
 /// `command` on `app`, bound to fields of `opts`.
 void add_options(CLI::App& app, const std::string& command, CliOptions& opts);
 
-/// All flag names (for "did you mean").
+/// All flag names.
 std::vector<std::string> all_flag_names();
+
+/// The flags `command` takes (for "did you mean").
+std::vector<std::string> flag_names_of(const std::string& command);
+
+/// The commands that take `flag` (empty when no command does).
+std::vector<std::string> commands_taking(const std::string& flag);
 
 }  // namespace recur::cli

@@ -88,12 +88,14 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
   data << "$DUMMY << EOD\n" << amax * 1e6 << " " << cmax * 1e6 << "\nEOD\n";
   const size_t n = s.grids.size();
   const size_t cols = n > 1 ? 2 : 1, rows = (n + cols - 1) / cols;
-  body << "set multiplot layout " << rows << "," << cols << " title "
-       << gnuplot_quote(pic.title) << "\n";
+  // No figure title: the keys sit above the panels (across, not beside them, which would take
+  // half the width) where a multiplot title would overlap them; each panel's title names the
+  // scenario instead.
+  body << "set multiplot layout " << rows << "," << cols << "\n";
   body << "set logscale x\nset xrange [" << amin / 1.8 << ":" << amax * 1.8 << "]\n";
   body << "set yrange [" << cmin - cpad << ":" << cmax + cpad << "]\n";
   body << "set xlabel 'a_bit (log scale)'\nset ylabel 'cumulative contamination probability'\n";
-  body << "set grid\nset key outside right top vertical font ',9' samplen 1\nset format y '%g'\n";
+  body << "set grid\nset key outside top center horizontal font ',9' samplen 1\nset format y '%g'\n";
   for (size_t gi = 0; gi < n; ++gi) {
     const GridSummary& g = s.grids[gi];
     std::ostringstream blocks[4], border, best;
@@ -103,7 +105,7 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
                                  << "\n";
       if (r.border) border << number_text(r.a_bit) << " " << number_text(r.cumulative_pr) << "\n";
     }
-    std::string title = "g = " + std::to_string(g.grid);
+    std::string title = s.scenario + ", g = " + std::to_string(g.grid);
     body << "unset label\n";
     if (g.best) {
       const PointResult& b = s.results[*g.best];
@@ -135,8 +137,7 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
       const std::string name = "$G" + std::to_string(gi) + "BEST";
       data << name << " << EOD\n" << best.str() << "EOD\n";
       body << ", \\\n  " << name
-           << " using 1:2 with points pt 12 ps 3.2 lw 2.5 lc rgb 'black' title 'least-energy "
-              "recurrent'";
+           << " using 1:2 with points pt 12 ps 3.2 lw 2.5 lc rgb 'black' title 'least energy'";
     }
     body << "\n";
   }

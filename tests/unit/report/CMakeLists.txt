@@ -8,7 +8,7 @@ recur_test(NAME recur_report_tests
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/report-artefacts)
-  foreach(part kill shard report pareto)
+  foreach(part kill shard report pareto regions)
     add_test(NAME sweep_cli_${part}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.py
               $<TARGET_FILE:recur> ${PROJECT_SOURCE_DIR} ${_work}/${part} ${part})

@@ -5,7 +5,7 @@ results of an uninterrupted run; three shards merged give the same files as one 
 on a synth folder and on a sweep folder writes every file; a report on a synth --objective
 pareto folder draws the front.
 
-usage: sweep_cli_test.py RECUR SOURCE_DIR WORK_DIR [kill|shard|report|pareto]..."""
+usage: sweep_cli_test.py RECUR SOURCE_DIR WORK_DIR [kill|shard|report|pareto|regions]..."""
 import json
 import os
 import shutil
@@ -15,7 +15,7 @@ import sys
 import time
 
 RECUR, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
-WHICH = sys.argv[4:] or ["kill", "shard", "report", "pareto"]
+WHICH = sys.argv[4:] or ["kill", "shard", "report", "pareto", "regions"]
 SCENARIO = os.path.join(SRC, "examples", "reduced.yaml")
 GRID = ["--grid", "1:2", "--a-bit", "10,316", "--pr", "0.04,0.1,0.16"]
 POINTS = 12
@@ -247,6 +247,25 @@ def test_pareto():
     print("ok: no Pareto plot without a front")
 
 
+def test_regions():
+    """The paper's finding on examples/reduced-study.yaml: low a_bit and pr give incorrect,
+    middle ones correct, high ones recurrent strategies (a 3 x 3 corner of its study at g = 1),
+    and the summary marks the least-energy recurrent point, which lies on the border."""
+    study = os.path.join(SRC, "examples", "reduced-study.yaml")
+    d = fresh("regions")
+    run(["sweep", study, "--grid", "1", "--a-bit", "1,10,1000", "--pr", "0.02,0.06,0.16",
+         "--out", d, "--quiet"])
+    counts = json.load(open(os.path.join(d, "summary.json")))["grids"][0]["counts"]
+    if not all(counts[c] > 0 for c in ("incorrect", "correct", "recurrent")):
+        sys.exit(f"FAIL: the study does not show the three regions: {counts}")
+    summary = json.load(open(os.path.join(d, "summary.json")))["grids"][0]
+    best = summary["best"]
+    if (best["a_bit"], best["pr"]) not in {(b["a_bit"], b["pr"]) for b in summary["border"]}:
+        sys.exit(f"FAIL: the least-energy recurrent point {best} is not on the border")
+    print(f"ok: three regions {counts}, least energy {best['energy']} on the border")
+
+
 os.makedirs(WORK, exist_ok=True)
 for name in WHICH:
-    {"kill": test_kill, "shard": test_shard, "report": test_report, "pareto": test_pareto}[name]()
+    {"kill": test_kill, "shard": test_shard, "report": test_report, "pareto": test_pareto,
+     "regions": test_regions}[name]()
