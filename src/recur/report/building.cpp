@@ -1,6 +1,7 @@
 // The strategy on the building (the paper's Figure 4a/4b) through Graphviz neato.
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "recur/base/atomic_file.h"
@@ -48,9 +49,20 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
       d << "  " << dot_quote(p.name) << " [shape=ellipse, fillcolor=\"" << room_colour(p.index)
         << "\"];\n";
   }
-  for (const auto& door : s.doors)
+  // A door carries up to two labelled arcs per robot that uses it; lengthen it by the number
+  // of robots beyond the first, so that neato has room to set their labels apart.
+  std::map<std::pair<scenario::PlaceId, scenario::PlaceId>, std::set<size_t>> users;
+  for (const auto& [key, steps] : moves) {
+    const auto [b, from, to] = key;
+    users[{std::min(from, to), std::max(from, to)}].insert(b);
+  }
+  for (const auto& door : s.doors) {
+    const auto it = users.find({std::min(door.a, door.b), std::max(door.a, door.b)});
+    const size_t k = it == users.end() ? 0 : it->second.size();
+    const double len = 1.6 + 0.9 * static_cast<double>(k > 1 ? k - 1 : 0);
     d << "  " << dot_quote(s.places[door.a].name) << " -> " << dot_quote(s.places[door.b].name)
-      << " [dir=none, color=\"#b0b0b0\", penwidth=5, len=1.6];\n";
+      << " [dir=none, color=\"#b0b0b0\", penwidth=5, len=" << len << "];\n";
+  }
   for (const auto& [key, steps] : moves) {
     std::string list;
     for (uint32_t t : steps) list += (list.empty() ? "" : ",") + std::to_string(t);
