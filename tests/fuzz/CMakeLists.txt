@@ -7,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(recur_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
 # Coverage feedback needs the instrumented libraries, not only the harness.
-foreach(lib recur_base recur_lang recur_model recur_model_build recur_solve recur_logic)
+foreach(lib recur_base recur_lang recur_model recur_model_build recur_solve recur_logic
+    recur_scenario)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE ${recur_fuzz_flags})
   endif()
@@ -18,3 +19,8 @@ foreach(name lang_fuzzer props_fuzzer)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
+# The scenario reader, the generators and the simulator; the front end checks what they write.
+add_executable(scenario_fuzzer scenario_fuzzer.cpp)
+target_link_libraries(scenario_fuzzer PRIVATE recur_scenario recur_lang)
+target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

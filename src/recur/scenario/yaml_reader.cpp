@@ -5,14 +5,18 @@
 // pinned by tests/unit/scenario/yaml_reader_test.cpp.
 #include "recur/scenario/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <string_view>
+#include <vector>
 
 #include "recur/base/edit_distance.h"
 #include "recur/scenario/format_number.h"
@@ -22,6 +26,38 @@ namespace recur::scenario {
 namespace {
 
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
+
+// The offset of the "---" that starts a second document, or npos. YAML::Load reads the first
+// document and silently drops the rest, and YAML::LoadAll, which would count them, loops
+// forever on some inputs with NUL bytes (yaml-cpp 0.7, found by tests/fuzz). A "---" at the
+// start of a line is always a document marker (YAML forbids it inside scalars), so the first
+// one after some content begins a second document, as does content after a "..." (the end
+// of a document).
+size_t second_document(const std::string& text) {
+  auto marker = [](std::string_view ln, std::string_view m) {
+    return ln.substr(0, 3) == m &&
+           (ln.size() == 3 || ln[3] == ' ' || ln[3] == '\t' || ln[3] == '\r');
+  };
+  bool content = false, ended = false;
+  for (size_t pos = 0; pos < text.size();) {
+    size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view ln(text.data() + pos, end - pos);
+    if (marker(ln, "---")) {
+      if (content) return pos;
+      ln.remove_prefix(3);
+    } else if (marker(ln, "...")) {
+      ended = content;
+      ln.remove_prefix(3);
+    }
+    size_t first = ln.find_first_not_of(" \t\r");
+    if (first != std::string_view::npos && ln[first] != '#' && ln[first] != '%') {
+      if (ended) return pos;
+      content = true;
+    }
+    pos = end + 1;
+  }
+  return std::string::npos;
+}
 
 class Reader {
  public:
@@ -41,15 +77,25 @@ class Reader {
     off = std::min<uint32_t>(off, static_cast<uint32_t>(file_.text.size()));
     return {off, off + 1};
   }
-  SourceRange at(const YAML::Node& n) const { return at_mark(n.Mark()); }
+  // yaml-cpp marks an empty value ("capacity:" and nothing after it) at the next token, often
+  // on a later line; entries() remembers such values, which are then located at their key.
+  SourceRange at(const YAML::Node& n) const {
+    if (n.IsNull())
+      for (const auto& [v, key] : empty_values_)
+        if (v.is(n)) return at_mark(key);
+    return at_mark(n.Mark());
+  }
   void error(SourceRange r, std::string msg) { diag_.error(r, std::move(msg)); }
   void error(const YAML::Node& n, std::string msg) { error(at(n), std::move(msg)); }
 
   // A map's entries, in file order, as (key node, value node).
   using Entries = std::vector<std::pair<YAML::Node, YAML::Node>>;
-  Entries entries(const YAML::Node& map) const {
+  Entries entries(const YAML::Node& map) {
     Entries out;
-    for (auto it = map.begin(); it != map.end(); ++it) out.emplace_back(it->first, it->second);
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      out.emplace_back(it->first, it->second);
+      if (it->second.IsNull()) empty_values_.emplace_back(it->second, it->first.Mark());
+    }
     return out;
   }
 
@@ -94,6 +140,16 @@ class Reader {
     return std::nullopt;
   }
 
+  // The models hold these values in PRISM's 32-bit integers, with sums such as charge plus
+  // charge rate and contamination plus rate: 10^9 leaves room for one addition.
+  static constexpr int64_t kMaxValue = 1000000000;
+  bool small_enough(const YAML::Node& n, const std::string& what, int64_t v) {
+    if (v <= kMaxValue) return true;
+    error(n, what + " must be at most " + std::to_string(kMaxValue) +
+                 " (the models use PRISM's 32-bit integers), not " + std::to_string(v));
+    return false;
+  }
+
   std::optional<double> number(const YAML::Node& n, const std::string& what) {
     if (n.IsScalar() && !n.Scalar().empty()) {
       const std::string& s = n.Scalar();
@@ -108,6 +164,26 @@ class Reader {
   std::optional<std::string> name(const YAML::Node& n, const std::string& what) {
     if (n.IsScalar() && !n.Scalar().empty()) return n.Scalar();
     error(n, what + " must be a name, not " + shown(n));
+    return std::nullopt;
+  }
+
+  // A name that is defined (scenario, charger, room, robot) ends up in PRISM comments, in the
+  // schedule CSV and in reports: a line break would end the comment and put the rest of the
+  // name into the model, a comma would add a CSV field, and surrounding spaces are trimmed
+  // when the CSV is read back. Such names are refused where they are defined.
+  // `what` as for name(); `whose` starts the message ("a room", "the scenario's").
+  std::optional<std::string> defined_name(const YAML::Node& n, const std::string& what,
+                                          const std::string& whose) {
+    auto nm = name(n, what);
+    if (!nm) return nm;
+    const bool spaced = nm->front() == ' ' || nm->back() == ' ';
+    const bool bad = std::any_of(nm->begin(), nm->end(), [](char c) {
+      return c == ',' || c == 0x7f || (static_cast<unsigned char>(c) < 0x20);
+    });
+    if (!spaced && !bad) return nm;
+    error(n, whose +
+                 " name must not contain commas, line breaks or other control characters, "
+                 "nor begin or end with a space");
     return std::nullopt;
   }
 
@@ -200,6 +276,7 @@ class Reader {
   Diagnostics diag_;
   Scenario s_;
   std::map<std::string, SourceRange> place_seen_;
+  std::vector<std::pair<YAML::Node, YAML::Mark>> empty_values_;  // see at()
   bool building_ok_ = false;  // places indexed: doors, robots and timetable may refer to them
   bool time_ok_ = true;
   YAML::Node rooms_key_;
@@ -207,14 +284,35 @@ class Reader {
 };
 
 ReadResult Reader::run() {
+  // YAML allows tab, line feed and carriage return among the control characters; yaml-cpp
+  // takes the others for something else (a NUL byte gives "unknown escape character").
+  for (uint32_t i = 0; i < file_.text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(file_.text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      error(SourceRange{i, i + 1}, std::string("unexpected control character ") + hex +
+                                       " (YAML allows tab, line feed and carriage return only)");
+      return {std::nullopt, diag_};
+    }
+  }
   YAML::Node root;
   try {
     root = YAML::Load(file_.text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file".
+    error(at_mark(e.mark), "YAML syntax: lists and maps nested too deeply");
+    return {std::nullopt, diag_};
   } catch (const YAML::ParserException& e) {
     error(at_mark(e.mark), "YAML syntax: " + e.msg);
     return {std::nullopt, diag_};
   } catch (const YAML::Exception& e) {
     error(at_mark(e.mark), "YAML: " + e.msg);
+    return {std::nullopt, diag_};
+  }
+  if (size_t second = second_document(file_.text); second != std::string::npos) {
+    error(SourceRange{static_cast<uint32_t>(second), static_cast<uint32_t>(second) + 1},
+          "a scenario file holds one YAML document, and a second one starts here");
     return {std::nullopt, diag_};
   }
   if (!root.IsMap()) {
@@ -233,7 +331,7 @@ ReadResult Reader::run() {
       error(v, "unsupported format " + shown(v) + ": this recur reads format 1");
   }
   if (f.count("name")) {
-    if (auto nm = name(f["name"].second, "\"name\"")) s_.name = *nm;
+    if (auto nm = defined_name(f["name"].second, "\"name\"", "the scenario's")) s_.name = *nm;
   }
   if (f.count("time")) read_time(f["time"].second);
   if (!f.count("building")) {
@@ -319,7 +417,7 @@ void Reader::read_building(const YAML::Node& n) {
       ok = false;
     } else {
       for (const YAML::Node& c : v) {
-        auto nm = name(c, "a charger");
+        auto nm = defined_name(c, "a charger", "a charger");
         if (!nm) {
           ok = false;
           continue;
@@ -358,7 +456,7 @@ void Reader::read_rooms(const YAML::Node& n) {
   }
   static const std::vector<std::string> kRoom = {"rate", "threshold", "pr", "omega"};
   for (auto& [k, v] : entries(n)) {
-    auto nm = name(k, "a room");
+    auto nm = defined_name(k, "a room", "a room");
     if (!nm) continue;
     if (!claim_place(*nm, k)) continue;
     Room r;
@@ -376,7 +474,7 @@ void Reader::read_rooms(const YAML::Node& n) {
       if (auto i = integer(x, "\"rate\" " + ctx)) {
         if (*i <= 0)
           error(x, "\"rate\" " + ctx + " must be positive, not " + std::to_string(*i));
-        else
+        else if (small_enough(x, "\"rate\" " + ctx, *i))
           r.rate = *i;
       }
     }
@@ -387,7 +485,7 @@ void Reader::read_rooms(const YAML::Node& n) {
       if (auto i = integer(x, "\"threshold\" " + ctx)) {
         if (*i < 1)
           error(x, "\"threshold\" " + ctx + " must be at least 1, not " + std::to_string(*i));
-        else
+        else if (small_enough(x, "\"threshold\" " + ctx, *i))
           r.threshold = *i;
       }
     }
@@ -460,10 +558,16 @@ void Reader::read_robots(const YAML::Node& n) {
   }
   static const std::vector<std::string> kRobot = {"start", "capacity", "charge", "discharge",
                                                   "omega"};
+  // The cause first: with more robots than chargers, some robot's start must clash.
+  if (n.size() > s_.chargers.size())
+    error(robots_key_, std::to_string(n.size()) + " robots but only " +
+                           std::to_string(s_.chargers.size()) + " charger" +
+                           (s_.chargers.size() == 1 ? "" : "s") +
+                           ": every robot needs a charger of its own");
   std::map<std::string, SourceRange> seen;
   std::map<PlaceId, std::string> on_charger;
   for (auto& [k, v] : entries(n)) {
-    auto nm = name(k, "a robot");
+    auto nm = defined_name(k, "a robot", "a robot");
     if (!nm) continue;
     if (auto it = seen.find(*nm); it != seen.end()) {
       error(k, "duplicate name " + quote(*nm) + " (first defined at line " +
@@ -500,9 +604,11 @@ void Reader::read_robots(const YAML::Node& n) {
         }
       }
     }
+    // clang before 16 cannot capture a structured binding in a lambda (the fuzz build).
+    const YAML::Node& robot_key = k;
     auto positive = [&](const char* key, int64_t& out, bool required) {
       if (!f.count(key)) {
-        if (required) error(k, "robot " + quote(r.name) + " needs a \"" + key + "\"");
+        if (required) error(robot_key, "robot " + quote(r.name) + " needs a \"" + key + "\"");
         return;
       }
       const YAML::Node& x = f[key].second;
@@ -510,7 +616,7 @@ void Reader::read_robots(const YAML::Node& n) {
         if (*i <= 0)
           error(x, std::string("\"") + key + "\" " + ctx + " must be positive, not " +
                        std::to_string(*i));
-        else
+        else if (small_enough(x, std::string("\"") + key + "\" " + ctx, *i))
           out = *i;
       }
     };
@@ -529,11 +635,6 @@ void Reader::read_robots(const YAML::Node& n) {
     }
     s_.robots.push_back(r);
   }
-  if (s_.robots.size() > s_.chargers.size())
-    error(robots_key_, std::to_string(s_.robots.size()) + " robots but only " +
-                           std::to_string(s_.chargers.size()) + " charger" +
-                           (s_.chargers.size() == 1 ? "" : "s") +
-                           ": every robot needs a charger of its own");
 }
 
 void Reader::read_timetable(const YAML::Node& n) {

@@ -29,8 +29,7 @@ const std::string kBase =
     "timetable:\n"
     "  R1: [\"08:00-10:00\"]\n";
 
-std::string with(const std::string& from, const std::string& to) {
-  std::string s = kBase;
+std::string with(const std::string& from, const std::string& to, std::string s = kBase) {
   size_t p = s.find(from);
   EXPECT_NE(p, std::string::npos) << from;
   s.replace(p, from.size(), to);
@@ -74,6 +73,14 @@ TEST(YamlReader, PeriodFromTheEvening) {
   EXPECT_EQ(s.rooms[0].blocked_steps, (std::vector<uint32_t>{14, 15}));  // 08:00 next day
 }
 
+TEST(YamlReader, NestedTooDeeply) {
+  // yaml-cpp stops at a depth of a few hundred with the message "bad file".
+  std::string e =
+      errors_of(with("format: 1", "format: " + std::string(600, '[') + std::string(600, ']')));
+  EXPECT_EQ(e.substr(0, e.find('\n')),
+            "s.yaml:1:1209: error: YAML syntax: lists and maps nested too deeply");
+}
+
 struct Case {
   const char* name;
   std::string yaml;
@@ -90,14 +97,16 @@ std::vector<Case> bad_cases() {
        "s.yaml:1:1: error: missing \"format: 1\" (the version of the scenario format)\n"
        "time: {step: 1h, period: 24}\n^\n"},
       {"wrong_format", with("format: 1", "format: 2"),
-       "s.yaml:1:9: error: unsupported format \"2\": this recur reads format 1\nformat: 2\n        ^\n"},
+       "s.yaml:1:9: error: unsupported format \"2\": this recur reads format 1\nformat: 2\n        "
+       "^\n"},
       {"unknown_key", with("threshold: 12}\n    R2", "treshold: 12}\n    R2"),
        "s.yaml:6:19: error: unknown key \"treshold\" in room \"R1\" (did you mean \"threshold\"?)\n"
        "    R1: {rate: 1, treshold: 12}\n                  ^\n"
        "s.yaml:6:5: error: room \"R1\" needs a \"threshold\"\n"
        "    R1: {rate: 1, treshold: 12}\n    ^\n"},
       {"unknown_top_key", with("timetable:", "timetabel:"),
-       "s.yaml:14:1: error: unknown key \"timetabel\" in the scenario (did you mean \"timetable\"?)\n"
+       "s.yaml:14:1: error: unknown key \"timetabel\" in the scenario (did you mean "
+       "\"timetable\"?)\n"
        "timetabel:\n^\n"},
       {"wrong_type", with("capacity: 8", "capacity: big"),
        "s.yaml:13:29: error: \"capacity\" of robot \"B1\" must be an integer, not \"big\"\n"
@@ -136,12 +145,13 @@ std::vector<Case> bad_cases() {
        "s.yaml:14:15: error: robots \"B1\" and \"B2\" both start on charger \"C1\"\n"
        "  B2: {start: C1, capacity: 8, charge: 2}\n              ^\n"},
       {"more_robots_than_chargers",
-       with("charge: 2}\n", "charge: 2}\n  B2: {start: C2, capacity: 8, charge: 2}\n"
-                            "  B3: {start: C2, capacity: 8, charge: 2}\n"),
-       "s.yaml:15:15: error: robots \"B2\" and \"B3\" both start on charger \"C2\"\n"
-       "  B3: {start: C2, capacity: 8, charge: 2}\n              ^\n"
+       with("charge: 2}\n",
+            "charge: 2}\n  B2: {start: C2, capacity: 8, charge: 2}\n"
+            "  B3: {start: C2, capacity: 8, charge: 2}\n"),
        "s.yaml:12:1: error: 3 robots but only 2 chargers: every robot needs a charger of its own\n"
-       "robots:\n^\n"},
+       "robots:\n^\n"
+       "s.yaml:15:15: error: robots \"B2\" and \"B3\" both start on charger \"C2\"\n"
+       "  B3: {start: C2, capacity: 8, charge: 2}\n              ^\n"},
       {"zero_capacity", with("capacity: 8", "capacity: 0"),
        "s.yaml:13:29: error: \"capacity\" of robot \"B1\" must be positive, not 0\n"
        "  B1: {start: C1, capacity: 0, charge: 2}\n                            ^\n"},
@@ -166,10 +176,12 @@ std::vector<Case> bad_cases() {
        "s.yaml:15:23: error: window \"09:00-11:00\" overlaps window \"08:00-10:00\" of room "
        "\"R1\"\n  R1: [\"08:00-10:00\", \"09:00-11:00\"]\n                      ^\n"},
       {"window_malformed", with("[\"08:00-10:00\"]", "[\"8-10\"]"),
-       "s.yaml:15:8: error: malformed window \"8-10\": expected \"HH:MM-HH:MM\", as \"08:00-10:00\"\n"
+       "s.yaml:15:8: error: malformed window \"8-10\": expected \"HH:MM-HH:MM\", as "
+       "\"08:00-10:00\"\n"
        "  R1: [\"8-10\"]\n       ^\n"},
       {"timetable_unknown_room", with("  R1: [\"08", "  R9: [\"08"),
-       "s.yaml:15:3: error: unknown room \"R9\" (did you mean \"R1\"?)\n  R9: [\"08:00-10:00\"]\n  ^\n"},
+       "s.yaml:15:3: error: unknown room \"R9\" (did you mean \"R1\"?)\n  R9: [\"08:00-10:00\"]\n  "
+       "^\n"},
       {"period_one", with("period: 24", "period: 1"),
        "s.yaml:2:26: error: the period T must be at least 2 steps, not 1\n"
        "time: {step: 1h, period: 1}\n                         ^\n"},
@@ -181,6 +193,34 @@ std::vector<Case> bad_cases() {
        "time: {step: 1h, period: 24, start: \"25:00\"}\n                                    ^\n"},
       {"yaml_syntax", with("[C1, C2]", "[C1, C2"),
        "s.yaml:5:8: error: YAML syntax: end of sequence flow not found\n  rooms:\n       ^\n"},
+      // Found by tests/fuzz/scenario_fuzzer: values that M cannot hold (its text did not load),
+      // and names that broke M's comments or the schedule CSV.
+      {"capacity_too_large", with("capacity: 8", "capacity: 5000000000"),
+       "s.yaml:13:29: error: \"capacity\" of robot \"B1\" must be at most 1000000000 (the models "
+       "use PRISM's 32-bit integers), not 5000000000\n"
+       "  B1: {start: C1, capacity: 5000000000, charge: 2}\n                            ^\n"},
+      {"room_name_with_comma",
+       with("[R1, R2]", "[R1, \"R2,a\"]", with("    R2: {rate", "    \"R2,a\": {rate")),
+       "s.yaml:7:5: error: a room name must not contain commas, line breaks or other control "
+       "characters, nor begin or end with a space\n    \"R2,a\": {rate: 1, threshold: 12}\n    ^\n"
+       "s.yaml:10:12: error: door to nowhere: unknown place \"R2,a\"\n"
+       "    - [R1, \"R2,a\"]\n           ^\n"
+       "s.yaml:11:8: error: door to nowhere: unknown place \"R2\" (did you mean \"R1\"?)\n"
+       "    - [R2, C2]\n       ^\n"},
+      {"name_with_line_break", with("format: 1\n", "format: 1\nname: \"a\\nb\"\n"),
+       "s.yaml:2:7: error: the scenario's name must not contain commas, line breaks or other "
+       "control characters, nor begin or end with a space\nname: \"a\\nb\"\n      ^\n"},
+      // yaml-cpp marks an empty value at the next token (here the next line).
+      {"empty_value", with("capacity: 8, charge: 2}", "charge: 2,\n       capacity: }"),
+       "s.yaml:14:8: error: \"capacity\" of robot \"B1\" must be an integer, not nothing\n"
+       "       capacity: }\n       ^\n"},
+      {"second_document", kBase + "---\nformat: 1\n",
+       "s.yaml:16:1: error: a scenario file holds one YAML document, and a second one starts "
+       "here\n---\n^\n"},
+      // With YAML::LoadAll this input made the reader loop forever.
+      {"nul_byte", with("timetable:", std::string("# x\0\0\ntimetable:", 14)),
+       "s.yaml:14:4: error: unexpected control character 0x00 (YAML allows tab, line feed and "
+       "carriage return only)\n# x??\n   ^\n"},  // the quoted line shows control bytes as '?'
   };
 }
 
