@@ -12,7 +12,9 @@ table = os.path.join(root, "tests", "bad_input", "cases.tsv")
 target = os.path.join(root, "docs", "errors.md")
 groups = {"const": "Constants and --const", "lex": "Lexical errors", "syn": "Syntax errors",
           "name": "Names", "type": "Types", "val": "Values found while building",
-          "prop": "Properties", "struct": "Model structure", "garbage": "Garbage input"}
+          "prop": "Properties", "scen": "Scenarios (YAML, read by recur model, synth, verify)",
+          "sched": "Schedules (CSV, read by recur verify --schedule)",
+          "struct": "Model structure", "garbage": "Garbage input"}
 
 rows = []
 for line in open(table, encoding="utf-8"):
@@ -27,8 +29,8 @@ out = ["# Errors for bad input", "",
        "malformed-input tests check; a test fails when this page and the table disagree.", "",
        "Every message has the form `file:line:col: error: ...`, followed by the offending line and a",
        "caret under the culprit. Exit codes: 2 bad input or usage, 3 unsupported feature",
-       "(`unsupported: <what>`), 4 a limit was reached. Scenario (YAML) errors are tested with their",
-       "full text in `tests/unit/scenario/` (reader tests) and follow the same form.", ""]
+       "(`unsupported: <what>`), 4 a limit was reached. A scenario or schedule file reports every",
+       "error it finds (the table shows the first); `tests/unit/scenario/` pins their full text.", ""]
 by_group = {}
 for r in rows:
     key = r[0].split("_")[0]
