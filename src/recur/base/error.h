@@ -19,16 +19,17 @@ int exit_code(ErrorKind kind);
 class Error : public std::runtime_error {
  public:
   Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  // std::runtime_error copies its message anyway, so the factories take a const reference.
   ErrorKind kind() const { return kind_; }
 
-  static Error usage(std::string m) { return {ErrorKind::Usage, std::move(m)}; }
-  static Error input(std::string m) { return {ErrorKind::Input, std::move(m)}; }
+  static Error usage(const std::string& m) { return {ErrorKind::Usage, m}; }
+  static Error input(const std::string& m) { return {ErrorKind::Input, m}; }
   /// `what` names the feature; the message becomes "unsupported: <what>".
   static Error unsupported(const std::string& what) {
     return {ErrorKind::Unsupported, "unsupported: " + what};
   }
-  static Error limit(std::string m) { return {ErrorKind::Limit, std::move(m)}; }
-  static Error internal(std::string m) { return {ErrorKind::Internal, std::move(m)}; }
+  static Error limit(const std::string& m) { return {ErrorKind::Limit, m}; }
+  static Error internal(const std::string& m) { return {ErrorKind::Internal, m}; }
 
  private:
   ErrorKind kind_;

@@ -98,6 +98,7 @@ void rename_modules(std::vector<ast::Module>& modules, Diagnostics& diags) {
   for (size_t i = 0; i < modules.size(); ++i)
     if (modules[i].rename_of.empty()) index[modules[i].name] = i;
   std::vector<std::string> names;
+  names.reserve(index.size());
   for (auto& [k, v] : index) names.push_back(k);
   for (auto& m : modules) {
     if (m.rename_of.empty()) continue;

@@ -119,6 +119,7 @@ std::vector<PropertyResult> check_properties(const LoadedModel& lm, const Source
       which.push_back(static_cast<size_t>(k - 1));
     }
   }
+  out.reserve(out.size() + which.size());
   for (size_t i : which) out.push_back(check_one(lm, list, i, opts));
   return out;
 }

@@ -160,7 +160,7 @@ void Explorer::build_index() {
     if (static_cast<int64_t>(var.high) - var.low > 4096) continue;
     ix.var = static_cast<int>(best);
     ix.low = var.low;
-    ix.by_value.assign(static_cast<size_t>(var.high - var.low + 1), {});
+    ix.by_value.assign(static_cast<size_t>(static_cast<int64_t>(var.high) - var.low + 1), {});
     for (uint32_t c : ix.all) {
       // A command may have several constraints on the variable: it needs all of them.
       std::vector<bool> allowed(ix.by_value.size(), true);

@@ -21,7 +21,7 @@ StateEncoding::StateEncoding(const std::vector<int32_t>& low, const std::vector<
 }
 
 void StateEncoding::pack(std::span<const int32_t> vars, uint64_t* out) const {
-  std::memset(out, 0, words_ * 8);
+  std::memset(out, 0, static_cast<size_t>(words_) * 8);
   for (size_t i = 0; i < low_.size(); ++i) {
     if (!width_[i]) continue;
     uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(vars[i]) - low_[i]);
@@ -71,7 +71,7 @@ uint32_t StateStore::intern(const uint64_t* k, bool& inserted) {
   while (true) {
     uint32_t id = table_[pos];
     if (id == UINT32_MAX) break;
-    if (std::memcmp(key(id), k, words_ * 8) == 0) {
+    if (std::memcmp(key(id), k, static_cast<size_t>(words_) * 8) == 0) {
       inserted = false;
       return id;
     }
