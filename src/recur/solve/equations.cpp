@@ -209,10 +209,16 @@ void interval_iteration(const Equations& eq, std::vector<double>& lo, std::vecto
 }
 
 // Optimistic guess of an upper bound above the converged lower values, then verification:
-// iterate hi <- F(hi) until one step decreases no state (then hi is a post-fixed point and
-// so above the least fixed point), for at most `budget` steps. A uniform guess alone can
-// fail where the optimal choice earns nothing; the iteration spreads the slack of the
-// rewarded states backwards.
+// iterate hi <- max(hi, F(hi)) until one step raises no state (then F(hi) <= hi, so hi is a
+// post-fixed point and above the least fixed point), for at most `budget` steps. A uniform
+// guess alone can fail where the optimal choice earns nothing; raising the states that F
+// pushes up spreads the slack of the rewarded states backwards. Only raising, rather than
+// hi <- F(hi), matters: the sequence is then monotone and bounded (F(hi) - x* is at most
+// the largest excess of hi over the fixed point x*), so in floating point it must come to
+// rest, whereas F alone can oscillate for ever on a periodic cycle through a state that
+// earns nothing (s -> t -> s: the excess of the guess swaps between s and t each step and
+// one of them always goes up). The exact rational cross-check (tests/unit/solve/
+// exact_test.cpp) found such DTMCs and MDPs, where --sound ran into max_iterations.
 bool guess_upper(const Equations& eq, const std::vector<double>& lo, double delta,
                  std::vector<double>& hi, uint32_t budget, SolveStats& stats) {
   hi = lo;
@@ -223,7 +229,7 @@ bool guess_upper(const Equations& eq, const std::vector<double>& lo, double delt
     for (uint32_t s : eq.unknown) {
       double v = bellman(eq, s, hi.data(), nullptr);
       if (v > hi[s]) decreasing = false;
-      next[s] = v;
+      next[s] = std::max(v, hi[s]);
     }
     ++stats.iterations;
     hi.swap(next);
