@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ python3 libcli11-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev
-          libgtest-dev libgmock-dev libbenchmark-dev cppcheck clang libclang-rt-14-dev graphviz gnuplot-nox libtbb-dev
+          libgtest-dev libgmock-dev libgmp-dev libbenchmark-dev cppcheck clang libclang-rt-14-dev graphviz gnuplot-nox libtbb-dev
           chromium)  # chromium: only the report page test, which is skipped without it
 
 install_missing() {
