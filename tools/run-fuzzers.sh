@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with the fuzz preset (clang++, ASan + UBSan) and runs each for a
+# Builds the libFuzzer targets with the asan-ubsan preset (clang++, ASan + UBSan, RECUR_FUZZ on) and runs each for a
 # bounded time on a seed corpus: tests/fuzz/corpus/<target>/ plus the models and properties
 # files of ../shared/prism-corpus, the bundled examples and the malformed-input corpus.
-# Crashes are written to build/fuzz/artifacts/.
+# Crashes are written to build/asan-ubsan/artifacts/.
 # usage: tools/run-fuzzers.sh [SECONDS_PER_TARGET] [TARGET...]   (default 60 s; lang props scenario)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,10 +12,10 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(lang props scenario)
 shared=${RECUR_SHARED_DIR:-../shared}
 lock=${RECUR_BUILD_LOCK:-/tmp/recur-build.lock}
-flock "$lock" cmake --preset fuzz >/dev/null
-flock "$lock" cmake --build build/fuzz --target lang_fuzzer props_fuzzer scenario_fuzzer -j2
-work=build/fuzz/fuzz-work
-mkdir -p "$work/lang" "$work/props" "$work/scenario" build/fuzz/artifacts
+flock "$lock" cmake --preset asan-ubsan >/dev/null
+flock "$lock" cmake --build build/asan-ubsan --target lang_fuzzer props_fuzzer scenario_fuzzer -j2
+work=build/asan-ubsan/fuzz-work
+mkdir -p "$work/lang" "$work/props" "$work/scenario" build/asan-ubsan/artifacts
 # Seeds: checked-in corpora, the PRISM corpus (models / properties), the bundled examples.
 cp tests/fuzz/corpus/lang/* "$work/lang/" 2>/dev/null || true
 cp tests/fuzz/corpus/props/* "$work/props/" 2>/dev/null || true
@@ -45,12 +45,12 @@ for t in "${targets[@]}"; do
     scenario) extra=(-max_len=16384 -dict=tests/fuzz/scenario.dict) ;;
   esac
   echo "== ${t}_fuzzer: ${secs} s, seeds $(ls "$work/$t" | wc -l)"
-  build/fuzz/tests/fuzz/${t}_fuzzer "$work/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
-    "${extra[@]}" -print_final_stats=1 -artifact_prefix=build/fuzz/artifacts/${t}- \
-    >"build/fuzz/${t}_fuzzer.log" 2>&1 || status=1
-  grep -E "^#[0-9]+.*(DONE|pulse|cov:)" "build/fuzz/${t}_fuzzer.log" | tail -1 || true
+  build/asan-ubsan/tests/fuzz/${t}_fuzzer "$work/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+    "${extra[@]}" -print_final_stats=1 -artifact_prefix=build/asan-ubsan/artifacts/${t}- \
+    >"build/asan-ubsan/${t}_fuzzer.log" 2>&1 || status=1
+  grep -E "^#[0-9]+.*(DONE|pulse|cov:)" "build/asan-ubsan/${t}_fuzzer.log" | tail -1 || true
   grep -E "stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)" \
-    "build/fuzz/${t}_fuzzer.log" || true
-  grep -E "ERROR: |SUMMARY: " "build/fuzz/${t}_fuzzer.log" | head -5 || true
+    "build/asan-ubsan/${t}_fuzzer.log" || true
+  grep -E "ERROR: |SUMMARY: " "build/asan-ubsan/${t}_fuzzer.log" | head -5 || true
 done
 exit $status

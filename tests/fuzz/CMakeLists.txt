@@ -1,9 +1,10 @@
-# libFuzzer targets (clang only): `cmake --preset fuzz`, then tools/run-fuzzers.sh.
+# libFuzzer targets (clang only): `cmake --preset asan-ubsan` (RECUR_FUZZ=ON), then
+# tools/run-fuzzers.sh. The same build runs the unit tests under the sanitizers.
 if(NOT RECUR_FUZZ)
   return()
 endif()
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "RECUR_FUZZ needs clang++ (the fuzz preset sets it)")
+  message(FATAL_ERROR "RECUR_FUZZ needs clang++ (the asan-ubsan preset sets it)")
 endif()
 set(recur_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
 # Coverage feedback needs the instrumented libraries, not only the harness.

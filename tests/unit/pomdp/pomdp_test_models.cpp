@@ -136,7 +136,10 @@ model::Model generate_pomdp(const std::vector<int>& init,
     for (auto& c : ch) {  // merge duplicate successors, keeping first-appearance order
       std::vector<std::pair<V, double>> merged;
       for (auto& [st, p] : c.trans) {
-        auto it = std::find_if(merged.begin(), merged.end(), [&](auto& e) { return e.first == st; });
+        // A named copy: capturing a structured binding in a lambda is C++20 that clang 14 lacks.
+        const V& target = st;
+        auto it = std::find_if(merged.begin(), merged.end(),
+                               [&](auto& e) { return e.first == target; });
         if (it != merged.end())
           it->second += p;
         else
