@@ -97,8 +97,21 @@ Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
       for (uint32_t t = 0; t < T; ++t) c = step_charge(b, s.is_charger(schedule.place[t + 1][r]), c);
       return c;
     };
-    int64_t c = b.capacity;
-    while (c > 0 && f(c) < c) c = f(c);
+    // The greatest fixed point of f on [0, capacity]. Every step c -> min(c + charge,
+    // capacity) or max(c - discharge, 0) is monotone with slope 0 or 1, and so is f; hence
+    // f(c) - c never increases with c, the post-fixed points {c : f(c) >= c} are the
+    // prefix [0, gfp], and a binary search finds gfp in O(T log capacity). Iterating
+    // c <- f(c) from the capacity would take up to capacity / (net loss) periods: minutes
+    // for a battery of 10^9 units.
+    int64_t lo = 0, hi = b.capacity;  // f(lo) >= lo holds: f(0) >= 0
+    while (lo < hi) {
+      const int64_t mid = lo + (hi - lo + 1) / 2;
+      if (f(mid) >= mid)
+        lo = mid;
+      else
+        hi = mid - 1;
+    }
+    const int64_t c = lo;
     // Safe from the fixed point (the robot's own battery never empties)?
     bool safe = c >= 1;
     for (uint32_t t = 0, x = static_cast<uint32_t>(c); safe && t < T; ++t) {
@@ -122,8 +135,18 @@ Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
       }
       return d;
     };
-    int64_t d = 0;
-    while (d < room.threshold && g(d) > d) d = g(d);
+    // The least fixed point of g on [0, threshold], by the same argument: g(d) - d never
+    // increases, so the pre-fixed points {d : g(d) <= d} are the suffix [lfp, threshold]
+    // (g(threshold) <= threshold, as contamination is capped there).
+    int64_t lo = 0, hi = room.threshold;
+    while (lo < hi) {
+      const int64_t mid = lo + (hi - lo) / 2;
+      if (g(mid) <= mid)
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    const int64_t d = lo;
     // Safe from the fixed point (the room never reaches its threshold)?
     bool safe = d < room.threshold;
     for (uint32_t t = 0, x = static_cast<uint32_t>(d); safe && t < T; ++t) {

@@ -201,5 +201,89 @@ TEST(MSigma, MatchesCaseStudyModules) {
   EXPECT_NE(g.props.find("\"omegaC_R1\": P<=0 [ F (t=T & d1>2) ]"), std::string::npos);
 }
 
+// The auto omega values are the greatest charge / least contamination fixed points of one
+// period. resolve_omega finds them by binary search; here they are found by plain iteration
+// (the definition) on random walks through the building, with random robot parameters.
+TEST(Simulate, AutoOmegaBinarySearchEqualsIteration) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 300; ++trial) {
+    Scenario s = example("reduced");
+    Robot& b = s.robots[0];
+    b.omega.reset();
+    b.capacity = 1 + static_cast<int64_t>(rng() % 12);
+    b.charge = 1 + static_cast<int64_t>(rng() % 5);
+    b.discharge = 1 + static_cast<int64_t>(rng() % 3);
+    for (Room& r : s.rooms) {
+      r.omega.reset();
+      r.threshold = 2 + static_cast<int64_t>(rng() % 20);
+      r.rate = 1 + static_cast<int64_t>(rng() % 3);
+    }
+    Schedule sc;
+    PlaceId at = b.start;
+    sc.place.push_back({at});
+    for (uint32_t t = 0; t < s.period(); ++t) {
+      std::vector<PlaceId> next{at};
+      for (const Door& d : s.doors) {
+        if (d.a == at) next.push_back(d.b);
+        if (d.b == at) next.push_back(d.a);
+      }
+      at = next[rng() % next.size()];
+      sc.place.push_back({at});
+    }
+    const Omega o = resolve_omega(s, sc);
+    // Iteration from the top (charge) and from 0 (contamination).
+    auto f = [&](int64_t c) {
+      for (uint32_t t = 0; t < s.period(); ++t)
+        c = s.is_charger(sc.place[t + 1][0]) ? std::min(c + b.charge, b.capacity)
+                                             : std::max<int64_t>(c - b.discharge, 0);
+      return c;
+    };
+    int64_t c = b.capacity;
+    while (c > 0 && f(c) < c) c = f(c);
+    bool safe = c >= 1;
+    for (uint32_t t = 0, x = static_cast<uint32_t>(c); safe && t < s.period(); ++t) {
+      x = static_cast<uint32_t>(s.is_charger(sc.place[t + 1][0])
+                                    ? std::min<int64_t>(x + b.charge, b.capacity)
+                                    : std::max<int64_t>(x - b.discharge, 0));
+      safe = x > 0;
+    }
+    EXPECT_EQ(o.robot_charge[0], safe ? c : b.capacity) << "trial " << trial;
+    for (size_t i = 0; i < s.rooms.size(); ++i) {
+      const Room& r = s.rooms[i];
+      auto g = [&](int64_t d) {
+        for (uint32_t t = 0; t < s.period(); ++t)
+          d = sc.place[t + 1][0] == r.place ? 0 : std::min(d + r.rate, r.threshold);
+        return d;
+      };
+      int64_t d = 0;
+      while (d < r.threshold && g(d) > d) d = g(d);
+      bool room_safe = d < r.threshold;
+      for (uint32_t t = 0, x = static_cast<uint32_t>(d); room_safe && t < s.period(); ++t) {
+        x = static_cast<uint32_t>(sc.place[t + 1][0] == r.place
+                                      ? 0
+                                      : std::min<int64_t>(x + r.rate, r.threshold));
+        room_safe = x < r.threshold;
+      }
+      EXPECT_EQ(o.room_contamination[i], room_safe ? d : 0) << "trial " << trial << " room " << i;
+    }
+  }
+}
+
+// A battery of 10^9 units: the binary search needs about 30 evaluations of one period.
+TEST(Simulate, AutoOmegaOfAHugeBatteryIsImmediate) {
+  Scenario s = example("reduced");
+  Robot& b = s.robots[0];
+  b.omega.reset();
+  b.capacity = 1000000000;
+  b.charge = 1;
+  b.discharge = 2;
+  Schedule sc = one_robot(s, kCaseStudySchedule);
+  const Omega o = resolve_omega(s, sc);
+  // Each period loses 21 units (9 steps end on the charger, +1; 15 in rooms, -2), so the
+  // greatest fixed point lies where the battery runs empty: not safe, and omega falls back
+  // to the capacity (the check then reports BC). Plain iteration would need ~5*10^7 periods.
+  EXPECT_EQ(o.robot_charge[0], b.capacity);
+}
+
 }  // namespace
 }  // namespace recur::scenario
