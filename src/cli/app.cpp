@@ -37,7 +37,8 @@ std::string explain_parse_error(const CLI::ParseError& e, const std::string& com
     if (!owners.empty()) {
       msg += " (" + word + " is not an option of `recur " + command + "`; it is one of";
       for (size_t i = 0; i < owners.size(); ++i) msg += (i ? ", " : " ") + owners[i];
-      if (command == "sweep" && word == "--gridresolution") msg += "; sweep takes --grid";
+      const std::string instead = flag_instead(command, word);
+      if (!instead.empty()) msg += "; " + command + " takes " + instead;
       msg += ")";
     } else {
       msg += did_you_mean(word, command.empty() ? all_flag_names() : flag_names_of(command));

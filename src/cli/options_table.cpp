@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <map>
 #include <set>
 #include <unistd.h>
 
@@ -135,6 +136,15 @@ std::vector<std::string> flag_names_of(const std::string& command) {
   for (const auto& row : rows())
     if (row.commands.count(command)) names.emplace_back(row.flag);
   return names;
+}
+
+std::string flag_instead(const std::string& command, const std::string& flag) {
+  // Flags of one command whose meaning another command spells differently.
+  static const std::map<std::pair<std::string, std::string>, std::string> instead = {
+      {{"sweep", "--gridresolution"}, "--grid"},
+  };
+  const auto it = instead.find({command, flag});
+  return it == instead.end() ? "" : it->second;
 }
 
 std::vector<std::string> commands_taking(const std::string& flag) {

@@ -225,15 +225,15 @@ bool guess_upper(const Equations& eq, const std::vector<double>& lo, double delt
   for (uint32_t s : eq.unknown) hi[s] = lo[s] + std::max(std::fabs(lo[s]) * delta, delta);
   std::vector<double> next = hi;
   for (uint32_t k = 0; k < budget; ++k) {
-    bool decreasing = true;
+    bool none_rose = true;
     for (uint32_t s : eq.unknown) {
       double v = bellman(eq, s, hi.data(), nullptr);
-      if (v > hi[s]) decreasing = false;
+      if (v > hi[s]) none_rose = false;
       next[s] = std::max(v, hi[s]);
     }
     ++stats.iterations;
     hi.swap(next);
-    if (decreasing) return true;
+    if (none_rose) return true;
   }
   return false;
 }

@@ -255,10 +255,10 @@ def test_regions():
     d = fresh("regions")
     run(["sweep", study, "--grid", "1", "--a-bit", "1,10,1000", "--pr", "0.02,0.06,0.16",
          "--out", d, "--quiet"])
-    counts = json.load(open(os.path.join(d, "summary.json")))["grids"][0]["counts"]
+    summary = json.load(open(os.path.join(d, "summary.json")))["grids"][0]
+    counts = summary["counts"]
     if not all(counts[c] > 0 for c in ("incorrect", "correct", "recurrent")):
         sys.exit(f"FAIL: the study does not show the three regions: {counts}")
-    summary = json.load(open(os.path.join(d, "summary.json")))["grids"][0]
     best = summary["best"]
     if (best["a_bit"], best["pr"]) not in {(b["a_bit"], b["pr"]) for b in summary["border"]}:
         sys.exit(f"FAIL: the least-energy recurrent point {best} is not on the border")
