@@ -36,6 +36,8 @@ def edit(old, new):
 
 ROBOT = "  B1: {start: C1, capacity: 8, charge: 2}\n"
 scenarios = {
+    # found by scenario_fuzzer: a quote in a robot name broke the property names of M^sigma
+    "robot_name_quote": edit(ROBOT, '  \'B"1\': {start: C1, capacity: 8, charge: 2}\n'),
     # YAML itself
     "yaml_unclosed_flow": edit("[C1, C2]", "[C1, C2"),
     "yaml_tab_indent": edit("  rooms:\n", "\trooms:\n"),

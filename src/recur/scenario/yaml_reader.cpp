@@ -170,7 +170,8 @@ class Reader {
   // A name that is defined (scenario, charger, room, robot) ends up in PRISM comments, in the
   // schedule CSV and in reports: a line break would end the comment and put the rest of the
   // name into the model, a comma would add a CSV field, and surrounding spaces are trimmed
-  // when the CSV is read back. Such names are refused where they are defined.
+  // when the CSV is read back, a double quote would end a PRISM property name. Such names
+  // are refused where they are defined.
   // `what` as for name(); `whose` starts the message ("a room", "the scenario's").
   std::optional<std::string> defined_name(const YAML::Node& n, const std::string& what,
                                           const std::string& whose) {
@@ -180,7 +181,13 @@ class Reader {
     const bool bad = std::any_of(nm->begin(), nm->end(), [](char c) {
       return c == ',' || c == 0x7f || (static_cast<unsigned char>(c) < 0x20);
     });
-    if (!spaced && !bad) return nm;
+    if (!spaced && !bad) {
+      // PRISM strings have no escapes, so a double quote would end the property names of
+      // M^sigma ("FR_<robot>", "CT_<room>", ...) in the middle of the name.
+      if (nm->find('"') == std::string::npos) return nm;
+      error(n, whose + " name must not contain a double quote");
+      return std::nullopt;
+    }
     error(n, whose +
                  " name must not contain commas, line breaks or other control characters, "
                  "nor begin or end with a space");
