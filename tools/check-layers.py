@@ -17,7 +17,11 @@ ALLOWED = {
     "solve/pomdp": {"base", "model", "solve"},
     "strategy": {"base", "model", "solve", "solve/pomdp"},
     "logic": {"base", "lang", "model", "model/build", "solve", "solve/pomdp", "strategy"},
+    "lp": {"base"},
     "scenario": {"base", "lang", "model", "model/build", "logic", "strategy", "solve", "solve/pomdp"},
+    # plan reads the scenario's plain planning data (scenario/exact/plan_problem.h) and its
+    # independent check_schedule; only the pipeline files of scenario/ may use plan (below).
+    "plan": {"base", "lp", "scenario"},
     "report": {"base", "lang", "model", "model/build", "logic", "strategy", "scenario", "solve", "solve/pomdp"},
 }
 
@@ -46,6 +50,12 @@ for dirpath, _, files in os.walk(ROOT):
         text = open(path, encoding="utf-8").read()
         for m in re.finditer(r'#include\s+"(recur/[^"]+)"', text):
             other = included_layer(m.group(1))
+            # The pipeline runs the planning methods; the rest of scenario/ must not.
+            if layer == "scenario" and other == "plan" and os.path.basename(path).startswith("pipeline"):
+                continue
+            if layer == "plan" and other == "scenario" and not m.group(1).startswith("recur/scenario/exact/"):
+                problems.append(f"{path}: plan may use only scenario/exact's plain data, not '{m.group(1)}'")
+                continue
             if other != layer and other not in ALLOWED[layer]:
                 problems.append(f"{path}: layer '{layer}' includes '{m.group(1)}'")
         if re.search(r"std::cout|(?<![sn])printf\(|\bputs\(", text):

@@ -1,6 +1,8 @@
-// `recur synth SCENARIO [--method exact|grid] [--objective ...] [--min-robots] [--out DIR]
-// [--json] [--explain]`: synthesise a schedule and verify it. The exact method (default)
-// searches for the optimal recurrent schedule (docs/exact-method.md); the grid method is
+// `recur synth SCENARIO [--method auto|exact|large-scale|grid] [--objective ...] [--min-robots]
+// [--out DIR] [--json] [--explain]`: synthesise a schedule and verify it. The exact method
+// searches for the optimal recurrent schedule (docs/exact-method.md), the large-scale method
+// (docs/large-scale-method.md) finds schedules with a lower bound on big buildings, auto (the
+// default) runs the first and then the second where the first does not finish; the grid method is
 // the paper's pipeline (generate M, synthesise with the POMDP engine at grid resolution g,
 // read the schedule off the strategy). Both schedules then go through the same
 // verification: M^sigma built and model-checked from the worst state of omega,
@@ -29,13 +31,18 @@ namespace {
 void write_outputs(const std::string& dir, const scenario::Scenario& s,
                    const scenario::SynthResult& r) {
   make_dir(dir);
-  write_output(dir, "M.prism", r.m.prism);
-  write_output(dir, "M.props", r.m.props);
   // Files of a previous run that this one does not produce would contradict its verdict.
   auto drop = [&](const char* name) {
     std::error_code ec;
     std::filesystem::remove(std::filesystem::path(dir) / name, ec);
   };
+  if (!r.m.prism.empty()) {
+    write_output(dir, "M.prism", r.m.prism);
+    write_output(dir, "M.props", r.m.props);
+  } else {  // too many joint actions for a PRISM file (report.md says so)
+    drop("M.prism");
+    drop("M.props");
+  }
   if (r.summary.has_schedule()) {
     write_output(dir, "strategy", r.strategy);
     write_output(dir, "schedule.csv", scenario::write_schedule_csv(s, r.summary.schedule));
@@ -60,9 +67,10 @@ int run_synth(const CliOptions& o) {
     std::cout << scenario::defaults_text();
     return 0;
   }
-  const std::string method = o.method.empty() ? "exact" : o.method;
-  if (method != "exact" && method != "grid")
-    throw Error::usage("error: --method " + method + ": unknown method (exact or grid)");
+  const std::string method = o.method.empty() ? "auto" : o.method;
+  if (method != "auto" && method != "exact" && method != "large-scale" && method != "grid")
+    throw Error::usage("error: --method " + method +
+                       ": unknown method (auto, exact, large-scale or grid)");
   const std::string objective = o.objective.empty() ? "energy" : o.objective;
   if (objective != "energy" && objective != "max-contamination" && objective != "pareto")
     throw Error::usage("error: --objective " + objective +
@@ -70,7 +78,7 @@ int run_synth(const CliOptions& o) {
   if (method == "grid" && (objective != "energy" || o.min_robots))
     throw Error::usage(std::string("error: ") +
                        (o.min_robots ? "--min-robots" : "--objective " + objective) +
-                       " needs --method exact (the grid method minimises the paper's "
+                       " needs --method auto or exact (the grid method minimises the paper's "
                        "combined reward)");
   scenario::Scenario s = load_scenario(o.scenario_file);
   logic::EngineOptions eo = engine_options(o, s);
@@ -82,6 +90,7 @@ int run_synth(const CliOptions& o) {
     r.summary.method = "grid";
   } else {
     scenario::ExactSynthOptions xo;
+    xo.method = method;
     xo.objective = objective;
     xo.min_robots = o.min_robots;
     // --timeout's watchdog (app.cpp) ends the process at o.timeout; the search stops well
@@ -104,8 +113,12 @@ int run_synth(const CliOptions& o) {
     const bool unknown = r.summary.exact && r.summary.exact->status == "unknown";
     if (!o.json)
       std::cerr << (unknown ? "recur: a limit was reached before any schedule was found\n"
-                            : "recur: no recurrent schedule exists for this scenario at its "
-                              "omega values (the exact search was complete)\n");
+                            : r.summary.exact && r.summary.exact->method == "large-scale"
+                                ? "recur: no recurrent schedule exists for this scenario at its "
+                                  "omega values (the large-scale method's relaxation has no "
+                                  "solution)\n"
+                                : "recur: no recurrent schedule exists for this scenario at its "
+                                  "omega values (the exact search was complete)\n");
     return unknown ? exit_code(ErrorKind::Limit) : 1;
   }
   return r.summary.simulation.verdict == scenario::Verdict::Recurrent ? 0 : 1;

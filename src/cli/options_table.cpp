@@ -72,8 +72,9 @@ const std::vector<OptionRow>& rows() {
       {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)",
        kSolvingCommands, value(&CliOptions::memory_limit)},
       {"--timeout",
-       "stop (exit 4) after this many seconds; synth --method exact: the search stops at 3/4 "
-       "of it with the best schedule found and a lower bound (exit 4 only when none was found)",
+       "stop (exit 4) after this many seconds; synth (auto, exact, large-scale): planning stops "
+       "at 3/4 of it with the best verified schedule and a lower bound (exit 4 only when none "
+       "was found)",
        kSolvingCommands, value(&CliOptions::timeout)},
       {"--json", "print one JSON document on stdout and nothing else",
        all_of({kSolvingCommands, {"model", "report", "sweep-merge"}}), flag(&CliOptions::json)},
@@ -87,8 +88,10 @@ const std::vector<OptionRow>& rows() {
       {"--schedule", "the schedule CSV (step,robot,place) to verify", {"verify"},
        value(&CliOptions::schedule_file)},
       {"--method",
-       "synthesis method: exact (default; the optimal schedule, or a proof that none exists) "
-       "or grid (the paper's POMDP fixed-grid method)",
+       "synthesis method: auto (default; the exact search, then the large-scale method where "
+       "the search does not finish), exact (the complete search: the optimal schedule, or "
+       "that none exists), large-scale (column generation on CLP/CBC: a schedule with a lower "
+       "bound, for big buildings) or grid (the paper's POMDP fixed-grid method)",
        {"synth"}, value(&CliOptions::method)},
       {"--objective",
        "exact method: energy (default), max-contamination (least worst contamination, then "

@@ -10,4 +10,4 @@ recur_layer(NAME recur_scenario
 add_subdirectory(exact)
 recur_layer(NAME recur_scenario_pipeline
   SOURCES pipeline.cpp pipeline_exact.cpp
-  DEPS recur_scenario recur_scenario_exact recur_logic)
+  DEPS recur_scenario recur_scenario_exact recur_plan recur_logic)

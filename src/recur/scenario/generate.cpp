@@ -512,6 +512,17 @@ Omega initial_omega(const Scenario& s) {
   return o;
 }
 
+uint64_t joint_action_count(const Scenario& s) {
+  const uint64_t n = s.places.size();
+  uint64_t count = 1;
+  for (uint64_t i = 0; i < s.robots.size(); ++i) {
+    if (i >= n) return 0;
+    if (count > UINT64_MAX / (n - i)) return UINT64_MAX;
+    count *= n - i;
+  }
+  return count;
+}
+
 GeneratedModel generate_m(const Scenario& s) {
   Omega o = initial_omega(s);
   GeneratedModel g;

@@ -11,6 +11,7 @@
 // loads unchanged in PRISM. For one robot, M is the case study's reduced_frtrans.prism up to
 // comments: the recurrence penalties sit on the transitions into t=T (docs/recurrence-penalty.md).
 #include <optional>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,14 @@ struct GeneratedModel {
 
 /// The POMDP M with the synthesis query.
 GeneratedModel generate_m(const Scenario& s);
+
+/// The number of M's joint actions (one target place per robot, pairwise distinct),
+/// saturated at UINT64_MAX; M's text grows with it.
+uint64_t joint_action_count(const Scenario& s);
+
+/// Above this many joint actions `recur synth` does not write M (its size would be
+/// gigabytes); the schedule is still verified on M^sigma, which holds only the actions taken.
+inline constexpr uint64_t kMaxJointActionsForM = 200000;
 
 /// The MDP M' with Table 2 as properties. Robots start with charge ω (capacity when auto) and
 /// rooms with contamination ω (0 when auto, as the paper's M'); the ω bounds of ωR and ωC are

@@ -1,6 +1,7 @@
 #include "recur/scenario/outputs.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "recur/scenario/format_number.h"
@@ -63,6 +64,17 @@ std::string exact_json(const ExactReport& x) {
        ", \"peak_memory_mb\": " + megabytes(x.peak_memory_bytes) +
        ", \"solves\": " + num(x.solves);
   if (x.time_limit_s > 0) o += ", \"time_limit_s\": " + format_number(x.time_limit_s);
+  o += ", \"method\": " + json_string(x.method);
+  if (x.large_scale_ran)
+    o += ", \"large_scale\": {\"rounds\": " + num(x.large_scale_rounds) +
+         ", \"columns\": " + num(x.large_scale_columns) +
+         ", \"converged\": " + (x.large_scale_converged ? "true" : "false") +
+         ", \"first_schedule_s\": " +
+         (x.first_schedule_s >= 0 ? format_number(x.first_schedule_s) : std::string("null")) +
+         ", \"mip_solves\": " + num(x.mip_solves) + ", \"time_s\": {\"lp\": " +
+         format_number(x.lp_s) + ", \"pricing\": " + format_number(x.pricing_s) +
+         ", \"mip\": " + format_number(x.mip_s) + "}}";
+  if (!x.blocking.empty()) o += ", \"blocking\": " + str_list(x.blocking);
   if (x.min_robots)
     o += ", \"min_robots\": {\"count\": " +
          (x.robot_count ? num(x.robot_count) : std::string("null")) +
@@ -81,19 +93,39 @@ std::string exact_json(const ExactReport& x) {
   return o + "}";
 }
 
-// The exact method's answer in a sentence, for the terminal and report.md.
+// The planning method's answer in a sentence, for the terminal and report.md. Each claim
+// is what the method checked: the exact search's completeness, or the large-scale method's
+// lower bound (column generation's Lagrangian bound) meeting the schedule's energy.
 std::string exact_sentence(const ExactReport& x) {
+  const bool ls = x.method == "large-scale";
+  const std::string energy = x.energy ? num(*x.energy) : std::string("-");
   if (x.status == "optimal")
-    return "optimal: the search was complete, so no recurrent schedule uses less energy (" +
-           (x.energy ? num(*x.energy) : std::string("-")) + ")";
-  if (x.status == "infeasible")
-    return "infeasible: no recurrent schedule exists at these omega values (" +
-           x.omega_settings + "): " + x.reason +
-           "; this is a proof, the search over every schedule was complete";
+    return ls ? "optimal: the schedule's energy (" + energy +
+                    ") meets the large-scale method's lower bound, so no recurrent schedule "
+                    "uses less"
+              : "optimal: the search was complete, so no recurrent schedule uses less energy (" +
+                    energy + ")";
+  if (x.status == "infeasible") {
+    std::string o = "infeasible: no recurrent schedule exists at these omega values (" +
+                    x.omega_settings + "): " + x.reason;
+    if (ls) {
+      o += "; the LP relaxation of the rooms' covering constraints has no solution";
+      for (const std::string& b : x.blocking) o += "; " + b;
+      return o;
+    }
+    return o + "; this is a proof, the search over every schedule was complete";
+  }
   if (x.status == "feasible")
-    return "best found within the budget (" + x.reason + "): energy " +
-           (x.energy ? num(*x.energy) : std::string("-")) + ", and no recurrent schedule uses "
-           "less than " + num(x.lower_bound) + " (lower bound)";
+    return "best found within the budget (" + x.reason + "): energy " + energy +
+           ", and no recurrent schedule uses less than " + num(x.lower_bound) + " (lower bound" +
+           (x.energy && *x.energy > 0
+                ? ", gap " + format_number(std::round(1000.0 * static_cast<double>(
+                                                          *x.energy - x.lower_bound) /
+                                                      static_cast<double>(*x.energy)) /
+                                           10.0) +
+                      "%"
+                : std::string()) +
+           ")";
   return "unknown: " + x.reason + ", before any schedule was found";
 }
 
@@ -128,8 +160,10 @@ std::string method_markdown(const RunSummary& r) {
     return o;
   }
   const ExactReport& x = *r.exact;
-  o += "Exact search (docs/exact-method.md), objective " + x.objective + ": **" +
-       exact_sentence(x) + "**.\n\n";
+  o += (x.method == "large-scale"
+            ? "Large-scale method (docs/large-scale-method.md), objective "
+            : "Exact search (docs/exact-method.md), objective ") +
+       x.objective + ": **" + exact_sentence(x) + "**.\n\n";
   if (x.min_robots && x.robot_count) {
     std::string names;
     for (size_t i = 0; i < x.robots_used.size(); ++i) names += (i ? ", " : "") + x.robots_used[i];
@@ -157,6 +191,20 @@ std::string method_markdown(const RunSummary& r) {
   return o + "\n";
 }
 
+// Top-level "lower_bound" and "gap" ((energy - lower_bound) / energy): null where no
+// planning method bounded the optimum (the grid method, verify) or no schedule exists.
+std::string bound_json(const RunSummary& r) {
+  if (!r.exact || r.exact->status == "infeasible")
+    return ", \"lower_bound\": null, \"gap\": null";
+  std::string o = ", \"lower_bound\": " + num(r.exact->lower_bound);
+  if (!r.has_schedule()) return o + ", \"gap\": null";
+  const int64_t e = r.simulation.energy;
+  const double gap = e > 0 ? static_cast<double>(e - std::min(e, r.exact->lower_bound)) /
+                                 static_cast<double>(e)
+                           : 0.0;
+  return o + ", \"gap\": " + format_number(gap);
+}
+
 }  // namespace
 
 std::string run_verdict(const RunSummary& r) {
@@ -169,6 +217,7 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   std::string o = "{\"verdict\": " + json_string(run_verdict(r));
   if (!r.method.empty()) o += ", \"method\": " + json_string(r.method);
   o += ", \"energy\": " + (sched ? num(r.simulation.energy) : std::string("null"));
+  o += bound_json(r);
   o += ", \"requirements\": " + requirements_json(r);
   o += ", \"schedule\": " + (sched ? schedule_json(s, r.schedule) : std::string("null"));
   o += ", \"omega\": " + (sched ? omega_json(s, r.simulation.omega) : std::string("null"));
@@ -207,7 +256,7 @@ std::string verdicts_json(const Scenario& s, const RunSummary& r) {
 
 std::string summary_text(const Scenario& s, const RunSummary& r) {
   if (!r.has_schedule()) {
-    std::string o = r.exact ? "exact method: " + exact_sentence(*r.exact) + "\n" : "";
+    std::string o = r.exact ? r.exact->method + " method: " + exact_sentence(*r.exact) + "\n" : "";
     if (r.exact && r.exact->min_robots && !r.exact->robot_count)
       o += "no subset of the robots admits a recurrent schedule\n";
     return o + "verdict: " + run_verdict(r) + "\n";
@@ -237,7 +286,7 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
       o += "least number of robots: " + num(r.exact->robot_count) +
            (r.exact->min_robots_complete ? "" : " (a smaller subset is undecided: budget)") + "\n";
     if (!r.exact->pareto.empty()) o += pareto_text(*r.exact);
-    o += "exact method: " + exact_sentence(*r.exact) + "\n";
+    o += r.exact->method + " method: " + exact_sentence(*r.exact) + "\n";
   }
   o += "verdict: " + verdict_name(r.simulation.verdict) + "\n";
   return o;

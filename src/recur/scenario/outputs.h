@@ -45,6 +45,18 @@ struct ExactReport {
   /// --objective pareto / max-contamination: the front, by decreasing worst contamination.
   std::vector<ParetoRow> pareto;
   bool pareto_complete = true;
+  /// The planning method whose answer this is: "exact" or "large-scale" (or, under
+  /// --method auto, the one whose schedule was kept).
+  std::string method = "exact";
+  /// The large-scale method's run, when it ran (rounds of column generation, paths).
+  bool large_scale_ran = false;
+  int large_scale_rounds = 0, large_scale_columns = 0;
+  bool large_scale_converged = false;
+  double first_schedule_s = -1;  ///< when the first verified-by-check schedule was found
+  double lp_s = 0, pricing_s = 0, mip_s = 0;  ///< where the large-scale method's time went
+  int mip_solves = 0;
+  /// Why no schedule exists, in the building's words (rooms, robots, step windows).
+  std::vector<std::string> blocking;
 };
 
 /// Everything one run found out about one schedule.

@@ -51,6 +51,12 @@ SynthResult synthesise(const Scenario& s, const logic::EngineOptions& opts);
 
 /// Options of the exact method (docs/exact-method.md) in `recur synth`.
 struct ExactSynthOptions {
+  /// "exact" (the complete search), "large-scale" (column generation on CLP/CBC,
+  /// docs/large-scale-method.md) or "auto": the exact search on a share of the budget,
+  /// then the large-scale method where the search did not finish; the best verified
+  /// schedule of either, with the best lower bound of either. Objectives other than
+  /// energy and --min-robots use the exact search under "auto".
+  std::string method = "exact";
   /// "energy" (least energy), "max-contamination" (least worst contamination, then least
   /// energy) or "pareto" (the front of both; the schedule shown is its least-energy point).
   std::string objective = "energy";

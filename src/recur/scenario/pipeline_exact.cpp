@@ -7,6 +7,7 @@
 
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
+#include "recur/plan/large_scale.h"
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
 #include "recur/scenario/exact/plan_from_scenario.h"
@@ -77,6 +78,94 @@ std::string omega_settings(const Scenario& s) {
   return o;
 }
 
+// The exact search's share of --method auto's budget: enough to finish on the paper's
+// buildings (well under a second) and on small floors, little enough to leave the
+// large-scale method most of the time where the search cannot finish.
+double exact_share(double time_limit_s) {
+  if (time_limit_s <= 0) return 10.0;
+  return std::min(0.25 * time_limit_s, 10.0);
+}
+
+struct EnergySolve {
+  std::optional<ExactSchedule> schedule;
+  ExactStatus status = ExactStatus::Unknown;
+};
+
+// The least-energy schedule by the chosen method ("exact", "large-scale", "auto").
+EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo,
+                         const ExactOptions& eo, const logic::EngineOptions& opts,
+                         ExactReport& x) {
+  auto say = [&](const std::string& line) {
+    if (opts.progress) opts.progress(line);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  EnergySolve out;
+  std::optional<int64_t> exact_bound;
+  if (xo.method != "large-scale") {
+    ExactOptions first = eo;
+    if (xo.method == "auto") first.time_limit_s = exact_share(xo.time_limit_s);
+    say(xo.method == "auto" ? "auto: the exact search first, for at most " +
+                                  std::to_string(static_cast<int>(first.time_limit_s)) + " s"
+                            : "exact: searching for the least-energy recurrent schedule");
+    ExactResult r = solve_exact(problem, first);
+    absorb(x, r);
+    x.method = "exact";
+    out.schedule = r.schedule;
+    out.status = r.status;
+    if (xo.method == "exact" || r.status == ExactStatus::Optimal ||
+        r.status == ExactStatus::Infeasible)
+      return out;
+    exact_bound = r.lower_bound;
+  }
+  plan::LargeScaleOptions lo;
+  if (xo.time_limit_s > 0)
+    lo.time_limit_s = std::max(0.5, xo.time_limit_s - seconds_since(t0));
+  lo.threads = xo.threads;
+  lo.progress = opts.progress;
+  say("large-scale: column generation over single-robot schedules (CLP, CBC)");
+  plan::LargeScaleResult ls = plan::solve_large_scale(problem, lo);
+  x.large_scale_ran = true;
+  x.large_scale_rounds = ls.stats.iterations;
+  x.large_scale_columns = ls.stats.columns;
+  x.large_scale_converged = ls.stats.lp_converged;
+  x.first_schedule_s = ls.stats.first_schedule_s;
+  x.lp_s = ls.stats.lp_s;
+  x.pricing_s = ls.stats.pricing_s;
+  x.mip_s = ls.stats.mip_s;
+  x.mip_solves = ls.stats.mip_solves;
+  const int64_t bound = std::max(ls.lower_bound, exact_bound.value_or(0));
+  if (ls.status == ExactStatus::Infeasible) {
+    x.method = "large-scale";
+    x.status = to_string(ExactStatus::Infeasible);
+    x.reason = ls.reason;
+    x.blocking = ls.blocking;
+    out.schedule.reset();
+    out.status = ExactStatus::Infeasible;
+    return out;
+  }
+  const bool take = ls.schedule && (!out.schedule || ls.schedule->energy < out.schedule->energy);
+  if (take) {
+    out.schedule = ls.schedule;
+    x.method = "large-scale";
+  }
+  if (!out.schedule) {
+    x.status = to_string(ExactStatus::Unknown);
+    x.reason = ls.reason;
+    x.lower_bound = bound;
+    out.status = ExactStatus::Unknown;
+    return out;
+  }
+  out.status = out.schedule->energy <= bound ? ExactStatus::Optimal : ExactStatus::Feasible;
+  x.status = to_string(out.status);
+  x.lower_bound = std::min(bound, out.schedule->energy);
+  x.reason = out.status == ExactStatus::Optimal
+                 ? "the schedule's energy meets the lower bound of the " +
+                       std::string(take ? "large-scale method" : "search")
+                 : (xo.time_limit_s > 0 ? "the time budget ended the methods"
+                                        : "the methods' own limits ended them");
+  return out;
+}
+
 }  // namespace
 
 SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
@@ -84,6 +173,12 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
   if (xo.objective != "energy" && xo.objective != "max-contamination" && xo.objective != "pareto")
     throw Error::usage("error: unknown objective \"" + xo.objective +
                        "\" (energy, max-contamination or pareto)");
+  if (xo.method != "exact" && xo.method != "large-scale" && xo.method != "auto")
+    throw Error::usage("error: unknown method \"" + xo.method + "\"");
+  if (xo.method == "large-scale" && (xo.objective != "energy" || xo.min_robots))
+    throw Error::usage(std::string("error: ") +
+                       (xo.min_robots ? "--min-robots" : "--objective " + xo.objective) +
+                       " needs --method exact or auto (the large-scale method minimises energy)");
   auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
     if (opts.progress) opts.progress(line);
@@ -150,15 +245,14 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
                             : "a budget stopped the first solve before a schedule was found";
     }
   } else if (!xo.min_robots) {
-    say("exact: searching for the least-energy recurrent schedule");
-    ExactResult r = solve_exact(problem, eo);
-    absorb(x, r);
-    best = r.schedule;
-    best_status = r.status;
+    EnergySolve e = solve_energy(problem, xo, eo, opts, x);
+    best = e.schedule;
+    best_status = e.status;
   }
   x.peak_memory_bytes = peak_memory_bytes();
-  out.m = generate_m(used);
-  out.summary.method = "exact";
+  if (joint_action_count(used) <= kMaxJointActionsForM)
+    out.m = generate_m(used);
+  out.summary.method = x.method;
   if (!best) {
     out.summary.synthesis_seconds = seconds_since(t0);
     out.summary.exact = x;
@@ -176,7 +270,11 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
     out.strategy.replace(0, header.size(), "// The exact method's plan, as a strategy of M");
   say("verifying the schedule on M^sigma");
   out.summary = verify_exact(used, *best, best_status, opts, &out.msigma);
-  out.summary.method = "exact";
+  out.summary.method = x.method;
+  if (out.m.prism.empty())
+    out.summary.notes.push_back("M is not written: its " +
+                                std::to_string(joint_action_count(used)) +
+                                " joint actions are beyond what a PRISM file can hold usefully");
   out.summary.exact = x;
   out.summary.synthesis_seconds = synth_s;
   return out;

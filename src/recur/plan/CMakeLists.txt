@@ -1,0 +1,6 @@
+# The large-scale planning method (column generation on CLP/CBC through recur_lp). It reads
+# the scenario's plain planning data (PlanProblem) and checks its schedules with the exact
+# method's independent check_schedule; the pipeline in scenario/ runs it.
+recur_layer(NAME recur_plan
+  SOURCES cover_windows.cpp robot_pricing.cpp master_problem.cpp large_scale.cpp patrol.cpp
+  DEPS recur_base recur_lp recur_scenario_exact Threads::Threads)

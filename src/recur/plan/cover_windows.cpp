@@ -1,0 +1,94 @@
+#include "recur/plan/cover_windows.h"
+
+#include <algorithm>
+
+namespace recur::plan {
+
+using scenario::PlanProblem;
+using scenario::PlanRoom;
+
+namespace {
+
+// Runs of `length` consecutive steps of 1..T: all of them inside 1..T, and with `cyclic`
+// also those wrapping from T to 1. A run longer than T is the whole period.
+void add_runs(RoomCover& out, int room, int T, int length, bool cyclic, const char* why) {
+  if (length >= T) {
+    CoverWindow w{room, {}, why};
+    for (int t = 1; t <= T; ++t) w.steps.push_back(t);
+    out.windows.push_back(std::move(w));
+    return;
+  }
+  const int last_start = cyclic ? T : T - length + 1;
+  for (int s = 1; s <= last_start; ++s) {
+    CoverWindow w{room, {}, why};
+    for (int i = 0; i < length; ++i) w.steps.push_back((s - 1 + i) % T + 1);
+    out.windows.push_back(std::move(w));
+  }
+}
+
+}  // namespace
+
+RoomCover cover_windows(const PlanProblem& problem, bool room_recurrence, int max_contamination) {
+  RoomCover out;
+  const int T = problem.period;
+  for (size_t j = 0; j < problem.rooms.size(); ++j) {
+    const PlanRoom& room = problem.rooms[j];
+    const std::string& name = problem.places[room.place].name;
+    int limit = room.threshold;  // contamination must stay below this
+    if (max_contamination >= 0) limit = std::min(limit, max_contamination + 1);
+    const int room_index = static_cast<int>(j);
+    if (room.rate <= 0) {
+      if (room.omega && *room.omega >= limit)
+        out.impossible.push_back(name + ": its omega " + std::to_string(*room.omega) +
+                                 " is not below its limit " + std::to_string(limit));
+      continue;
+    }
+    const int K = (limit - 1) / room.rate;  // longest run without a visit after one
+    if (!room.omega && room_recurrence) {
+      add_runs(out, room_index, T, K + 1, true, "CT");
+      continue;
+    }
+    const int w = room.omega.value_or(0);
+    if (w >= limit) {
+      out.impossible.push_back(name + ": its omega " + std::to_string(w) +
+                               " is not below its limit " + std::to_string(limit));
+      continue;
+    }
+    const int first = (limit - 1 - w) / room.rate + 1;  // the first visit is due by then
+    if (first <= T) {
+      CoverWindow c{room_index, {}, "CT before the first visit"};
+      for (int t = 1; t <= first; ++t) c.steps.push_back(t);
+      out.windows.push_back(std::move(c));
+    }
+    if (K + 1 <= T) add_runs(out, room_index, T, K + 1, false, "CT");
+    if (room_recurrence) {
+      CoverWindow e{room_index, {}, "omegaC"};
+      for (int t = std::max(1, T - w / room.rate); t <= T; ++t) e.steps.push_back(t);
+      out.windows.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
+std::vector<int> room_omega_of(const PlanProblem& problem,
+                               const std::vector<std::vector<int>>& place, bool room_recurrence) {
+  const int T = problem.period;
+  std::vector<int> omega;
+  for (const PlanRoom& room : problem.rooms) {
+    if (room.omega) {
+      omega.push_back(*room.omega);
+      continue;
+    }
+    if (!room_recurrence || room.rate <= 0) {
+      omega.push_back(0);
+      continue;
+    }
+    int last = 0;  // last step in 1..T holding a robot
+    for (int t = 1; t <= T; ++t)
+      if (std::find(place[t].begin(), place[t].end(), room.place) != place[t].end()) last = t;
+    omega.push_back(last == 0 ? 0 : (T - last) * room.rate);
+  }
+  return omega;
+}
+
+}  // namespace recur::plan

@@ -1,0 +1,353 @@
+#include "recur/plan/master_problem.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace recur::plan {
+
+using scenario::PlanProblem;
+
+namespace {
+
+constexpr int kConvexity = 0, kWindow = 1, kOccupancy = 2, kSwap = 3, kLink = 4;
+
+uint64_t path_hash(int robot, const RobotPath& path) {
+  uint64_t h = 1469598103934665603ULL ^ static_cast<uint64_t>(robot);
+  auto mix = [&](uint64_t v) { h = (h ^ v) * 1099511628211ULL; };
+  mix(static_cast<uint64_t>(path.start_charge));
+  for (int p : path.place) mix(static_cast<uint64_t>(p) + 7);
+  return h;
+}
+
+
+bool conflicts(const RobotPath& a, const RobotPath& b, int T) {
+  for (int t = 1; t < T; ++t)
+    if (a.place[t] == b.place[t]) return true;
+  for (int t = 0; t < T; ++t)
+    if (a.place[t] != a.place[t + 1] && a.place[t] == b.place[t + 1] &&
+        a.place[t + 1] == b.place[t])
+      return true;
+  return false;
+}
+
+}  // namespace
+
+MasterProblem::MasterProblem(const PlanProblem& problem, RoomCover cover, double penalty)
+    : problem_(problem), cover_(std::move(cover)), penalty_(penalty) {
+  const int k = static_cast<int>(problem.robots.size());
+  const int T = problem.period;
+  const int P = static_cast<int>(problem.places.size());
+  auto add_row = [&](double lo, double hi, int kind) {
+    mirror_.add_row(lo, hi);
+    row_kind_.push_back(kind);
+    return lp_.add_row(lo, hi);
+  };
+  for (int r = 0; r < k; ++r) add_row(1, 1, kConvexity);
+  window_of_room_.assign(problem.rooms.size(), {});
+  presence_row_.assign(static_cast<size_t>(T + 1) * P, -1);
+  arrival_row_.assign(static_cast<size_t>(T + 1) * P, -1);
+  for (size_t w = 0; w < cover_.windows.size(); ++w) {
+    window_row_.push_back(add_row(1, lp::kInfinity, kWindow));
+    window_of_room_[cover_.windows[w].room].push_back(static_cast<int>(w));
+  }
+  // Link rows and columns for every (room, step) some window counts.
+  std::vector<lp::Column> link_columns;
+  for (size_t w = 0; w < cover_.windows.size(); ++w) {
+    const CoverWindow& win = cover_.windows[w];
+    const int pj = problem.rooms[win.room].place;
+    for (size_t i = 0; i < win.steps.size(); ++i) {
+      const size_t key = static_cast<size_t>(win.steps[i]) * P + pj;
+      std::vector<int>& index = i == 0 ? presence_row_ : arrival_row_;
+      if (index[key] < 0) {
+        index[key] = add_row(-lp::kInfinity, 0, kLink);
+        lp::Column c;
+        c.upper = 1;
+        c.rows = {index[key]};
+        c.values = {1.0};
+        link_columns.push_back(std::move(c));
+      }
+    }
+  }
+  // Each link row has exactly one link column, created in row order: find it by row.
+  std::vector<int> link_of_row(row_kind_.size(), -1);
+  for (size_t c = 0; c < link_columns.size(); ++c)
+    link_of_row[link_columns[c].rows.front()] = static_cast<int>(c);
+  for (size_t w = 0; w < cover_.windows.size(); ++w) {
+    const CoverWindow& win = cover_.windows[w];
+    const int pj = problem.rooms[win.room].place;
+    for (size_t i = 0; i < win.steps.size(); ++i) {
+      const size_t key = static_cast<size_t>(win.steps[i]) * P + pj;
+      const int row = (i == 0 ? presence_row_ : arrival_row_)[key];
+      lp::Column& c = link_columns[link_of_row[row]];
+      c.rows.push_back(window_row_[w]);
+      c.values.push_back(1.0);
+    }
+  }
+  for (lp::Column& c : link_columns) {
+    static_columns_.push_back(lp_.add_column(c));
+    mirror_.add_column(std::move(c));
+    paths_.push_back({-1, RobotPath{}});
+  }
+  for (size_t w = 0; w < cover_.windows.size(); ++w) {
+    lp::Column a;
+    a.cost = penalty_;
+    a.rows = {window_row_[w]};
+    a.values = {1.0};
+    artificial_column_.push_back(lp_.add_column(a));
+    mirror_.add_column(a);
+    paths_.push_back({-1, RobotPath{}});
+  }
+}
+
+std::vector<double> MasterProblem::entries_for(const RobotPath& path, std::vector<int>& rows) const {
+  std::vector<double> values;
+  const int T = problem_.period;
+  const int P = static_cast<int>(problem_.places.size());
+  for (int t = 1; t <= T; ++t) {
+    const size_t key = static_cast<size_t>(t) * P + path.place[t];
+    if (presence_row_[key] >= 0) {
+      rows.push_back(presence_row_[key]);
+      values.push_back(-1.0);
+    }
+    if (path.place[t - 1] != path.place[t] && arrival_row_[key] >= 0) {
+      rows.push_back(arrival_row_[key]);
+      values.push_back(-1.0);
+    }
+  }
+  for (int t = 0; t <= T; ++t) {
+    auto o = occupancy_row_.find({t, path.place[t]});
+    if (o != occupancy_row_.end()) {
+      rows.push_back(o->second);
+      values.push_back(1.0);
+    }
+    if (t < T && path.place[t] != path.place[t + 1]) {
+      const int a = std::min(path.place[t], path.place[t + 1]);
+      const int b = std::max(path.place[t], path.place[t + 1]);
+      auto sw = swap_row_.find({t, a * P + b});
+      if (sw != swap_row_.end()) {
+        rows.push_back(sw->second);
+        values.push_back(1.0);
+      }
+    }
+  }
+  return values;
+}
+
+bool MasterProblem::add_path(int robot, const RobotPath& path) {
+  if (!seen_.insert(path_hash(robot, path)).second) return false;
+  lp::Column c;
+  c.cost = static_cast<double>(path.energy);
+  c.upper = 1;
+  c.integer = true;
+  c.rows.push_back(robot);
+  c.values.push_back(1.0);
+  const std::vector<double> more = entries_for(path, c.rows);
+  c.values.insert(c.values.end(), more.begin(), more.end());
+  const int column = lp_.add_column(c);
+  mirror_.add_column(std::move(c));
+  paths_.push_back({robot, path});
+  for (int f : fixed_)
+    if (paths_[f].first == robot || conflicts(paths_[f].second, path, problem_.period)) {
+      lp_.set_column_bounds(column, 0, 0);
+      switched_off_.push_back(column);
+      break;
+    }
+  return true;
+}
+
+lp::LpSolution MasterProblem::solve_lp(double time_limit_s) {
+  lp::LpSolution s = lp_.solve(time_limit_s);
+  duals_ = s.duals;
+  for (size_t i = 0; i < duals_.size(); ++i) {
+    if (row_kind_[i] == kWindow) duals_[i] = std::max(0.0, duals_[i]);
+    if (row_kind_[i] == kOccupancy || row_kind_[i] == kSwap || row_kind_[i] == kLink)
+      duals_[i] = std::min(0.0, duals_[i]);
+  }
+  return s;
+}
+
+int MasterProblem::separate(const std::vector<double>& values, double tolerance) {
+  const int T = problem_.period;
+  const int P = static_cast<int>(problem_.places.size());
+  std::map<std::pair<int, int>, double> occupancy, swaps;
+  for (size_t col = 0; col < paths_.size() && col < values.size(); ++col) {
+    if (paths_[col].first < 0 || values[col] <= tolerance) continue;
+    const RobotPath& path = paths_[col].second;
+    for (int t = 1; t < T; ++t) {
+      occupancy[{t, path.place[t]}] += values[col];
+      if (path.place[t] != path.place[t + 1]) {
+        const int a = std::min(path.place[t], path.place[t + 1]);
+        const int b = std::max(path.place[t], path.place[t + 1]);
+        swaps[{t, a * P + b}] += values[col];
+      }
+    }
+    if (path.place[0] != path.place[1]) {
+      const int a = std::min(path.place[0], path.place[1]);
+      const int b = std::max(path.place[0], path.place[1]);
+      swaps[{0, a * P + b}] += values[col];
+    }
+  }
+  int added = 0;
+  auto add = [&](std::map<std::pair<int, int>, int>& index, const std::pair<int, int>& key,
+                 int kind) {
+    if (index.count(key)) return;
+    std::vector<int> cols;
+    std::vector<double> ones;
+    for (size_t col = 0; col < paths_.size(); ++col) {
+      if (paths_[col].first < 0) continue;
+      const RobotPath& path = paths_[col].second;
+      const int t = key.first;
+      bool hit;
+      if (kind == kOccupancy) {
+        hit = path.place[t] == key.second;
+      } else {
+        const int a = std::min(path.place[t], path.place[t + 1]);
+        const int b = std::max(path.place[t], path.place[t + 1]);
+        hit = a != b && a * P + b == key.second;
+      }
+      if (hit) {
+        cols.push_back(static_cast<int>(col));
+        ones.push_back(1.0);
+      }
+    }
+    const int row = lp_.add_row(-lp::kInfinity, 1, cols, ones);
+    mirror_.add_row(-lp::kInfinity, 1);
+    for (size_t i = 0; i < cols.size(); ++i) {
+      mirror_.columns[cols[i]].rows.push_back(row);
+      mirror_.columns[cols[i]].values.push_back(1.0);
+    }
+    row_kind_.push_back(kind);
+    index[key] = row;
+    ++added;
+  };
+  for (const auto& [key, sum] : occupancy)
+    if (sum > 1 + tolerance) add(occupancy_row_, key, kOccupancy);
+  for (const auto& [key, sum] : swaps)
+    if (sum > 1 + tolerance) add(swap_row_, key, kSwap);
+  return added;
+}
+
+void MasterProblem::prices(StepPrices& out) const {
+  out.clear();
+  const int P = out.places;
+  if (duals_.empty()) return;
+  // A path's entry in a link row is -1, so its reduced cost gains the row's dual (<= 0).
+  for (size_t key = 0; key < presence_row_.size(); ++key) {
+    if (presence_row_[key] >= 0) out.at[key] += duals_[presence_row_[key]];
+    if (arrival_row_[key] >= 0) out.arrive[key] += duals_[arrival_row_[key]];
+  }
+  for (const auto& [key, row] : occupancy_row_)
+    out.at[static_cast<size_t>(key.first) * P + key.second] -= duals_[row];
+  for (const auto& [key, row] : swap_row_) {
+    const int a = key.second / P, b = key.second % P;
+    const auto& da = problem_.doors[a];
+    const auto& db = problem_.doors[b];
+    const size_t base = static_cast<size_t>(key.first) * out.door_slots;
+    const auto ia = std::find(da.begin(), da.end(), b) - da.begin();
+    const auto ib = std::find(db.begin(), db.end(), a) - db.begin();
+    out.move[base + out.door_offset[a] + ia] -= duals_[row];
+    out.move[base + out.door_offset[b] + ib] -= duals_[row];
+  }
+}
+
+double MasterProblem::row_sum_duals() const {
+  double sum = 0;
+  for (size_t i = 0; i < duals_.size(); ++i)
+    if (row_kind_[i] == kWindow || row_kind_[i] == kOccupancy || row_kind_[i] == kSwap)
+      sum += duals_[i];  // each of these rows has the bound 1; link rows have 0
+  return sum;
+}
+
+double MasterProblem::lagrangian_bound(const std::vector<double>& cheapest) const {
+  double sum = row_sum_duals();
+  for (double c : cheapest) sum += c;
+  // The link columns live in [0, 1]: each adds its reduced cost where that is negative.
+  for (int col : static_columns_) {
+    const lp::Column& c = mirror_.columns[col];
+    double rc = c.cost;
+    for (size_t i = 0; i < c.rows.size(); ++i) rc -= duals_[c.rows[i]] * c.values[i];
+    sum += std::min(0.0, rc);
+  }
+  return sum;
+}
+
+
+void MasterProblem::fix(int column) {
+  const int robot = paths_[column].first;
+  const RobotPath& path = paths_[column].second;
+  fixed_.push_back(column);
+  for (size_t c = 0; c < paths_.size(); ++c) {
+    const int r = paths_[c].first;
+    if (r < 0 || static_cast<int>(c) == column) continue;
+    if (r == robot || conflicts(paths_[c].second, path, problem_.period)) {
+      lp_.set_column_bounds(static_cast<int>(c), 0, 0);
+      switched_off_.push_back(static_cast<int>(c));
+    }
+  }
+}
+
+void MasterProblem::undo_fixing() {
+  for (int c : switched_off_) lp_.set_column_bounds(c, 0, 1);
+  switched_off_.clear();
+  fixed_.clear();
+}
+
+void MasterProblem::forbid_fixed(StepPrices& prices) const {
+  constexpr double kForbidden = 1e9;
+  const int T = problem_.period;
+  const int P = prices.places;
+  for (int column : fixed_) {
+    const RobotPath& path = paths_[column].second;
+    for (int t = 1; t < T; ++t) prices.at[static_cast<size_t>(t) * P + path.place[t]] += kForbidden;
+    for (int t = 0; t < T; ++t) {
+      const int a = path.place[t], b = path.place[t + 1];
+      if (a == b) continue;
+      const auto& db = problem_.doors[b];
+      const auto i = std::find(db.begin(), db.end(), a) - db.begin();
+      prices.move[static_cast<size_t>(t) * prices.door_slots + prices.door_offset[b] + i] +=
+          kForbidden;
+    }
+  }
+}
+
+void MasterProblem::complete_links(std::vector<double>& values) const {
+  values.resize(mirror_.columns.size(), 0.0);
+  std::vector<double> activity(mirror_.rows.size(), 0.0);
+  for (size_t c = 0; c < paths_.size(); ++c) {
+    if (paths_[c].first < 0 || values[c] == 0) continue;
+    const lp::Column& col = mirror_.columns[c];
+    for (size_t i = 0; i < col.rows.size(); ++i) activity[col.rows[i]] += col.values[i] * values[c];
+  }
+  // A link row reads u - (robots there) <= 0: u may be 1 where the paths give -1 or less.
+  for (int c : static_columns_) {
+    const int row = mirror_.columns[c].rows.front();
+    values[c] = activity[row] <= -1 + 1e-9 ? 1.0 : 0.0;
+  }
+}
+
+lp::LinearProgram MasterProblem::as_mip() const { return mirror_; }
+
+std::vector<int> MasterProblem::chosen(const std::vector<double>& values) const {
+  std::vector<int> out(problem_.robots.size(), -1);
+  for (size_t col = 0; col < paths_.size() && col < values.size(); ++col)
+    if (paths_[col].first >= 0 && values[col] > 0.5) out[paths_[col].first] = static_cast<int>(col);
+  return out;
+}
+
+double MasterProblem::uncovered(const std::vector<double>& values) const {
+  double sum = 0;
+  for (int col : artificial_column_)
+    if (col < static_cast<int>(values.size())) sum += values[col];
+  return sum;
+}
+
+std::vector<int> MasterProblem::uncovered_windows(const std::vector<double>& values) const {
+  std::vector<int> out;
+  for (size_t w = 0; w < artificial_column_.size(); ++w)
+    if (artificial_column_[w] < static_cast<int>(values.size()) &&
+        values[artificial_column_[w]] > 1e-6)
+      out.push_back(static_cast<int>(w));
+  return out;
+}
+
+}  // namespace recur::plan

@@ -1,0 +1,206 @@
+#include "recur/plan/patrol.h"
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+
+namespace recur::plan {
+
+using scenario::PlanProblem;
+using scenario::PlanRobot;
+
+namespace {
+
+std::vector<int> nearest_start_owner(const PlanProblem& problem) {
+  const int P = static_cast<int>(problem.places.size());
+  std::vector<int> owner(P, -1);
+  std::deque<int> queue;
+  for (size_t r = 0; r < problem.robots.size(); ++r) {
+    owner[problem.robots[r].start] = static_cast<int>(r);
+    queue.push_back(problem.robots[r].start);
+  }
+  while (!queue.empty()) {
+    const int p = queue.front();
+    queue.pop_front();
+    for (int q : problem.doors[p])
+      if (owner[q] < 0) {
+        owner[q] = owner[p];
+        queue.push_back(q);
+      }
+  }
+  return owner;
+}
+
+// Shortest path inside the part (places with owner == r), from `from` to `to`, excluding
+// `from`; empty when unreachable.
+std::vector<int> path_within(const PlanProblem& problem, const std::vector<int>& owner, int r,
+                             int from, int to) {
+  const int P = static_cast<int>(problem.places.size());
+  std::vector<int> parent(P, -2);
+  std::deque<int> queue{from};
+  parent[from] = -1;
+  while (!queue.empty() && parent[to] == -2) {
+    const int p = queue.front();
+    queue.pop_front();
+    for (int q : problem.doors[p])
+      if (owner[q] == r && parent[q] == -2) {
+        parent[q] = p;
+        queue.push_back(q);
+      }
+  }
+  std::vector<int> out;
+  if (parent[to] == -2) return out;
+  for (int p = to; p != from; p = parent[p]) out.push_back(p);
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+// Closed walk from the robot's start through every room of its part, nearest room first.
+std::vector<int> patrol_walk(const PlanProblem& problem, const std::vector<int>& owner, int r,
+                             const std::vector<int>& rooms) {
+  const int start = problem.robots[r].start;
+  std::vector<int> walk{start};
+  std::vector<char> seen(problem.places.size(), 0);
+  size_t left = rooms.size();
+  std::vector<char> wanted(problem.places.size(), 0);
+  for (int p : rooms) wanted[p] = 1;
+  while (left > 0) {
+    std::vector<int> best;
+    for (int p : rooms) {
+      if (seen[p]) continue;
+      std::vector<int> leg = path_within(problem, owner, r, walk.back(), p);
+      if (!leg.empty() && (best.empty() || leg.size() < best.size())) best = std::move(leg);
+    }
+    if (best.empty()) return {};
+    for (int p : best) {
+      walk.push_back(p);
+      if (wanted[p] && !seen[p]) {
+        seen[p] = 1;
+        --left;
+      }
+    }
+  }
+  if (walk.back() != start) {
+    std::vector<int> home = path_within(problem, owner, r, walk.back(), start);
+    if (home.empty()) return {};
+    walk.insert(walk.end(), home.begin(), home.end());
+  }
+  return walk;
+}
+
+struct Trial {
+  bool ok = false;
+  int64_t energy = 0;
+  int start_charge = 0;
+};
+
+// The robot alone on `place`: BC, UT, home at T, its part's windows; the greatest start
+// charge it repeats from (auto ω) or its ω.
+Trial judge(const PlanProblem& problem, int r, const std::vector<int>& place,
+            const std::vector<const CoverWindow*>& windows,
+            const std::vector<std::vector<char>>& blocked) {
+  const PlanRobot& robot = problem.robots[r];
+  const int T = problem.period;
+  Trial out;
+  for (int t = 0; t <= T; ++t)
+    if (blocked[place[t]][t % T]) return out;
+  for (const CoverWindow* w : windows) {
+    const int pj = problem.rooms[w->room].place;
+    bool hit = false;
+    for (int t : w->steps) hit = hit || place[t] == pj;
+    if (!hit) return out;
+  }
+  auto run = [&](int c0, int64_t& energy) {
+    int c = c0;
+    energy = robot.capacity - c0;
+    for (int t = 1; t <= T; ++t) {
+      c = problem.places[place[t]].is_charger ? std::min(c + robot.charge, robot.capacity)
+                                              : c - robot.discharge;
+      if (c < 1) return -1;
+      if (t < T) energy += robot.capacity - c;
+    }
+    return c;
+  };
+  const int hi = robot.omega ? *robot.omega : robot.capacity;
+  const int lo = robot.omega ? *robot.omega : 1;
+  for (int c0 = hi; c0 >= lo; --c0) {
+    int64_t energy = 0;
+    const int end = run(c0, energy);
+    if (end >= c0) {
+      out = {true, energy, c0};
+      return out;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+PatrolPlan patrol_schedule(const PlanProblem& problem, const RoomCover& cover) {
+  PatrolPlan out;
+  const int T = problem.period;
+  const int P = static_cast<int>(problem.places.size());
+  const int k = static_cast<int>(problem.robots.size());
+  out.owner = nearest_start_owner(problem);
+  std::vector<std::vector<char>> blocked(P, std::vector<char>(T, 0));
+  for (const auto& room : problem.rooms)
+    for (int t : room.blocked_steps)
+      if (t >= 0 && t < T) blocked[room.place][t] = 1;
+  std::vector<RobotPath> paths(k);
+  for (int r = 0; r < k; ++r) {
+    std::vector<int> rooms;
+    std::vector<const CoverWindow*> windows;
+    for (const CoverWindow& w : cover.windows) {
+      const int pj = problem.rooms[w.room].place;
+      if (out.owner[pj] != r) continue;
+      windows.push_back(&w);
+      if (std::find(rooms.begin(), rooms.end(), pj) == rooms.end()) rooms.push_back(pj);
+    }
+    for (const CoverWindow& w : cover.windows)
+      if (out.owner[problem.rooms[w.room].place] < 0) {
+        out.why = problem.places[problem.rooms[w.room].place].name + " is not reachable from "
+                  "any robot's start";
+        return out;
+      }
+    const int home = problem.robots[r].start;
+    Trial best;
+    std::vector<int> best_place;
+    const std::vector<int> walk = rooms.empty() ? std::vector<int>{home, home}
+                                                : patrol_walk(problem, out.owner, r, rooms);
+    if (walk.empty()) {
+      out.why = problem.robots[r].name + "'s part has a room it cannot reach";
+      return out;
+    }
+    const int L = static_cast<int>(walk.size()) - 1;  // steps of one patrol
+    for (int n = rooms.empty() ? 0 : 1; n * L <= T && !best.ok; ++n) {
+      const int spacing = n ? T / n : T;
+      for (int shift = 0; shift < std::max(1, spacing); ++shift) {
+        std::vector<int> place(T + 1, home);
+        bool fits = true;
+        for (int i = 0; i < n && fits; ++i) {
+          const int s = shift + static_cast<int>(static_cast<int64_t>(i) * T / n);
+          if (s + L > T) fits = false;
+          for (int j = 0; j <= L && fits; ++j) place[s + j] = walk[j];
+        }
+        if (!fits) continue;
+        Trial trial = judge(problem, r, place, windows, blocked);
+        if (trial.ok && (!best.ok || trial.energy < best.energy)) {
+          best = trial;
+          best_place = place;
+        }
+      }
+    }
+    if (!best.ok) {
+      out.why = problem.robots[r].name + " cannot keep its part (" + std::to_string(rooms.size()) +
+                " rooms, a patrol of " + std::to_string(L) + " steps) by evenly spaced patrols";
+      return out;
+    }
+    paths[r].place = best_place;
+    paths[r].start_charge = best.start_charge;
+    paths[r].energy = best.energy;
+  }
+  out.paths = std::move(paths);
+  return out;
+}
+
+}  // namespace recur::plan

@@ -1,0 +1,45 @@
+#pragma once
+// The pricing problem of column generation: the cheapest single-robot schedule under
+// additive prices on its steps. A robot alone is a shortest path in its (step, place,
+// charge) graph: moves along doors or staying, charge up on a charger (capped) and down
+// elsewhere, never 0 (BC), never in a room at a blocked step (UT), home at step T with at
+// least its start charge (FR, ωR). The search is exact (dynamic programming over that
+// graph), which is what makes the Lagrangian lower bound of the master valid.
+#include <cstdint>
+#include <vector>
+
+#include "recur/scenario/exact/plan_problem.h"
+
+namespace recur::plan {
+
+/// Prices of a robot's steps, indexed by step t (0..T) and place p as t * P + p, and of its
+/// moves, indexed by step t (0..T-1, the move from t to t+1) and door slot (offsets of
+/// PlanProblem::doors) as t * D + slot. A price is a cost: a dual reward is negative.
+struct StepPrices {
+  int places = 0;
+  int door_slots = 0;                 ///< D: total size of the doors lists
+  std::vector<int> door_offset;       ///< first slot of each place's doors (size P + 1)
+  std::vector<double> at;             ///< being at p at step t (any way)
+  std::vector<double> arrive;         ///< arriving at p at step t from another place
+  std::vector<double> stay;           ///< having been at p at step t - 1 already
+  std::vector<double> move;           ///< taking door slot s from step t to t + 1
+
+  explicit StepPrices(const scenario::PlanProblem& problem);
+  void clear();
+};
+
+/// A single robot's schedule: its place at steps 0..T and its start charge (ω).
+struct RobotPath {
+  std::vector<int> place;
+  int start_charge = 0;
+  int64_t energy = 0;  ///< sum over t < T of capacity - charge
+  double cost = 0;     ///< energy_weight * energy plus its prices
+};
+
+/// The cheapest path of robot `robot` for each admissible start charge (the fixed ω, or
+/// every charge 1..capacity for auto ω), cheapest first; empty when the robot cannot keep
+/// BC, UT and FR on its own. `energy_weight` 0 prices feasibility only.
+std::vector<RobotPath> price_robot(const scenario::PlanProblem& problem, int robot,
+                                   const StepPrices& prices, double energy_weight = 1.0);
+
+}  // namespace recur::plan
