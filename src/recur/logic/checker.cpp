@@ -92,6 +92,9 @@ class Checker {
   lang::Scope scope_;
   std::vector<std::string> refs_;  // property references being evaluated (cycle check)
   int depth_ = 0;                  // nesting depth of P/R operators (0 = top)
+  // POMDP: the state whose point belief a query is solved from (PRISM's single state of
+  // interest, set by a filter); kNoState: the first initial state.
+  uint32_t pomdp_start_ = solve::kNoState;
   PropertyResult result_;
 };
 
@@ -245,6 +248,7 @@ Values Checker::pomdp_query(const Expr& e, bool reward) {
   if (opts_.max_states) go.max_grid_points = opts_.max_states;
   go.progress = opts_.progress;
   go.min = direction(e, reward ? "R" : "P") == Direction::Min;
+  go.start_state = pomdp_start_;
   go.unobservation = solve::pomdp::prism_unobservations(m_, discovery_);
   solve::pomdp::GridResult gr;
   if (!reward) {
@@ -653,8 +657,21 @@ Values Checker::eval_ctl(const Expr& e) {
 }
 
 Values Checker::eval_filter(const Expr& e) {
-  Values prop = eval(e.args[0]);
   Bitset states = e.args.size() > 1 ? eval_set(e.args[1]) : Bitset(n_, true);
+  if (m_.type == model::ModelType::Pomdp && lang::has_property_operators(e.args[0])) {
+    // A POMDP value exists only for one start belief. As PRISM (POMDPModelChecker: the
+    // filter's states are the "states of interest", solved from the point belief of a
+    // single one), solve from the filter's state; several states cannot be computed.
+    if (states.count() != 1)
+      throw Error::unsupported("filter(" + e.name + ", ...) over " + std::to_string(states.count()) +
+                               " states of a POMDP (POMDPs are solved from a single start state, as in PRISM)");
+    uint32_t saved = pomdp_start_;
+    pomdp_start_ = states.first();
+    Values prop = eval(e.args[0]);
+    pomdp_start_ = saved;
+    return apply_filter(e, prop, states, n_, error_fn());
+  }
+  Values prop = eval(e.args[0]);
   return apply_filter(e, prop, states, n_, error_fn());
 }
 

@@ -34,7 +34,12 @@ bool observations_matching(const model::Model& m, const Bitset& set, std::vector
   return true;
 }
 
-uint32_t first_initial(const model::Model& m) { return m.initial_states.front(); }
+// The start of the belief exploration: the requested state, else the first initial state.
+uint32_t start_state(const model::Model& m, const GridOptions& o) {
+  if (o.start_state == std::numeric_limits<uint32_t>::max()) return m.initial_states.front();
+  RECUR_REQUIRE(o.start_state < m.num_states(), "start state out of range");
+  return o.start_state;
+}
 
 }  // namespace
 
@@ -58,7 +63,7 @@ GridResult fixed_grid_reach(const model::Model& pomdp, const Bitset& remain, con
       kinds[o] = ObsKind::Unknown;
   }
   GridEngine engine(pomdp, options, Objective::ReachProb, nullptr, std::move(kinds));
-  return engine.run(first_initial(pomdp));
+  return engine.run(start_state(pomdp, options));
 }
 
 GridResult fixed_grid_reward(const model::Model& pomdp, const model::RewardStructure& rewards,
@@ -93,7 +98,7 @@ GridResult fixed_grid_reward(const model::Model& pomdp, const model::RewardStruc
       kinds[o] = ObsKind::Known;
   }
   GridEngine engine(pomdp, options, Objective::ReachReward, &rewards, std::move(kinds));
-  return engine.run(first_initial(pomdp));
+  return engine.run(start_state(pomdp, options));
 }
 
 }  // namespace recur::solve::pomdp

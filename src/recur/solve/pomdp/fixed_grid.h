@@ -40,6 +40,9 @@ struct GridOptions {
   std::vector<uint32_t> unobservation;
   /// Worker threads for the grid sweeps (1 = sequential; results do not depend on it).
   unsigned threads = 2;
+  /// The state whose point belief the values are computed from (PRISM's single "state of
+  /// interest", e.g. the state a filter selects); UINT32_MAX: the first initial state.
+  uint32_t start_state = std::numeric_limits<uint32_t>::max();
 };
 
 /// Sizes and effort of one run.
@@ -96,14 +99,16 @@ struct GridResult {
   BeliefStrategy strategy;
 };
 
-/// P(remain U target), min or max, from the model's first initial state. `remain` may be
+/// P(remain U target), min or max, from the model's first initial state (or
+/// options.start_state). `remain` may be
 /// empty (size 0) for F target. Requires: pomdp.type == Pomdp and validate_pomdp() clean
 /// (else Error{Input}); target and remain unions of observations (else Error{Unsupported},
 /// PRISM's "Target for reachability is not observable").
 GridResult fixed_grid_reach(const model::Model& pomdp, const Bitset& remain, const Bitset& target,
                             const GridOptions& options);
 
-/// R[F target], min or max, from the model's first initial state, with PRISM's semantics:
+/// R[F target], min or max, from the model's first initial state (or options.start_state),
+/// with PRISM's semantics:
 /// the reward of a step is the state reward plus the choice reward of the state it leaves,
 /// target states collect nothing, and observations all of whose states cannot reach the
 /// target with probability 1 under any strategy have value Infinity.
