@@ -2,6 +2,7 @@
 // --const ranges (N=1:4, x=0:0.5:2) give one run per combination, as PRISM's experiments do.
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -16,6 +17,8 @@
 namespace recur::cli {
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct ConstRange {
   std::string name;
@@ -149,6 +152,24 @@ void export_strategy(const std::string& file, const logic::LoadedModel& lm,
               << " states): " << b << "\n";
 }
 
+constexpr const char* kNoBound = "no guaranteed error bound";
+
+nlohmann::json json_number(double x) {
+  if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
+  if (std::isnan(x)) return "NaN";
+  return x;
+}
+
+// An error bound in 3 significant digits, rounded up so that it still bounds.
+std::string bound_text(double e) {
+  if (std::isinf(e)) return "Infinity";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", e);
+  double shown = std::strtod(buf, nullptr);
+  if (shown < e) std::snprintf(buf, sizeof buf, "%.3g", std::nextafter(e * (1 + 1e-3), kInf));
+  return buf;
+}
+
 nlohmann::json value_json(const logic::PropertyResult& r) {
   auto num = [](double x) -> nlohmann::json {
     if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
@@ -237,6 +258,14 @@ int run_check(const CliOptions& o) {
         logic::PropertyResult r = logic::check_one(lm, list, i, eo);
         for (const auto& w : r.warnings) std::cerr << w << "\n";
         nlohmann::json jr = {{"property", r.text}, {"value", value_json(r)}, {"seconds", r.seconds}};
+        if (auto eb = logic::error_bound(r)) {
+          jr["error_bound"] = json_number(*eb);
+          jr["lower"] = json_number(r.enclosure->lower);
+          jr["upper"] = json_number(r.enclosure->upper);
+        } else if (r.unverified) {
+          jr["error_bound"] = nullptr;
+          jr["note"] = kNoBound;
+        }
         if (!r.name.empty()) jr["name"] = r.name;
         if (!consts.empty()) jr["constants"] = consts;
         if (r.grid_stats) {
@@ -252,6 +281,10 @@ int run_check(const CliOptions& o) {
           if (!consts.empty()) std::cout << "  [" << consts << "]";
           std::cout << "\nResult: " << logic::to_string(r);
           if (r.grid_stats) std::cout << " (grid resolution " << r.grid_resolution << ")";
+          if (auto eb = logic::error_bound(r))
+            std::cout << " (+/- " << bound_text(*eb) << ")";
+          else if (r.unverified)
+            std::cout << " (" << kNoBound << ")";
           std::cout << "\nTime: " << r.seconds << " s\n";
         }
         if (!o.export_strategy.empty() && (!r.strategy.empty() || r.belief_strategy))

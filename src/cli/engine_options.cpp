@@ -7,7 +7,7 @@ logic::EngineOptions engine_options(const CliOptions& o) {
   eo.solve.epsilon = o.epsilon;
   eo.solve.relative = !o.absolute;
   eo.solve.max_iterations = o.max_iters;
-  eo.solve.sound = o.sound;
+  eo.solve.sound = !o.plain_vi;
   eo.solve.gauss_seidel = o.gauss_seidel;
   eo.grid_resolution = o.grid_resolution;
   eo.fix_deadlocks = !o.no_fix_deadlocks;

@@ -24,7 +24,8 @@ struct CliOptions {
   double epsilon = 1e-6;
   bool absolute = false;        // --absolute: absolute convergence criterion
   uint32_t max_iters = 100000;
-  bool sound = false;
+  bool sound = false;     // accepted for compatibility: sound is the default
+  bool plain_vi = false;  // PRISM's value iteration without certified bounds
   bool gauss_seidel = false;
   uint32_t grid_resolution = 10;
   bool no_fix_deadlocks = false;

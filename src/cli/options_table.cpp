@@ -57,8 +57,10 @@ const std::vector<OptionRow>& rows() {
        kSolvingCommands, flag(&CliOptions::absolute)},
       {"--max-iters", "iteration cap of iterative methods (default 100000)", kSolvingCommands,
        value(&CliOptions::max_iters)},
-      {"--sound", "interval iteration: results guaranteed within epsilon", kSolvingCommands,
-       flag(&CliOptions::sound)},
+      {"--sound", "certified results within epsilon, with their error bound (the default)",
+       kSolvingCommands, flag(&CliOptions::sound)},
+      {"--plain-vi", "PRISM's plain value iteration, for comparison: no guaranteed error bound",
+       kSolvingCommands, flag(&CliOptions::plain_vi)},
       {"--gauss-seidel", "Gauss-Seidel value iteration", kSolvingCommands,
        flag(&CliOptions::gauss_seidel)},
       // Not on sweep (its resolutions are --grid) nor verify (no synthesis): a flag that a

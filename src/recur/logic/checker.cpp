@@ -38,6 +38,8 @@ using lang::ast::Op;
 using lang::ast::Type;
 using solve::Direction;
 
+constexpr double kInfinityBound = std::numeric_limits<double>::infinity();
+
 
 class Checker {
  public:
@@ -125,7 +127,15 @@ ExprPtr simplify(const ExprPtr& e) {
 }
 
 
+// 1 - p turns the bounds [l, u] of p into [1 - u, 1 - l].
+void flip_bounds(solve::Solution& sol) {
+  std::swap(sol.lower, sol.upper);
+  for (auto& y : sol.lower) y = 1.0 - y;
+  for (auto& y : sol.upper) y = 1.0 - y;
+}
+
 void Checker::note_solution(const solve::Solution& s, bool top) {
+  if (s.stats.unverified) result_.unverified = true;
   if (!s.stats.converged)
     result_.warnings.push_back("warning: iterative method did not converge within " +
                                std::to_string(s.stats.iterations) +
@@ -417,8 +427,10 @@ Values Checker::eval_prob(const Expr& e) {
       sol = solve::until(m_, phi1, phi2, inner, o);
     else
       sol = solve::bounded_until(m_, phi1, phi2, lo, hi, inner, o);
-    if (negate)
+    if (negate) {
       for (auto& y : sol.values) y = 1.0 - y;
+      flip_bounds(sol);
+    }
     return sol;
   };
   return threshold(e, run, so, top);
@@ -428,11 +440,25 @@ Values Checker::threshold(const Expr& e, const std::function<solve::Solution(con
                           solve::SolveOptions so, bool top) {
   solve::Solution sol = run(so);
   note_solution(sol, top);
-  if (!e.relop) return numbers(std::move(sol.values));
+  if (!e.relop) {
+    Values v = numbers(std::move(sol.values));
+    v.lower = std::move(sol.lower);
+    v.upper = std::move(sol.upper);
+    return v;
+  }
   // A value within the solver's accuracy of the bound cannot be decided from an approximate
   // solution: solve again more precisely, and give up (rather than guess) if it stays close.
   double b = const_double(e.bound);
   auto ambiguous = [&](const solve::Solution& x) {
+    if (!x.lower.empty()) {
+      // Certified bounds decide, unless they straddle the bound (a value equal to the bound
+      // is taken as it is, as below).
+      for (size_t s = 0; s < x.values.size(); ++s)
+        if (std::isfinite(x.values[s]) && x.values[s] != b &&
+            compare(x.lower[s], *e.relop, b) != compare(x.upper[s], *e.relop, b))
+          return true;
+      return false;
+    }
     if (x.stats.iterations <= 1 && x.stats.converged) return false;  // exact one-pass result
     double tol = 10 * so.epsilon * std::max(std::fabs(b), so.relative ? 0.0 : 1.0) + 1e-14;
     for (double y : x.values)
@@ -511,9 +537,11 @@ std::optional<Values> Checker::eval_recurrence(const Expr& e, Direction dir, con
   Bitset stay = kind == Kind::SafeGF ? sa : Bitset(n_, true);
   auto run = [&, accept, stay](const solve::SolveOptions& o) {
     solve::Solution sol = solve::until(m_, stay, accept, Direction::Max, o);
-    if (complement)
+    if (complement) {
       for (auto& y : sol.values) y = 1.0 - y;
-    if (complement) sol.choices.clear();
+      flip_bounds(sol);
+      sol.choices.clear();
+    }
     return sol;
   };
   solve::SolveOptions so = opts_.solve;
@@ -672,7 +700,19 @@ Values Checker::eval_filter(const Expr& e) {
     return apply_filter(e, prop, states, n_, error_fn());
   }
   Values prop = eval(e.args[0]);
-  return apply_filter(e, prop, states, n_, error_fn());
+  Values out = apply_filter(e, prop, states, n_, error_fn());
+  // Filters that are monotone in every value carry the certified bounds along.
+  const std::string& op = e.name;
+  bool monotone = op == "state" || op == "first" || op == "min" || op == "max" || op == "sum" ||
+                  op == "+" || op == "avg";
+  if (monotone && !prop.lower.empty() && !prop.is_bounds && prop.type != Type::Bool) {
+    Values lo = prop, hi = prop;
+    lo.v = prop.lower;
+    hi.v = prop.upper;
+    out.lower = apply_filter(e, lo, states, n_, error_fn()).v;
+    out.upper = apply_filter(e, hi, states, n_, error_fn()).v;
+  }
+  return out;
 }
 
 Values Checker::combine(const Expr& e, const std::vector<Values>& a) {
@@ -733,6 +773,7 @@ PropertyResult Checker::check(const ExprPtr& e) {
     uint32_t s = 0;
     if (v.type == Type::Bool) result_.value = v.v[s] != 0;
     else result_.value = v.v[s];
+    if (!v.lower.empty() && v.type != Type::Bool) result_.enclosure = Bounds{v.lower[s], v.upper[s]};
   } else if (init.size() == 1 || v.type != Type::Bool) {
     // PRISM's default filter: the value in the initial state; with several initial states,
     // booleans must hold in all of them and numbers are reported as their range.
@@ -744,6 +785,14 @@ PropertyResult Checker::check(const ExprPtr& e) {
     if (v.type == Type::Bool) result_.value = lo != 0;
     else if (lo == hi || std::isnan(lo)) result_.value = lo;
     else result_.value = Bounds{lo, hi};
+    if (!v.lower.empty() && v.type != Type::Bool) {
+      Bounds enc{v.lower[init.front()], v.upper[init.front()]};
+      for (uint32_t s : init) {
+        enc.lower = std::min(enc.lower, v.lower[s]);
+        enc.upper = std::max(enc.upper, v.upper[s]);
+      }
+      result_.enclosure = enc;
+    }
   } else {
     bool all = true;
     for (uint32_t s : init) all &= v.v[s] != 0;
@@ -755,6 +804,17 @@ PropertyResult Checker::check(const ExprPtr& e) {
 }
 
 }  // namespace
+
+std::optional<double> error_bound(const PropertyResult& r) {
+  if (!r.enclosure) return std::nullopt;
+  const Bounds& b = *r.enclosure;
+  if (b.lower == b.upper) return 0.0;
+  if (std::isinf(b.lower) || std::isinf(b.upper)) return kInfinityBound;
+  double lo = b.lower, hi = b.upper;
+  if (auto d = std::get_if<double>(&r.value)) return std::max(hi - *d, *d - lo);
+  const Bounds& range = std::get<Bounds>(r.value);  // several initial states
+  return std::max(hi - range.upper, range.lower - lo);
+}
 
 std::string to_string(const PropertyResult& r) {
   auto num = [](double x) {

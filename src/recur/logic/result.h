@@ -30,7 +30,17 @@ struct PropertyResult {
   std::optional<solve::pomdp::GridStats> grid_stats;
   uint32_t grid_resolution = 0;
   double seconds = 0;
+  /// Certified enclosure of a numeric value, lower <= exact <= upper: present when the value
+  /// is that of one unbounded P or R operator (directly, through a named property or a
+  /// filter state/first/min/max/sum/avg) solved in sound mode.
+  std::optional<Bounds> enclosure;
+  /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]).
+  bool unverified = false;
 };
+
+/// The half-width of the enclosure around the value: max(upper - value, value - lower), 0
+/// when lower == upper, +Infinity when a bound is infinite; nullopt without an enclosure.
+std::optional<double> error_bound(const PropertyResult& r);
 
 /// "0.5", "true", "Infinity", "[0.1, 0.2]": PRISM's spelling of a result.
 std::string to_string(const PropertyResult& r);

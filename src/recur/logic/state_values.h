@@ -16,6 +16,8 @@ struct Values {
   std::vector<double> v;  // bools as 0/1
   bool is_bounds = false;  // POMDP result: only at the initial state
   Bounds bounds;
+  // Certified per-state bounds of a numeric v (sound solves); empty when none.
+  std::vector<double> lower, upper;
 };
 
 /// Reports an error in the property at a range; never returns (throws).

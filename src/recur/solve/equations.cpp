@@ -23,7 +23,9 @@
 #include <cmath>
 #include <deque>
 
+#include "recur/solve/certify.h"
 #include "recur/solve/graph.h"
+#include "recur/solve/policy_iteration.h"
 
 namespace recur::solve {
 
@@ -205,7 +207,6 @@ void interval_iteration(const Equations& eq, std::vector<double>& lo, std::vecto
       break;
     }
   }
-  for (uint32_t s : eq.unknown) lo[s] = lo[s] + (hi[s] - lo[s]) / 2;
 }
 
 // Optimistic guess of an upper bound above the converged lower values, then verification:
@@ -306,11 +307,77 @@ double bellman(const Equations& eq, uint32_t s, const double* x, uint32_t* best_
   return best + sr;
 }
 
+namespace {
+
+// Within the requested precision: every half-width max(hi - x, x - lo) at most epsilon
+// (relative to |x| when relative).
+bool precise(const Equations& eq, const std::vector<double>& x, const std::vector<double>& lo,
+             const std::vector<double>& hi, const SolveOptions& opts) {
+  for (uint32_t s : eq.unknown) {
+    double half = std::max(hi[s] - x[s], x[s] - lo[s]);
+    if (!(half <= opts.epsilon * (opts.relative ? std::fabs(x[s]) : 1.0))) return false;
+  }
+  return true;
+}
+
+// The rows bellman() picks under x, per unknown state.
+std::vector<uint32_t> greedy_rows(const Equations& eq, const std::vector<double>& x) {
+  std::vector<uint32_t> rows(eq.matrix->num_states(), kNoState);
+  for (uint32_t s : eq.unknown) bellman(eq, s, x.data(), &rows[s]);
+  return rows;
+}
+
+// Certifies the one-pass solution of an acyclic problem: the policy equations for y are
+// acyclic too and solved by the same backward pass.
+bool certify_acyclic(const Equations& eq, const std::vector<double>& x,
+                     const std::vector<uint32_t>& order, Enclosure& out, SolveStats& stats) {
+  std::vector<uint32_t> rows = greedy_rows(eq, x);
+  Bitset chosen(eq.matrix->num_rows());
+  for (uint32_t s : eq.unknown) {
+    if (rows[s] == kNoState) return false;
+    chosen.set(rows[s]);
+  }
+  uint32_t n = eq.matrix->num_states();
+  std::vector<double> w(n, 0.0), y(n, 0.0);
+  Equations ey;
+  ey.matrix = eq.matrix;
+  ey.unknown = eq.unknown;
+  ey.state_reward = &w;
+  ey.allowed = &chosen;
+  ey.dir = Direction::Max;
+  PolicySolve solve_policy = [&](std::vector<double>& v) {
+    for (size_t i = 0; i < eq.unknown.size(); ++i) w[eq.unknown[i]] = v[i];
+    for (uint32_t s : order) y[s] = exact_update(ey, s, y);
+    for (size_t i = 0; i < eq.unknown.size(); ++i) v[i] = y[eq.unknown[i]];
+  };
+  return certify(eq, x, rows, solve_policy, out.lower, out.upper, stats);
+}
+
+// Policy iteration plus certification; true with x and `out` filled when it worked.
+bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
+                  SolveStats& stats) {
+  std::vector<double> cand = x;
+  std::vector<uint32_t> rows(eq.matrix->num_states(), kNoState);
+  ProfileLU lu;
+  if (!policy_iteration(eq, cand, rows, lu, DirectLimits{}, stats)) return false;
+  PolicySolve solve_policy = [&](std::vector<double>& v) { lu.solve(v); };
+  if (!certify(eq, cand, rows, solve_policy, out.lower, out.upper, stats)) return false;
+  x = std::move(cand);
+  return true;
+}
+
+}  // namespace
+
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           const std::vector<double>* upper) {
+                           const std::vector<double>* upper, Enclosure* bounds) {
   auto t0 = std::chrono::steady_clock::now();
   SolveStats stats;
-  if (eq.unknown.empty()) return stats;
+  Enclosure local_bounds;
+  Enclosure& out = bounds ? *bounds : local_bounds;
+  if (eq.unknown.empty()) {
+    if (opts.sound) out = {x, x};
+    return stats;
+  }
   uint32_t n = eq.matrix->num_states();
   Bitset unknown(n);
   for (uint32_t s : eq.unknown) unknown.set(s);
@@ -319,13 +386,20 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   if (acyclic_order(eq, unknown, order)) {
     for (uint32_t s : order) x[s] = exact_update(eq, s, x);
     stats.iterations = 1;
-    stats.seconds = seconds_since(t0);
-    return stats;
+    // Sound mode certifies the pass (it is exact only up to rounding; the check's sweeps
+    // are not counted, so iterations == 1 still means "one exact pass"); should that fail
+    // (an infinite value, say), the iterative sound path below decides.
+    SolveStats check;
+    if (!opts.sound || certify_acyclic(eq, x, order, out, check)) {
+      stats.seconds = seconds_since(t0);
+      return stats;
+    }
   }
 
   if (!opts.sound) {
     value_iteration(eq, x, opts.epsilon, opts.relative, opts.max_iterations, opts.gauss_seidel,
                     stats);
+    stats.unverified = true;
     stats.seconds = seconds_since(t0);
     return stats;
   }
@@ -333,17 +407,31 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   Equations eq_pos = eq;
   eq_pos.unknown = positive_unknown(eq, unknown, x);
   for (uint32_t s : eq.unknown) x[s] = 0;
-  if (upper) {
+  if (eq_pos.unknown.empty()) {
+    out = {x, x};
+    stats.seconds = seconds_since(t0);
+    return stats;
+  }
+  std::vector<double> lo, hi;
+  if (direct_solve(eq_pos, x, out, stats)) {
+    if (precise(eq_pos, x, out.lower, out.upper, opts)) {
+      stats.residual = 0;
+      stats.seconds = seconds_since(t0);
+      return stats;
+    }
+    // Certified but too wide (ill-conditioned): both bounds are valid starts.
+    lo = out.lower;
+    hi = out.upper;
+  } else if (upper) {
+    lo = x;
+    hi = *upper;
     Bitset live(n);
     for (uint32_t s : eq_pos.unknown) live.set(s);
-    std::vector<double> hi = *upper;
     for (uint32_t s = 0; s < n; ++s)
       if (!live.test(s)) hi[s] = x[s];
-    interval_iteration(eq_pos, x, hi, opts, stats);
   } else {
     // Optimistic value iteration: converge from below ever more tightly until a guessed
     // upper bound verifies, then close the gap by interval iteration.
-    std::vector<double> hi;
     double eps = opts.epsilon;
     bool verified = false;
     for (int attempt = 0; attempt < 10 && stats.iterations < opts.max_iterations; ++attempt) {
@@ -357,12 +445,22 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
       }
       eps /= 10;
     }
-    if (verified) {
-      interval_iteration(eq_pos, x, hi, opts, stats);
-    } else {
+    lo = x;
+    if (!verified) {
+      // The lower iterate is a valid lower bound (value iteration from 0 stays below the
+      // least fixed point); no upper bound is known.
+      hi = x;
+      for (uint32_t s : eq_pos.unknown) hi[s] = kInfinity;
+      out = {lo, hi};
       stats.converged = false;
+      stats.seconds = seconds_since(t0);
+      return stats;
     }
   }
+  interval_iteration(eq_pos, lo, hi, opts, stats);
+  x = lo;
+  for (uint32_t s : eq_pos.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
+  out = {std::move(lo), std::move(hi)};
   stats.seconds = seconds_since(t0);
   return stats;
 }

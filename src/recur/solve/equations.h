@@ -3,7 +3,8 @@
 //   x(s) = opt_{r allowed in s} ( state_reward(s) + choice_reward(r) + sum_t P(r,t) x(t) )
 // for the `unknown` states, with x fixed elsewhere. Solved exactly in one backward pass when
 // the unknown part is acyclic (self-loops allowed), else by value iteration or, with
-// SolveOptions::sound, interval iteration.
+// SolveOptions::sound (the default), policy iteration with direct solves or interval
+// iteration, with certified bounds.
 #include <cstdint>
 #include <vector>
 
@@ -29,9 +30,14 @@ struct Equations {
 /// gives valid upper bounds to start from (e.g. 1 for probabilities in a model whose
 /// unknown part has no end component); without it an upper bound is guessed from the lower
 /// iteration and verified (optimistic value iteration, Hartmanns & Kaminski 2020).
-/// The reported values are then the midpoints of the final intervals.
+/// Sound mode first tries policy iteration with direct solves (policy_iteration.h), whose
+/// result is certified by certify.h; if that is too large or fails, interval iteration.
+/// `bounds` (if given) receives the certified bounds (for interval iteration, the final
+/// interval, whose midpoint is returned in x; if it did not converge, the last interval,
+/// with upper = +Infinity where no upper bound verified).
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           const std::vector<double>* upper = nullptr);
+                           const std::vector<double>* upper = nullptr,
+                           Enclosure* bounds = nullptr);
 
 /// Optimal local choices for the unknown states of `eq` under values `x` (choices[s] for
 /// other states are left alone). Without `progress`, the first row with the optimal value.

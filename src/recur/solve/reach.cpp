@@ -49,7 +49,7 @@ double elapsed(std::chrono::steady_clock::time_point t0) {
 
 // Solves the maybe-states of a Pmax problem on the MEC quotient (sound mode).
 SolveStats solve_pmax_quotient(const Model& m, const Bitset& maybe, std::vector<double>& x,
-                               const SolveOptions& opts) {
+                               const SolveOptions& opts, Enclosure& bounds) {
   Bitset internal;
   Components ecs = maximal_end_components(m.matrix, maybe, nullptr, &internal);
   Equations eq;
@@ -58,7 +58,7 @@ SolveStats solve_pmax_quotient(const Model& m, const Bitset& maybe, std::vector<
     eq.matrix = &m.matrix;
     eq.unknown = list(maybe);
     std::vector<double> upper(x.size(), 1.0);
-    return solve_equations(eq, x, opts, &upper);
+    return solve_equations(eq, x, opts, &upper, &bounds);
   }
   Quotient q = collapse(m.matrix, ecs, internal, maybe, nullptr, nullptr);
   uint32_t qn = q.matrix.num_states();
@@ -72,9 +72,14 @@ SolveStats solve_pmax_quotient(const Model& m, const Bitset& maybe, std::vector<
   }
   eq.matrix = &q.matrix;
   eq.unknown = list(maybe_q);
-  SolveStats stats = solve_equations(eq, xq, opts, &upper);
-  for (uint32_t s = maybe.first(); s < m.num_states(); s = maybe.next(s + 1))
+  Enclosure bq;
+  SolveStats stats = solve_equations(eq, xq, opts, &upper, &bq);
+  bounds = {x, x};
+  for (uint32_t s = maybe.first(); s < m.num_states(); s = maybe.next(s + 1)) {
     x[s] = xq[q.state_of[s]];
+    bounds.lower[s] = bq.lower[q.state_of[s]];
+    bounds.upper[s] = bq.upper[q.state_of[s]];
+  }
   return stats;
 }
 
@@ -129,17 +134,22 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   eq.matrix = &m.matrix;
   eq.unknown = list(maybe);
   eq.dir = nondet ? dir : Direction::Max;
+  Enclosure bounds{sol.values, sol.values};
   if (!eq.unknown.empty()) {
     if (opts.sound && nondet && dir == Direction::Max) {
-      sol.stats = solve_pmax_quotient(m, maybe, sol.values, opts);
+      sol.stats = solve_pmax_quotient(m, maybe, sol.values, opts, bounds);
     } else {
       std::vector<double> upper;
       if (opts.sound) upper.assign(n, 1.0);
-      sol.stats = solve_equations(eq, sol.values, opts, opts.sound ? &upper : nullptr);
+      sol.stats = solve_equations(eq, sol.values, opts, opts.sound ? &upper : nullptr, &bounds);
     }
     if (opts.produce_choices && nondet)
       choose(eq, sol.values, 2 * opts.epsilon, opts.relative,
              dir == Direction::Max ? &yes : nullptr, choices);
+  }
+  if (opts.sound) {
+    sol.lower = std::move(bounds.lower);
+    sol.upper = std::move(bounds.upper);
   }
   if (opts.produce_choices) sol.choices = std::move(choices);
   sol.stats.seconds = elapsed(t0);
@@ -195,6 +205,15 @@ Solution bounded_until(const Model& m, const Bitset& phi1, const Bitset& phi2, u
     for (uint32_t i = 0; i < lo; ++i) {
       step(sol.values, y);
       std::fill(y.begin(), y.end(), 0.0);
+    }
+    // The certified bounds of the unbounded part go through the same (monotone) steps.
+    for (std::vector<double>* b : {&sol.lower, &sol.upper}) {
+      if (b->empty()) continue;
+      for (uint32_t i = 0; i < lo; ++i) {
+        std::vector<double> z(n, 0.0);
+        for (uint32_t s : eq.unknown) z[s] = bellman(eq, s, b->data(), nullptr);
+        b->swap(z);
+      }
     }
   }
   sol.stats.iterations = steps;

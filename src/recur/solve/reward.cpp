@@ -57,7 +57,7 @@ double elapsed(std::chrono::steady_clock::time_point t0) {
 SolveStats solve_collapsing_zero_ecs(const Model& m, const RewardStructure& rew,
                                      const Bitset& unknown, const Bitset* allowed, Direction dir,
                                      std::vector<double>& x, const SolveOptions& opts,
-                                     std::vector<int32_t>* choices) {
+                                     std::vector<int32_t>* choices, Enclosure& bounds) {
   const model::SparseMatrix& mx = m.matrix;
   uint32_t n = m.num_states();
   Bitset eligible(mx.num_rows());
@@ -75,7 +75,7 @@ SolveStats solve_collapsing_zero_ecs(const Model& m, const RewardStructure& rew,
     eq.state_reward = &rew.state;
     eq.choice_reward = &rew.choice;
     eq.allowed = allowed;
-    SolveStats stats = solve_equations(eq, x, opts);
+    SolveStats stats = solve_equations(eq, x, opts, nullptr, &bounds);
     if (choices) choose(eq, x, 2 * opts.epsilon, opts.relative, nullptr, *choices);
     return stats;
   }
@@ -97,14 +97,29 @@ SolveStats solve_collapsing_zero_ecs(const Model& m, const RewardStructure& rew,
   eq.unknown = unknown_q.indices();
   eq.choice_reward = &q.row_reward;
   eq.allowed = &allowed_q;
-  SolveStats stats = solve_equations(eq, xq, opts);
-  for (uint32_t s = unknown.first(); s < n; s = unknown.next(s + 1)) x[s] = xq[q.state_of[s]];
+  Enclosure bq;
+  SolveStats stats = solve_equations(eq, xq, opts, nullptr, &bq);
+  bounds = {x, x};
+  for (uint32_t s = unknown.first(); s < n; s = unknown.next(s + 1)) {
+    x[s] = xq[q.state_of[s]];
+    if (!bq.lower.empty()) {
+      bounds.lower[s] = bq.lower[q.state_of[s]];
+      bounds.upper[s] = bq.upper[q.state_of[s]];
+    }
+  }
   if (choices) {
     std::vector<int32_t> qchoices(qn, -1);
     choose(eq, xq, 2 * opts.epsilon, opts.relative, nullptr, qchoices);
     expand_choices(mx, q, qchoices, unknown, *choices);
   }
   return stats;
+}
+
+// Sound mode: the certified bounds go with the solution.
+void keep_bounds(const SolveOptions& opts, Enclosure& bounds, Solution& sol) {
+  if (!opts.sound || bounds.lower.empty()) return;
+  sol.lower = std::move(bounds.lower);
+  sol.upper = std::move(bounds.upper);
 }
 
 // Rmax: choices for the infinity states (outside prob1A) that really miss the target with
@@ -165,6 +180,7 @@ Solution reach_reward(const Model& m, const RewardStructure& rew, const Bitset& 
   for (uint32_t s = inf.first(); s < n; s = inf.next(s + 1)) sol.values[s] = kInfinity;
   std::vector<int32_t> choices = default_choices(m);
   if (opts.produce_choices && nondet && !min) infinite_max_choices(m, target, inf, choices);
+  Enclosure bounds{sol.values, sol.values};
   if (unknown.any()) {
     Bitset allowed;
     if (min) {
@@ -178,7 +194,7 @@ Solution reach_reward(const Model& m, const RewardStructure& rew, const Bitset& 
         }
       sol.stats = solve_collapsing_zero_ecs(m, rew, unknown, &allowed, Direction::Min,
                                             sol.values, opts,
-                                            opts.produce_choices ? &choices : nullptr);
+                                            opts.produce_choices ? &choices : nullptr, bounds);
     } else {
       Equations eq;
       eq.matrix = &mx;
@@ -186,11 +202,12 @@ Solution reach_reward(const Model& m, const RewardStructure& rew, const Bitset& 
       eq.state_reward = &rew.state;
       eq.choice_reward = &rew.choice;
       eq.dir = nondet ? dir : Direction::Max;
-      sol.stats = solve_equations(eq, sol.values, opts);
+      sol.stats = solve_equations(eq, sol.values, opts, nullptr, &bounds);
       if (opts.produce_choices && nondet)
         choose(eq, sol.values, 2 * opts.epsilon, opts.relative, nullptr, choices);
     }
   }
+  keep_bounds(opts, bounds, sol);
   if (opts.produce_choices) sol.choices = std::move(choices);
   sol.stats.seconds = elapsed(t0);
   return sol;
@@ -271,6 +288,7 @@ Solution total_reward(const Model& m, const RewardStructure& rew, Direction dir,
     attractor_choices(m, positive, inf, nullptr, choices);
   }
   Bitset unknown = ~(inf | settled);
+  Enclosure bounds{sol.values, sol.values};
   if (unknown.any()) {
     if (!nondet) {
       Equations eq;
@@ -278,13 +296,14 @@ Solution total_reward(const Model& m, const RewardStructure& rew, Direction dir,
       eq.unknown = unknown.indices();
       eq.state_reward = &rew.state;
       eq.choice_reward = &rew.choice;
-      sol.stats = solve_equations(eq, sol.values, opts);
+      sol.stats = solve_equations(eq, sol.values, opts, nullptr, &bounds);
     } else {
       sol.stats = solve_collapsing_zero_ecs(m, rew, unknown, nullptr, Direction::Max,
                                             sol.values, opts,
-                                            opts.produce_choices ? &choices : nullptr);
+                                            opts.produce_choices ? &choices : nullptr, bounds);
     }
   }
+  keep_bounds(opts, bounds, sol);
   if (opts.produce_choices) sol.choices = std::move(choices);
   sol.stats.seconds = elapsed(t0);
   return sol;

@@ -24,7 +24,10 @@ struct SolveOptions {
   double epsilon = 1e-6;          ///< convergence threshold
   bool relative = true;           ///< relative (|x'-x|/|x'|) or absolute difference
   uint32_t max_iterations = 100000;
-  bool sound = false;             ///< interval iteration: values certified within epsilon
+  /// Certified results: every unbounded solve returns bounds lower <= exact <= upper per
+  /// state (Solution::lower/upper) and stops once they are within epsilon; false is PRISM's
+  /// plain value iteration (--plain-vi), whose values carry no guarantee.
+  bool sound = true;
   bool gauss_seidel = false;      ///< in-place updates instead of Jacobi sweeps
   bool produce_choices = false;   ///< fill Solution::choices
 };
@@ -36,6 +39,9 @@ struct SolveStats {
   double residual = 0;
   bool converged = true;
   double seconds = 0;
+  /// Plain value iteration ran (SolveOptions::sound off, or a solver without certified
+  /// bounds): the values carry no guaranteed error bound.
+  bool unverified = false;
 };
 
 /// Values per state and, when asked for, a choice per state: the local choice index
@@ -45,6 +51,15 @@ struct Solution {
   std::vector<double> values;
   std::vector<int32_t> choices;
   SolveStats stats;
+  /// Sound mode: certified bounds per state, lower <= exact value <= upper (equal to the
+  /// value where it is known exactly: graph precomputation). Empty when the solver gives no
+  /// guarantee (plain value iteration) or the solve is not an unbounded one.
+  std::vector<double> lower, upper;
+};
+
+/// Certified bounds of one solve (full-size vectors).
+struct Enclosure {
+  std::vector<double> lower, upper;
 };
 
 }  // namespace recur::solve

@@ -99,6 +99,9 @@ Solution steady_state(const Model& dtmc, const std::vector<double>& state_values
   Solution sol;
   sol.values.assign(n, 0.0);
   Bitset in_bscc(n);
+  // The stationary distributions come from Gauss-Seidel without a certified bound, so the
+  // result never claims one (SolveStats::unverified).
+  sol.stats.unverified = true;
   for (const auto& bscc : bottom_sccs(dtmc.matrix)) {
     SolveStats st;
     std::vector<double> pi = stationary_distribution(dtmc, bscc, opts, &st);
@@ -122,6 +125,7 @@ Solution steady_state(const Model& dtmc, const std::vector<double>& state_values
     inner.sound = false;
     SolveStats st = solve_equations(eq, sol.values, inner);
     sol.stats.iterations += st.iterations;
+    sol.stats.unverified = true;
     if (!st.converged) {
       sol.stats.converged = false;
       sol.stats.residual = std::max(sol.stats.residual, st.residual);

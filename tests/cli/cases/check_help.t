@@ -16,7 +16,8 @@ Options:
   --epsilon FLOAT             convergence threshold of iterative methods (default 1e-6)
   --absolute                  use the absolute instead of the relative convergence criterion
   --max-iters UINT            iteration cap of iterative methods (default 100000)
-  --sound                     interval iteration: results guaranteed within epsilon
+  --sound                     certified results within epsilon, with their error bound (the default)
+  --plain-vi                  PRISM's plain value iteration, for comparison: no guaranteed error bound
   --gauss-seidel              Gauss-Seidel value iteration
   --gridresolution UINT       POMDP fixed-grid resolution (default 10; synth: the scenario's)
   --no-fix-deadlocks          treat deadlock states as an error instead of adding self-loops

@@ -12,15 +12,18 @@
   },
   "results": [
     {
+      "error_bound": 2.4444335444684384e-13,
+      "lower": 0.16666666666642221,
       "name": "one",
       "property": "P=? [ F s=7 & d=k ]",
       "seconds": <t>,
-      "value": 0.16666650772094727
+      "upper": 0.1666666666669111,
+      "value": 0.16666666666666666
     },
     {
       "property": "1 - \"one\"",
       "seconds": <t>,
-      "value": 0.8333334922790527
+      "value": 0.8333333333333334
     },
     {
       "property": "P>=1 [ F \"done\" ]",
@@ -28,9 +31,12 @@
       "value": true
     },
     {
+      "error_bound": 3.777866908194483e-12,
+      "lower": 3.666666666662888,
       "property": "R{\"coin_flips\"}=? [ F \"done\" ]",
       "seconds": <t>,
-      "value": 3.6666650772094727
+      "upper": 3.666666666670444,
+      "value": 3.666666666666666
     }
   ]
 }

@@ -7,11 +7,11 @@ Transitions: 20
 Build time: <t> s
 
 "one": P=? [ F s=7 & d=k ]
-Result: 0.16666650772094727
+Result: 0.16666666666666666 (+/- 2.45e-13)
 Time: <t> s
 
 1 - "one"
-Result: 0.8333334922790527
+Result: 0.8333333333333334
 Time: <t> s
 
 P>=1 [ F "done" ]
@@ -19,7 +19,7 @@ Result: true
 Time: <t> s
 
 R{"coin_flips"}=? [ F "done" ]
-Result: 3.6666650772094727
+Result: 3.666666666666666 (+/- 3.78e-12)
 Time: <t> s
 --- stderr
 

@@ -7,7 +7,7 @@ Transitions: 20
 Build time: <t> s
 
 1 - "one"
-Result: 0.8333334922790527
+Result: 0.8333333333333334
 Time: <t> s
 --- stderr
 

@@ -7,15 +7,15 @@ Transitions: 20
 Build time: <t> s
 
 P=? [ F s=7 & d=K ]  [K=1]
-Result: 0.16666650772094727
+Result: 0.16666666666666666 (+/- 2.45e-13)
 Time: <t> s
 
 P=? [ F s=7 & d=K ]  [K=2]
-Result: 0.16666650772094727
+Result: 0.16666666666666666 (+/- 2.45e-13)
 Time: <t> s
 
 P=? [ F s=7 & d=K ]  [K=3]
-Result: 0.16666650772094727
+Result: 0.16666666666666666 (+/- 2.45e-13)
 Time: <t> s
 --- stderr
 

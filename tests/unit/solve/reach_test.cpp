@@ -46,6 +46,7 @@ TEST(Until, SoundEnclosesExact) {
 TEST(Until, NonConvergenceIsFlagged) {
   auto m = test::knuth_yao_die();
   SolveOptions opts;
+  opts.sound = false;  // plain value iteration; the sound default solves the die directly
   opts.max_iterations = 3;
   Solution s = until(m, Bitset(13, true), bits(13, {7}), Direction::Max, opts);
   EXPECT_FALSE(s.stats.converged);

@@ -92,12 +92,18 @@ Solution project(const Product& p, Solution s) {
   Solution out;
   out.values.resize(p.init.size());
   for (uint32_t i = 0; i < p.init.size(); ++i) out.values[i] = s.values[p.init[i]];
+  for (auto [from, to] : {std::pair{&s.lower, &out.lower}, std::pair{&s.upper, &out.upper}})
+    if (!from->empty())
+      for (uint32_t i = 0; i < p.init.size(); ++i) to->push_back((*from)[p.init[i]]);
   out.stats = s.stats;
   return out;
 }
 
 Solution complement(Solution s) {
   for (double& v : s.values) v = 1.0 - v;
+  std::swap(s.lower, s.upper);
+  for (double& v : s.lower) v = 1.0 - v;
+  for (double& v : s.upper) v = 1.0 - v;
   return s;
 }
 

@@ -1,0 +1,121 @@
+// Policy iteration (Howard 1960) for the Bellman equations of equations.h. The start policy
+// moves one breadth-first layer closer to the known states in every state, so it leaves the
+// unknown states with probability 1 (it is proper); improvement keeps it proper for the
+// problems solved here (every improper policy earns infinity for Min, none exists for Max).
+// A row replaces the current one only if it is better by a relative 1e-12, so rounding cannot
+// make the iteration cycle.
+#include "recur/solve/policy_iteration.h"
+
+#include <cmath>
+
+#include "recur/solve/graph.h"
+
+namespace recur::solve {
+
+namespace {
+
+constexpr double kImprove = 1e-12;
+
+// The start policy: an attractor of the known states over the allowed rows.
+bool attractor_policy(const Equations& eq, const std::vector<uint32_t>& local,
+                      std::vector<uint32_t>& rows) {
+  const model::SparseMatrix& m = *eq.matrix;
+  Predecessors pre = predecessors(m);
+  std::vector<char> done(m.num_states(), 1);
+  for (uint32_t s : eq.unknown) done[s] = 0;
+  std::vector<uint32_t> queue;
+  for (uint32_t s = 0; s < m.num_states(); ++s)
+    if (done[s]) queue.push_back(s);
+  size_t found = 0;
+  for (size_t head = 0; head < queue.size(); ++head) {
+    uint32_t t = queue[head];
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t r = pre.row[e];
+      uint32_t s = pre.owner(r);
+      if (done[s] || (eq.allowed && !eq.allowed->test(r))) continue;
+      done[s] = 1;
+      rows[s] = r;
+      queue.push_back(s);
+      ++found;
+    }
+  }
+  (void)local;
+  return found == eq.unknown.size();
+}
+
+double row_value(const Equations& eq, uint32_t s, uint32_t r, const std::vector<double>& x) {
+  const model::SparseMatrix& m = *eq.matrix;
+  double v = 0;
+  if (eq.state_reward && !eq.state_reward->empty()) v += (*eq.state_reward)[s];
+  if (eq.choice_reward && !eq.choice_reward->empty()) v += (*eq.choice_reward)[r];
+  for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) v += m.vals[e] * x[m.cols[e]];
+  return v;
+}
+
+}  // namespace
+
+LocalMatrix policy_matrix(const Equations& eq, const std::vector<uint32_t>& rows,
+                          const std::vector<uint32_t>& local) {
+  const model::SparseMatrix& m = *eq.matrix;
+  LocalMatrix p;
+  p.start.reserve(eq.unknown.size() + 1);
+  for (uint32_t s : eq.unknown) {
+    uint32_t r = rows[s];
+    for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+      if (uint32_t t = local[m.cols[e]]; t != kNoState) {
+        p.col.push_back(t);
+        p.val.push_back(m.vals[e]);
+      }
+    p.start.push_back(p.col.size());
+  }
+  return p;
+}
+
+bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
+                      ProfileLU& lu, const DirectLimits& limits, SolveStats& stats) {
+  const model::SparseMatrix& m = *eq.matrix;
+  std::vector<uint32_t> local(m.num_states(), kNoState);
+  for (uint32_t i = 0; i < eq.unknown.size(); ++i) local[eq.unknown[i]] = i;
+  if (!attractor_policy(eq, local, rows)) return false;
+  std::vector<double> b(eq.unknown.size());
+  for (uint32_t round = 0; round < limits.max_policies; ++round) {
+    ++stats.iterations;
+    if (!lu.factor(policy_matrix(eq, rows, local), limits.max_entries, limits.max_flops))
+      return false;
+    // b = rewards of the chosen rows + their probability mass into the known states.
+    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
+      uint32_t s = eq.unknown[i], r = rows[s];
+      double v = 0;
+      if (eq.state_reward && !eq.state_reward->empty()) v += (*eq.state_reward)[s];
+      if (eq.choice_reward && !eq.choice_reward->empty()) v += (*eq.choice_reward)[r];
+      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+        if (local[m.cols[e]] == kNoState) v += m.vals[e] * x[m.cols[e]];
+      if (!std::isfinite(v)) return false;
+      b[i] = v;
+    }
+    lu.solve(b);
+    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
+      if (!std::isfinite(b[i])) return false;
+      x[eq.unknown[i]] = b[i];
+    }
+    bool changed = false;
+    for (uint32_t s : eq.unknown) {
+      double cur = row_value(eq, s, rows[s], x);
+      double tol = kImprove * std::max(std::fabs(cur), 1e-300);
+      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
+        if (r == rows[s] || (eq.allowed && !eq.allowed->test(r))) continue;
+        double q = row_value(eq, s, r, x);
+        bool better = eq.dir == Direction::Max ? q > cur + tol : q < cur - tol;
+        if (better) {
+          rows[s] = r;
+          cur = q;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) return true;
+  }
+  return false;
+}
+
+}  // namespace recur::solve

@@ -1,0 +1,35 @@
+#pragma once
+// Policy iteration with direct (profile LU) policy evaluation: the exact solution, up to
+// floating-point rounding, of Bellman equations whose unknown part has a unique fixed
+// point (the callers' precomputations and quotients ensure it). The caller certifies the
+// result (certify.h); this only has to be accurate, and fast on the banded chains that make
+// value iteration slow (consensus protocols, random walks).
+#include <cstdint>
+#include <vector>
+
+#include "recur/solve/equations.h"
+#include "recur/solve/profile_lu.h"
+
+namespace recur::solve {
+
+/// Limits of one direct solve; beyond them policy_iteration gives up (returns false).
+struct DirectLimits {
+  size_t max_entries = size_t{8} << 20;  ///< numbers in the LU factors (64 MiB)
+  double max_flops = 4e9;                ///< multiply-adds of one factorisation
+  uint32_t max_policies = 200;           ///< policy improvement rounds
+};
+
+/// Solves `eq` on its unknown states by policy iteration, starting from a proper policy (an
+/// attractor towards the known states over the allowed rows). On success `x` holds the
+/// values, `rows[s]` the chosen row of every unknown state, and `lu` the factorisation of
+/// I - P of that policy on the unknown states (in the order of eq.unknown). False when a
+/// limit is hit, a state cannot reach the known states, or a value is not finite.
+bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
+                      ProfileLU& lu, const DirectLimits& limits, SolveStats& stats);
+
+/// I - P restricted to the unknown states under `rows` (one row per unknown state), in the
+/// local indices of eq.unknown (`local` maps states to them).
+LocalMatrix policy_matrix(const Equations& eq, const std::vector<uint32_t>& rows,
+                          const std::vector<uint32_t>& local);
+
+}  // namespace recur::solve
