@@ -40,7 +40,8 @@ for props in sorted(glob.glob(os.path.join(here, "*.props"))):
             failures += 1
             print("FAIL %s #%d %s: exit %d: %s" % (os.path.basename(props), n, text, p.returncode, p.stderr.strip()[:200]))
             continue
-        got = json.loads(p.stdout)["results"][0]["value"]
+        res = json.loads(p.stdout)["results"][0]
+        got = res["value"]
         ok = False
         if want in ("true", "false"):
             ok = got is (want == "true")
@@ -53,6 +54,11 @@ for props in sorted(glob.glob(os.path.join(here, "*.props"))):
             a, _, b = want.partition("/")
             x = float(a) / float(b) if b else float(a)
             ok = isinstance(got, (int, float)) and not isinstance(got, bool) and abs(got - x) <= max(1e-6 * abs(x), 1e-9)
+            # A certified result (issue 11) must also enclose the expected value (up to the
+            # rounding of the decimal RESULT itself).
+            if ok and "lower" in res:
+                slack = 1e-15 * abs(x)
+                ok = res["lower"] - slack <= x <= res["upper"] + slack
         if not ok:
             failures += 1
             print("FAIL %s #%d %s: expected %s, got %s" % (os.path.basename(props), n, text, want, json.dumps(got)))

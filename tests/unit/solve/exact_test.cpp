@@ -2,7 +2,7 @@
 // whose probabilities are rationals with denominators <= 10 are solved exactly in GMP
 // rationals (exact_rational.h: graph precomputation and Gaussian elimination; MDPs by
 // enumerating every memoryless deterministic policy) and by recur's solvers, called as the
-// logic layer calls them: value iteration (the default), interval iteration (--sound, relative
+// logic layer calls them: value iteration (--plain-vi), the certified default (--sound, relative
 // and --absolute), both with Jacobi and Gauss-Seidel sweeps, and, for MDPs, the strategies
 // recur extracts, evaluated exactly on the DTMC they induce.
 //
@@ -17,8 +17,8 @@
 //   epsilon 1e-10 it must be within kViTol = 1e-6 relative (room for rates up to 1 - 1e-4;
 //   the worst seen is about 1e-8). At the default epsilon 1e-6 the error is recorded but not
 //   asserted: nothing bounds it (that is what --sound is for); about 1e-5 is seen.
-// * Interval iteration reports the midpoint of an interval whose half-width is at most
-//   epsilon (times |midpoint| when relative), so |midpoint - exact| <= that half-width.
+// * The sound solvers report a value within epsilon (times |value| when relative) of the
+//   exact one, and certified bounds (Solution::lower/upper) that contain it (expect_bounds).
 // * Qualitative answers come from graph algorithms and must be exact: P = 0 and P = 1,
 //   R = +infinity, R = 0 (strategies included: Pmax = 1, Pmin = 0, Rmin < infinity and
 //   Rmax = infinity wherever the optimum is).
@@ -49,7 +49,15 @@ constexpr double kViTol = 1e-6;
 SolveOptions tight_vi(int round) {
   SolveOptions o;
   o.epsilon = 1e-10;
+  o.sound = false;
   o.gauss_seidel = round % 2 == 1;
+  return o;
+}
+
+// PRISM's plain value iteration at its default epsilon (--plain-vi).
+SolveOptions plain_default() {
+  SolveOptions o;
+  o.sound = false;
   return o;
 }
 
@@ -141,6 +149,25 @@ void expect_enclosed(double mid, bool infinite, const Q& exact, const SolveOptio
   EXPECT_LE(err, half + kSlack * std::max(1.0, e)) << what << ": " << mid << " vs " << e;
 }
 
+// The certified bounds (issue 11): present, and lower <= exact <= upper, up to kSlack for
+// the doubles the model holds instead of its rationals; infinity gives lower == upper.
+void expect_bounds(const Solution& sol, uint32_t s, bool infinite, const Q& exact,
+                   const std::string& what) {
+  ASSERT_EQ(sol.lower.size(), sol.values.size()) << what << ": no certified bounds";
+  ASSERT_EQ(sol.upper.size(), sol.values.size()) << what;
+  double lo = sol.lower[s], hi = sol.upper[s];
+  EXPECT_LE(lo, sol.values[s]) << what;
+  EXPECT_GE(hi, sol.values[s]) << what;
+  if (infinite) {
+    EXPECT_EQ(lo, kInfinity) << what;
+    return;
+  }
+  double e = ex::nearest(exact);
+  double slack = kSlack * std::max(1.0, std::fabs(e));
+  EXPECT_LE(lo, e + slack) << what << ": lower " << lo << " above exact " << e;
+  EXPECT_GE(hi, e - slack) << what << ": upper " << hi << " below exact " << e;
+}
+
 // The shape of round `round`'s model: every fourth one makes progress towards its last
 // state (a target, so that finite Rmax and Rmin < Rmax are common), the others have 0-2
 // absorbing states.
@@ -196,14 +223,16 @@ TEST(ExactRational, DtmcUntilRewardAndBoundedMatchExactSolve) {
       cases.add("0 < R < infinity", !r[s].infinite && r[s].value > 0);
     }
     Solution vi = until(m, phi1, target, Direction::Max, tight_vi(round));
-    Solution vd = until(m, phi1, target, Direction::Max, SolveOptions{});
+    Solution vd = until(m, phi1, target, Direction::Max, plain_default());
     ASSERT_TRUE(vi.stats.converged) << "round " << round;
     for (bool rel : {true, false}) {
       Solution ii = until(m, phi1, target, Direction::Max, sound(round, rel));
       ASSERT_TRUE(ii.stats.converged) << "round " << round;
-      for (uint32_t s = 0; s < n; ++s)
+      for (uint32_t s = 0; s < n; ++s) {
         expect_enclosed(ii.values[s], false, p[s], sound(round, rel), worst.sound,
                         where("sound P", round, s));
+        expect_bounds(ii, s, false, p[s], where("sound P", round, s));
+      }
     }
     for (uint32_t s = 0; s < n; ++s) {
       expect_prob(vi.values[s], p[s], worst.vi, where("P", round, s));
@@ -218,9 +247,11 @@ TEST(ExactRational, DtmcUntilRewardAndBoundedMatchExactSolve) {
     for (bool rel : {true, false}) {
       Solution rs = reach_reward(m, m.rewards[0], target, Direction::Min, sound(round, rel));
       ASSERT_TRUE(rs.stats.converged) << "round " << round;
-      for (uint32_t s = 0; s < n; ++s)
+      for (uint32_t s = 0; s < n; ++s) {
         expect_enclosed(rs.values[s], r[s].infinite, r[s].value, sound(round, rel), worst.sound,
                         where("sound R", round, s));
+        expect_bounds(rs, s, r[s].infinite, r[s].value, where("sound R", round, s));
+      }
     }
 
     uint32_t k = std::uniform_int_distribution<uint32_t>(0, 12)(rng);
@@ -277,7 +308,7 @@ TEST(ExactRational, MdpOptimaAndStrategiesMatchPolicyEnumeration) {
       vo.produce_choices = true;
       Solution pv = until(m, all, target, dir, vo);
       Solution rv = reach_reward(m, m.rewards[0], target, dir, vo);
-      Solution pd = until(m, all, target, dir, SolveOptions{});
+      Solution pd = until(m, all, target, dir, plain_default());
       ASSERT_TRUE(pv.stats.converged && rv.stats.converged) << "round " << round;
       for (uint32_t s = 0; s < n; ++s) {
         expect_prob(pv.values[s], p[s], worst.vi, where(pn, round, s));
@@ -305,16 +336,20 @@ TEST(ExactRational, MdpOptimaAndStrategiesMatchPolicyEnumeration) {
       for (bool rel : {true, false}) {
         Solution ii = until(m, all, target, dir, sound(round, rel));
         ASSERT_TRUE(ii.stats.converged) << pn << " round " << round;
-        for (uint32_t s = 0; s < n; ++s)
+        for (uint32_t s = 0; s < n; ++s) {
           expect_enclosed(ii.values[s], false, p[s], sound(round, rel), worst.sound,
                           where(pn, round, s) + " sound");
+          expect_bounds(ii, s, false, p[s], where(pn, round, s) + " sound");
+        }
       }
       for (bool rel : {true, false}) {
         Solution ri = reach_reward(m, m.rewards[0], target, dir, sound(round, rel));
         ASSERT_TRUE(ri.stats.converged) << rn << " round " << round;
-        for (uint32_t s = 0; s < n; ++s)
+        for (uint32_t s = 0; s < n; ++s) {
           expect_enclosed(ri.values[s], r[s].infinite, r[s].value, sound(round, rel), worst.sound,
                           where(rn, round, s) + " sound");
+          expect_bounds(ri, s, r[s].infinite, r[s].value, where(rn, round, s) + " sound");
+        }
       }
 
       uint32_t k = std::uniform_int_distribution<uint32_t>(0, 10)(rng);
@@ -361,9 +396,11 @@ void expect_sound_rewards(const ex::Mdp& q, model::ModelType type, const Bitset&
   EXPECT_TRUE(r.stats.converged) << r.stats.iterations << " iterations";
   EXPECT_LT(r.stats.iterations, 1000u);
   double unused = 0;
-  for (uint32_t s = 0; s < q.num_states(); ++s)
+  for (uint32_t s = 0; s < q.num_states(); ++s) {
     expect_enclosed(r.values[s], exact[s].infinite, exact[s].value, o, unused,
                     "state " + std::to_string(s));
+    expect_bounds(r, s, exact[s].infinite, exact[s].value, "state " + std::to_string(s));
+  }
 }
 
 TEST(ExactRational, SoundRewardsOnPeriodicZeroRewardCycles) {
