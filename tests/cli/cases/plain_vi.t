@@ -1,11 +1,13 @@
-# args: check die.prism --prop 'P=? [ F s=7 & d=k ]' --plain-vi
-# exit: 2
+# args: check die.prism --prop 'P=? [ F s=7 & d=6 ]' --plain-vi
+# exit: 0
 --- stdout
 Model: die.prism (dtmc)
 States: 13 (1 initial)
 Transitions: 20
 Build time: <t> s
+
+P=? [ F s=7 & d=6 ]
+Result: 0.16666650772094727 (no guaranteed error bound)
+Time: <t> s
 --- stderr
-<--prop>:1:17: error: unknown identifier 'k' (did you mean "d"?)
-P=? [ F s=7 & d=k ];
-                ^
+
