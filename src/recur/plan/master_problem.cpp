@@ -97,6 +97,17 @@ MasterProblem::MasterProblem(const PlanProblem& problem, RoomCover cover, double
     mirror_.add_column(a);
     paths_.push_back({-1, RobotPath{}});
   }
+  // A robot without a path: keeps the LP feasible when the occupancy and swap rows rule out
+  // every path generated so far for some robot; pricing then finds compatible ones.
+  for (int r = 0; r < k; ++r) {
+    lp::Column a;
+    a.cost = penalty_ * static_cast<double>(cover_.windows.size() + 1);
+    a.rows = {r};
+    a.values = {1.0};
+    lp_.add_column(a);
+    mirror_.add_column(a);
+    paths_.push_back({-1, RobotPath{}});
+  }
 }
 
 std::vector<double> MasterProblem::entries_for(const RobotPath& path, std::vector<int>& rows) const {
