@@ -1,6 +1,7 @@
 #include "support/recur_test.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 namespace recur::test {
 
@@ -18,6 +19,11 @@ std::string source_path(const std::string& relative) {
 
 std::string shared_path(const std::string& relative) {
   return std::string(RECUR_SHARED_DIR) + "/" + relative;
+}
+
+bool have_shared(const std::string& relative) {
+  std::error_code ec;
+  return std::filesystem::exists(shared_path(relative), ec);
 }
 
 }  // namespace recur::test

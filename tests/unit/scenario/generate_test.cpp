@@ -27,6 +27,7 @@ std::string code_of(const std::string& text) {
 }
 
 TEST(Generate, OneRobotMatchesCaseStudyUpToComments) {
+  RECUR_NEEDS_SHARED("case-study/reduced_cr3_frtrans.prism");
   // reduced.yaml charges at rate 4 (the least with a recurrent schedule); the case study's
   // model charges at rate 3.
   std::string text = slurp(recur::test::source_path("examples/reduced.yaml"));

@@ -171,6 +171,7 @@ TEST(Simulate, Verdicts) {
 }
 
 TEST(MSigma, MatchesCaseStudyModules) {
+  RECUR_NEEDS_SHARED("case-study/msigma_frtrans_g2_omega.prism");
   Scenario s = reduced_charge2();
   Schedule sc = one_robot(s, kCaseStudySchedule);
   Omega o{{6}, {2, 12, 6, 8}};

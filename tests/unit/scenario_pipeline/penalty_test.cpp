@@ -168,8 +168,8 @@ TEST(RecurrencePenalty, NotReturningHomeCostsALotUnderFtT) {
 }
 
 TEST(RecurrencePenalty, ThePapersStatePenaltyNeverCountsUnderFtT) {
+  RECUR_NEEDS_SHARED("case-study/reduced.prism");
   const std::string path = recur::test::shared_path("case-study/reduced.prism");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
   const Setting w;  // the same building, places and T as the listing's (charge rate 2)
   const logic::LoadedModel lm = load_as_mdp("reduced.prism", test::slurp(path));
   const model::Model& m = lm.model;
