@@ -16,7 +16,9 @@ scenario::Scenario load_scenario(const std::string& path) {
   SourceFile f{path, read_file(path)};
   auto r = scenario::read_scenario(f);
   if (!r.scenario) throw Error::input(r.diagnostics.render_all(f));
-  if (r.scenario->name.empty()) r.scenario->name = std::filesystem::path(path).stem().string();
+  // The file's stem stands in for a missing name, made a valid name first: a file name may
+  // hold a line break, which would end the generated models' header comment.
+  if (r.scenario->name.empty()) r.scenario->name = scenario::default_name(path);
   return *r.scenario;
 }
 

@@ -32,7 +32,8 @@ bool tool_available(const std::string& program) {
   return false;
 }
 
-void run_tool(const std::vector<std::string>& argv, const std::string& debian_package) {
+void run_tool(const std::vector<std::string>& argv, const std::string& debian_package,
+              const std::string& dir) {
   if (argv.empty()) throw Error::internal("run_tool: no program");
   if (!tool_available(argv[0]))
     throw Error::unsupported("recur report needs the program " + argv[0] +
@@ -47,6 +48,7 @@ void run_tool(const std::vector<std::string>& argv, const std::string& debian_pa
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&fa, log_fd, 1);
   posix_spawn_file_actions_adddup2(&fa, log_fd, 2);
+  if (!dir.empty()) posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
   std::vector<char*> args;
   args.reserve(argv.size() + 1);
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -72,6 +74,15 @@ void run_tool(const std::vector<std::string>& argv, const std::string& debian_pa
     for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
     throw Error::internal(cmd + " failed (status " + std::to_string(status) + "): " + log.str());
   }
+}
+
+void run_tool_beside(const std::string& file, const std::vector<std::string>& argv,
+                     const std::string& debian_package) {
+  run_tool(argv, debian_package, std::filesystem::path(file).parent_path().string());
+}
+
+std::string file_name_of(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
 }
 
 std::string base64(const std::string& bytes) {

@@ -9,10 +9,23 @@ namespace recur::report {
 /// True when `program` is an executable on PATH.
 bool tool_available(const std::string& program);
 
-/// Runs argv (argv[0] looked up on PATH) and waits. Throws Error{Unsupported} (exit 3) naming
-/// the Debian package when the program is missing, Error{Internal} with its stderr when it
-/// fails.
-void run_tool(const std::vector<std::string>& argv, const std::string& debian_package);
+/// Runs argv (argv[0] looked up on PATH) and waits; argv goes to the program unchanged (no
+/// shell). With `dir` not empty the program runs in that folder, so that argv and the scripts
+/// it reads name their files relative to it: a folder's path then never appears in a
+/// gnuplot script, whose strings cannot hold every path (a line break ends a command), nor
+/// as an argument a program could take for an option ("-x/..."). Throws Error{Unsupported}
+/// (exit 3) naming the Debian package when the program is missing, Error{Internal} with its
+/// stderr when it fails.
+void run_tool(const std::vector<std::string>& argv, const std::string& debian_package,
+              const std::string& dir = "");
+
+/// Runs argv in the folder of `file` (file a path to a picture's source, as Picture::source):
+/// run_tool(argv, debian_package, that folder).
+void run_tool_beside(const std::string& file, const std::vector<std::string>& argv,
+                     const std::string& debian_package);
+
+/// The last component of a path ("study.svg" of "out/report/study.svg").
+std::string file_name_of(const std::string& path);
 
 /// Base64 of bytes (for data URIs).
 std::string base64(const std::string& bytes);

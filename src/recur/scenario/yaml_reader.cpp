@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <string_view>
@@ -167,30 +168,15 @@ class Reader {
     return std::nullopt;
   }
 
-  // A name that is defined (scenario, charger, room, robot) ends up in PRISM comments, in the
-  // schedule CSV and in reports: a line break would end the comment and put the rest of the
-  // name into the model, a comma would add a CSV field, and surrounding spaces are trimmed
-  // when the CSV is read back, a double quote would end a PRISM property name. Such names
-  // are refused where they are defined.
+  // A defined name (scenario, charger, room, robot) must pass name_problem().
   // `what` as for name(); `whose` starts the message ("a room", "the scenario's").
   std::optional<std::string> defined_name(const YAML::Node& n, const std::string& what,
                                           const std::string& whose) {
     auto nm = name(n, what);
     if (!nm) return nm;
-    const bool spaced = nm->front() == ' ' || nm->back() == ' ';
-    const bool bad = std::any_of(nm->begin(), nm->end(), [](char c) {
-      return c == ',' || c == 0x7f || (static_cast<unsigned char>(c) < 0x20);
-    });
-    if (!spaced && !bad) {
-      // PRISM strings have no escapes, so a double quote would end the property names of
-      // M^sigma ("FR_<robot>", "CT_<room>", ...) in the middle of the name.
-      if (nm->find('"') == std::string::npos) return nm;
-      error(n, whose + " name must not contain a double quote");
-      return std::nullopt;
-    }
-    error(n, whose +
-                 " name must not contain commas, line breaks or other control characters, "
-                 "nor begin or end with a space");
+    const std::string problem = name_problem(*nm);
+    if (problem.empty()) return nm;
+    error(n, whose + " name " + problem);
     return std::nullopt;
   }
 
@@ -772,6 +758,42 @@ void Reader::check_reachability() {
 }
 
 }  // namespace
+
+namespace {
+
+bool forbidden_in_name(char c) {
+  return c == ',' || c == '"' || c == 0x7f || static_cast<unsigned char>(c) < 0x20;
+}
+
+}  // namespace
+
+// A name that is defined (scenario, charger, room, robot) ends up in PRISM comments, in the
+// schedule CSV and in reports: a line break would end the comment and put the rest of the
+// name into the model, a comma would add a CSV field, and surrounding spaces are trimmed
+// when the CSV is read back, a double quote would end a PRISM property name (PRISM strings
+// have no escapes: "FR_<robot>", "CT_<room>", ... in M^sigma). Such names are refused where
+// they are defined.
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  const bool spaced = name.front() == ' ' || name.back() == ' ';
+  const bool bad = std::any_of(name.begin(), name.end(),
+                               [](char c) { return forbidden_in_name(c) && c != '"'; });
+  if (spaced || bad)
+    return "must not contain commas, line breaks or other control characters, nor begin or "
+           "end with a space";
+  if (name.find('"') != std::string::npos) return "must not contain a double quote";
+  return "";
+}
+
+std::string default_name(const std::string& path) {
+  std::string stem = std::filesystem::path(path).stem().string();
+  for (char& c : stem)
+    if (forbidden_in_name(c)) c = '_';
+  const size_t a = stem.find_first_not_of(' ');
+  if (a == std::string::npos) return "scenario";
+  stem = stem.substr(a, stem.find_last_not_of(' ') - a + 1);
+  return stem;
+}
 
 ReadResult read_scenario(const SourceFile& file) { return Reader(file).run(); }
 

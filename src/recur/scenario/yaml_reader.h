@@ -23,6 +23,17 @@ struct ReadResult {
 /// summing to at most 1), the timetable (inside the period, no overlaps) and T >= 2.
 ReadResult read_scenario(const SourceFile& file);
 
+/// The rule for defined names (the scenario's, chargers', rooms', robots'): "" when `name` is
+/// one, else what it must not be ("must not contain a double quote"). Names end up in PRISM
+/// comments and property names, in CSV files and in reports, so line breaks and other
+/// control characters, commas, double quotes and surrounding spaces are refused.
+std::string name_problem(const std::string& name);
+
+/// The scenario's name when its file has none: the file's stem (`path` without folder and
+/// extension) with every character name_problem() refuses replaced by '_' and surrounding
+/// spaces removed, "scenario" when nothing is left. The result always passes name_problem().
+std::string default_name(const std::string& path);
+
 /// One default of the scenario format, for `recur synth --explain`.
 struct DefaultValue {
   std::string key;      ///< "time.step", "rooms.<room>.pr", ...
