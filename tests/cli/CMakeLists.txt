@@ -13,3 +13,9 @@ add_test(NAME cli/limits_and_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_and_kill.sh $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(cli/limits_and_kill PROPERTIES LABELS "cli;slow" TIMEOUT 120)
+
+# File and folder names with line breaks, quotes and a leading '-' (issue 11).
+add_test(NAME cli/unsafe_paths
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unsafe_paths.sh $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/unsafe_paths PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -1,3 +1,3 @@
 recur_layer(NAME recur_base
-  SOURCES error.cpp source.cpp bitset.cpp edit_distance.cpp timer.cpp atomic_file.cpp
+  SOURCES error.cpp source.cpp bitset.cpp edit_distance.cpp timer.cpp atomic_file.cpp csv.cpp
   DEPS Threads::Threads)

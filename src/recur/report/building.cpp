@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "recur/base/atomic_file.h"
+#include "recur/base/csv.h"
 #include "recur/report/pictures.h"
 #include "recur/report/tools.h"
 
@@ -26,12 +27,13 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
     }
   std::string csv = "kind,robot,from,to,steps\n";
   for (const auto& d : s.doors)
-    csv += "door,," + s.places[d.a].name + "," + s.places[d.b].name + ",\n";
+    csv += "door,," + csv_text(s.places[d.a].name) + "," + csv_text(s.places[d.b].name) + ",\n";
   for (const auto& [key, steps] : moves) {
     std::string list;
     for (uint32_t t : steps) list += (list.empty() ? "" : " ") + std::to_string(t);
-    csv += "move," + s.robots[std::get<0>(key)].name + "," + s.places[std::get<1>(key)].name +
-           "," + s.places[std::get<2>(key)].name + "," + list + "\n";
+    csv += "move," + csv_text(s.robots[std::get<0>(key)].name) + "," +
+           csv_text(s.places[std::get<1>(key)].name) + "," +
+           csv_text(s.places[std::get<2>(key)].name) + "," + list + "\n";
   }
   write_file_atomic(pic.csv, csv);
 
@@ -84,8 +86,13 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
   }
   d << "}\n";
   write_file_atomic(pic.source, d.str());
-  run_tool({"dot", "-Kneato", "-Tsvg", pic.source, "-o", pic.svg}, "graphviz");
-  run_tool({"dot", "-Kneato", "-Tpng", "-Gdpi=110", pic.source, "-o", pic.png}, "graphviz");
+  // In the picture's folder, with file names only (tools.h): no path reaches dot's argv.
+  const std::string src = file_name_of(pic.source);
+  run_tool_beside(pic.source, {"dot", "-Kneato", "-Tsvg", src, "-o" + file_name_of(pic.svg)},
+                  "graphviz");
+  run_tool_beside(pic.source,
+                  {"dot", "-Kneato", "-Tpng", "-Gdpi=110", src, "-o" + file_name_of(pic.png)},
+                  "graphviz");
   return pic;
 }
 

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "recur/base/atomic_file.h"
+#include "recur/base/csv.h"
 #include "recur/base/error.h"
 #include "recur/report/pictures.h"
 #include "recur/report/report.h"
@@ -37,11 +38,8 @@ std::string verdict_table(const scenario::Scenario& s, const scenario::Simulatio
        "<th>first failing step</th><th>detail</th></tr></thead><tbody>\n";
   for (const auto& q : sim.requirements) {
     const std::string step = q.first_step ? std::to_string(*q.first_step) : "";
-    std::string detail = q.detail;
-    for (char& c : detail)
-      if (c == ',' || c == '\n') c = ';';
-    csv += q.id + "," + q.subject + "," + (q.holds ? "true" : "false") + "," + step + "," +
-           detail + "\n";
+    csv += csv_text(q.id) + "," + csv_text(q.subject) + "," + (q.holds ? "true" : "false") +
+           "," + step + "," + csv_text(q.detail) + "\n";
     o << "<tr class=\"" << (q.holds ? "ok" : "fail") << "\"><td>" << html_escape(q.id)
       << "</td><td>" << html_escape(q.subject) << "</td><td>" << (q.holds ? "yes" : "no")
       << "</td><td>" << step << "</td><td>" << html_escape(q.detail) << "</td></tr>\n";

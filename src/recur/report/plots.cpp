@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "recur/base/atomic_file.h"
+#include "recur/base/csv.h"
 #include "recur/base/error.h"
 #include "recur/report/pictures.h"
 #include "recur/report/tools.h"
@@ -25,17 +26,24 @@ std::string path_in(const std::string& dir, const std::string& name) {
 std::string two_terminals(const std::string& data, const std::string& body, int w, int h,
                           const std::string& svg, const std::string& png) {
   std::ostringstream o;
-  o << "# written by recur report; rerun with: gnuplot " << "<this file>\n" << data;
+  // The outputs are named relative to the script's folder, where gnuplot runs (tools.h).
+  o << "# written by recur report; rerun in this folder with: gnuplot "
+    << std::filesystem::path(file_name_of(svg)).replace_extension(".gp").string() << "\n"
+    << data;
   o << "set terminal svg size " << w << "," << h
     << " dynamic noenhanced font 'DejaVu Sans,11' background rgb 'white'\n";
-  o << "set output " << gnuplot_quote(svg) << "\n" << body << "unset multiplot\n";
+  o << "set output " << gnuplot_quote(file_name_of(svg)) << "\n" << body << "unset multiplot\n";
   o << "set terminal pngcairo size " << w << "," << h
     << " noenhanced font 'DejaVu Sans,10' background rgb 'white'\n";
-  o << "set output " << gnuplot_quote(png) << "\n" << body << "unset multiplot\nset output\n";
+  o << "set output " << gnuplot_quote(file_name_of(png)) << "\n"
+    << body << "unset multiplot\nset output\n";
   return o.str();
 }
 
-void run_gnuplot(const std::string& script_path) { run_tool({"gnuplot", script_path}, "gnuplot-nox"); }
+// In the script's folder: the script names its outputs without a folder.
+void run_gnuplot(const std::string& script_path) {
+  run_tool_beside(script_path, {"gnuplot", file_name_of(script_path)}, "gnuplot-nox");
+}
 
 std::string rgb_int(const std::string& hex) {
   return std::to_string(std::stoul(hex.substr(1), nullptr, 16));
@@ -159,7 +167,8 @@ Picture pareto_plot(const ParetoView& p, const std::string& dir) {
   for (size_t i = 0; i < p.points.size(); ++i) {
     const scenario::ParetoRow& r = p.points[i];
     csv += std::to_string(r.worst_contamination) + "," + std::to_string(r.energy) + "," +
-           r.status + "," + r.verdict + "," + (p.chosen == i ? "1" : "0") + "\n";
+           csv_text(r.status) + "," + csv_text(r.verdict) + "," + (p.chosen == i ? "1" : "0") +
+           "\n";
   }
   write_file_atomic(pic.csv, csv);
 
@@ -225,14 +234,17 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   const size_t steps = tr.position.size();
   // The data beside the picture: one row per step.
   std::string csv = "step,clock";
-  for (const auto& b : s.robots) csv += "," + b.name + "_place," + b.name + "_charge";
-  for (const auto& r : s.rooms) csv += "," + r.name + "_contamination," + r.name + "_in_use";
+  for (const auto& b : s.robots)
+    csv += "," + csv_text(b.name + "_place") + "," + csv_text(b.name + "_charge");
+  for (const auto& r : s.rooms)
+    csv += "," + csv_text(r.name + "_contamination") + "," + csv_text(r.name + "_in_use");
   csv += "\n";
   for (size_t t = 0; t < steps; ++t) {
     csv += std::to_string(t) + "," +
            scenario::clock_text(s.time.start_minute + static_cast<int64_t>(t) * s.time.step_minutes);
     for (size_t b = 0; b < s.robots.size(); ++b)
-      csv += "," + s.places[tr.position[t][b]].name + "," + std::to_string(tr.charge[t][b]);
+      csv += "," + csv_text(s.places[tr.position[t][b]].name) + "," +
+             std::to_string(tr.charge[t][b]);
     for (size_t r = 0; r < s.rooms.size(); ++r)
       csv += "," + std::to_string(tr.contamination[t][r]) + "," +
              (t < T && s.blocked(static_cast<uint32_t>(r), static_cast<uint32_t>(t)) ? "1" : "0");

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "recur/base/csv.h"
 #include "recur/base/error.h"
 #include "recur/scenario/format_number.h"
 #include "recur/scenario/simulate.h"
@@ -52,16 +53,6 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return out;
 }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -79,11 +70,23 @@ std::vector<double> sorted_unique(std::vector<double> v) {
   return v;
 }
 
+// results.csv's list cells (docs/csv-files.md). Names hold no commas (the scenario reader
+// refuses them) but may hold spaces, '|' or ';', so a comma is the one separator that cannot
+// occur in a name: the failing requirements "ID:subject" are joined by commas (the subject
+// is everything after the first ':'; ids have none), and the schedule lists each robot's
+// places at t = 0..T joined by commas, robots in scenario order separated by an empty item
+// (two commas; place names are never empty). csv_text then quotes the cell.
+std::string failing_cell(const PointResult& r) {
+  std::string out;
+  for (size_t i = 0; i < r.failing.size(); ++i) out += (i ? "," : "") + r.failing[i];
+  return out;
+}
+
 std::string schedule_cell(const PointResult& r) {
   std::string out;
   for (size_t b = 0; b < r.schedule.size(); ++b) {
-    if (b) out += '|';
-    for (size_t t = 0; t < r.schedule[b].size(); ++t) out += (t ? " " : "") + r.schedule[b][t];
+    if (b) out += ",,";
+    for (size_t t = 0; t < r.schedule[b].size(); ++t) out += (t ? "," : "") + r.schedule[b][t];
   }
   return out;
 }
@@ -374,18 +377,16 @@ std::string results_csv(const SweepSummary& s) {
   std::map<std::string, uint32_t> index;
   for (const auto& p : points(s.spec)) index[point_key(p.grid, p.a_bit, p.pr)] = p.index;
   for (const auto& r : s.results) {
-    std::string failing;
-    for (size_t i = 0; i < r.failing.size(); ++i) failing += (i ? " " : "") + r.failing[i];
     out += std::to_string(index[point_key(r.grid, r.a_bit, r.pr)]) + "," +
            std::to_string(r.grid) + "," + number_text(r.a_bit) + "," + number_text(r.pr) + "," +
-           number_text(r.cumulative_pr) + "," + r.cls + "," +
+           number_text(r.cumulative_pr) + "," + csv_text(r.cls) + "," +
            (r.energy ? std::to_string(*r.energy) : "") + "," + (r.best ? "1" : "0") + "," +
            (r.border ? "1" : "0") + "," + std::to_string(r.model_states) + "," +
            std::to_string(r.model_transitions) + "," + std::to_string(r.msigma_states) + "," +
            std::to_string(r.msigma_transitions) + "," + (r.lower ? number_text(*r.lower) : "") +
            "," + (r.upper ? number_text(*r.upper) : "") + "," + fixed(r.synthesis_s, 4) + "," +
-           fixed(r.verification_s, 4) + "," + fixed(r.wall_s, 4) + "," + csv_field(failing) +
-           "," + csv_field(schedule_cell(r)) + "," + csv_field(r.message) + "\n";
+           fixed(r.verification_s, 4) + "," + fixed(r.wall_s, 4) + "," + csv_text(failing_cell(r)) +
+           "," + csv_text(schedule_cell(r)) + "," + csv_text(r.message) + "\n";
   }
   return out;
 }

@@ -131,7 +131,9 @@ struct SweepSummary {
 SweepSummary summarise(const std::string& scenario_name, size_t rooms, const SweepSpec& spec,
                        const std::vector<PointResult>& results);
 
-/// results.csv: a header and one row per done point, in point order.
+/// results.csv: a header and one row per done point, in point order. Text cells follow
+/// recur/base/csv.h; `failing` joins "ID:subject" with commas, `schedule` lists each robot's
+/// places at t = 0..T with commas, robots separated by an empty item (docs/csv-files.md).
 std::string results_csv(const SweepSummary& s);
 
 /// results.jsonl in point order (the canonical file of a finished sweep).

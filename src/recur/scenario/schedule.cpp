@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 
+#include "recur/base/csv.h"
 #include "recur/base/edit_distance.h"
 
 namespace recur::scenario {
@@ -89,20 +90,23 @@ ScheduleReadResult read_schedule_csv(const Scenario& s, const SourceFile& file) 
                             std::to_string(T));
       continue;
     }
-    auto robot = s.find_robot(fields[1].second);
+    // Names as csv_text wrote them: a ' before a name starting with = + - @ or ' goes.
+    const std::string robot_name = csv_text_value(fields[1].second);
+    const std::string place_name = csv_text_value(fields[2].second);
+    auto robot = s.find_robot(robot_name);
     if (!robot) {
-      diag.error(at(1), "unknown robot " + quote(fields[1].second) +
-                            did_you_mean(fields[1].second, robot_names));
+      diag.error(at(1), "unknown robot " + quote(robot_name) +
+                            did_you_mean(robot_name, robot_names));
       continue;
     }
-    auto pl = s.find_place(fields[2].second);
+    auto pl = s.find_place(place_name);
     if (!pl) {
-      diag.error(at(2), "unknown place " + quote(fields[2].second) +
-                            did_you_mean(fields[2].second, place_names));
+      diag.error(at(2), "unknown place " + quote(place_name) +
+                            did_you_mean(place_name, place_names));
       continue;
     }
     if (place[step][*robot] != kUnset) {
-      diag.error(at(0), "duplicate row for step " + st + " and robot " + quote(fields[1].second) +
+      diag.error(at(0), "duplicate row for step " + st + " and robot " + quote(robot_name) +
                             " (first at line " + std::to_string(line_of[step][*robot]) + ")");
       continue;
     }
@@ -136,8 +140,8 @@ std::string write_schedule_csv(const Scenario& s, const Schedule& schedule) {
   std::string out = "step,robot,place\n";
   for (uint32_t t = 0; t < schedule.place.size(); ++t)
     for (size_t r = 0; r < s.robots.size(); ++r)
-      out += std::to_string(t) + "," + s.robots[r].name + "," +
-             s.places[schedule.place[t][r]].name + "\n";
+      out += std::to_string(t) + "," + csv_text(s.robots[r].name) + "," +
+             csv_text(s.places[schedule.place[t][r]].name) + "\n";
   return out;
 }
 

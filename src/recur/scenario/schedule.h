@@ -18,10 +18,14 @@ struct ScheduleReadResult {
 
 /// Reads a schedule CSV for `s`: the header "step,robot,place", then one row per robot per
 /// step 0..T in any order. Errors (with line and column): malformed rows and steps, unknown
-/// robot or place names (with did-you-mean), a duplicate (step, robot), a missing one.
+/// robot or place names (with did-you-mean), a duplicate (step, robot), a missing one. A name
+/// cell's leading ' before = + - @ or ' is dropped (csv_text_value), as write_schedule_csv
+/// adds it.
 ScheduleReadResult read_schedule_csv(const Scenario& s, const SourceFile& file);
 
-/// The CSV, sorted by step then robot (file order), with the header.
+/// The CSV, sorted by step then robot (file order), with the header. Names are text cells
+/// (recur/base/csv.h): one starting with = + - @ or ' gets a leading ', which the reader
+/// removes again.
 std::string write_schedule_csv(const Scenario& s, const Schedule& schedule);
 
 /// [{"step": 0, "robot": "B1", "place": "C1"}, ...] in the same order as the CSV.

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "recur/base/error.h"
@@ -173,6 +174,75 @@ TEST(SweepSummary, MarksTheLeastEnergyRecurrentPointAndTheBorder) {
   const std::string csv = results_csv(s);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);  // header + 8 done points
   EXPECT_NE(summary_json(s).find("\"energy\": 64"), std::string::npos);
+}
+
+// One row of RFC 4180 CSV (quoted cells may hold commas, "" and line breaks).
+std::vector<std::string> csv_row(const std::string& text, size_t& pos) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (; pos < text.size(); ++pos) {
+    const char c = text[pos];
+    if (quoted) {
+      if (c == '"' && pos + 1 < text.size() && text[pos + 1] == '"') cells.back() += text[++pos];
+      else if (c == '"') quoted = false;
+      else cells.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else if (c == '\n') {
+      ++pos;
+      break;
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+// results.csv (issue 11): text cells that start like formulas are neutralised, numbers are
+// not; the failing requirements and the schedule split on commas, which names cannot hold,
+// though they may hold spaces, '|' and ';'.
+TEST(ResultsCsv, TextCellsNeutralisedNumbersKeptListsSplitOnCommas) {
+  PointResult r = result(1, 1, 0.02, "correct", 50);
+  r.lower = -1;
+  r.failing = {"omegaC:R 1", "FR:B|1;x"};
+  r.schedule = {{"C1", "=R 1", "C1"}, {"C 2", "R|2", "C 2"}};
+  r.message = "=HYPERLINK(\"http://x\",\"y\")";
+  const SweepSummary s = summarise("reduced", 4, paper_spec(), {r});
+  const std::string csv = results_csv(s);
+  size_t pos = 0;
+  const std::vector<std::string> header = csv_row(csv, pos);
+  const std::vector<std::string> row = csv_row(csv, pos);
+  ASSERT_EQ(row.size(), header.size()) << csv;
+  EXPECT_EQ(pos, csv.size()) << csv;
+  std::map<std::string, std::string> cell;
+  for (size_t i = 0; i < header.size(); ++i) cell[header[i]] = row[i];
+  EXPECT_EQ(cell["lower"], "-1");  // a number stays a number
+  EXPECT_EQ(cell["energy"], "50");
+  EXPECT_EQ(cell["failing"], "omegaC:R 1,FR:B|1;x");
+  EXPECT_EQ(cell["schedule"], "C1,=R 1,C1,,C 2,R|2,C 2");
+  EXPECT_EQ(cell["message"], "'=HYPERLINK(\"http://x\",\"y\")");
+  // The documented reading: split on ",," into robots, then on ",".
+  std::vector<std::vector<std::string>> robots(1, std::vector<std::string>(1));
+  const std::string& sc = cell["schedule"];
+  for (size_t i = 0; i < sc.size(); ++i) {
+    if (sc.compare(i, 2, ",,") == 0) {
+      robots.push_back({""});
+      ++i;
+    } else if (sc[i] == ',') {
+      robots.back().emplace_back();
+    } else {
+      robots.back().back() += sc[i];
+    }
+  }
+  EXPECT_EQ(robots, r.schedule);
+  // A schedule whose first place starts like a formula: the whole cell is neutralised.
+  r.schedule = {{"=C1", "R1", "=C1"}};
+  pos = 0;
+  const std::string csv2 = results_csv(summarise("reduced", 4, paper_spec(), {r}));
+  csv_row(csv2, pos);
+  EXPECT_EQ(csv_row(csv2, pos)[19], "'=C1,R1,=C1");
 }
 
 TEST(SweepManifest, RoundTrips) {

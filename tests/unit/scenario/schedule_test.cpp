@@ -26,6 +26,39 @@ TEST(ScheduleCsv, RoundTrip) {
   EXPECT_EQ(r.schedule->place, sc.place);
 }
 
+// Names a spreadsheet would take for formulas are neutralised in schedule.csv (a leading ')
+// and read back as the names they are (recur/base/csv.h, issue 11).
+TEST(ScheduleCsv, FormulaLikeNamesAreNeutralisedAndReadBack) {
+  Scenario s = test::example("school-two-robots");
+  const auto rename_place = [&](const std::string& from, const std::string& to) {
+    const PlaceId p = *s.find_place(from);
+    s.places[p].name = to;
+    if (s.is_charger(p)) s.chargers[s.places[p].index].name = to;
+    else s.rooms[s.places[p].index].name = to;
+  };
+  rename_place("C1", "@C1");
+  rename_place("R1", "=1+1");
+  rename_place("R2", "'R2");
+  s.robots[0].name = "-B1";
+  s.robots[1].name = "+B2";
+  Schedule sc = home_all_day(s);
+  sc.place[1][0] = *s.find_place("=1+1");
+  sc.place[2][0] = *s.find_place("'R2");
+  const std::string csv = write_schedule_csv(s, sc);
+  EXPECT_EQ(csv.substr(0, 51), "step,robot,place\n0,'-B1,'@C1\n0,'+B2,C2\n1,'-B1,'=1+1");
+  EXPECT_NE(csv.find("\n2,'-B1,''R2\n"), std::string::npos) << csv;
+  // No cell starts with = + - @ (each row: step, robot, place).
+  size_t pos = 0;
+  while ((pos = csv.find(',', pos)) != std::string::npos) {
+    ++pos;
+    ASSERT_TRUE(pos >= csv.size() || std::string("=+-@").find(csv[pos]) == std::string::npos)
+        << csv.substr(pos, 20);
+  }
+  auto r = read_schedule_csv(s, SourceFile{"s.csv", csv});
+  ASSERT_TRUE(r.schedule) << r.diagnostics.render_all(SourceFile{"s.csv", csv});
+  EXPECT_EQ(r.schedule->place, sc.place);
+}
+
 std::string errors(const Scenario& s, const std::string& csv) {
   SourceFile f{"s.csv", csv};
   return read_schedule_csv(s, f).diagnostics.render_all(f);
