@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <random>
 
 #include "recur/scenario/generate.h"
@@ -116,35 +118,135 @@ Schedule random_walk(const Scenario& s, std::mt19937& rng) {
   return sc;
 }
 
-TEST(Simulate, WorstStateOfOmegaSuffices) {
-  // Monotonicity: if every requirement holds from the worst state of omega, it holds from
-  // every state of omega (robots home with charge >= omega, rooms with contamination <= omega).
-  std::mt19937 rng(7);
-  Scenario s = example("reduced");
-  int checked = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    Schedule sc = random_walk(s, rng);
-    auto worst = simulate(s, sc);
-    for (int k = 0; k < 5; ++k) {
-      Omega o = worst.omega;
-      Omega start = o;
-      for (size_t r = 0; r < s.robots.size(); ++r)
-        start.robot_charge[r] += static_cast<int64_t>(rng() % (s.robots[r].capacity - o.robot_charge[r] + 1));
-      for (size_t i = 0; i < s.rooms.size(); ++i)
-        start.room_contamination[i] = static_cast<int64_t>(rng() % (o.room_contamination[i] + 1));
-      Trace tr = run(s, sc, start);
-      Trace wt = worst.trace;
-      for (uint32_t t = 0; t <= s.period() && !wt.stopped; ++t) {
-        for (size_t r = 0; r < s.robots.size(); ++r) {
-          ASSERT_GE(tr.charge[t][r], wt.charge[t][r]);
+// A walk per robot that mostly keeps its battery and always comes home by T: it moves to
+// places from which home is still reachable in time, goes back towards a charger before its
+// charge (counted from its omega, or full for auto) runs out, and lingers on chargers; with probability `reckless`
+// per step it ignores its charge, so that some walks run flat.
+Schedule careful_walk(const Scenario& s, std::mt19937& rng, double reckless) {
+  const uint32_t T = s.period();
+  const size_t n = s.places.size();
+  auto bfs = [&](const std::vector<PlaceId>& from) {
+    std::vector<uint32_t> d(n, UINT32_MAX);
+    std::vector<PlaceId> queue = from;
+    for (PlaceId p : from) d[p] = 0;
+    for (size_t i = 0; i < queue.size(); ++i)
+      for (PlaceId q : s.moves_from(queue[i]))
+        if (d[q] == UINT32_MAX) {
+          d[q] = d[queue[i]] + 1;
+          queue.push_back(q);
         }
-        for (size_t i = 0; i < s.rooms.size(); ++i) {
-          ASSERT_LE(tr.contamination[t][i], wt.contamination[t][i]);
-        }
+    return d;
+  };
+  std::vector<PlaceId> chargers;
+  for (const auto& c : s.chargers) chargers.push_back(c.place);
+  const std::vector<uint32_t> to_charger = bfs(chargers);
+  std::uniform_real_distribution<double> coin(0, 1);
+  Schedule sc;
+  sc.place.assign(T + 1, std::vector<PlaceId>(s.robots.size()));
+  for (size_t r = 0; r < s.robots.size(); ++r) {
+    const Robot& robot = s.robots[r];
+    const std::vector<uint32_t> to_home = bfs({robot.start});
+    PlaceId p = robot.start;
+    int64_t c = robot.omega.value_or(robot.capacity);  // the worst state's charge
+    sc.place[0][r] = p;
+    for (uint32_t t = 1; t <= T; ++t) {
+      std::vector<PlaceId> in_time, safe;
+      for (PlaceId q : s.moves_from(p)) {
+        if (to_home[q] > T - t) continue;
+        in_time.push_back(q);
+        if (s.is_charger(q) || c - robot.discharge * (1 + int64_t(to_charger[q])) > 0)
+          safe.push_back(q);
       }
-      if (worst.verdict == Verdict::Recurrent) {
+      const bool linger = s.is_charger(p) && c < robot.capacity && coin(rng) < 0.6 &&
+                          std::find(in_time.begin(), in_time.end(), p) != in_time.end();
+      const std::vector<PlaceId>& pick = coin(rng) < reckless || safe.empty() ? in_time : safe;
+      p = linger ? p : pick[rng() % pick.size()];
+      c = s.is_charger(p) ? std::min(robot.capacity, c + robot.charge)
+                          : std::max<int64_t>(0, c - robot.discharge);
+      sc.place[t][r] = p;
+    }
+  }
+  return sc;
+}
+
+// How often each case occurs, so that a change to the walks or the scenarios cannot quietly
+// make the checks vacuous (as tests/unit/solve/exact_test.cpp does).
+struct Cases {
+  std::map<std::string, int> count;
+  void add(const std::string& name, bool happened) { count[name] += happened; }
+  void expect_at_least(int min) const {
+    for (const auto& [name, c] : count) {
+      testing::Test::RecordProperty("cases: " + name, c);
+      EXPECT_GE(c, min) << "the random schedules rarely give: " << name;
+    }
+  }
+};
+
+TEST(Simulate, WorstStateOfOmegaSuffices) {
+  // Monotonicity (docs/worst-state.md): from any state of omega (robots home with charge >=
+  // omega, rooms with contamination <= omega) the charges stay at least and the
+  // contaminations at most those of the run from the worst state, at every step up to the
+  // step where the worst run empties a battery (both runs stop there at the latest); if the
+  // worst run never empties, neither does the other; and if the schedule is recurrent from
+  // the worst state, it is from the other state too.
+  auto variant = [](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = test::slurp(recur::test::source_path("examples/" + name + ".yaml"));
+    size_t at;
+    while (!from.empty() && (at = text.find(from)) != std::string::npos)
+      text.replace(at, from.size(), to);
+    return test::from_text(text);
+  };
+  // Robot omega below the capacity (fixed and auto), so that start charges vary; buildings
+  // without timetable and with thresholds above T, where careful walks are often recurrent;
+  // two robots, whose runs stop together when one battery is empty.
+  std::vector<Scenario> scenarios = {
+      variant("reduced", "omega: 6}", "omega: 3}"),
+      variant("reduced", ", omega: 6}", "}"),
+      variant("reduced", "threshold: 12", "threshold: 30"),
+      variant("school-two-robots", "omega: 4}", "omega: 2}"),
+      variant("school-two-robots", "threshold: 12", "threshold: 30"),
+  };
+  for (size_t relaxed : {2, 4}) {
+    for (auto& room : scenarios[relaxed].rooms) room.blocked_steps.clear();
+    for (auto& robot : scenarios[relaxed].robots) robot.omega = 2;
+  }
+  std::mt19937 rng(7);
+  Cases cases;
+  const int kTrials = 4000, kStarts = 5;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Scenario& s = scenarios[trial % scenarios.size()];
+    const uint32_t T = s.period();
+    // Mostly careful walks, some reckless ones, and some plain random walks (which nearly
+    // always run flat).
+    const Schedule sc = trial % 5 == 4 ? random_walk(s, rng)
+                                       : careful_walk(s, rng, trial % 5 == 3 ? 0.3 : 0.0);
+    const SimulationResult worst = simulate(s, sc);
+    const Omega& o = worst.omega;
+    const Trace& wt = worst.trace;
+    const uint32_t last = wt.stopped ? *wt.stopped : T;
+    for (int k = 0; k < kStarts; ++k) {
+      Omega start = o;
+      bool more_charge = false, less_dirt = false;
+      for (size_t r = 0; r < s.robots.size(); ++r) {
+        start.robot_charge[r] += static_cast<int64_t>(rng() % (s.robots[r].capacity - o.robot_charge[r] + 1));
+        more_charge |= start.robot_charge[r] > o.robot_charge[r];
+      }
+      for (size_t i = 0; i < s.rooms.size(); ++i) {
+        start.room_contamination[i] = static_cast<int64_t>(rng() % (o.room_contamination[i] + 1));
+        less_dirt |= start.room_contamination[i] < o.room_contamination[i];
+      }
+      const Trace tr = run(s, sc, start);
+      for (uint32_t t = 0; t <= last; ++t) {
+        for (size_t r = 0; r < s.robots.size(); ++r) ASSERT_GE(tr.charge[t][r], wt.charge[t][r]) << t;
+        for (size_t i = 0; i < s.rooms.size(); ++i)
+          ASSERT_LE(tr.contamination[t][i], wt.contamination[t][i]) << t;
+      }
+      if (!wt.stopped) {
+        ASSERT_FALSE(tr.stopped.has_value());
+      }
+      const bool recurrent = worst.verdict == Verdict::Recurrent;
+      if (recurrent) {
         // Judge the run from `start` against the same omega.
-        const uint32_t T = s.period();
         for (size_t r = 0; r < s.robots.size(); ++r) {
           EXPECT_GE(tr.charge[T][r], o.robot_charge[r]);
           for (uint32_t t = 0; t <= T; ++t) EXPECT_GT(tr.charge[t][r], 0);
@@ -153,11 +255,18 @@ TEST(Simulate, WorstStateOfOmegaSuffices) {
           EXPECT_LE(tr.contamination[T][i], o.room_contamination[i]);
           for (uint32_t t = 0; t <= T; ++t) EXPECT_LT(tr.contamination[t][i], s.rooms[i].threshold);
         }
-        ++checked;
       }
+      cases.add("the worst run never empties a battery", !wt.stopped);
+      cases.add("the worst run empties a battery", wt.stopped.has_value());
+      cases.add("a start charge above omega", more_charge);
+      cases.add("a start contamination below omega", less_dirt);
+      cases.add("two robots, more charge than the worst state", s.robots.size() == 2 && more_charge);
+      cases.add("recurrent from the worst state", recurrent);
+      cases.add("recurrent, from a state strictly above the worst", recurrent && (more_charge || less_dirt));
+      cases.add("recurrent, with a start charge above omega", recurrent && more_charge);
     }
   }
-  RecordProperty("recurrent_checked", checked);
+  cases.expect_at_least(kTrials * kStarts / 50);  // each case in at least 2 % of the runs
 }
 
 TEST(Simulate, Verdicts) {
