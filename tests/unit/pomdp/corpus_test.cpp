@@ -179,7 +179,10 @@ TEST(PrismCorpus, Maze) {
   EXPECT_NEAR(r.upper, 4.3, 1e-4);
 }
 
-// 3x3grid.prism: x, y, o; observables o. RESULT: [2.8496094277343733,2.8750000000000004].
+// 3x3grid.prism: x, y, o; observables o. Its props file says
+//   // RESULT: [2.8496094277343733,2.8750000000000004] (grid resolution 16)
+// so the RESULT is PRISM's at g = 16 (PRISM's default is 10): recur reproduces both bounds
+// there. (At g = 10 the lower bound is 2.763, a coarser grid, not a different semantics.)
 TEST(PrismCorpus, Grid3x3) {
   auto gen = [](const V& v) {
     int x = v[0], y = v[1], o = v[2];
@@ -203,14 +206,9 @@ TEST(PrismCorpus, Grid3x3) {
   Built b = build({0, 0, 0}, gen, {false, false, true});
   auto rew = action_rewards(b.m, {"east", "west", "north", "south"});
   GridResult r = fixed_grid_reward(b.m, rew, where(b, [](const V& v) { return v[2] == 2; }),
-                                   options(b, true));
-  // PRISM's test semantics for an interval RESULT: the result interval must overlap it
-  // (ResultTesting.checkDoubleAgainstExpectedResultInterval). The RESULT dates from 2020;
-  // recur (like today's PRISM, as far as the case study shows) gives [2.763, 2.875].
-  EXPECT_LE(r.lower, 2.8750000000000004 + 1e-6);
-  EXPECT_GE(r.upper, 2.8496094277343733 - 1e-6);
-  EXPECT_NEAR(r.upper, 2.8750000000000004, 1e-5);
-  EXPECT_NEAR(r.lower, 2.7629999775, 1e-6);
+                                   options(b, true, 16));
+  EXPECT_NEAR(r.lower, 2.8496094277343733, 1e-9);
+  EXPECT_NEAR(r.upper, 2.8750000000000004, 1e-9);
   EXPECT_FALSE(r.stats.acyclic);
 }
 

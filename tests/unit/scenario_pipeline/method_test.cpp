@@ -5,6 +5,11 @@
 // school buildings at g = 3, 4 take minutes and gigabytes (bench/run.sh measures them).
 #include <gtest/gtest.h>
 
+#include <map>
+
+#include "recur/scenario/exact/exact_search.h"
+#include "recur/scenario/exact/plan_from_scenario.h"
+
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/pipeline.h"
 #include "test_util.h"
@@ -71,11 +76,45 @@ TEST(ExactVsGrid, HandMadeBuildings) {
 }
 
 TEST(ExactVsGrid, ReducedExample) {
-  // The grid method's schedules on reduced.yaml are incorrect at every g (CT fails), so
-  // nothing is compared; the exact method proves 53 optimal.
+  // What the grid method gives on reduced.yaml (charge rate 4), as `recur synth --method grid
+  // --gridresolution g` prints it: at g = 1 an incorrect schedule (CT fails), at g = 2..4 a
+  // correct one (BC, CT, UT, FR, omegaR hold) that is not recurrent (omegaC fails: some room
+  // ends dirtier than any omega it could start from), energy 52. No recurrent schedule to
+  // compare with, so the comparison is with the exact method's least-energy *correct*
+  // schedule, which may use no more energy than any correct one; the exact method's
+  // recurrent optimum is 53.
   const Scenario s = test::example("reduced");
-  compare_with_grid(s, {1, 2, 3, 4});
+  const std::map<uint32_t, std::pair<Verdict, int64_t>> want = {
+      {1, {Verdict::Incorrect, 48}},
+      {2, {Verdict::Correct, 52}},
+      {3, {Verdict::Correct, 52}},
+      {4, {Verdict::Correct, 52}}};
+  ExactOptions correct_only;
+  correct_only.room_recurrence = false;
+  const ExactResult least_correct = solve_exact(plan_problem_from(s), correct_only);
+  ASSERT_EQ(least_correct.status, ExactStatus::Optimal);
+  ASSERT_TRUE(least_correct.schedule);
+  for (const auto& [g, verdict_energy] : want) {
+    logic::EngineOptions eo;
+    eo.grid_resolution = g;
+    const SynthResult r = synthesise(s, eo);
+    EXPECT_EQ(verdict_name(r.summary.simulation.verdict), verdict_name(verdict_energy.first))
+        << "g=" << g;
+    EXPECT_EQ(r.summary.simulation.energy, verdict_energy.second) << "g=" << g;
+    ASSERT_TRUE(r.summary.model_checked) << "g=" << g;
+    if (r.summary.simulation.verdict == Verdict::Correct) {
+      int omega_c_fails = 0;
+      for (const auto& q : r.summary.simulation.requirements) {
+        if (q.id == "omegaC") omega_c_fails += !q.holds;
+        else EXPECT_TRUE(q.holds) << q.id << " " << q.subject << " g=" << g;
+      }
+      EXPECT_GT(omega_c_fails, 0) << "g=" << g;
+      EXPECT_LE(least_correct.schedule->energy, r.summary.simulation.energy) << "g=" << g;
+    }
+  }
+  EXPECT_EQ(compare_with_grid(s, {1, 2, 3, 4}), 0);  // no recurrent grid schedule
   EXPECT_EQ(exact(s).summary.simulation.energy, 53);
+  EXPECT_LE(least_correct.schedule->energy, 53);
 }
 
 TEST(ExactPipeline, OptimalScheduleIsVerifiedLikeTheGridMethods) {
@@ -153,17 +192,33 @@ TEST(ExactPipeline, MinRobots) {
 }
 
 TEST(ExactPipeline, BudgetGivesBestFoundAndALowerBound) {
+  // The pair's optimum is 16. A budget of 30 states stops the exact pass after the beam pass
+  // found that schedule: status feasible, the schedule verified recurrent, a lower bound
+  // below the optimum. On reduced.yaml at charge rate 3, which has no recurrent schedule
+  // (infeasible without a budget, ExactPipeline.InfeasibleIsAProofWithoutSchedule), the
+  // beam pass finds nothing and the same budget stops the search before any schedule.
+  const Scenario pair = test::from_text(kPair);
+  const SynthResult full = exact(pair);
+  ASSERT_EQ(full.summary.exact->status, "optimal");
+  const int64_t optimum = full.summary.simulation.energy;
+  EXPECT_EQ(optimum, 16);
   ExactSynthOptions xo;
   xo.max_states = 30;
-  const SynthResult r = exact(test::from_text(kPair), xo);
+  const SynthResult r = exact(pair, xo);
   const ExactReport& x = *r.summary.exact;
-  if (r.summary.has_schedule()) {
-    EXPECT_TRUE(x.status == "feasible" || x.status == "optimal") << x.status;
-    EXPECT_LE(x.lower_bound, r.summary.simulation.energy);
-    EXPECT_EQ(r.summary.simulation.verdict, Verdict::Recurrent);
-  } else {
-    EXPECT_EQ(x.status, "unknown");
-  }
+  ASSERT_TRUE(r.summary.has_schedule());
+  EXPECT_EQ(x.status, "feasible");
+  EXPECT_EQ(r.summary.simulation.verdict, Verdict::Recurrent);
+  EXPECT_GE(r.summary.simulation.energy, optimum);
+  EXPECT_LE(x.lower_bound, optimum);
+  EXPECT_LT(x.lower_bound, r.summary.simulation.energy);  // the budget left a gap
+  EXPECT_NE(summary_text(pair, r.summary).find("best found within the budget"), std::string::npos);
+  Scenario none = test::example("reduced");
+  none.robots[0].charge = 3;
+  const SynthResult u = exact(none, xo);
+  EXPECT_FALSE(u.summary.has_schedule());
+  EXPECT_EQ(u.summary.exact->status, "unknown");
+  EXPECT_EQ(run_verdict(u.summary), "unknown");
 }
 
 }  // namespace
