@@ -109,6 +109,7 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
     x.solves = m.subsets_solved;
     if (m.found) {
       x.robot_count = m.count;
+      x.min_robots_cheapest = m.cheapest;
       for (int r : m.robots) x.robots_used.push_back(s.robots[r].name);
       out.subset = subset_of(s, m.robots);
       problem = with_robots(problem, m.robots);

@@ -288,6 +288,43 @@ TEST(ExactSearch, MinRobotsMatchesSubsetBruteForce) {
   }
 }
 
+// Under a budget, min_robots keeps the subset with the least energy *found*; it may only
+// call it the least-energy subset of its size (`cheapest`) when that was established: the
+// brute force over every subset decides (issue 11).
+TEST(ExactSearch, MinRobotsCallsASubsetCheapestOnlyWhenEstablished) {
+  std::mt19937 rng(61);
+  int cheapest = 0, open = 0, wrong_pick = 0;
+  for (int i = 0; i < 800; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    const PlanProblem pb = random_problem(rng, 2);
+    ExactOptions opt;
+    opt.max_states = 1 + rng() % 6;
+    opt.beam_width = rng() % 2 ? 0 : 4;
+    const MinRobotsResult got = min_robots(pb, opt);
+    if (!got.found || got.count != 1) continue;
+    const auto mine = brute_force(with_robots(pb, got.robots));
+    const auto other = brute_force(with_robots(pb, {1 - got.robots[0]}));
+    ASSERT_TRUE(mine);
+    const bool really_cheapest = !other || *mine <= *other;
+    if (got.cheapest) {
+      ++cheapest;
+      EXPECT_TRUE(really_cheapest) << "cheapest claimed: " << *mine << " > " << *other;
+    } else {
+      ++open;
+    }
+    wrong_pick += !really_cheapest;
+    // Without a budget the answer is always established.
+    const MinRobotsResult full = min_robots(pb);
+    EXPECT_TRUE(full.cheapest);
+  }
+  RecordProperty("cheapest", cheapest);
+  RecordProperty("open", open);
+  RecordProperty("wrong_pick", wrong_pick);
+  EXPECT_GE(cheapest, 10);
+  EXPECT_GE(open, 3);        // budgets do cut the other subset's solve
+  EXPECT_GE(wrong_pick, 1);  // and then the subset kept is sometimes not the cheapest
+}
+
 TEST(ExactSearch, BudgetGivesBestFoundAndValidLowerBound) {
   const PlanProblem pb = two_robot_building();
   const ExactResult full = solve_exact(pb);

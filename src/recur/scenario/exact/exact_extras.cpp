@@ -1,8 +1,10 @@
 // min_robots and pareto_front: sequences of exact solves.
 //
 // min_robots enumerates robot subsets by increasing size; the first size with a feasible
-// subset is the least number (every smaller subset was proven infeasible, unless a budget
-// interrupted a solve, which the result reports). pareto_front is the epsilon-constraint
+// subset is the least number (every smaller subset was found infeasible by a complete
+// search, unless a budget interrupted a solve, which the result reports); the subset kept is
+// the least-energy one of that size only when every other solve of that size established it
+// (`cheapest`). pareto_front is the epsilon-constraint
 // method on the worst contamination: solving "least energy subject to contamination <= K
 // everywhere" for K = (largest threshold - 1), then K = (worst reached - 1), and so on,
 // gives exactly the Pareto-optimal (worst contamination, energy) pairs, because each solve
@@ -11,6 +13,7 @@
 #include "recur/scenario/exact/exact_extras.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "recur/base/timer.h"
 
@@ -34,15 +37,22 @@ MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& optio
   for (int size = 1; size <= k && !out.found; ++size) {
     std::vector<int> pick(size);
     for (int i = 0; i < size; ++i) pick[i] = i;
+    // What each solve of this size established about its subset's least energy: nothing
+    // below `lower_bound` (infeasible: nothing at all).
+    std::vector<std::pair<bool, int64_t>> infeasible_or_bound;
+    bool undecided = false;
+    size_t best_index = 0;
     while (true) {
       ExactResult r = solve_exact(with_robots(problem, pick), remaining(options, timer));
       ++out.subsets_solved;
-      if (r.status == ExactStatus::Unknown) out.complete = false;
+      undecided |= r.status == ExactStatus::Unknown;
+      infeasible_or_bound.emplace_back(r.status == ExactStatus::Infeasible, r.lower_bound);
       if (r.schedule && (!out.found || r.schedule->energy < out.best.schedule->energy)) {
         out.found = true;
         out.count = size;
         out.robots = pick;
         out.best = std::move(r);
+        best_index = infeasible_or_bound.size() - 1;
       }
       int i = size - 1;
       while (i >= 0 && pick[i] == k - size + i) --i;
@@ -50,6 +60,19 @@ MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& optio
       ++pick[i];
       for (int j = i + 1; j < size; ++j) pick[j] = pick[j - 1] + 1;
     }
+    if (!out.found) {
+      if (undecided) out.complete = false;
+      continue;
+    }
+    // The subset found is a least-energy one of its size when no other subset can do better:
+    // each is infeasible or has a lower bound (its optimum when optimal) at least the energy
+    // found (which is at least the found subset's own optimum). A budget that cut another
+    // subset's solve leaves that open.
+    const int64_t energy = out.best.schedule->energy;
+    out.cheapest = true;
+    for (size_t i = 0; i < infeasible_or_bound.size(); ++i)
+      if (i != best_index && !infeasible_or_bound[i].first && infeasible_or_bound[i].second < energy)
+        out.cheapest = false;
   }
   return out;
 }

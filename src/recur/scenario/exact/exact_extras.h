@@ -14,14 +14,19 @@ struct MinRobotsResult {
   bool found = false;      ///< some subset of the robots admits a recurrent schedule
   bool complete = true;    ///< false when a budget left a smaller subset undecided
   int count = 0;           ///< the least number of robots (when found)
-  std::vector<int> robots; ///< indices of the cheapest subset of that size
+  std::vector<int> robots; ///< indices of the subset of that size with the least energy found
+  /// True when established that no other subset of `count` robots has a recurrent schedule
+  /// with less energy (each other one infeasible, or its lower bound at least the energy
+  /// found); false when a budget cut another subset's solve before that was settled.
+  bool cheapest = false;
   ExactResult best;        ///< its solve (schedule indices refer to the subset)
   int subsets_solved = 0;
 };
 
 /// Tries the subsets of the problem's robots by increasing size (every subset of a size
 /// before the next size) and returns the first size with a recurrent schedule, with the
-/// least-energy subset of that size. Each solve gets `options`; `time_limit_s` is the
+/// subset of that size whose schedule uses the least energy found (`cheapest` says whether
+/// it is established to be a least-energy subset). Each solve gets `options`; `time_limit_s` is the
 /// budget of all solves together.
 MinRobotsResult min_robots(const PlanProblem& problem, const ExactOptions& options = {});
 
@@ -36,7 +41,7 @@ struct ParetoPoint {
 /// The front, by decreasing worst contamination (so increasing energy).
 struct ParetoFront {
   std::vector<ParetoPoint> points;
-  bool complete = true;  ///< every solve finished (points optimal, end proven infeasible)
+  bool complete = true;  ///< every solve finished (points optimal, end infeasible by a complete search)
 };
 
 /// Sweeps the contamination limit down from the thresholds: each solve minimises energy
