@@ -2,8 +2,8 @@
 # paper gives no layout; this is the building of ../shared/case-study/scaled_3r11.prism.
 # Robot omega 6 (full batteries at the end of the period, as in scaled_3r11.prism): with
 # omega on auto the exact method must also choose every robot's start charge, which
-# multiplies its search by up to 6^3 and leaves the optimum unproven after 20 s; at
-# omega 6 it is proven optimal (energy 78) in seconds.
+# multiplies its search by up to 6^3 and leaves the search incomplete after 20 s; at
+# omega 6 the complete search shows energy 78 optimal in seconds.
 format: 1
 name: eleven-rooms
 time:

@@ -2,7 +2,7 @@
 # C1, one robot. The parameters are those of ../shared/case-study/reduced_cr3_frtrans.prism
 # except the charge rate. Why rate 4: at rate 2 no schedule at all keeps every room below
 # its threshold, and at rate 3 (the case study's) a correct schedule exists but no
-# recurrent one, with robot omega 6 or auto: `recur synth --method exact` proves both by a
+# recurrent one, with robot omega 6 or auto: `recur synth --method exact` shows both by a
 # complete search (docs/exact-method.md). Rate 4 is the least rate with a recurrent
 # schedule (optimal energy 53).
 format: 1

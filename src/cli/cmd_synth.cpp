@@ -7,7 +7,7 @@
 // cross-checked with the simulator, classified.
 //
 // Exit 0 only when the schedule is correct and recurrent; 1 when it is not, or when the
-// exact method proved that no recurrent schedule exists; 4 when a budget (--timeout,
+// exact method's complete search found no recurrent schedule; 4 when a budget (--timeout,
 // --max-states) stopped the exact method before it found any schedule.
 #include <filesystem>
 #include <iostream>

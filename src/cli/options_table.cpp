@@ -87,7 +87,7 @@ const std::vector<OptionRow>& rows() {
       {"--schedule", "the schedule CSV (step,robot,place) to verify", {"verify"},
        value(&CliOptions::schedule_file)},
       {"--method",
-       "synthesis method: exact (default; the optimal schedule, or a proof that none exists) "
+       "synthesis method: exact (default; a complete search: the optimal schedule, or none exists) "
        "or grid (the paper's POMDP fixed-grid method)",
        {"synth"}, value(&CliOptions::method)},
       {"--objective",

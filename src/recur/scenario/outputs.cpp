@@ -67,7 +67,8 @@ std::string exact_json(const ExactReport& x) {
     o += ", \"min_robots\": {\"count\": " +
          (x.robot_count ? num(x.robot_count) : std::string("null")) +
          ", \"robots\": " + str_list(x.robots_used) +
-         ", \"complete\": " + (x.min_robots_complete ? "true" : "false") + "}";
+         ", \"complete\": " + (x.min_robots_complete ? "true" : "false") +
+         ", \"cheapest\": " + (x.min_robots_cheapest ? "true" : "false") + "}";
   if (!x.pareto.empty() || x.objective != "energy") {
     o += ", \"pareto\": {\"complete\": " + std::string(x.pareto_complete ? "true" : "false") +
          ", \"points\": [";
@@ -89,7 +90,7 @@ std::string exact_sentence(const ExactReport& x) {
   if (x.status == "infeasible")
     return "infeasible: no recurrent schedule exists at these omega values (" +
            x.omega_settings + "): " + x.reason +
-           "; this is a proof, the search over every schedule was complete";
+           "; the search over every schedule was complete";
   if (x.status == "feasible")
     return "best found within the budget (" + x.reason + "): energy " +
            (x.energy ? num(*x.energy) : std::string("-")) + ", and no recurrent schedule uses "
@@ -135,8 +136,13 @@ std::string method_markdown(const RunSummary& r) {
     for (size_t i = 0; i < x.robots_used.size(); ++i) names += (i ? ", " : "") + x.robots_used[i];
     o += "Least number of robots with a recurrent schedule: **" + num(x.robot_count) + "** (" +
          names + ")" +
-         (x.min_robots_complete ? ", every smaller subset proven infeasible"
-                                : ", but a budget left a smaller subset undecided") +
+         (x.min_robots_complete
+              ? ", every smaller subset infeasible (complete searches)"
+              : ", but a budget left a smaller subset undecided") +
+         (x.min_robots_cheapest
+              ? "; no other subset of this size has a recurrent schedule with less energy"
+              : "; a budget cut the search of another subset of this size, which may have a "
+                "recurrent schedule with less energy") +
          ".\n\n";
   } else if (x.min_robots) {
     o += "No subset of the robots admits a recurrent schedule.\n\n";
@@ -144,7 +150,7 @@ std::string method_markdown(const RunSummary& r) {
   if (!x.pareto.empty())
     o += "Pareto front of energy against the worst contamination" +
          std::string(x.pareto_complete ? " (complete: every point optimal, the next limit "
-                                         "proven infeasible)"
+                                         "infeasible by a complete search)"
                                        : " (incomplete: a budget cut a solve)") +
          ":\n\n" + pareto_markdown(x) + "\n";
   // (The Pareto front's solves report no state counts.)
@@ -235,7 +241,12 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
   if (r.exact) {
     if (r.exact->min_robots)
       o += "least number of robots: " + num(r.exact->robot_count) +
-           (r.exact->min_robots_complete ? "" : " (a smaller subset is undecided: budget)") + "\n";
+           (r.exact->min_robots_complete ? "" : " (a smaller subset is undecided: budget)") +
+           (r.exact->min_robots_cheapest
+                ? ""
+                : " (not established as the least-energy subset of this size: a budget cut "
+                  "another subset's search)") +
+           "\n";
     if (!r.exact->pareto.empty()) o += pareto_text(*r.exact);
     o += "exact method: " + exact_sentence(*r.exact) + "\n";
   }

@@ -22,12 +22,12 @@ struct ParetoRow {
 
 /// What the exact method (`recur synth --method exact`) established, as plain data.
 struct ExactReport {
-  /// "optimal" (the search was complete), "infeasible" (the complete search proved that no
-  /// recurrent schedule exists at these ω values), "feasible" (a budget was hit: the best
+  /// "optimal" (the search was complete), "infeasible" (the complete search found no
+  /// recurrent schedule at these ω values), "feasible" (a budget was hit: the best
   /// schedule found, with a lower bound) or "unknown" (a budget was hit before any schedule).
   std::string status;
   std::string objective = "energy";  ///< "energy", "max-contamination" or "pareto"
-  std::string reason;                ///< what was proven or which budget was hit
+  std::string reason;                ///< what the search established or which budget was hit
   std::string omega_settings;        ///< the ω values searched at, "B1 = 6, rooms auto"
   int64_t lower_bound = 0;           ///< on the optimal energy (== energy when optimal)
   std::optional<int64_t> energy;     ///< the schedule's energy, when one was found
@@ -37,11 +37,14 @@ struct ExactReport {
   double time_limit_s = 0;           ///< the search's budget (all solves); 0 = none
   int solves = 1;                    ///< exact solves behind the answer
   /// --min-robots: the least number of robots with a recurrent schedule (0 = none found),
-  /// the robots of the cheapest such subset, and whether every smaller subset was decided.
+  /// the robots of the subset of that size with the least energy found, whether every
+  /// smaller subset was decided, and whether that subset is established to be a least-energy
+  /// one of its size (false when a budget cut another subset's solve).
   bool min_robots = false;
   int robot_count = 0;
   std::vector<std::string> robots_used;
   bool min_robots_complete = true;
+  bool min_robots_cheapest = false;
   /// --objective pareto / max-contamination: the front, by decreasing worst contamination.
   std::vector<ParetoRow> pareto;
   bool pareto_complete = true;

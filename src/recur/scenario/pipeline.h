@@ -62,7 +62,8 @@ struct ExactSynthOptions {
   int threads = 0;          ///< 0 = every core
 };
 
-/// The exact method: the optimal recurrent schedule, or a proof that none exists, or under a
+/// The exact method: the optimal recurrent schedule, or that none exists (both by a complete
+/// search; no certificate is produced), or under a
 /// budget the best found with a lower bound; the schedule goes through exactly the
 /// verification of the grid method's (verify_schedule: M^sigma model-checked, simulator).
 /// `summary.exact` says what was established; without a schedule `summary.has_schedule()` is

@@ -134,7 +134,7 @@ TEST(ExactPipeline, OptimalScheduleIsVerifiedLikeTheGridMethods) {
   EXPECT_NE(summary_json(s, r.summary).find("\"method\": \"exact\""), std::string::npos);
 }
 
-TEST(ExactPipeline, InfeasibleIsAProofWithoutSchedule) {
+TEST(ExactPipeline, InfeasibleIsACompleteSearchWithoutSchedule) {
   Scenario s = test::example("reduced");
   s.robots[0].charge = 3;  // the case study's rate: correct schedules, no recurrent one
   const SynthResult r = exact(s);
@@ -147,6 +147,12 @@ TEST(ExactPipeline, InfeasibleIsAProofWithoutSchedule) {
             std::string::npos)
       << text;
   EXPECT_NE(verdicts_json(s, r.summary).find("\"verdict\": \"infeasible\""), std::string::npos);
+  // What backs the answer is the complete search; recur writes no certificate, so its words
+  // claim no proof (issue 11).
+  EXPECT_NE(text.find("the search over every schedule was complete"), std::string::npos) << text;
+  for (const std::string& out : {text, report_markdown(s, r.summary), verdicts_json(s, r.summary)})
+    for (const char* word : {"proof", "proven", "certificate"})
+      EXPECT_EQ(out.find(word), std::string::npos) << word << " in " << out;
 }
 
 TEST(ExactPipeline, ParetoFrontIsVerifiedPointByPoint) {
@@ -186,6 +192,12 @@ TEST(ExactPipeline, MinRobots) {
   EXPECT_TRUE(r.summary.exact->min_robots_complete);
   EXPECT_EQ(r.summary.simulation.verdict, Verdict::Recurrent);
   EXPECT_EQ(r.summary.simulation.energy, 36);
+  EXPECT_TRUE(r.summary.exact->min_robots_cheapest);
+  EXPECT_NE(report_markdown(*r.subset, r.summary)
+                .find("; no other subset of this size has a recurrent schedule with less energy"),
+            std::string::npos);
+  EXPECT_NE(summary_json(*r.subset, r.summary).find("\"complete\": true, \"cheapest\": true"),
+            std::string::npos);
   // The pair's corridor needs both robots.
   const SynthResult p = exact(test::from_text(kPair), xo);
   EXPECT_EQ(p.summary.exact->robot_count, 2);
@@ -195,7 +207,7 @@ TEST(ExactPipeline, BudgetGivesBestFoundAndALowerBound) {
   // The pair's optimum is 16. A budget of 30 states stops the exact pass after the beam pass
   // found that schedule: status feasible, the schedule verified recurrent, a lower bound
   // below the optimum. On reduced.yaml at charge rate 3, which has no recurrent schedule
-  // (infeasible without a budget, ExactPipeline.InfeasibleIsAProofWithoutSchedule), the
+  // (infeasible without a budget, ExactPipeline.InfeasibleIsACompleteSearchWithoutSchedule), the
   // beam pass finds nothing and the same budget stops the search before any schedule.
   const Scenario pair = test::from_text(kPair);
   const SynthResult full = exact(pair);

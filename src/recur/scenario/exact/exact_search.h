@@ -1,8 +1,9 @@
 #pragma once
 // Exact optimal recurrent schedules (issue 6): the least-energy schedule that keeps
-// BC, CT and UT from the worst state of ω and ends in ω (FR, ωR, ωC), or a proof that
-// none exists, or under a budget the best schedule found with a lower bound. The method
-// and its guarantees: docs/exact-method.md and exact_search.cpp.
+// BC, CT and UT from the worst state of ω and ends in ω (FR, ωR, ωC), or that none exists
+// (both established by a complete search; no certificate is produced), or under a budget
+// the best schedule found with a lower bound. The method and its guarantees:
+// docs/exact-method.md and exact_search.cpp.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -16,7 +17,7 @@ namespace recur::scenario {
 /// What a solve established.
 enum class ExactStatus {
   Optimal,     ///< schedule is optimal: the search was complete
-  Infeasible,  ///< proof: no recurrent schedule exists at these ω values (and limits)
+  Infeasible,  ///< the complete search found no recurrent schedule at these ω values (and limits)
   Feasible,    ///< a budget was hit: schedule is the best found, lower_bound bounds the optimum
   Unknown,     ///< a budget was hit before any schedule was found
 };
@@ -75,7 +76,7 @@ struct ExactResult {
   ExactStatus status = ExactStatus::Unknown;
   std::optional<ExactSchedule> schedule;  ///< present for Optimal and Feasible
   int64_t lower_bound = 0;                ///< on the optimal energy (== energy when Optimal)
-  std::string reason;                     ///< for Infeasible/Unknown: what was proven or hit
+  std::string reason;                     ///< for Infeasible/Unknown: what was established or hit
   ExactStats stats;
 };
 
