@@ -22,7 +22,7 @@ if [ -f "$big" ]; then
   expect_limit --memory-limit "$recur" check "$big" --memory-limit 150m
   expect_limit --timeout "$recur" check "$big" --timeout 1
 else
-  echo "skip: $big not found"
+  echo "skip: the limits on scaled_3r11.prism need ../shared/case-study (not in a clone): $big is absent"
 fi
 expect_limit --max-states "$recur" check "$src/tests/regression/die.pm" --max-states 3
 
