@@ -12,7 +12,8 @@ tool, shared = sys.argv[1], sys.argv[2]
 runner = os.path.join(shared, "tools", "run-corpus.py")
 manifest = os.path.join(shared, "prism-corpus", "MANIFEST.tsv")
 if not os.path.exists(runner) or not os.path.exists(manifest):
-    print("check_corpus: no corpus at %s; skipped" % shared)
+    print("check_corpus: skipped: needs ../shared/prism-corpus and ../shared/tools (not in a clone): "
+          "no corpus at %s" % shared)
     sys.exit(77)
 floor = int(open(os.path.join(here, "floor.txt")).read().split()[0])
 p = subprocess.run([sys.executable, runner, "--tool", tool, "--manifest", manifest,
