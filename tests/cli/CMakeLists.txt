@@ -19,3 +19,9 @@ add_test(NAME cli/unsafe_paths
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unsafe_paths.sh $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/unsafe_paths PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# The large-scale method and --method auto on generated buildings (issue 12).
+add_test(NAME cli/large_scale
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/large_scale.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/large_scale PROPERTIES LABELS "cli;slow" TIMEOUT 180)

@@ -86,6 +86,14 @@ double exact_share(double time_limit_s) {
   return std::min(0.25 * time_limit_s, 10.0);
 }
 
+// Whether --method auto tries the exact search first. Its layers grow like places^robots,
+// so beyond about 45 robot-places (the eleven-room example has 3 x 14 = 42, solved in
+// seconds; a 40-room floor with 4 robots has 4 x 48 and filled gigabytes in seconds) its
+// share of the budget is better spent on the large-scale method.
+bool exact_first(const PlanProblem& problem) {
+  return problem.robots.size() * problem.places.size() <= 45;
+}
+
 struct EnergySolve {
   std::optional<ExactSchedule> schedule;
   ExactStatus status = ExactStatus::Unknown;
@@ -101,7 +109,7 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
   const auto t0 = std::chrono::steady_clock::now();
   EnergySolve out;
   std::optional<int64_t> exact_bound;
-  if (xo.method != "large-scale") {
+  if (xo.method == "exact" || (xo.method == "auto" && exact_first(problem))) {
     ExactOptions first = eo;
     if (xo.method == "auto") first.time_limit_s = exact_share(xo.time_limit_s);
     say(xo.method == "auto" ? "auto: the exact search first, for at most " +
