@@ -75,6 +75,7 @@ std::string exact_json(const ExactReport& x) {
          format_number(x.lp_s) + ", \"pricing\": " + format_number(x.pricing_s) +
          ", \"mip\": " + format_number(x.mip_s) + "}}";
   if (!x.blocking.empty()) o += ", \"blocking\": " + str_list(x.blocking);
+  if (x.status == "infeasible") o += ", \"changes\": " + str_list(x.changes);
   if (x.min_robots)
     o += ", \"min_robots\": {\"count\": " +
          (x.robot_count ? num(x.robot_count) : std::string("null")) +
@@ -110,11 +111,19 @@ std::string exact_sentence(const ExactReport& x) {
     std::string o = "infeasible: no recurrent schedule exists at these omega values (" +
                     x.omega_settings + "): " + x.reason;
     if (ls) {
-      o += "; the LP relaxation of the rooms' covering constraints has no solution";
       for (const std::string& b : x.blocking) o += "; " + b;
-      return o;
+    } else {
+      o += "; the search over every schedule was complete";
     }
-    return o + "; the search over every schedule was complete";
+    if (!x.changes.empty()) {
+      o += ". A schedule exists if you ";
+      for (size_t i = 0; i < x.changes.size(); ++i)
+        o += (i ? (i + 1 == x.changes.size() ? ", or " : ", ") : "") + x.changes[i];
+    } else {
+      o += ". No single change found a schedule (tried: each room's threshold, its use windows, "
+           "each robot's capacity, one robot more on a free charger)";
+    }
+    return o;
   }
   if (x.status == "feasible")
     return "best found within the budget (" + x.reason + "): energy " + energy +

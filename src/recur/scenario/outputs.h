@@ -60,6 +60,8 @@ struct ExactReport {
   int mip_solves = 0;
   /// Why no schedule exists, in the building's words (rooms, robots, step windows).
   std::vector<std::string> blocking;
+  /// Single changes to the scenario with which a schedule exists (found by re-solving).
+  std::vector<std::string> changes;
 };
 
 /// Everything one run found out about one schedule.

@@ -7,6 +7,7 @@
 
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
+#include "recur/plan/explain.h"
 #include "recur/plan/large_scale.h"
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
@@ -257,6 +258,15 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
     EnergySolve e = solve_energy(problem, xo, eo, opts, x);
     best = e.schedule;
     best_status = e.status;
+    if (e.status == ExactStatus::Infeasible) {
+      // What would make a schedule exist: single changes, each confirmed by a re-solve.
+      say("infeasible: looking for the smallest single change that admits a schedule");
+      plan::ExplainOptions po;
+      po.time_limit_s = xo.time_limit_s > 0
+                            ? std::min(20.0, std::max(0.0, xo.time_limit_s - seconds_since(t0)))
+                            : 20.0;
+      x.changes = plan::smallest_changes(problem, po);
+    }
   }
   x.peak_memory_bytes = peak_memory_bytes();
   if (joint_action_count(used) <= kMaxJointActionsForM)
