@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <optional>
 #include <random>
 #include <string>
@@ -34,17 +35,20 @@ std::optional<Value> evaluate_full(const PlanProblem& pb, const std::vector<std:
   const bool interchangeable = mode.swap;
   int worst_all = 0;
   const int T = pb.period;
-  long energy = 0;
-  for (size_t r = 0; r < pb.robots.size(); ++r) {
+  // Every robot r starts at its home with charge w[r]; the ω belongs to the home (the role).
+  // Without exchange each robot ends at its own home with charge >= its w; with exchange
+  // (interchangeable robots) it may end at the home of a robot of its class, with charge >=
+  // that robot's w, so that the collective's state repeats with roles exchanged.
+  const size_t k = pb.robots.size();
+  struct Run {
+    bool ok = false;
+    long energy = 0;
+    int end_charge = 0;
+  };
+  std::vector<std::vector<Run>> run(k);  // [robot][w]
+  for (size_t r = 0; r < k; ++r) {
     const PlanRobot& robot = pb.robots[r];
-    const int end = pos[T][r];
-    bool home = end == robot.start;
-    for (const PlanRobot& o : pb.robots)
-      if (interchangeable && o.start == end && o.capacity == robot.capacity &&
-          o.charge == robot.charge && o.discharge == robot.discharge && o.omega == robot.omega)
-        home = true;
-    if (!home) return std::nullopt;
-    std::optional<long> best;
+    run[r].resize(robot.capacity + 1);
     for (int w = 1; w <= robot.capacity; ++w) {
       if (robot.omega && *robot.omega != w) continue;
       int c = w;
@@ -58,11 +62,41 @@ std::optional<Value> evaluate_full(const PlanProblem& pb, const std::vector<std:
         if (c == 0) ok = false;
         if (t < T) e += robot.capacity - c;
       }
-      if (ok && c >= w && (!best || e < *best)) best = e;
+      run[r][w] = Run{ok, e, c};
     }
-    if (!best) return std::nullopt;
-    energy += *best;
   }
+  std::vector<int> owner(k);  // the robot whose home robot r ends at
+  for (size_t r = 0; r < k; ++r) {
+    const PlanRobot& robot = pb.robots[r];
+    const int end = pos[T][r];
+    int o = -1;
+    for (size_t q = 0; q < k; ++q)
+      if (pb.robots[q].start == end) o = static_cast<int>(q);
+    const bool same_class = o >= 0 && pb.robots[o].capacity == robot.capacity &&
+                            pb.robots[o].charge == robot.charge &&
+                            pb.robots[o].discharge == robot.discharge &&
+                            pb.robots[o].omega == robot.omega;
+    if (o != static_cast<int>(r) && !(interchangeable && same_class)) return std::nullopt;
+    owner[r] = o;
+  }
+  std::optional<long> best;
+  std::vector<int> ws(k, 1);  // one ω per robot (per home)
+  while (true) {
+    bool ok = true;
+    long e = 0;
+    for (size_t r = 0; r < k && ok; ++r) {
+      const Run& x = run[r][ws[r]];
+      ok = x.ok && x.end_charge >= ws[owner[r]];
+      e += x.energy;
+    }
+    if (ok && (!best || e < *best)) best = e;
+    size_t r = 0;
+    while (r < k && ws[r] == pb.robots[r].capacity) ws[r++] = 1;
+    if (r == k) break;
+    ++ws[r];
+  }
+  if (!best) return std::nullopt;
+  const long energy = *best;
   for (const PlanRoom& room : pb.rooms) {
     for (int t = 0; t <= T; ++t)
       for (int p : pos[t])
@@ -235,6 +269,36 @@ TEST(ExactSearch, MatchesBruteForceInterchangeableRobots) {
   }
 }
 
+// Issue 11: with auto ω, two robots of one class could start with different charges and end
+// at each other's homes; the search took that for recurrent and its own check refused the
+// schedule (an internal error). The ω belongs to the home: the robot ending there needs the
+// charge its owner started with.
+TEST(ExactSearch, InterchangeableRobotsWithAutoOmegaKeepEachHomesOmega) {
+  std::mt19937 rng(11);
+  int swapped_homes = 0;
+  for (int i = 0; i < 80; ++i) {
+    SCOPED_TRACE("instance " + std::to_string(i));
+    PlanProblem pb = random_problem(rng, 2);
+    pb.robots[1].capacity = pb.robots[0].capacity;
+    pb.robots[1].charge = pb.robots[0].charge;
+    pb.robots[1].discharge = pb.robots[0].discharge;
+    pb.robots[0].omega.reset();
+    pb.robots[1].omega.reset();
+    ExactOptions opt;
+    opt.interchangeable = true;
+    opt.threads = 1 + i % 2;
+    expect_matches_brute_force(pb, opt);
+    const ExactResult got = solve_exact(pb, opt);
+    if (got.schedule && got.schedule->place.back()[0] != pb.robots[0].start) {
+      ++swapped_homes;
+      const auto& x = *got.schedule;
+      EXPECT_GE(x.charge.back()[0], x.robot_omega[1]);
+      EXPECT_GE(x.charge.back()[1], x.robot_omega[0]);
+    }
+  }
+  EXPECT_GT(swapped_homes, 0);  // the sample exercises the exchange
+}
+
 TEST(ExactSearch, ParetoFrontMatchesBruteForce) {
   std::mt19937 rng(5);
   for (int i = 0; i < 40; ++i) {
@@ -299,6 +363,25 @@ TEST(ExactSearch, BudgetGivesBestFoundAndValidLowerBound) {
   EXPECT_LE(cut.lower_bound, full.schedule->energy);
   if (cut.schedule) {
     EXPECT_GE(cut.schedule->energy, full.schedule->energy);
+  }
+}
+
+// Issue 11: `synth --timeout 8` on eleven rooms with auto robot ω could be ended by the
+// watchdog with nothing written: the budget was only looked at between chunks of a pass, and
+// the beam pass and the dominance filter's sort ignored it. Every part now stops in time.
+TEST(ExactSearch, BudgetIsKeptWithAutoRobotOmega) {
+  PlanProblem pb = scaled_3r11();
+  for (PlanRobot& r : pb.robots) r.omega.reset();
+  for (double limit : {0.3, 1.0}) {
+    SCOPED_TRACE("time limit " + std::to_string(limit));
+    ExactOptions opt;
+    opt.time_limit_s = limit;
+    opt.threads = 2;
+    const auto t0 = std::chrono::steady_clock::now();
+    const ExactResult r = solve_exact(pb, opt);
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LE(took, 1.25 * limit + 0.25) << to_string(r.status) << ": " << r.reason;
   }
 }
 

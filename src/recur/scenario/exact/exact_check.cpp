@@ -83,18 +83,23 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
     tr.charge.push_back(charge);
     tr.contamination.push_back(cont);
   }
+  // The ω belongs to the home: the robot ending on a home needs the charge the home's robot
+  // started with (with interchangeable robots, a robot of the same class may take its place).
   for (size_t r = 0; r < k; ++r) {
     const int end = place[T][r];
-    bool home = end == problem.robots[r].start;
-    if (!home && interchangeable)
-      for (size_t o = 0; o < k; ++o) {
-        const PlanRobot &a = problem.robots[r], &b = problem.robots[o];
-        if (b.start == end && a.capacity == b.capacity && a.charge == b.charge &&
-            a.discharge == b.discharge && a.omega == b.omega && robot_omega[r] == robot_omega[o])
-          home = true;
-      }
-    if (!home) return fail("FR " + problem.robots[r].name + " is not back at its start");
-    if (charge[r] < robot_omega[r]) return fail("omegaR " + problem.robots[r].name);
+    size_t owner = r;
+    if (end != problem.robots[r].start) {
+      owner = k;
+      if (interchangeable)
+        for (size_t o = 0; o < k; ++o) {
+          const PlanRobot &a = problem.robots[r], &b = problem.robots[o];
+          if (b.start == end && a.capacity == b.capacity && a.charge == b.charge &&
+              a.discharge == b.discharge && a.omega == b.omega)
+            owner = o;
+        }
+    }
+    if (owner == k) return fail("FR " + problem.robots[r].name + " is not back at its start");
+    if (charge[r] < robot_omega[owner]) return fail("omegaR " + problem.robots[r].name);
   }
   for (size_t j = 0; j < m; ++j)
     if (room_recurrence && cont[j] > room_omega[j]) return fail("omegaC " + name(problem.rooms[j].place));

@@ -30,6 +30,7 @@
 #include <atomic>
 #include <cstring>
 #include <numeric>
+#include <set>
 #include <thread>
 
 #include "recur/base/error.h"
@@ -114,6 +115,8 @@ class Search {
           break;
         }
     }
+    owner_of_place_.assign(256, -1);
+    for (int r = 0; r < k_; ++r) owner_of_place_[pre.home[r]] = r;
     for (int r = 0; r < k_; ++r) {
       std::vector<int> homes;
       for (int q = 0; q < k_; ++q)
@@ -138,15 +141,37 @@ class Search {
 
  private:
   int robot_charge(const uint8_t* s, int slot) const { return pre_.cap[slot] - s[off_def_ + slot]; }
+  // The ω of robot r's home: its start charge, chosen by the search when auto. Stored by
+  // robot (by home), never permuted: a robot ending at a home must bring back that home's ω.
+  int home_w(const uint8_t* s, int r) const {
+    return auto_robot_[r] >= 0 ? s[off_c0_ + auto_robot_[r]] : pre_.robot_omega[r];
+  }
+  // The least charge the robot in `slot` must have at T: its own home's ω, or with
+  // interchangeable robots the least ω of its class's homes (the goal test is exact).
   int robot_w(const uint8_t* s, int slot) const {
-    return auto_robot_[slot] >= 0 ? s[off_c0_ + auto_robot_[slot]] : pre_.robot_omega[slot];
+    if (!opt_.interchangeable) return home_w(s, slot);
+    int w = home_w(s, slot);
+    for (int r = 0; r < k_; ++r)
+      if (class_of_[r] == class_of_[slot]) w = std::min(w, home_w(s, r));
+    return w;
+  }
+  // At T: every robot stands on a home of its class with at least that home's ω.
+  bool goal_ok(const uint8_t* s) const {
+    if (!opt_.interchangeable) return true;  // the tables require the robot's own home
+    for (int slot = 0; slot < k_; ++slot) {
+      const int o = owner_of_place_[s[slot]];
+      if (o < 0 || class_of_[o] != class_of_[slot] ||
+          robot_charge(s, slot) < home_w(s, o))
+        return false;
+    }
+    return true;
   }
   int32_t bound(const uint8_t* s, int t) const;
   bool room_window(const uint8_t* s, int j, int t, int& d1, int& l2) const;
   void canonicalize(uint8_t* s, uint8_t* perm) const;
   template <class F>
   void successors(const uint8_t* s, int t, F&& emit) const;
-  void initial_layer(Layer& layer) const;
+  bool initial_layer(Layer& layer) const;
   bool expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t upper_bound);
   void filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_src,
                         std::vector<uint32_t>& out_idx);
@@ -161,6 +186,7 @@ class Search {
   int k_ = 0, m_ = 0, ka_ = 0, ma_ = 0;
   int off_def_ = 0, off_c0_ = 0, off_cont_ = 0, off_code_ = 0, S_ = 0;
   std::vector<int> auto_robot_, auto_room_, class_of_;
+  std::vector<int> owner_of_place_;  // the robot whose home a place is, or -1
   std::vector<RobotTables> tables_;
   int threads_ = 1;
   ExactStats stats_;
@@ -235,21 +261,18 @@ int32_t Search::bound(const uint8_t* s, int t) const {
   return total >= kInf ? kInf : static_cast<int32_t>(total);
 }
 
-// Sorts the robots of each class by (place, deficit, start charge); perm[new] = old slot.
+// Sorts the robots of each class by (place, deficit); perm[new] = old slot. The homes' ω
+// (start charges) are stored by home and stay where they are.
 void Search::canonicalize(uint8_t* s, uint8_t* perm) const {
   for (int r = 0; r < k_; ++r) perm[r] = static_cast<uint8_t>(r);
   if (!opt_.interchangeable) return;
-  auto key = [&](int slot) {
-    const int c0 = auto_robot_[slot] >= 0 ? s[off_c0_ + auto_robot_[slot]] : 0;
-    return (s[slot] << 16) | (s[off_def_ + slot] << 8) | c0;
-  };
+  auto key = [&](int slot) { return (s[slot] << 8) | s[off_def_ + slot]; };
   for (int r = 1; r < k_; ++r)
     for (int q = r; q > 0; --q) {
       const int a = q - 1, b = q;
       if (class_of_[a] != class_of_[b] || key(a) <= key(b)) continue;
       std::swap(s[a], s[b]);
       std::swap(s[off_def_ + a], s[off_def_ + b]);
-      if (auto_robot_[a] >= 0) std::swap(s[off_c0_ + auto_robot_[a]], s[off_c0_ + auto_robot_[b]]);
       std::swap(perm[a], perm[b]);
     }
 }
@@ -335,12 +358,15 @@ void Search::successors(const uint8_t* s, int t, F&& emit) const {
   }
 }
 
-void Search::initial_layer(Layer& layer) const {
+// The start states (one per choice of the auto robots' start charges); false when the budget
+// ran out first (auto ω on many robots gives up to capacity^robots of them).
+bool Search::initial_layer(Layer& layer) const {
   std::vector<int> c0(k_, 1);
   std::vector<uint8_t> s(S_);
   uint8_t perm[8];
-  std::vector<std::vector<uint8_t>> seen;
-  while (true) {
+  std::set<std::vector<uint8_t>> seen;
+  for (uint64_t n = 1;; ++n) {
+    if (n % 1024 == 0 && over_budget()) return false;
     for (int r = 0; r < k_; ++r) {
       s[r] = static_cast<uint8_t>(pre_.home[r]);
       const int charge = auto_robot_[r] >= 0 ? c0[r] : pre_.robot_omega[r];
@@ -356,8 +382,7 @@ void Search::initial_layer(Layer& layer) const {
       if (pre_.room_omega[j] >= pre_.thr[j]) ok = false;  // CT at step 0 (Pareto limits)
     canonicalize(s.data(), perm);
     const int32_t f = ok ? bound(s.data(), 0) : kInf;
-    if (f < kInf && std::find(seen.begin(), seen.end(), s) == seen.end()) {
-      seen.push_back(s);
+    if (f < kInf && seen.insert(s).second) {
       layer.bytes.insert(layer.bytes.end(), s.begin(), s.end());
       layer.g.push_back(0);
       layer.f.push_back(f);
@@ -365,7 +390,7 @@ void Search::initial_layer(Layer& layer) const {
     }
     int r = 0;
     while (r < k_ && (auto_robot_[r] < 0 || c0[r] == pre_.cap[r])) c0[r++] = 1;
-    if (r == k_) break;
+    if (r == k_) return true;
     ++c0[r];
   }
 }
@@ -373,11 +398,11 @@ void Search::initial_layer(Layer& layer) const {
 bool Search::run(PassKind kind, int64_t upper_bound) {
   layers_.clear();
   layers_.emplace_back();
-  initial_layer(layers_[0]);
   best_goal_ = -1;
   best_goal_energy_ = -1;
   stopped_bound_ = 0;
   stop_ = false;
+  if (!initial_layer(layers_[0])) return false;
   buckets_.assign(threads_, std::vector<Bucket>(threads_));
   for (int t = 0; t < pre_.T; ++t) {
     Layer& cur = layers_[t];
@@ -385,7 +410,7 @@ bool Search::run(PassKind kind, int64_t upper_bound) {
     int32_t least = kInf;
     for (int32_t f : cur.f) least = std::min(least, f);
     stopped_bound_ = std::min<int64_t>(least, upper_bound);
-    if (kind != PassKind::Beam && over_budget()) return false;
+    if (over_budget()) return false;
     Layer next;
     if (!expand(cur, t, next, kind, upper_bound)) return false;
     stats_.states_kept += next.size();
@@ -414,7 +439,7 @@ bool Search::expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t
     while (!stop_) {
       const size_t begin = cursor.fetch_add(256);
       if (begin >= n) break;
-      if (kind != PassKind::Beam && over_budget()) {
+      if (over_budget()) {
         stop_ = true;
         break;
       }
@@ -427,6 +452,7 @@ bool Search::expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t
           const int32_t g2 = g + g_add;
           const int32_t h = bound(child, t + 1);
           if (h >= kInf) return;
+          if (t + 1 == pre_.T && !goal_ok(child)) return;
           const int64_t f = static_cast<int64_t>(g2) + h;
           if (kind == PassKind::Exact && f >= upper_bound) return;
           uint64_t key = 0;
@@ -536,26 +562,38 @@ void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_s
       recs.push_back({key, blind ? 0 : b.g[i], sum, static_cast<uint32_t>(s), i});
     }
   }
+  if (stop_ || over_budget()) {
+    stop_ = true;
+    return;
+  }
   std::sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) {
     if (a.key != b.key) return a.key < b.key;
     if (a.g != b.g) return a.g < b.g;
     return a.sum < b.sum;
   });
+  if (stop_ || over_budget()) {
+    stop_ = true;
+    return;
+  }
   const int D = S_ - k_;
   std::vector<const uint8_t*> kept;
   std::vector<uint32_t> kept_sum;
-  for (size_t i = 0, checked = 0; i < recs.size();) {
-    if (i - checked > 4096) {
-      checked = i;
-      if (stop_ || (kind != PassKind::Beam && over_budget())) {
-        stop_ = true;
-        return;
-      }
-    }
+  // The budget is looked at every few thousand comparisons, also inside one group of places
+  // (a group can hold most of a layer, and its dominance test is quadratic).
+  uint64_t work = 0;
+  for (size_t i = 0; i < recs.size();) {
     size_t j = i;
     kept.clear();
     kept_sum.clear();
     for (; j < recs.size() && recs[j].key == recs[i].key; ++j) {
+      work += 1 + kept.size();
+      if (work > 65536) {
+        work = 0;
+        if (stop_ || over_budget()) {
+          stop_ = true;
+          return;
+        }
+      }
       const uint8_t* x = &buckets_[recs[j].src][d].bytes[size_t{recs[j].idx} * S_] + k_;
       bool dominated = false;
       for (size_t q = 0; q < kept.size() && !dominated; ++q) {
@@ -592,7 +630,7 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
   for (int slot = 0; slot < k_; ++slot) {
     for (int r = 0; r < k_; ++r)
       if (pre_.home[r] == chain[0][slot]) label[slot] = r;
-    robot_omega[label[slot]] = robot_w(chain[0], slot);
+    robot_omega[label[slot]] = home_w(chain[0], label[slot]);
   }
   std::vector<std::vector<int>> place(T + 1, std::vector<int>(k_));
   for (int slot = 0; slot < k_; ++slot) place[0][label[slot]] = chain[0][slot];

@@ -43,7 +43,9 @@ struct ExactOptions {
   /// Interchangeable robots: robots with equal capacity, charge, discharge and ω form a
   /// class; at step T each class must occupy its start places in some order (the
   /// collective's state repeats, robots exchange roles between periods) and search
-  /// states are identified up to permutations within a class. Off: FR per robot.
+  /// states are identified up to permutations within a class. An ω (auto or given) belongs
+  /// to a home: the robot that ends on a home needs at least the charge that home's robot
+  /// started with. Off: FR per robot.
   bool interchangeable = false;
 };
 
@@ -91,7 +93,8 @@ struct ScheduleCheck {
 
 /// Simulates `place[t][robot]` (t = 0..T) from the worst state of the given ω (one value
 /// per robot and per room) and checks moves, BC, CT, UT, FR, ωR and ωC. With
-/// `interchangeable`, FR accepts robots of one class ending at each other's starts;
+/// `interchangeable`, FR accepts robots of one class ending at each other's starts, each
+/// with at least the ω of the start it ends on;
 /// without `room_recurrence`, ωC is not checked.
 ScheduleCheck check_schedule(const PlanProblem& problem,
                              const std::vector<std::vector<int>>& place,

@@ -2,6 +2,7 @@
 #include "recur/scenario/exact/plan_from_scenario.h"
 
 #include <string>
+#include <vector>
 
 #include "recur/base/error.h"
 
@@ -9,9 +10,18 @@ namespace recur::scenario {
 
 namespace {
 
+// The exact search packs a state into bytes: the scenario reader accepts larger values, which
+// the exact method does not handle (exit 3), never bad input (the file is fine).
+constexpr int64_t kMax = 250;
+
+[[noreturn]] void beyond(const std::string& what) {
+  throw Error::unsupported("the exact method handles " + what +
+                           " (--method grid has no such limit)");
+}
+
 int small(int64_t v, const std::string& what) {
-  if (v < 0 || v > 250) throw Error::input(what + " = " + std::to_string(v) +
-                                           " is outside 0..250, the exact method's range");
+  if (v < 0 || v > kMax)
+    beyond(what + " up to " + std::to_string(kMax) + ", not " + std::to_string(v));
   return static_cast<int>(v);
 }
 
@@ -20,15 +30,27 @@ int small(int64_t v, const std::string& what) {
 PlanProblem plan_problem_from(const Scenario& s) {
   PlanProblem p;
   p.name = s.name;
-  p.period = small(s.period(), "period");
+  p.period = small(s.period(), "a period (steps)");
+  if (s.places.size() > static_cast<size_t>(kMax))
+    beyond("up to " + std::to_string(kMax) + " places (rooms and chargers), not " +
+           std::to_string(s.places.size()));
+  if (s.robots.size() > 8) beyond("up to 8 robots, not " + std::to_string(s.robots.size()));
+  {
+    std::vector<size_t> doors(s.places.size(), 0);
+    for (const Door& d : s.doors) ++doors[d.a], ++doors[d.b];
+    for (size_t q = 0; q < doors.size(); ++q)
+      if (doors[q] > 31)
+        beyond("up to 31 doors at a place, not " + std::to_string(doors[q]) + " (at " +
+               s.places[q].name + ")");
+  }
   for (const Place& place : s.places) p.add_place(place.name, place.kind == PlaceKind::Charger);
   for (const Door& d : s.doors) p.add_door(s.places[d.a].name, s.places[d.b].name);
   for (const Room& room : s.rooms) {
     PlanRoom r;
     r.place = static_cast<int>(room.place);
-    r.rate = small(room.rate, "room " + room.name + " rate");
-    r.threshold = small(room.threshold, "room " + room.name + " threshold");
-    if (room.omega) r.omega = small(*room.omega, "room " + room.name + " omega");
+    r.rate = small(room.rate, "a room rate (" + room.name + ")");
+    r.threshold = small(room.threshold, "a room threshold (" + room.name + ")");
+    if (room.omega) r.omega = small(*room.omega, "a room omega (" + room.name + ")");
     for (uint32_t t : room.blocked_steps) r.blocked_steps.push_back(static_cast<int>(t));
     p.rooms.push_back(r);
   }
@@ -36,10 +58,10 @@ PlanProblem plan_problem_from(const Scenario& s) {
     PlanRobot r;
     r.name = robot.name;
     r.start = static_cast<int>(robot.start);
-    r.capacity = small(robot.capacity, "robot " + robot.name + " capacity");
-    r.charge = small(robot.charge, "robot " + robot.name + " charge");
-    r.discharge = small(robot.discharge, "robot " + robot.name + " discharge");
-    if (robot.omega) r.omega = small(*robot.omega, "robot " + robot.name + " omega");
+    r.capacity = small(robot.capacity, "a robot capacity (" + robot.name + ")");
+    r.charge = small(robot.charge, "a robot charge (" + robot.name + ")");
+    r.discharge = small(robot.discharge, "a robot discharge (" + robot.name + ")");
+    if (robot.omega) r.omega = small(*robot.omega, "a robot omega (" + robot.name + ")");
     p.robots.push_back(r);
   }
   validate(p);
