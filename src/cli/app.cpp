@@ -1,6 +1,7 @@
 #include "cli/app.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <new>
 #include <chrono>
@@ -19,6 +20,8 @@ namespace recur::cli {
 
 namespace {
 
+constexpr double kNoTimeout = 100.0 * 365 * 24 * 3600;
+
 constexpr const char* kExitCodes =
     "Exit codes: 0 done (synth/verify: every requirement holds), 1 a requirement does not "
     "hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal "
@@ -33,8 +36,12 @@ std::string explain_parse_error(const CLI::ParseError& e, const std::string& com
   if (pos != std::string::npos) {
     auto end = msg.find_first_of(" \n", pos);
     std::string word = msg.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    if (!word.empty() && word.back() == ':') word.pop_back();  // "--timeout: must be ..."
     const auto owners = commands_taking(word);
-    if (!owners.empty()) {
+    const auto own = flag_names_of(command);
+    if (std::find(own.begin(), own.end(), word) != own.end()) {
+      // a flag of this command with a bad value: the message says what is wrong
+    } else if (!owners.empty()) {
       msg += " (" + word + " is not an option of `recur " + command + "`; it is one of";
       for (size_t i = 0; i < owners.size(); ++i) msg += (i ? ", " : " ") + owners[i];
       const std::string instead = flag_instead(command, word);
@@ -96,10 +103,12 @@ int run(int argc, char** argv) {
     std::cerr << "recur: error: " << explain_parse_error(e, command) << "\n";
     return 2;
   }
-  if (opts.timeout < 0) {
+  if (!(opts.timeout >= 0)) {  // the option table refuses these already
     std::cerr << "recur: error: --timeout must be positive\n";
     return 2;
   }
+  // A timeout of more than a century is no limit (sleep_for would overflow on 9e18 s).
+  if (opts.timeout > kNoTimeout) opts.timeout = 0;
   if (opts.timeout > 0) start_watchdog(opts.timeout);
   try {
     return chosen->run(opts);

@@ -58,6 +58,11 @@ std::vector<ConstRange> parse_ranges(const std::string& text) {
         r.values.push_back(ints ? std::to_string(static_cast<long long>(std::llround(v))) : number_text(v));
         if (k > 1000000) throw Error::usage("error: --const " + name + ": range too long");
       }
+      // An empty range would mean no run at all, which is never what was meant.
+      if (r.values.empty())
+        throw Error::usage("error: --const " + name + "=" + value + ": the range is empty (" +
+                           (c2 == std::string::npos ? "low:high" : "low:step:high") +
+                           " needs low <= high)");
     }
     out.push_back(std::move(r));
   }

@@ -1,6 +1,8 @@
 #include "cli/options_table.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <set>
@@ -18,7 +20,28 @@ struct OptionRow {
   const char* help;
   std::set<std::string> commands;
   std::function<CLI::Option*(CLI::App&, const char* flag, const char* help, CliOptions&)> bind;
+  /// Checks the text of a value before it is converted: "" when fine, else what is wrong.
+  std::function<std::string(const std::string&)> check = nullptr;
 };
+
+// --timeout: a positive number of seconds (a huge one, or inf, means no limit: app.cpp).
+std::string check_seconds(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || std::isnan(v))
+    return "not a number of seconds: \"" + text + "\"";
+  if (!(v > 0)) return "must be positive, not " + text + " (leave --timeout out for no limit)";
+  return "";
+}
+
+// --max-states: a whole number of states, at least 1 (CLI11 would wrap -1 to 2^64-1).
+std::string check_count(const std::string& text) {
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) return "not a whole number of states: \"" + text + "\"";
+  if (text.find_first_not_of('0') == std::string::npos)
+    return "must be at least 1 (leave --max-states out for no limit)";
+  return "";
+}
 
 template <typename T>
 auto value(T CliOptions::*field) {
@@ -68,13 +91,13 @@ const std::vector<OptionRow>& rows() {
       {"--no-fix-deadlocks", "treat deadlock states as an error instead of adding self-loops",
        kSolvingCommands, flag(&CliOptions::no_fix_deadlocks)},
       {"--max-states", "stop (exit 4) when a model or belief space exceeds N states",
-       all_of({kSolvingCommands, {"model"}}), value(&CliOptions::max_states)},
+       all_of({kSolvingCommands, {"model"}}), value(&CliOptions::max_states), check_count},
       {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)",
        kSolvingCommands, value(&CliOptions::memory_limit)},
       {"--timeout",
        "stop (exit 4) after this many seconds; synth --method exact: the search stops at 3/4 "
        "of it with the best schedule found and a lower bound (exit 4 only when none was found)",
-       kSolvingCommands, value(&CliOptions::timeout)},
+       kSolvingCommands, value(&CliOptions::timeout), check_seconds},
       {"--json", "print one JSON document on stdout and nothing else",
        all_of({kSolvingCommands, {"model", "report", "sweep-merge"}}), flag(&CliOptions::json)},
       {"--quiet", "no progress on stderr",
@@ -122,7 +145,13 @@ const std::vector<OptionRow>& rows() {
 
 void add_options(CLI::App& app, const std::string& command, CliOptions& opts) {
   for (const auto& row : rows())
-    if (row.commands.count(command)) row.bind(app, row.flag, row.help, opts);
+    if (row.commands.count(command)) {
+      CLI::Option* opt = row.bind(app, row.flag, row.help, opts);
+      if (row.check) {
+        auto check = row.check;
+        opt->check(CLI::Validator([check](std::string& text) { return check(text); }, ""));
+      }
+    }
 }
 
 std::vector<std::string> all_flag_names() {
@@ -174,7 +203,8 @@ size_t parse_memory(const std::string& text) {
   else if (unit == "g" || unit == "G" || unit == "gb" || unit == "GB") mult = 1024.0 * 1024 * 1024;
   else if (!unit.empty())
     throw Error::usage("error: --memory-limit: unknown unit \"" + unit + "\" (use k, m or g)");
-  if (v <= 0) throw Error::usage("error: --memory-limit must be positive");
+  if (!(v > 0) || !std::isfinite(v * mult) || v * mult >= 1.8e19)
+    throw Error::usage("error: --memory-limit must be a positive size, not \"" + text + "\"");
   return static_cast<size_t>(v * mult);
 }
 
