@@ -11,9 +11,12 @@ namespace recur::cli {
 
 int run_model(const CliOptions& o) {
   scenario::Scenario s = load_scenario(o.scenario_file);
+  require_pr_distribution(s, o.scenario_file, "recur model (which writes the POMDP M)");
   if (o.out_dir.empty()) throw Error::usage("error: recur model needs --out DIR");
-  scenario::GeneratedModel m = scenario::generate_m(s);
-  scenario::GeneratedModel mp = scenario::generate_mprime(s);
+  // The text is held in memory before it is written: --memory-limit bounds it.
+  const size_t max_bytes = parse_memory(o.memory_limit);
+  scenario::GeneratedModel m = scenario::generate_m(s, max_bytes);
+  scenario::GeneratedModel mp = scenario::generate_mprime(s, max_bytes);
   make_dir(o.out_dir);
   write_output(o.out_dir, "M.prism", m.prism);
   write_output(o.out_dir, "M.props", m.props);

@@ -27,6 +27,8 @@
 #include "recur/base/error.h"
 #include "recur/report/journal.h"
 #include "recur/report/sweep.h"
+#include "recur/scenario/format_number.h"
+#include "recur/scenario/generate.h"
 #include "recur/scenario/pipeline.h"
 
 namespace recur::cli {
@@ -51,11 +53,12 @@ report::SweepSpec spec_from(const CliOptions& o, size_t rooms) {
   for (double a : spec.a_bits)
     if (a < 0) throw Error::usage("error: --a-bit: a penalty is not negative");
   for (double pr : spec.prs)
-    if (pr < 0 || static_cast<double>(rooms) * pr > 1 + 1e-12)
-      throw Error::usage("error: --pr " + report::number_text(pr) + " on " +
+    if (pr < 0 || scenario::pr_sum_exceeds_one(std::vector<double>(rooms, pr)))
+      throw Error::usage("error: --pr " + scenario::format_number(pr) + " on " +
                          std::to_string(rooms) + " rooms gives a cumulative probability of " +
-                         report::number_text(static_cast<double>(rooms) * pr) +
-                         "; it must lie in [0, 1]");
+                         scenario::format_number(static_cast<double>(rooms) * pr) +
+                         "; it must lie in [0, 1] (M, the grid method's model, sets at most "
+                         "one flag per step)");
   return spec;
 }
 
@@ -73,6 +76,9 @@ std::string rate_text(double points_per_second) {
   return buf;
 }
 
+// The start of the message of a point stopped by a bug; such a point makes the sweep exit 70.
+const std::string kInternal = "internal error: ";
+
 report::PointResult run_point(const CliOptions& o, const scenario::Scenario& base,
                               const report::SweepPoint& p) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -87,13 +93,17 @@ report::PointResult run_point(const CliOptions& o, const scenario::Scenario& bas
     return report::result_of(s, p, r.summary, wall());
   } catch (const Error& e) {
     const bool limit = e.kind() == ErrorKind::Limit;
-    return report::stopped_result(s, p, limit ? "limit" : "error", e.what(), wall());
+    const std::string what = e.what();
+    return report::stopped_result(
+        s, p, limit ? "limit" : "error",
+        e.kind() == ErrorKind::Internal && what.rfind(kInternal, 0) != 0 ? kInternal + what
+                                                                         : what,
+        wall());
   } catch (const std::bad_alloc&) {
     return report::stopped_result(s, p, "limit", "out of memory", wall());
   } catch (const std::exception& e) {
     // A bug in one point must not take the others down; its record says what happened.
-    return report::stopped_result(s, p, "error", std::string("internal error: ") + e.what(),
-                                  wall());
+    return report::stopped_result(s, p, "error", kInternal + e.what(), wall());
   }
 }
 
@@ -200,6 +210,17 @@ int run_sweep(const CliOptions& o) {
     std::cout << "ran " << finished << " point(s) in " << duration_text(seconds) << " on " << jobs
               << " job(s)" << (resumed ? ", " + std::to_string(resumed) + " resumed" : "")
               << "; results in " << dir << "/results.csv\n";
+  }
+  // Every point is in the files; a bug in any of them is still a bug (exit 70), also when
+  // the point was found in the journal of an earlier run.
+  size_t internal = 0;
+  for (const auto& r : sum.results)
+    if (r.cls == "error" && r.message.rfind(kInternal, 0) == 0) ++internal;
+  if (internal) {
+    std::cerr << "recur: internal error: " << internal << " point(s) of the sweep stopped on "
+              << "an internal error (their message in " << dir
+              << "/results.csv; this is a bug: please report)\n";
+    return exit_code(ErrorKind::Internal);
   }
   return 0;
 }

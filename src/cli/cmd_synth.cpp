@@ -29,13 +29,17 @@ namespace {
 void write_outputs(const std::string& dir, const scenario::Scenario& s,
                    const scenario::SynthResult& r) {
   make_dir(dir);
-  write_output(dir, "M.prism", r.m.prism);
-  write_output(dir, "M.props", r.m.props);
   // Files of a previous run that this one does not produce would contradict its verdict.
   auto drop = [&](const char* name) {
     std::error_code ec;
     std::filesystem::remove(std::filesystem::path(dir) / name, ec);
   };
+  if (!r.m.prism.empty()) {
+    write_output(dir, "M.prism", r.m.prism);
+    write_output(dir, "M.props", r.m.props);
+  } else {  // the exact method, on rooms whose pr are no distribution: there is no M
+    for (const char* name : {"M.prism", "M.props"}) drop(name);
+  }
   if (r.summary.has_schedule()) {
     write_output(dir, "strategy", r.strategy);
     write_output(dir, "schedule.csv", scenario::write_schedule_csv(s, r.summary.schedule));
@@ -78,6 +82,7 @@ int run_synth(const CliOptions& o) {
   eo.progress = progress.sink();
   scenario::SynthResult r;
   if (method == "grid") {
+    require_pr_distribution(s, o.scenario_file, "the grid method");
     r = scenario::synthesise(s, eo);
     r.summary.method = "grid";
   } else {

@@ -7,6 +7,7 @@
 
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
+#include "recur/scenario/generate.h"
 #include "recur/scenario/schedule.h"
 #include "recur/scenario/yaml_reader.h"
 
@@ -25,6 +26,12 @@ scenario::Schedule load_schedule(const scenario::Scenario& s, const std::string&
   auto r = scenario::read_schedule_csv(s, f);
   if (!r.schedule) throw Error::input(r.diagnostics.render_all(f));
   return *r.schedule;
+}
+
+void require_pr_distribution(const scenario::Scenario& s, const std::string& path,
+                             const std::string& who) {
+  if (auto d = scenario::pr_distribution_error(s, who))
+    throw Error::input(render(SourceFile{path, read_file(path)}, *d));
 }
 
 logic::EngineOptions engine_options(const CliOptions& o, const scenario::Scenario& s) {

@@ -15,6 +15,11 @@ scenario::Scenario load_scenario(const std::string& path);
 /// Reads a schedule CSV for `s`; throws Error{Input} with every rendered diagnostic.
 scenario::Schedule load_schedule(const scenario::Scenario& s, const std::string& path);
 
+/// Throws Error{Input}, located at the file's "rooms" key, when the rooms' pr add up to more
+/// than 1; `who` names what needs the distribution ("the grid method").
+void require_pr_distribution(const scenario::Scenario& s, const std::string& path,
+                             const std::string& who);
+
 /// Engine options from the flags; the grid resolution is the scenario's unless
 /// --gridresolution gives another value than its default.
 logic::EngineOptions engine_options(const CliOptions& o, const scenario::Scenario& s);

@@ -10,6 +10,7 @@
 
 #include "recur/base/error.h"
 #include "recur/scenario/format_number.h"
+#include "recur/scenario/generate.h"
 #include "recur/scenario/simulate.h"
 
 namespace recur::report {
@@ -178,7 +179,7 @@ bool in_shard(const SweepPoint& p, const Shard& shard) {
 
 scenario::Scenario scenario_at(const scenario::Scenario& base, const SweepPoint& p) {
   scenario::Scenario s = base;
-  if (p.pr < 0 || static_cast<double>(s.rooms.size()) * p.pr > 1 + 1e-12)
+  if (p.pr < 0 || scenario::pr_sum_exceeds_one(std::vector<double>(s.rooms.size(), p.pr)))
     throw Error::usage("error: pr " + number_text(p.pr) + " on " + std::to_string(s.rooms.size()) +
                        " rooms gives a cumulative probability above 1");
   for (auto& room : s.rooms) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <charconv>
 #include <functional>
+#include <limits>
 
 #include "recur/base/error.h"
 #include "recur/scenario/format_number.h"
@@ -65,8 +66,9 @@ std::string a_lot_decl(double v) {
 class Writer {
  public:
   Writer(const Scenario& s, Kind kind, const Omega& init, const Omega& bound,
-         const Schedule* schedule)
-      : s_(s), n_{s}, kind_(kind), init_(init), bound_(bound), schedule_(schedule) {
+         const Schedule* schedule, size_t max_bytes)
+      : s_(s), n_{s}, kind_(kind), init_(init), bound_(bound), schedule_(schedule),
+        max_bytes_(max_bytes) {
     if (kind == Kind::MSigma) {
       // Only the joint actions the schedule takes: an action without a time command would
       // fire without advancing time.
@@ -94,6 +96,14 @@ class Writer {
       actions_ = std::move(a2);
       steps_ = std::move(s2);
     } else {
+      // Every joint move is an action with at least one line: count them before making them
+      // (eight robots in a big building have billions).
+      const double k = static_cast<double>(s.robots.size());
+      double count = 1;
+      for (size_t i = 0; i < s.robots.size(); ++i)
+        count *= std::max(0.0, static_cast<double>(s.places.size()) - static_cast<double>(i));
+      if (max_bytes_ > 0 && count * (32 + 8 * k) > static_cast<double>(max_bytes_))
+        over_limit("its " + format_number(count) + " joint actions");
       actions_ = joint_targets(s);
     }
     for (const auto& a : actions_) names_.push_back(action_name(a));
@@ -102,7 +112,16 @@ class Writer {
   std::string model();
 
  private:
-  void line(const std::string& l) { out_ += l + "\n"; }
+  void line(const std::string& l) {
+    if (max_bytes_ > 0 && out_.size() + l.size() + 1 > max_bytes_) over_limit("its text");
+    out_ += l + "\n";
+  }
+  [[noreturn]] void over_limit(const std::string& what) const {
+    const char* model = kind_ == Kind::M ? "M" : kind_ == Kind::MPrime ? "M'" : "M^sigma";
+    throw Error::limit("limit reached: the PRISM model " + std::string(model) + " of this scenario (" +
+                       what + ") would take more than " + std::to_string(max_bytes_ >> 20) +
+                       " MB (--memory-limit; the default is 80% of the memory)");
+  }
   void header();
   void constants();
   void cleaners();
@@ -135,6 +154,7 @@ class Writer {
   std::vector<std::vector<uint32_t>> steps_;  // MSigma: the steps each action fires at
   std::vector<std::string> names_;
   std::string out_;
+  size_t max_bytes_ = 0;
 };
 
 std::string Writer::model() {
@@ -302,7 +322,15 @@ void Writer::contamination() {
       } else {
         std::string sum;
         for (size_t j = 0; j < others.size(); ++j) sum += (j ? "+" : "") + ("pr" + num(others[j] + 1));
-        body = "(1-(" + sum + ")): " + (reset.empty() ? "true" : reset);
+        // The remainder as PRISM evaluates it, in doubles from the left: pr values that add up
+        // to exactly 1 in decimal can leave -1.1e-16, not a probability. Only then (the sum is
+        // 1 within rounding; generate_m refuses more) is it clamped, so that every other model
+        // keeps the paper's text.
+        double acc = 0;
+        for (uint32_t i : others) acc += s_.rooms[i].pr;
+        const std::string rest = "1-(" + sum + ")";
+        body = (1.0 - acc < 1e-12 ? "max(0, " + rest + ")" : "(" + rest + ")") + ": " +
+               (reset.empty() ? "true" : reset);
         for (uint32_t i : others)
           body += " + pr" + num(i + 1) + ": " + (reset.empty() ? "" : reset + " & ") + "(" +
                   contamination_var(i) + "'=true)";
@@ -512,10 +540,40 @@ Omega initial_omega(const Scenario& s) {
   return o;
 }
 
-GeneratedModel generate_m(const Scenario& s) {
+bool pr_sum_exceeds_one(const std::vector<double>& prs) {
+  double sum = 0;
+  for (double p : prs) sum += p;
+  // Each value is within half an ulp of its decimal, and each addition rounds once more.
+  const double slack = 4.0 * static_cast<double>(prs.size() + 1) *
+                       std::numeric_limits<double>::epsilon();
+  return sum > 1 + slack;
+}
+
+std::optional<Diagnostic> pr_distribution_error(const Scenario& s, const std::string& who) {
+  std::vector<double> prs;
+  bool defaults = false;
+  for (const Room& r : s.rooms) {
+    prs.push_back(r.pr);
+    defaults = defaults || !r.pr_given;
+  }
+  if (!pr_sum_exceeds_one(prs)) return std::nullopt;
+  double sum = 0;
+  for (double p : prs) sum += p;
+  return Diagnostic{Severity::Error, s.rooms_where,
+                    "the rooms' pr add up to " + format_number(sum) + ", more than 1" +
+                        (defaults ? " (a room without pr has rate/threshold)" : "") + "; " +
+                        who +
+                        " needs them to be a distribution (M sets at most one flag per step): "
+                        "give the rooms pr values that add up to at most 1, or use the exact "
+                        "method, which does not use pr"};
+}
+
+GeneratedModel generate_m(const Scenario& s, size_t max_bytes) {
+  if (auto d = pr_distribution_error(s, "the POMDP M"))
+    throw Error::input("error: " + d->message);
   Omega o = initial_omega(s);
   GeneratedModel g;
-  g.prism = Writer(s, Kind::M, o, o, nullptr).model();
+  g.prism = Writer(s, Kind::M, o, o, nullptr, max_bytes).model();
   g.props =
       "// The synthesis query (the paper's Section 3.5): PRISM cannot sum reward structures in "
       "a\n// query, so \"combined\" is the union of penalties, energy_consumption and "
@@ -523,18 +581,19 @@ GeneratedModel generate_m(const Scenario& s) {
   return g;
 }
 
-GeneratedModel generate_mprime(const Scenario& s) {
+GeneratedModel generate_mprime(const Scenario& s, size_t max_bytes) {
   Omega init = initial_omega(s);
   Omega bound = init;
   for (uint32_t i = 0; i < s.rooms.size(); ++i)
     bound.room_contamination[i] = s.rooms[i].omega.value_or(s.rooms[i].threshold - 1);
   GeneratedModel g;
-  g.prism = Writer(s, Kind::MPrime, init, bound, nullptr).model();
+  g.prism = Writer(s, Kind::MPrime, init, bound, nullptr, max_bytes).model();
   g.props = requirement_props(s, bound, false);
   return g;
 }
 
-GeneratedModel generate_msigma(const Scenario& s, const Schedule& schedule, const Omega& omega) {
+GeneratedModel generate_msigma(const Scenario& s, const Schedule& schedule, const Omega& omega,
+                               size_t max_bytes) {
   check_fits(s, omega);
   if (schedule.steps() != s.period())
     throw Error::usage("a schedule for M^sigma needs " + num(s.period() + 1) + " steps, not " +
@@ -558,7 +617,7 @@ GeneratedModel generate_msigma(const Scenario& s, const Schedule& schedule, cons
     }
   }
   GeneratedModel g;
-  g.prism = Writer(s, Kind::MSigma, omega, omega, &schedule).model();
+  g.prism = Writer(s, Kind::MSigma, omega, omega, &schedule, max_bytes).model();
   g.props = requirement_props(s, omega, true) +
             "\n// Energy: the sum over steps and robots of capacity minus charge.\n"
             "\"energy\": R{\"energy_consumption\"}max=? [ F t=T ]\n";

@@ -10,6 +10,7 @@
 // a props file. The text is deterministic and readable (comments name rooms and robots), and
 // loads unchanged in PRISM. For one robot, M is the case study's reduced_frtrans.prism up to
 // comments: the recurrence penalties sit on the transitions into t=T (docs/recurrence-penalty.md).
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,19 +26,35 @@ struct GeneratedModel {
   std::string props;
 };
 
-/// The POMDP M with the synthesis query.
-GeneratedModel generate_m(const Scenario& s);
+// Every generator takes `max_bytes` (0: no limit, else --memory-limit): a model whose text
+// (or whose list of joint actions) would exceed it throws Error{Limit} before it is made.
+
+/// The POMDP M with the synthesis query. Throws Error{Input} when the rooms' pr add up to
+/// more than 1 (pr_distribution_error), as M's flag update needs a distribution.
+GeneratedModel generate_m(const Scenario& s, size_t max_bytes = 0);
+
+/// True when probabilities `prs` add up to more than 1 by more than rounding: n decimal values
+/// that add up to exactly 1 (0.01, 0.2, 0.68, 0.11) may exceed it by a few units in the last
+/// place as doubles, and are accepted; 4 x 0.25000000000001 is not.
+bool pr_sum_exceeds_one(const std::vector<double>& prs);
+
+/// Only M (the grid method, `recur model`, `recur sweep`) needs the rooms' pr to form a
+/// distribution; the exact method and verification never use pr. When they add up to more
+/// than 1, the error (at the scenario's "rooms" key) saying so, with `who` naming what needs
+/// it ("the grid method"); nullopt when they do not.
+std::optional<Diagnostic> pr_distribution_error(const Scenario& s, const std::string& who);
 
 /// The MDP M' with Table 2 as properties. Robots start with charge ω (capacity when auto) and
 /// rooms with contamination ω (0 when auto, as the paper's M'); the ω bounds of ωR and ωC are
 /// the given ones, or capacity and threshold-1 when auto.
-GeneratedModel generate_mprime(const Scenario& s);
+GeneratedModel generate_mprime(const Scenario& s, size_t max_bytes = 0);
 
 /// M^sigma for a legal schedule (moves along doors, no collisions, no swaps; see simulate.h),
 /// started in the worst state of `omega`, with Table 2 for those ω values. The properties are
 /// the six aggregate ones ("FR", ..., "UT"), then one per subject ("FR_B1", "CT_R3", ...), then
 /// "energy". Throws Error{Usage} when the schedule does not fit the scenario.
-GeneratedModel generate_msigma(const Scenario& s, const Schedule& schedule, const Omega& omega);
+GeneratedModel generate_msigma(const Scenario& s, const Schedule& schedule, const Omega& omega,
+                               size_t max_bytes = 0);
 
 /// The joint action name for robots moving to `targets` (one place per robot): "at1" for one
 /// robot, "at0_1" for two, as in the paper.

@@ -32,7 +32,7 @@ RunSummary verify_schedule(const Scenario& s, const Schedule& schedule,
     out.verification_seconds = seconds_since(t0);
     return out;
   }
-  GeneratedModel ms = generate_msigma(s, schedule, out.simulation.omega);
+  GeneratedModel ms = generate_msigma(s, schedule, out.simulation.omega, opts.memory_limit);
   if (msigma_out) *msigma_out = ms;
   if (!model_check) {
     out.verification_seconds = seconds_since(t0);
@@ -116,7 +116,7 @@ std::string strategy_text(const Scenario& s, const Schedule& schedule) {
 SynthResult synthesise(const Scenario& s, const logic::EngineOptions& opts) {
   SynthResult out;
   auto t0 = std::chrono::steady_clock::now();
-  out.m = generate_m(s);
+  out.m = generate_m(s, opts.memory_limit);
   if (opts.progress) opts.progress("building M");
   logic::LoadedModel lm = logic::load_model(SourceFile{"M.prism", out.m.prism}, "", opts);
   if (opts.progress)

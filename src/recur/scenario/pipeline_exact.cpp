@@ -10,6 +10,7 @@
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
 #include "recur/scenario/exact/plan_from_scenario.h"
+#include "recur/scenario/generate.h"
 #include "recur/scenario/pipeline.h"
 
 namespace recur::scenario {
@@ -157,7 +158,10 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
     best_status = r.status;
   }
   x.peak_memory_bytes = peak_memory_bytes();
-  out.m = generate_m(used);
+  // M is written beside the plan for PRISM users; the search never uses pr, so rooms whose pr
+  // are no distribution (their defaults rate/threshold can add up to more than 1) are fine
+  // here, and only M is left out.
+  if (!pr_distribution_error(used, "M")) out.m = generate_m(used, opts.memory_limit);
   out.summary.method = "exact";
   if (!best) {
     out.summary.synthesis_seconds = seconds_since(t0);

@@ -91,6 +91,7 @@ struct Scenario {
   std::vector<Door> doors;    ///< in file order
   std::vector<Robot> robots;  ///< in file order
   Synthesis synthesis;
+  SourceRange rooms_where;    ///< the "rooms" key in the file (errors about all rooms)
 
   uint32_t period() const { return time.period; }
   bool is_charger(PlaceId p) const { return places[p].kind == PlaceKind::Charger; }

@@ -1,7 +1,7 @@
 // The scenario reader. yaml-cpp gives the tree and every node's Mark (0-based line and
 // column); this file checks the tree against format 1 in one pass per section, collecting as
 // many diagnostics as it can, then checks the domain rules (reachability, chargers per
-// robot, pr sum) on the names it managed to resolve. Messages are part of the contract and
+// robot) on the names it managed to resolve. Messages are part of the contract and
 // pinned by tests/unit/scenario/yaml_reader_test.cpp.
 #include "recur/scenario/yaml_reader.h"
 
@@ -111,7 +111,7 @@ class Reader {
       }
       const std::string key = k.Scalar();
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        error(k, "unknown key " + quote(key) + " " + where + did_you_mean(key, allowed));
+        error(k, "unknown key " + quote(key) + " " + where + (diag_.full() ? std::string() : did_you_mean(key, allowed)));
         continue;
       }
       if (out.count(key)) {
@@ -358,14 +358,8 @@ ReadResult Reader::run() {
   for (auto& r : s_.rooms) {
     if (!r.pr_given) r.pr = static_cast<double>(r.rate) / static_cast<double>(r.threshold);
   }
-  // The sum is only meaningful once every room's threshold and pr read cleanly.
-  if (building_ok_ && !s_.rooms.empty() && !diag_.has_errors()) {
-    double sum = 0;
-    for (const auto& r : s_.rooms) sum += r.pr;
-    if (sum > 1 + 1e-12)
-      error(rooms_key_, "the rooms' pr add up to " + format_number(sum) +
-                            ", more than 1 (at most one flag is set per step)");
-  }
+  // The rooms' pr need not add up to at most 1 here: only M (the grid method, recur model)
+  // needs a distribution, and it says so (generate.h, pr_distribution_error).
   if (diag_.has_errors()) return {std::nullopt, diag_};
   return {std::move(s_), diag_};
 }
@@ -443,6 +437,7 @@ void Reader::read_building(const YAML::Node& n) {
     ok = false;
   } else {
     rooms_key_ = f["rooms"].first;
+    s_.rooms_where = at(rooms_key_);
     read_rooms(f["rooms"].second);
     if (s_.rooms.empty()) ok = false;
   }
@@ -539,7 +534,7 @@ void Reader::read_doors(const YAML::Node& n) {
       ends[i] = s_.find_place(*nm);
       if (!ends[i])
         error(d[i], "door to nowhere: unknown place " + quote(*nm) +
-                        did_you_mean(*nm, place_names()));
+                        (diag_.full() ? std::string() : did_you_mean(*nm, place_names())));
     }
     if (!ends[0] || !ends[1]) continue;
     if (*ends[0] == *ends[1]) {
@@ -598,7 +593,7 @@ void Reader::read_robots(const YAML::Node& n) {
       if (auto pn = name(x, "\"start\" " + ctx)) {
         auto p = s_.find_place(*pn);
         if (!p) {
-          error(x, "unknown charger " + quote(*pn) + did_you_mean(*pn, charger_names()));
+          error(x, "unknown charger " + quote(*pn) + (diag_.full() ? std::string() : did_you_mean(*pn, charger_names())));
         } else if (!s_.is_charger(*p)) {
           error(x, "robot " + quote(r.name) + " must start on a charger, and " + quote(*pn) +
                        " is a room");
@@ -659,7 +654,7 @@ void Reader::read_timetable(const YAML::Node& n) {
     if (!nm) continue;
     auto p = s_.find_place(*nm);
     if (!p) {
-      error(k, "unknown room " + quote(*nm) + did_you_mean(*nm, room_names()));
+      error(k, "unknown room " + quote(*nm) + (diag_.full() ? std::string() : did_you_mean(*nm, room_names())));
       continue;
     }
     if (s_.is_charger(*p)) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "recur/base/error.h"
+#include "recur/scenario/generate.h"
+
 #include "test_util.h"
 
 namespace recur::scenario {
@@ -71,6 +74,53 @@ TEST(YamlReader, PeriodFromTheEvening) {
   Scenario s = from_text(with("time: {step: 1h, period: 24}", "time: {step: 1h, period: 24, start: \"18:00\"}")
                              .replace(0, 0, "") );
   EXPECT_EQ(s.rooms[0].blocked_steps, (std::vector<uint32_t>{14, 15}));  // 08:00 next day
+}
+
+// Issue 12 item 5: only M (the grid method, recur model, recur sweep) needs the rooms' pr to
+// be a distribution; the reader accepts more, and the generator says who needs it, where.
+TEST(YamlReader, PrAboveOneIsTheGridMethodsBusiness) {
+  const std::string text =
+      with("R1: {rate: 1, threshold: 12}\n    R2: {rate: 1, threshold: 12}",
+           "R1: {rate: 1, threshold: 12, pr: 0.6}\n    R2: {rate: 1, threshold: 12, pr: 0.5}");
+  EXPECT_EQ(errors_of(text), "");
+  const Scenario s = from_text(text);
+  const auto d = pr_distribution_error(s, "the grid method");
+  ASSERT_TRUE(d);
+  EXPECT_EQ(render(SourceFile{"s.yaml", text}, *d),
+            "s.yaml:5:3: error: the rooms' pr add up to 1.1, more than 1; the grid method needs "
+            "them to be a distribution (M sets at most one flag per step): give the rooms pr "
+            "values that add up to at most 1, or use the exact method, which does not use pr\n"
+            "  rooms:\n  ^\n");
+  EXPECT_THROW(generate_m(s), Error);
+  // Defaults (rate/threshold) that add up to more than 1: 13 rooms at threshold 12.
+  std::string rooms, doors;
+  for (int i = 3; i <= 13; ++i) {
+    rooms += "\n    R" + std::to_string(i) + ": {rate: 1, threshold: 12}";
+    doors += "    - [R" + std::to_string(i - 1) + ", R" + std::to_string(i) + "]\n";
+  }
+  const std::string many = with("    - [R2, C2]\n", "    - [R2, C2]\n" + doors,
+                                with("R2: {rate: 1, threshold: 12}", "R2: {rate: 1, threshold: 12}" + rooms));
+  EXPECT_EQ(errors_of(many), "");
+  const auto d2 = pr_distribution_error(from_text(many), "recur model");
+  ASSERT_TRUE(d2);
+  EXPECT_NE(d2->message.find("(a room without pr has rate/threshold)"), std::string::npos);
+}
+
+// pr values that add up to exactly 1 in decimal are a distribution, though their doubles add
+// up to 1 + 1.1e-16; M clamps the remainder, which PRISM would evaluate to -1.1e-16.
+TEST(YamlReader, PrAddingUpToExactlyOne) {
+  EXPECT_FALSE(pr_sum_exceeds_one({0.01, 0.2, 0.68, 0.11}));
+  EXPECT_FALSE(pr_sum_exceeds_one({0.25, 0.25, 0.25, 0.25}));
+  EXPECT_FALSE(pr_sum_exceeds_one(std::vector<double>(3, 1.0 / 3)));
+  EXPECT_TRUE(pr_sum_exceeds_one(std::vector<double>(4, 0.25000000000001)));
+  EXPECT_TRUE(pr_sum_exceeds_one({0.6, 0.5}));
+  const std::string text =
+      with("R1: {rate: 1, threshold: 12}\n    R2: {rate: 1, threshold: 12}",
+           "R1: {rate: 1, threshold: 12, pr: 0.01}\n    R2: {rate: 1, threshold: 12, pr: 0.2}\n"
+           "    R3: {rate: 1, threshold: 12, pr: 0.68}\n    R4: {rate: 1, threshold: 12, pr: 0.11}");
+  const std::string m = generate_m(from_text(with("    - [R2, C2]\n", "    - [R2, C2]\n    - [R2, R3]\n    - [R3, R4]\n", text))).prism;
+  EXPECT_NE(m.find("max(0, 1-(pr1+pr2+pr3+pr4)): true"), std::string::npos);
+  EXPECT_NE(m.find(" -> (1-(pr2+pr3+pr4)): "), std::string::npos);  // the paper's text elsewhere
 }
 
 TEST(YamlReader, NestedTooDeeply) {
@@ -164,11 +214,6 @@ std::vector<Case> bad_cases() {
       {"pr_outside", with("R1: {rate: 1, threshold: 12}", "R1: {rate: 1, threshold: 12, pr: 1.5}"),
        "s.yaml:6:38: error: \"pr\" of room \"R1\" must lie in [0, 1], not 1.5\n"
        "    R1: {rate: 1, threshold: 12, pr: 1.5}\n                                     ^\n"},
-      {"pr_sum",
-       with("R1: {rate: 1, threshold: 12}\n    R2: {rate: 1, threshold: 12}",
-            "R1: {rate: 1, threshold: 12, pr: 0.6}\n    R2: {rate: 1, threshold: 12, pr: 0.5}"),
-       "s.yaml:5:3: error: the rooms' pr add up to 1.1, more than 1 (at most one flag is set per "
-       "step)\n  rooms:\n  ^\n"},
       {"window_outside", with("time: {step: 1h, period: 24}", "time: {step: 1h, period: 8}"),
        "s.yaml:15:8: error: window \"08:00-10:00\" lies outside the period 00:00-08:00 (8 steps of "
        "60 min)\n  R1: [\"08:00-10:00\"]\n       ^\n"},
