@@ -30,7 +30,8 @@ out = ["# Errors for bad input", "",
        "Every message has the form `file:line:col: error: ...`, followed by the offending line and a",
        "caret under the culprit. Exit codes: 2 bad input or usage, 3 unsupported feature",
        "(`unsupported: <what>`), 4 a limit was reached. A scenario or schedule file reports every",
-       "error it finds (the table shows the first); `tests/unit/scenario/` pins their full text.", ""]
+       "error it finds, up to 20 (then \"too many errors\", as compilers do; the table shows the",
+       "first); `tests/unit/scenario/` pins their full text.", ""]
 by_group = {}
 for r in rows:
     key = r[0].split("_")[0]

@@ -3,6 +3,7 @@
 // folder (written by `recur sweep` or `sweep-merge`).
 // The pictures go to OUT (default DIR/report), made with gnuplot and Graphviz.
 #include <filesystem>
+#include <system_error>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,29 @@
 #include "recur/report/sweep.h"
 
 namespace recur::cli {
+
+namespace {
+
+// The report's pictures come with their data files (schedule.csv, study.csv, ...), whose
+// names a synth or sweep folder may hold with another meaning (synth's schedule.csv is the
+// schedule itself): the report never goes into a folder of results, its own or another's.
+void refuse_results_folder(const std::string& dir, const std::string& out) {
+  std::error_code ec;
+  const bool same = std::filesystem::exists(out, ec) && std::filesystem::equivalent(dir, out, ec);
+  const auto has = [&](const char* name) {
+    return std::filesystem::exists(std::filesystem::path(out) / name, ec);
+  };
+  if (same || has(kScenarioCopy) || has(kManifestFile) || has(kJournalFile) ||
+      has("verdicts.json"))
+    throw Error::usage("error: --out " + out + " is " +
+                       (same ? std::string("the folder being reported on")
+                             : std::string("a folder of recur synth or sweep results")) +
+                       "; the report's files would overwrite its files (give another folder; "
+                       "the default is " +
+                       (std::filesystem::path(dir) / "report").string() + ")");
+}
+
+}  // namespace
 
 int run_report(const CliOptions& o) {
   if (o.dirs.size() != 1) throw Error::usage("error: recur report takes one folder");
@@ -60,6 +84,7 @@ int run_report(const CliOptions& o) {
                        " holds neither a sweep (sweep.json) nor a schedule (schedule.csv)");
   }
   const std::string out = o.out_dir.empty() ? in("report") : o.out_dir;
+  refuse_results_folder(dir, out);
   report::ReportOutput r = report::write_report(input, out);
   if (o.json) {
     nlohmann::json j;

@@ -10,6 +10,7 @@
 #include "cli/sweep_files.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
+#include "recur/report/journal.h"
 #include "recur/report/sweep.h"
 
 namespace recur::cli {
@@ -46,7 +47,40 @@ int run_sweep_merge(const CliOptions& o) {
       all.push_back(std::move(r));
     }
   }
+  // The output folder may be new, or hold this same sweep (a previous merge, or one of the
+  // slices): its own records are kept. Another sweep's folder, a synth folder, or a folder a
+  // running sweep is writing to (its journal is locked) are refused.
   make_dir(o.out_dir);
+  const auto out_path = [&](const char* name) {
+    return (std::filesystem::path(o.out_dir) / name).string();
+  };
+  if (std::filesystem::exists(out_path(kManifestFile))) {
+    report::Manifest m =
+        report::read_manifest(out_path(kManifestFile), read_file(out_path(kManifestFile)));
+    if (m.scenario_hash != first.scenario_hash || m.spec.a_bits != first.spec.a_bits ||
+        m.spec.prs != first.spec.prs || m.spec.grids != first.spec.grids)
+      throw Error::usage("error: --out " + o.out_dir + " holds another sweep than " +
+                         o.dirs.front() +
+                         " (scenario or grid differ); merge into a new folder");
+  } else if (std::filesystem::exists(out_path(kScenarioCopy)) ||
+             std::filesystem::exists(out_path(kJournalFile))) {
+    throw Error::usage("error: --out " + o.out_dir +
+                       " holds results that are not a sweep of this scenario (" +
+                       (std::filesystem::exists(out_path(kScenarioCopy)) ? kScenarioCopy
+                                                                        : kJournalFile) +
+                       " without " + kManifestFile + "); merge into a new folder");
+  }
+  // Held until the documents are written: a sweep cannot start in the folder meanwhile.
+  report::Journal journal(out_path(kJournalFile));
+  {
+    size_t own_invalid = 0;
+    for (auto& r : parse_results(journal.existing(), &own_invalid)) {
+      const std::string key = report::point_key(r.grid, r.a_bit, r.pr);
+      if (!seen.emplace(key, o.out_dir).second) continue;  // also read as an input folder
+      all.push_back(std::move(r));
+    }
+    invalid += own_invalid;
+  }
   write_output(o.out_dir, kManifestFile, manifest_text);
   write_output(o.out_dir, kScenarioCopy, scenario_text);
   report::SweepSummary sum =

@@ -93,11 +93,11 @@ const std::vector<OptionRow>& rows() {
       {"--max-states", "stop (exit 4) when a model or belief space exceeds N states",
        all_of({kSolvingCommands, {"model"}}), value(&CliOptions::max_states), check_count},
       {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)",
-       kSolvingCommands, value(&CliOptions::memory_limit)},
+       all_of({kSolvingCommands, {"model"}}), value(&CliOptions::memory_limit)},
       {"--timeout",
        "stop (exit 4) after this many seconds; synth --method exact: the search stops at 3/4 "
        "of it with the best schedule found and a lower bound (exit 4 only when none was found)",
-       kSolvingCommands, value(&CliOptions::timeout), check_seconds},
+       all_of({kSolvingCommands, {"model"}}), value(&CliOptions::timeout), check_seconds},
       {"--json", "print one JSON document on stdout and nothing else",
        all_of({kSolvingCommands, {"model", "report", "sweep-merge"}}), flag(&CliOptions::json)},
       {"--quiet", "no progress on stderr",

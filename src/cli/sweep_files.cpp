@@ -1,11 +1,14 @@
 #include "cli/sweep_files.h"
 
 #include <filesystem>
+#include <optional>
+#include <utility>
 #include <set>
 #include <sstream>
 
 #include "cli/scenario_common.h"
 #include "recur/base/atomic_file.h"
+#include "recur/base/error.h"
 
 namespace recur::cli {
 
@@ -43,10 +46,23 @@ report::SweepSummary write_sweep_documents(const std::string& dir, const std::st
   for (const auto& r : all)
     if (in_spec.insert(report::point_key(r.grid, r.a_bit, r.pr)).second)
       jsonl += report::to_json_line(r) + "\n";
-  write_output(dir, "results.csv", report::results_csv(sum));
-  write_output(dir, "summary.md", report::summary_markdown(sum));
-  write_output(dir, "summary.json", report::summary_json(sum));
-  write_output(dir, kJournalFile, jsonl);
+  // Smallest first, and every file tried even when one fails: on a nearly full disk the
+  // summaries still land, and each file is either its previous or its new version. The
+  // journal already holds every point, so its rewrite in point order comes last.
+  std::optional<Error> failure;
+  const std::pair<const char*, std::string> files[] = {
+      {"summary.md", report::summary_markdown(sum)},
+      {"summary.json", report::summary_json(sum)},
+      {"results.csv", report::results_csv(sum)},
+      {kJournalFile, std::move(jsonl)}};
+  for (const auto& [file, text] : files) {
+    try {
+      write_output(dir, file, text);
+    } catch (const Error& e) {
+      if (!failure) failure = e;
+    }
+  }
+  if (failure) throw *failure;
   return sum;
 }
 

@@ -80,6 +80,10 @@ models = {
  "name_rename_missing_variable": "dtmc\nmodule M\n  x : bool;\n  z : bool;\nendmodule\nmodule N = M [x=y] endmodule\n",
  "name_rename_twice": M(ok_cmd, post="module N = M [x=y, x=w] endmodule\n"),
  "name_formula_cycle": M(ok_cmd, pre="formula f = g + 1;\nformula g = f;\n"),
+ # issue 11: each formula uses the next twice, 2^24 nodes once substituted
+ "name_formula_doubling": M("  [] x<f0 -> (x'=x+1);\n  [] x=3 -> true;\n",
+                            pre="".join(f"formula f{i} = f{i + 1}+f{i + 1};\n" for i in range(23)) +
+                            "formula f23 = 1;\n"),
  "name_constant_cycle": "dtmc\nconst int N = K;\nconst int K = N + 1;\nmodule M x : bool; endmodule\n",
  "name_observable_not_variable": M(ok_cmd, t="pomdp", pre="observables y endobservables\n"),
  "name_update_other_module": "dtmc\nmodule M\n  x : bool;\nendmodule\nmodule N\n  y : bool;\n  [] true -> (x'=true);\nendmodule\n",

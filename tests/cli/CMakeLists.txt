@@ -13,3 +13,13 @@ add_test(NAME cli/limits_and_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_and_kill.sh $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(cli/limits_and_kill PROPERTIES LABELS "cli;slow" TIMEOUT 120)
+
+# Issue 11 (part 2): crashes, lost data, exit codes and limits on untrusted inputs, one test per
+# part (exit 77 = the part cannot run on this machine, e.g. no private tmpfs for the full disk).
+foreach(part pr report merge sweep70 disk exact_range flood formulas model_limits grid_memory)
+  add_test(NAME cli/trust_inputs_${part}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trust_inputs.sh $<TARGET_FILE:recur>
+                   ${PROJECT_SOURCE_DIR} ${part})
+  set_tests_properties(cli/trust_inputs_${part} PROPERTIES LABELS cli TIMEOUT 120
+                       SKIP_RETURN_CODE 77)
+endforeach()

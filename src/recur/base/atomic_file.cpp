@@ -18,6 +18,15 @@ namespace recur {
 
 namespace {
 
+// A full disk or quota is a limit reached (exit 4), not bad input; anything else names the
+// path that could not be written.
+[[noreturn]] void write_failed(const std::string& path, int err) {
+  if (err == ENOSPC || err == EDQUOT)
+    throw Error::limit(path + ": error: cannot write: " + std::strerror(err) +
+                       " (free some space and run again)");
+  throw Error::input(path + ": error: cannot write: " + std::strerror(err));
+}
+
 // "dir/.name.recur-tmp." for "dir/name": the prefix of the hidden temporary files.
 std::string temp_prefix(const std::string& path) {
   size_t slash = path.rfind('/');
@@ -51,7 +60,7 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   remove_stale_temps(path);
   std::string tmp = temp_prefix(path) + std::to_string(::getpid());
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw Error::input(path + ": error: cannot write: " + std::strerror(errno));
+  if (fd < 0) write_failed(path, errno);
   size_t done = 0;
   while (done < content.size()) {
     ssize_t n = ::write(fd, content.data() + done, content.size() - done);
@@ -60,19 +69,25 @@ void write_file_atomic(const std::string& path, std::string_view content) {
       int e = errno;
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw Error::input(path + ": error: cannot write: " + std::strerror(e));
+      write_failed(path, e);
     }
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if (::fsync(fd) != 0) {
+    int e = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    write_failed(path, e);
+  }
+  if (::close(fd) != 0) {
     int e = errno;
     ::unlink(tmp.c_str());
-    throw Error::input(path + ": error: cannot write: " + std::strerror(e));
+    write_failed(path, e);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     int e = errno;
     ::unlink(tmp.c_str());
-    throw Error::input(path + ": error: cannot write: " + std::strerror(e));
+    write_failed(path, e);
   }
 }
 

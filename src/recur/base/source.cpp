@@ -67,22 +67,38 @@ std::string render(const SourceFile& file, const Diagnostic& d) {
   return out;
 }
 
+void Diagnostics::add(Severity s, SourceRange r, std::string message) {
+  size_t& count = s == Severity::Error ? errors_ : warnings_;
+  if (count >= kMax) {
+    // Errors always count (has_errors); only the kept ones are limited.
+    if (s == Severity::Error) ++errors_;
+    ++dropped_;
+    return;
+  }
+  ++count;
+  items_.push_back({s, r, std::move(message)});
+}
 void Diagnostics::error(SourceRange r, std::string message) {
-  items_.push_back({Severity::Error, r, std::move(message)});
+  add(Severity::Error, r, std::move(message));
 }
 void Diagnostics::warning(SourceRange r, std::string message) {
-  items_.push_back({Severity::Warning, r, std::move(message)});
-}
-bool Diagnostics::has_errors() const {
-  return std::any_of(items_.begin(), items_.end(),
-                     [](const Diagnostic& d) { return d.severity == Severity::Error; });
+  add(Severity::Warning, r, std::move(message));
 }
 void Diagnostics::append(const Diagnostics& other) {
-  items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+  for (const auto& d : other.items_) add(d.severity, d.range, d.message);
+  dropped_ += other.dropped_;
+  errors_ += other.errors_ - std::min(other.errors_, static_cast<size_t>(std::count_if(
+                                          other.items_.begin(), other.items_.end(),
+                                          [](const Diagnostic& d) {
+                                            return d.severity == Severity::Error;
+                                          })));
 }
 std::string Diagnostics::render_all(const SourceFile& file) const {
   std::string out;
-  for (const auto& d : items_) out += render(file, d);
+  for (const auto& d : items_) out += render(file, d);  // at most 2 kMax scans of the file
+  if (dropped_ > 0)
+    out += file.name + ": error: too many errors; only the first " + std::to_string(kMax) +
+           " are shown\n";
   return out;
 }
 

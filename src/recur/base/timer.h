@@ -19,4 +19,8 @@ class Timer {
 /// Peak resident set size of this process in bytes (0 when unknown).
 size_t peak_memory_bytes();
 
+/// Current resident set size of this process in bytes (0 when unknown): what --memory-limit
+/// bounds.
+size_t current_memory_bytes();
+
 }  // namespace recur

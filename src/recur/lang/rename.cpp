@@ -1,7 +1,10 @@
 #include "recur/lang/rename.h"
 
+#include <algorithm>
 #include <functional>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "recur/base/edit_distance.h"
 
@@ -11,39 +14,106 @@ namespace {
 
 struct Cycle {};
 
-ast::ExprPtr expand(const ast::ExprPtr& e, const std::map<std::string, ast::ExprPtr>& formulas,
-                    std::vector<std::string>& stack, Diagnostics& diags) {
-  if (!e) return nullptr;
-  if (e->kind == ast::ExprKind::Ident) {
-    auto it = formulas.find(e->name);
-    if (it == formulas.end()) return e;
-    for (const auto& s : stack)
-      if (s == e->name) {
-        diags.error(e->range, "formula '" + e->name + "' is defined in terms of itself");
-        throw Cycle{};
-      }
-    stack.push_back(e->name);
-    ast::ExprPtr body = expand(it->second, formulas, stack, diags);
-    stack.pop_back();
+// Formulas are substituted where they are used, so `formula f0 = f1+f1; ... f23 = x;` means an
+// expression of 2^24 nodes: PRISM's semantics, but not a model anyone can build. Expansion
+// shares every subexpression (each formula body and each node is expanded once: linear time
+// and memory, also for a chain of thousands of formulas), and an expression whose tree would
+// exceed kMaxNodes is refused with a located error before anything walks it as a tree.
+constexpr uint64_t kMaxNodes = uint64_t{1} << 20;
+constexpr size_t kMaxDepth = 10000;  // formulas defined in terms of formulas, nested
+
+class Expander {
+ public:
+  Expander(const std::map<std::string, ast::ExprPtr>& formulas, Diagnostics& diags)
+      : formulas_(formulas), diags_(diags) {}
+
+  ast::ExprPtr expand(const ast::ExprPtr& e) {
+    if (!e) return nullptr;
+    if (auto it = done_.find(e.get()); it != done_.end()) return it->second;
+    ast::ExprPtr out = expand_node(e);
+    done_.emplace(e.get(), out);
+    return out;
+  }
+
+  /// The expanded body of formula `name` (expanded once).
+  ast::ExprPtr formula(const std::string& name, SourceRange use) {
+    if (auto it = bodies_.find(name); it != bodies_.end()) return it->second;
+    if (active_.count(name)) {
+      diags_.error(use, "formula '" + name + "' is defined in terms of itself");
+      throw Cycle{};
+    }
+    if (active_.size() >= kMaxDepth) {
+      diags_.error(use, "formula '" + name + "' is nested more than " +
+                            std::to_string(kMaxDepth) +
+                            " formulas deep (formulas defined in terms of formulas)");
+      throw Cycle{};
+    }
+    active_.insert(name);
+    ast::ExprPtr body;
+    try {
+      body = expand(formulas_.at(name));
+    } catch (Cycle&) {
+      active_.erase(name);
+      throw;
+    }
+    active_.erase(name);
+    bodies_.emplace(name, body);
     return body;
   }
-  bool changed = false;
-  std::vector<ast::ExprPtr> args;
-  for (const auto& a : e->args) {
-    args.push_back(expand(a, formulas, stack, diags));
-    changed |= args.back() != a;
+
+  /// Nodes of `e` counted as a tree (shared subexpressions as often as they occur), saturated
+  /// just above kMaxNodes.
+  uint64_t tree_size(const ast::ExprPtr& e) {
+    if (!e) return 0;
+    if (auto it = sizes_.find(e.get()); it != sizes_.end()) return it->second;
+    uint64_t n = 1;
+    auto add = [&](const ast::ExprPtr& x) { n = std::min(kMaxNodes + 1, n + tree_size(x)); };
+    for (const auto& a : e->args) add(a);
+    add(e->time.lower);
+    add(e->time.upper);
+    add(e->bound);
+    sizes_.emplace(e.get(), n);
+    return n;
   }
-  ast::ExprPtr lo = expand(e->time.lower, formulas, stack, diags);
-  ast::ExprPtr hi = expand(e->time.upper, formulas, stack, diags);
-  ast::ExprPtr bound = expand(e->bound, formulas, stack, diags);
-  changed |= lo != e->time.lower || hi != e->time.upper || bound != e->bound;
-  if (!changed) return e;
-  auto c = std::make_shared<ast::Expr>(*e);
-  c->args = std::move(args);
-  c->time.lower = lo;
-  c->time.upper = hi;
-  c->bound = bound;
-  return c;
+
+ private:
+  ast::ExprPtr expand_node(const ast::ExprPtr& e) {
+    if (e->kind == ast::ExprKind::Ident && formulas_.count(e->name)) return formula(e->name, e->range);
+    bool changed = false;
+    std::vector<ast::ExprPtr> args;
+    args.reserve(e->args.size());
+    for (const auto& a : e->args) {
+      args.push_back(expand(a));
+      changed |= args.back() != a;
+    }
+    ast::ExprPtr lo = expand(e->time.lower);
+    ast::ExprPtr hi = expand(e->time.upper);
+    ast::ExprPtr bound = expand(e->bound);
+    changed |= lo != e->time.lower || hi != e->time.upper || bound != e->bound;
+    if (!changed) return e;
+    auto c = std::make_shared<ast::Expr>(*e);
+    c->args = std::move(args);
+    c->time.lower = lo;
+    c->time.upper = hi;
+    c->bound = bound;
+    return c;
+  }
+
+  const std::map<std::string, ast::ExprPtr>& formulas_;
+  Diagnostics& diags_;
+  std::unordered_map<const ast::Expr*, ast::ExprPtr> done_;
+  std::unordered_map<std::string, ast::ExprPtr> bodies_;
+  std::unordered_set<std::string> active_;
+  std::unordered_map<const ast::Expr*, uint64_t> sizes_;
+};
+
+bool too_big(Expander& x, const ast::ExprPtr& e, SourceRange where, const std::string& what,
+             Diagnostics& diags) {
+  if (x.tree_size(e) <= kMaxNodes) return false;
+  diags.error(where, what + " expands to more than " + std::to_string(kMaxNodes) +
+                         " operations once its formulas are substituted (formulas are copied "
+                         "where they are used; use each formula fewer times)");
+  return true;
 }
 
 ast::ExprPtr rename_expr(const ast::ExprPtr& e, const std::map<std::string, std::string>& m) {
@@ -70,9 +140,12 @@ std::string renamed(const std::string& name, const std::map<std::string, std::st
 ast::ExprPtr expand_formulas(const ast::ExprPtr& e,
                              const std::map<std::string, ast::ExprPtr>& formulas,
                              Diagnostics& diags) {
-  std::vector<std::string> stack;
+  if (!e) return nullptr;
+  Expander x(formulas, diags);
   try {
-    return expand(e, formulas, stack, diags);
+    ast::ExprPtr out = x.expand(e);
+    if (too_big(x, out, e->range, "this expression", diags)) return e;
+    return out;
   } catch (Cycle&) {
     return e;
   }
@@ -80,16 +153,20 @@ ast::ExprPtr expand_formulas(const ast::ExprPtr& e,
 
 void expand_formula_bodies(std::map<std::string, ast::ExprPtr>& formulas,
                            const std::map<std::string, SourceRange>& where, Diagnostics& diags) {
+  Expander x(formulas, diags);
   std::map<std::string, ast::ExprPtr> out;
   for (const auto& [name, body] : formulas) {
-    std::vector<std::string> stack{name};
     try {
-      out[name] = expand(body, formulas, stack, diags);
+      out[name] = x.formula(name, body ? body->range : SourceRange{});
     } catch (Cycle&) {
       out[name] = body;
+      continue;
     }
+    const auto w = where.find(name);
+    if (too_big(x, out[name], w != where.end() ? w->second : body->range,
+                "formula '" + name + "'", diags))
+      out[name] = body;
   }
-  (void)where;
   formulas = std::move(out);
 }
 

@@ -92,13 +92,13 @@ ScheduleReadResult read_schedule_csv(const Scenario& s, const SourceFile& file) 
     auto robot = s.find_robot(fields[1].second);
     if (!robot) {
       diag.error(at(1), "unknown robot " + quote(fields[1].second) +
-                            did_you_mean(fields[1].second, robot_names));
+                            (diag.full() ? std::string() : did_you_mean(fields[1].second, robot_names)));
       continue;
     }
     auto pl = s.find_place(fields[2].second);
     if (!pl) {
       diag.error(at(2), "unknown place " + quote(fields[2].second) +
-                            did_you_mean(fields[2].second, place_names));
+                            (diag.full() ? std::string() : did_you_mean(fields[2].second, place_names)));
       continue;
     }
     if (place[step][*robot] != kUnset) {
