@@ -100,7 +100,9 @@ Schedule tour(const Scenario& s) {
 
 void consume(const Scenario& s, const std::string& csv, bool has_csv) {
   if (generation_cost(s) <= kGenerationBudget) {
-    must_load("M", generate_m(s));
+    // M needs the rooms' pr to be a distribution (generate_m refuses others, an Input error);
+    // the rest of the pipeline does not.
+    if (!pr_distribution_error(s, "M")) must_load("M", generate_m(s));
     must_load("Mprime", generate_mprime(s));
   }
   if (simulation_cost(s) > kSimulationBudget) return;
