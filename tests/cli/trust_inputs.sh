@@ -194,44 +194,44 @@ flood)
   python3 -c '
 print("step,robot,place")
 for i in range(40000): print("%d,B1,NOPE%d" % (i % 7, i))' >rows.csv
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   run rows "$recur" verify s.yaml --schedule rows.csv
-  took=$(echo "$(date +%s.%N) - $start" | bc)
+  took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 2 rows "40,000 bad schedule rows"
   n=$(wc -l <rows.err)
   [ "$n" -le 61 ] && ok "$n lines of errors" || bad "$n lines of errors"
   expect_err rows "too many errors; only the first 20 are shown"
-  [ "$(echo "$took < 3" | bc)" = 1 ] && ok "in ${took}s" || bad "took ${took}s"
+  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
   python3 -c '
 for i in range(20000): print("    X%d: {rate: -1, threshold: 12}" % i)' >rooms.txt
   scenario "$(cat rooms.txt)" >rooms.yaml
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   run rooms "$recur" model rooms.yaml
-  took=$(echo "$(date +%s.%N) - $start" | bc)
+  took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 2 rooms "20,000 bad rooms"
   n=$(wc -l <rooms.err)
   [ "$n" -le 61 ] && ok "$n lines of errors" || bad "$n lines of errors"
-  [ "$(echo "$took < 3" | bc)" = 1 ] && ok "in ${took}s" || bad "took ${took}s"
+  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
   ;;
 formulas)
   # Formulas that double (2^24 nodes) and a chain of 5,000 formulas.
   { echo dtmc; for i in $(seq 0 22); do echo "formula f$i = f$((i + 1))+f$((i + 1));"; done
     echo "formula f23 = 1;"
     printf 'module M\n  x : [0..3] init 0;\n  [] x<f0 -> (x'"'"'=x+1);\n  [] x=3 -> true;\nendmodule\n'; } >double.prism
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   run double "$recur" check double.prism --prop 'P=? [ F x=3 ]' --memory-limit 500m
-  took=$(echo "$(date +%s.%N) - $start" | bc)
+  took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 2 double "doubling formulas"
   expect_err double "double.prism:2:1: error: formula 'f0' expands to more than 1048576 operations"
-  [ "$(echo "$took < 3" | bc)" = 1 ] && ok "in ${took}s" || bad "took ${took}s"
+  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
   { echo dtmc; for i in $(seq 0 4998); do echo "formula f$i = f$((i + 1))+1;"; done
     echo "formula f4999 = 0;"
     printf 'module M\n  x : [0..3] init 0;\n  [] x<3 & f0>=0 -> (x'"'"'=x+1);\n  [] x=3 -> true;\nendmodule\n'; } >chain.prism
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   run chain "$recur" check chain.prism --prop 'P=? [ F x=3 ]'
-  took=$(echo "$(date +%s.%N) - $start" | bc)
+  took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 0 chain "a chain of 5,000 formulas"
-  [ "$(echo "$took < 5" | bc)" = 1 ] && ok "in ${took}s" || bad "took ${took}s"
+  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
   ;;
 model_limits)
   # recur model on 5,000 rooms wrote a 1.18 GB M.prism whatever the limits.
@@ -243,13 +243,13 @@ print("  doors:\n    - [C1, R0]")
 for i in range(n - 1): print("    - [R%d, R%d]" % (i, i + 1))
 print("robots:\n  B1: {start: C1, capacity: 8, charge: 2}")
 EOF
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   run big "$recur" model big.yaml --out m --memory-limit 100m
-  took=$(echo "$(date +%s.%N) - $start" | bc)
+  took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 4 big "recur model on 5,000 rooms with --memory-limit 100m"
   expect_err big "limit reached: the PRISM model M of this scenario"
   [ ! -e m/M.prism ] && ok "no M.prism written" || bad "M.prism written"
-  [ "$(echo "$took < 10" | bc)" = 1 ] && ok "in ${took}s" || bad "took ${took}s"
+  [ "$took" -lt 10000 ] && ok "in ${took} ms" || bad "took ${took} ms"
   ;;
 grid_memory)
   # --memory-limit 200m at --gridresolution 20 peaked 24% above the limit.
