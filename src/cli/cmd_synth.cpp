@@ -39,9 +39,8 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
   if (!r.m.prism.empty()) {
     write_output(dir, "M.prism", r.m.prism);
     write_output(dir, "M.props", r.m.props);
-  } else {  // too many joint actions for a PRISM file (report.md says so)
-    drop("M.prism");
-    drop("M.props");
+  } else {  // no M: too many joint actions, or rooms whose pr are no distribution
+    for (const char* name : {"M.prism", "M.props"}) drop(name);
   }
   if (r.summary.has_schedule()) {
     write_output(dir, "strategy", r.strategy);
@@ -86,6 +85,7 @@ int run_synth(const CliOptions& o) {
   eo.progress = progress.sink();
   scenario::SynthResult r;
   if (method == "grid") {
+    require_pr_distribution(s, o.scenario_file, "the grid method");
     r = scenario::synthesise(s, eo);
     r.summary.method = "grid";
   } else {

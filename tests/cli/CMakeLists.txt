@@ -25,3 +25,13 @@ add_test(NAME cli/large_scale
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/large_scale.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/large_scale PROPERTIES LABELS "cli;slow" TIMEOUT 180)
+
+# Issue 11 (part 2): crashes, lost data, exit codes and limits on untrusted inputs, one test per
+# part (exit 77 = the part cannot run on this machine, e.g. no private tmpfs for the full disk).
+foreach(part pr report merge sweep70 disk exact_range flood formulas model_limits grid_memory)
+  add_test(NAME cli/trust_inputs_${part}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trust_inputs.sh $<TARGET_FILE:recur>
+                   ${PROJECT_SOURCE_DIR} ${part})
+  set_tests_properties(cli/trust_inputs_${part} PROPERTIES LABELS cli TIMEOUT 120
+                       SKIP_RETURN_CODE 77)
+endforeach()

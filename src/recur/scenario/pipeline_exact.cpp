@@ -12,6 +12,7 @@
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
 #include "recur/scenario/exact/plan_from_scenario.h"
+#include "recur/scenario/generate.h"
 #include "recur/scenario/pipeline.h"
 
 namespace recur::scenario {
@@ -269,8 +270,11 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
     }
   }
   x.peak_memory_bytes = peak_memory_bytes();
-  if (joint_action_count(used) <= kMaxJointActionsForM)
-    out.m = generate_m(used);
+  // M is written beside the plan for PRISM users; the planning methods never use pr, so
+  // rooms whose pr are no distribution (their defaults rate/threshold can add up to more
+  // than 1) are fine here, and only M is left out, as it is for buildings too large for M.
+  if (!pr_distribution_error(used, "M") && joint_action_count(used) <= kMaxJointActionsForM)
+    out.m = generate_m(used, opts.memory_limit);
   out.summary.method = x.method;
   if (!best) {
     out.summary.synthesis_seconds = seconds_since(t0);
@@ -291,9 +295,11 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
   out.summary = verify_exact(used, *best, best_status, opts, &out.msigma);
   out.summary.method = x.method;
   if (out.m.prism.empty())
-    out.summary.notes.push_back("M is not written: its " +
-                                std::to_string(joint_action_count(used)) +
-                                " joint actions are beyond what a PRISM file can hold usefully");
+    out.summary.notes.push_back(
+        pr_distribution_error(used, "M")
+            ? "M is not written: the rooms' pr are no distribution (only the grid method needs one)"
+            : "M is not written: its " + std::to_string(joint_action_count(used)) +
+                  " joint actions are beyond what a PRISM file can hold usefully");
   out.summary.exact = x;
   out.summary.synthesis_seconds = synth_s;
   return out;

@@ -96,13 +96,13 @@ ScheduleReadResult read_schedule_csv(const Scenario& s, const SourceFile& file) 
     auto robot = s.find_robot(robot_name);
     if (!robot) {
       diag.error(at(1), "unknown robot " + quote(robot_name) +
-                            did_you_mean(robot_name, robot_names));
+                            (diag.full() ? std::string() : did_you_mean(robot_name, robot_names)));
       continue;
     }
     auto pl = s.find_place(place_name);
     if (!pl) {
       diag.error(at(2), "unknown place " + quote(place_name) +
-                            did_you_mean(place_name, place_names));
+                            (diag.full() ? std::string() : did_you_mean(place_name, place_names)));
       continue;
     }
     if (place[step][*robot] != kUnset) {
