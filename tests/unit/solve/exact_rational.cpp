@@ -182,4 +182,59 @@ Optima optima(const Mdp& m, const Bitset& target) {
   return o;
 }
 
+std::vector<Q> steady_state(const Mdp& dtmc, const std::vector<Q>& f) {
+  uint32_t n = dtmc.num_states();
+  // reach[s * n + t]: t is reachable from s (reflexive), by Warshall's closure.
+  std::vector<char> reach(size_t{n} * n, 0);
+  for (uint32_t s = 0; s < n; ++s) {
+    reach[size_t{s} * n + s] = 1;
+    for (const auto& [t, p] : dtmc.choices[s][0].dist)
+      if (p != 0) reach[size_t{s} * n + t] = 1;
+  }
+  for (uint32_t k = 0; k < n; ++k)
+    for (uint32_t s = 0; s < n; ++s)
+      if (reach[size_t{s} * n + k])
+        for (uint32_t t = 0; t < n; ++t)
+          if (reach[size_t{k} * n + t]) reach[size_t{s} * n + t] = 1;
+  // s is in a BSCC iff every state it reaches reaches it back.
+  std::vector<int64_t> bscc(n, -1);
+  std::vector<std::vector<uint32_t>> members;
+  for (uint32_t s = 0; s < n; ++s) {
+    bool bottom = true;
+    for (uint32_t t = 0; t < n; ++t)
+      if (reach[size_t{s} * n + t] && !reach[size_t{t} * n + s]) bottom = false;
+    if (!bottom || bscc[s] >= 0) continue;
+    members.emplace_back();
+    for (uint32_t t = 0; t < n; ++t)
+      if (reach[size_t{s} * n + t]) {
+        bscc[t] = static_cast<int64_t>(members.size() - 1);
+        members.back().push_back(t);
+      }
+  }
+  std::vector<Q> value(n);
+  for (const auto& b : members) {
+    size_t k = b.size();
+    std::vector<int64_t> index(n, -1);
+    for (size_t i = 0; i < k; ++i) index[b[i]] = static_cast<int64_t>(i);
+    // Row j of the system: sum_i pi_i P(i, j) - pi_j = 0; the last row is sum pi = 1.
+    std::vector<Q> a(k * k), rhs(k);
+    for (size_t i = 0; i < k; ++i) {
+      a[i * k + i] -= 1;
+      for (const auto& [t, p] : dtmc.choices[b[i]][0].dist)
+        a[static_cast<size_t>(index[t]) * k + i] += p;
+    }
+    for (size_t i = 0; i < k; ++i) a[(k - 1) * k + i] = 1;
+    rhs[k - 1] = 1;
+    std::vector<Q> pi = solve(std::move(a), std::move(rhs));
+    Q avg = 0;
+    for (size_t i = 0; i < k; ++i) avg += pi[i] * f[b[i]];
+    for (uint32_t t : b) value[t] = avg;
+  }
+  std::vector<uint32_t> transient;
+  for (uint32_t s = 0; s < n; ++s)
+    if (bscc[s] < 0) transient.push_back(s);
+  if (transient.empty()) return value;
+  return solve_on(dtmc, transient, std::move(value), [](uint32_t) { return Q(0); });
+}
+
 }  // namespace recur::test::exact

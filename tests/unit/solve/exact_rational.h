@@ -70,6 +70,11 @@ struct Optima {
 };
 Optima optima(const Mdp& m, const Bitset& target);
 
+/// DTMC: the long-run average of `f` from every state (PRISM's S=? / R[S]): the BSCCs by
+/// reachability closure, each one's stationary distribution by Gaussian elimination of
+/// pi (P - I) = 0 with sum pi = 1, weighted by the probability of reaching it.
+std::vector<Q> steady_state(const Mdp& dtmc, const std::vector<Q>& f);
+
 /// The number of memoryless deterministic policies of `m`, i.e. of solves optima() does.
 uint64_t num_policies(const Mdp& m);
 

@@ -33,6 +33,8 @@
 
 #include "recur/solve/reach.h"
 #include "recur/solve/reward.h"
+#include "recur/solve/scc.h"
+#include "recur/solve/steady.h"
 #include "unit/solve/exact_rational.h"
 #include "unit/solve/rational_models.h"
 
@@ -435,6 +437,88 @@ TEST(ExactRational, SoundRewardsOnPeriodicZeroRewardCycles) {
   Bitset mdp_target(5);
   mdp_target.set(3);
   expect_sound_rewards(mdp, model::ModelType::Mdp, mdp_target, Direction::Min, false);
+}
+
+std::string dump(const ex::Mdp& q) {
+  std::ostringstream os;
+  for (uint32_t s = 0; s < q.num_states(); ++s) {
+    os << "\n" << s << ":";
+    for (const auto& [t, p] : q.choices[s][0].dist) os << " " << t << ":" << p;
+  }
+  return os.str();
+}
+
+// Steady state (issue 11): S=? and R[S] on random DTMCs against the exact long-run averages
+// (stationary distributions by Gaussian elimination in rationals). The certified bounds
+// must contain the exact value (kSlack for the doubles the model holds), be within the
+// requested precision, and the direct path and the iterative path (Gauss-Seidel with an
+// optimistic verification, forced by zero direct-solve limits) must both hold.
+TEST(ExactRational, SteadyStateBoundsContainExactLongRunAverages) {
+  std::mt19937 rng(1789);
+  Cases cases;
+  double worst_width = 0;
+  for (int round = 0; round < 400; ++round) {
+    uint32_t n = 2 + static_cast<uint32_t>(round % 11);  // 2..12 states
+    ex::Shape shape;
+    shape.absorbing = round % 5 == 4 ? 1 : 0;
+    ex::Mdp q = ex::random_rational_mdp(rng, n, shape);
+    model::Model m = ex::to_model(q, model::ModelType::Dtmc);
+    // Values: the state rewards (R[S]) or an indicator (S=?), alternately.
+    std::vector<Q> fq(n);
+    std::vector<double> f(n);
+    std::bernoulli_distribution in_phi(0.5);
+    for (uint32_t s = 0; s < n; ++s) {
+      fq[s] = round % 2 ? q.state_reward[s] : Q(in_phi(rng) ? 1 : 0);
+      f[s] = ex::nearest(fq[s]);
+    }
+    std::vector<Q> exact = ex::steady_state(q, fq);
+    auto bsccs = bottom_sccs(m.matrix);
+    size_t largest = 0;
+    for (const auto& b : bsccs) largest = std::max(largest, b.size());
+    cases.add("BSCC of 4+ states", largest >= 4);
+    cases.add("2+ BSCCs", bsccs.size() >= 2);
+    for (uint32_t s = 0; s < n; ++s)
+      cases.add("value strictly between 0 and max", exact[s] > 0 && ex::nearest(exact[s]) < 2);
+
+    Solution sol = steady_state(m, f, SolveOptions{});
+    ASSERT_TRUE(sol.stats.converged) << "round " << round;
+    EXPECT_FALSE(sol.stats.unverified) << "round " << round;
+    for (uint32_t s = 0; s < n; ++s) {
+      expect_bounds(sol, s, false, exact[s], where("S", round, s));
+      double half = std::max(sol.upper[s] - sol.values[s], sol.values[s] - sol.lower[s]);
+      worst_width = std::max(worst_width, half / std::max(std::fabs(sol.values[s]), 1e-300));
+      EXPECT_LE(half, 1e-6 * std::fabs(sol.values[s]) + 1e-300) << where("S width", round, s);
+    }
+    // Each BSCC on its own, both paths.
+    for (const auto& b : bsccs) {
+      for (bool direct : {true, false}) {
+        DirectLimits limits;
+        if (!direct) limits.max_entries = 0;
+        BsccAverage a = bscc_average(m, b, f, SolveOptions{}, limits);
+        std::string what = where(direct ? "BSCC direct" : "BSCC iterative", round, b[0]);
+        EXPECT_FALSE(a.fallback) << what;
+        EXPECT_TRUE(a.stats.converged) << what;
+        double e = ex::nearest(exact[b[0]]);
+        double slack = kSlack * std::max(1.0, std::fabs(e));
+        EXPECT_LE(a.lower, e + slack) << what << ": lower " << a.lower << " above " << e;
+        EXPECT_GE(a.upper, e - slack) << what << ": upper " << a.upper << " below " << e;
+        EXPECT_LE(a.upper - a.lower, 2e-6 * std::fabs(e) + 1e-300) << what;
+      }
+    }
+    // --plain-vi: Gauss-Seidel, no bound (at epsilon 1e-10, so that the transient part's
+    // value iteration is close too).
+    SolveOptions plain;
+    plain.sound = false;
+    plain.epsilon = 1e-10;
+    Solution pv = steady_state(m, f, plain);
+    EXPECT_TRUE(pv.stats.unverified);
+    EXPECT_TRUE(pv.lower.empty());
+    for (uint32_t s = 0; s < n; ++s)
+      EXPECT_NEAR(pv.values[s], ex::nearest(exact[s]), 1e-6 * (1 + std::fabs(ex::nearest(exact[s]))))
+          << where("S plain", round, s) << dump(q);  // dump: the model, for a reproduction
+  }
+  testing::Test::RecordProperty("worst_steady_relative_halfwidth", std::to_string(worst_width));
+  cases.expect_each(kMinCases);
 }
 
 }  // namespace
