@@ -23,7 +23,7 @@ Options:
   --no-fix-deadlocks          treat deadlock states as an error instead of adding self-loops
   --max-states UINT           stop (exit 4) when a model or belief space exceeds N states
   --memory-limit TEXT         stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)
-  --timeout FLOAT             stop (exit 4) after this many seconds; synth --method exact: the search stops at 3/4 of it with the best schedule found and a lower bound (exit 4 only when none was found)
+  --timeout FLOAT             stop (exit 4) after this many seconds; synth (auto, exact, large-scale): planning stops at 3/4 of it with the best verified schedule and a lower bound (exit 4 only when none was found)
   --json                      print one JSON document on stdout and nothing else
   --quiet                     no progress on stderr
   --export-model TEXT         write the built model in PRISM's explicit formats (BASE.tra, ...)
