@@ -26,6 +26,7 @@
 #include "recur/solve/certify.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/policy_iteration.h"
+#include "recur/solve/scc.h"
 
 namespace recur::solve {
 
@@ -366,6 +367,78 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   return true;
 }
 
+// Block by block (topological value iteration's order, Dai et al. 2011, with direct
+// solves): the SCCs of the unknown part, successors first, each solved by policy iteration
+// with the states it reaches fixed at their values, and certified with the bounds of those
+// states: with r the residual of the candidate x on the block, w = |r| + 1e-13 |x| and d the
+// half-widths of the states the block reaches, h = (I - P)^{-1} (4w + P_out d) on the
+// block (the same factorisation), and x -/+ h are checked by verify_bound against the
+// downstream bounds (for the policy's row, b + P_in (x + h) + P_out (x + d) =
+// x + r + h - 4w <= x + h - 3w, likewise below; other rows and rounding are what the
+// check's rounds repair). The widths add up along the SCC graph instead of multiplying, and
+// a state that fans out to every SCC (the initial state of many models) no longer widens
+// one large LU profile. False (x reset to 0 on the unknown states) when some block cannot
+// be solved or certified; true with x and `out` filled otherwise, precise or not.
+bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
+                 SolveStats& stats) {
+  const model::SparseMatrix& m = *eq.matrix;
+  uint32_t n = m.num_states();
+  Bitset unknown(n);
+  for (uint32_t s : eq.unknown) unknown.set(s);
+  Components comp = strongly_connected(m, unknown, eq.allowed);
+  if (comp.count < 2) return false;
+  // The states of each component, in increasing order (eq.unknown is increasing).
+  std::vector<uint32_t> start(comp.count + 1, 0), members(eq.unknown.size());
+  for (uint32_t s : eq.unknown) ++start[comp.of[s] + 1];
+  for (uint32_t k = 0; k < comp.count; ++k) start[k + 1] += start[k];
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t s : eq.unknown) members[fill[comp.of[s]]++] = s;
+  }
+  std::vector<double> lo = x, hi = x;
+  std::vector<uint32_t> rows(n, kNoState);
+  BlockWorkspace ws(m);
+  Equations block = eq;
+  std::vector<double> h;
+  auto fail = [&] {
+    for (uint32_t s : eq.unknown) x[s] = 0;
+    return false;
+  };
+  for (uint32_t k = 0; k < comp.count; ++k) {  // Tarjan closes successor components first
+    block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
+    ProfileLU lu;
+    if (!block_policy_iteration(block, x, rows, lu, DirectLimits{}, ws, stats)) return fail();
+    for (uint32_t i = 0; i < block.unknown.size(); ++i) ws.local[block.unknown[i]] = i;
+    h.assign(block.unknown.size(), 0.0);
+    bool finite = true;
+    for (size_t i = 0; i < block.unknown.size(); ++i) {
+      uint32_t s = block.unknown[i], r = rows[s];
+      double v = row_reward(eq, s, r), out_width = 0;
+      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) {
+        uint32_t t = m.cols[e];
+        v += m.vals[e] * x[t];
+        if (ws.local[t] == kNoState)
+          out_width += m.vals[e] * std::max(hi[t] - x[t], x[t] - lo[t]);
+      }
+      if (!std::isfinite(v) || !std::isfinite(x[s]) || !std::isfinite(out_width)) finite = false;
+      h[i] = 4 * (std::fabs(v - x[s]) + 1e-13 * std::fabs(x[s])) + out_width;
+    }
+    for (uint32_t s : block.unknown) ws.local[s] = kNoState;
+    if (!finite) return fail();
+    lu.solve(h);
+    for (size_t i = 0; i < block.unknown.size(); ++i) {
+      if (!(h[i] >= 0) || !std::isfinite(h[i])) return fail();
+      uint32_t s = block.unknown[i];
+      lo[s] = x[s] - h[i];
+      hi[s] = x[s] + h[i];
+    }
+    if (!verify_bound(block, hi, true, 50, stats) || !verify_bound(block, lo, false, 50, stats))
+      return fail();
+  }
+  out = {std::move(lo), std::move(hi)};
+  return true;
+}
+
 }  // namespace
 
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
@@ -413,7 +486,7 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     return stats;
   }
   std::vector<double> lo, hi;
-  if (direct_solve(eq_pos, x, out, stats)) {
+  if (block_solve(eq_pos, x, out, stats) || direct_solve(eq_pos, x, out, stats)) {
     if (precise(eq_pos, x, out.lower, out.upper, opts)) {
       stats.residual = 0;
       stats.seconds = seconds_since(t0);

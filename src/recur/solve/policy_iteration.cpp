@@ -118,4 +118,99 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
   return false;
 }
 
+BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m)
+    : pre(predecessors(m)), local(m.num_states(), kNoState) {}
+
+namespace {
+
+// The attractor start policy inside one block: rows with a successor outside the block
+// first, then backwards over the block's predecessors only.
+bool block_attractor(const Equations& eq, const BlockWorkspace& ws, std::vector<uint32_t>& rows) {
+  const model::SparseMatrix& m = *eq.matrix;
+  size_t k = eq.unknown.size();
+  std::vector<char> done(k, 0);
+  std::vector<uint32_t> queue;
+  for (uint32_t i = 0; i < k; ++i) {
+    uint32_t s = eq.unknown[i];
+    for (uint32_t r = m.first_row(s); r < m.end_row(s) && !done[i]; ++r) {
+      if (eq.allowed && !eq.allowed->test(r)) continue;
+      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+        if (ws.local[m.cols[e]] == kNoState) {
+          done[i] = 1;
+          rows[s] = r;
+          queue.push_back(s);
+          break;
+        }
+    }
+  }
+  for (size_t head = 0; head < queue.size(); ++head) {
+    uint32_t t = queue[head];
+    for (uint64_t e = ws.pre.start[t]; e < ws.pre.start[t + 1]; ++e) {
+      uint32_t r = ws.pre.row[e];
+      uint32_t s = ws.pre.owner(r);
+      uint32_t i = ws.local[s];
+      if (i == kNoState || done[i] || (eq.allowed && !eq.allowed->test(r))) continue;
+      done[i] = 1;
+      rows[s] = r;
+      queue.push_back(s);
+    }
+  }
+  return queue.size() == k;
+}
+
+}  // namespace
+
+bool block_policy_iteration(const Equations& eq, std::vector<double>& x,
+                            std::vector<uint32_t>& rows, ProfileLU& lu, const DirectLimits& limits,
+                            BlockWorkspace& ws, SolveStats& stats) {
+  const model::SparseMatrix& m = *eq.matrix;
+  for (uint32_t i = 0; i < eq.unknown.size(); ++i) ws.local[eq.unknown[i]] = i;
+  struct Reset {  // leaves ws.local all kNoState again, however we return
+    BlockWorkspace& ws;
+    const std::vector<uint32_t>& states;
+    ~Reset() {
+      for (uint32_t s : states) ws.local[s] = kNoState;
+    }
+  } reset{ws, eq.unknown};
+  if (!block_attractor(eq, ws, rows)) return false;
+  std::vector<double> b(eq.unknown.size());
+  for (uint32_t round = 0; round < limits.max_policies; ++round) {
+    ++stats.iterations;
+    if (!lu.factor(policy_matrix(eq, rows, ws.local), limits.max_entries, limits.max_flops))
+      return false;
+    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
+      uint32_t s = eq.unknown[i], r = rows[s];
+      double v = 0;
+      if (eq.state_reward && !eq.state_reward->empty()) v += (*eq.state_reward)[s];
+      if (eq.choice_reward && !eq.choice_reward->empty()) v += (*eq.choice_reward)[r];
+      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+        if (ws.local[m.cols[e]] == kNoState) v += m.vals[e] * x[m.cols[e]];
+      if (!std::isfinite(v)) return false;
+      b[i] = v;
+    }
+    lu.solve(b);
+    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
+      if (!std::isfinite(b[i])) return false;
+      x[eq.unknown[i]] = b[i];
+    }
+    bool changed = false;
+    for (uint32_t s : eq.unknown) {
+      double cur = row_value(eq, s, rows[s], x);
+      double tol = kImprove * std::max(std::fabs(cur), 1e-300);
+      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
+        if (r == rows[s] || (eq.allowed && !eq.allowed->test(r))) continue;
+        double q = row_value(eq, s, r, x);
+        bool better = eq.dir == Direction::Max ? q > cur + tol : q < cur - tol;
+        if (better) {
+          rows[s] = r;
+          cur = q;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) return true;
+  }
+  return false;
+}
+
 }  // namespace recur::solve

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "recur/solve/equations.h"
+#include "recur/solve/graph.h"
 #include "recur/solve/profile_lu.h"
 
 namespace recur::solve {
@@ -26,6 +27,23 @@ struct DirectLimits {
 /// limit is hit, a state cannot reach the known states, or a value is not finite.
 bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
                       ProfileLU& lu, const DirectLimits& limits, SolveStats& stats);
+
+/// What block_policy_iteration shares across the blocks of one problem, so that a block
+/// costs time in its own size: the backward graph and a state -> local index map (all
+/// kNoState between calls).
+struct BlockWorkspace {
+  explicit BlockWorkspace(const model::SparseMatrix& m);
+  Predecessors pre;
+  std::vector<uint32_t> local;
+};
+
+/// policy_iteration for one block of a problem solved block by block: eq.unknown is the
+/// block (one SCC, say), every other state is fixed at its value in `x` (the blocks it
+/// reaches are solved already). Same contract as policy_iteration; rows[s] is set for the
+/// block's states only, `lu` factors the block's I - P (local order of eq.unknown).
+bool block_policy_iteration(const Equations& eq, std::vector<double>& x,
+                            std::vector<uint32_t>& rows, ProfileLU& lu, const DirectLimits& limits,
+                            BlockWorkspace& ws, SolveStats& stats);
 
 /// I - P restricted to the unknown states under `rows` (one row per unknown state), in the
 /// local indices of eq.unknown (`local` maps states to them).
