@@ -31,10 +31,11 @@ struct PropertyResult {
   uint32_t grid_resolution = 0;
   double seconds = 0;
   /// Certified enclosure of a numeric value, lower <= exact <= upper: present when the value
-  /// is that of one unbounded P or R operator (directly, through a named property or a
+  /// is that of one unbounded P, R or S operator (R[S] included; directly, through a named property or a
   /// filter state/first/min/max/sum/avg) solved in sound mode.
   std::optional<Bounds> enclosure;
-  /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]).
+  /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]
+  /// with negative values).
   bool unverified = false;
 };
 
