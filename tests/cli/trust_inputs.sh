@@ -180,11 +180,11 @@ EOF
 exact_range)
   # The exact method's range limits exited 2 without a location: unsupported (exit 3).
   scenario "" 300 >cap.yaml
-  run cap "$recur" synth cap.yaml
+  run cap "$recur" synth cap.yaml --method exact
   expect_rc 3 cap "exact method, capacity 300"
   expect_err cap "unsupported: the exact method handles a robot capacity (B1) up to 250, not 300"
   scenario | sed 's/period: 6/period: 100000/' >period.yaml
-  run period "$recur" synth period.yaml
+  run period "$recur" synth period.yaml --method exact
   expect_rc 3 period "exact method, period 100000"
   expect_err period "unsupported: the exact method handles a period (steps) up to 250, not 100000"
   ;;

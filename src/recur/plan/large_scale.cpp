@@ -67,6 +67,17 @@ std::string gap_text(int64_t energy, int64_t bound) {
 LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleOptions& options) {
   const auto t0 = Clock::now();
   scenario::validate(problem);
+  // The master has a row per room and step and the pricing a table per step, place and
+  // charge: beyond these sizes memory, not time, would end the run.
+  const double step_places = static_cast<double>(problem.period + 1) *
+                             static_cast<double>(problem.places.size());
+  if (step_places > 2e6)
+    throw Error::unsupported("the large-scale method handles up to 2,000,000 steps x places, not " +
+                             std::to_string(static_cast<int64_t>(step_places)));
+  for (const auto& r : problem.robots)
+    if (static_cast<double>(r.capacity + 1) * step_places > 4e8)
+      throw Error::unsupported("the large-scale method handles up to 400,000,000 steps x places "
+                               "x charge levels per robot (" + r.name + ")");
   LargeScaleResult out;
   auto elapsed = [&] { return seconds(t0, Clock::now()); };
   auto remaining = [&] {

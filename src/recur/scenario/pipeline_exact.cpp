@@ -93,7 +93,7 @@ double exact_share(double time_limit_s) {
 // seconds; a 40-room floor with 4 robots has 4 x 48 and filled gigabytes in seconds) its
 // share of the budget is better spent on the large-scale method.
 bool exact_first(const PlanProblem& problem) {
-  return problem.robots.size() * problem.places.size() <= 45;
+  return problem.robots.size() * problem.places.size() <= 45 && within_exact_limits(problem);
 }
 
 struct EnergySolve {

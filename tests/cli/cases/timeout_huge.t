@@ -7,7 +7,7 @@ Transitions: 20
 Build time: <t> s
 
 "one": P=? [ F s=7 & d=k ]
-Result: 0.16666650772094727
+Result: 0.16666666666666666 (+/- 2.45e-13)
 Time: <t> s
 --- stderr
 

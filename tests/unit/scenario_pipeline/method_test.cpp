@@ -214,9 +214,15 @@ TEST(ExactPipeline, BudgetGivesBestFoundAndALowerBound) {
   ASSERT_EQ(full.summary.exact->status, "optimal");
   const int64_t optimum = full.summary.simulation.energy;
   EXPECT_EQ(optimum, 16);
+  // The budget holds in every pass, the beam pass included: the least budget (of a doubling
+  // sequence) that leaves the beam pass its schedule but stops the exact pass.
   ExactSynthOptions xo;
-  xo.max_states = 30;
-  const SynthResult r = exact(pair, xo);
+  SynthResult r;
+  for (uint64_t budget = 30; budget <= 30 * 1024; budget *= 2) {
+    xo.max_states = budget;
+    r = exact(pair, xo);
+    if (r.summary.has_schedule()) break;
+  }
   const ExactReport& x = *r.summary.exact;
   ASSERT_TRUE(r.summary.has_schedule());
   EXPECT_EQ(x.status, "feasible");
@@ -227,6 +233,7 @@ TEST(ExactPipeline, BudgetGivesBestFoundAndALowerBound) {
   EXPECT_NE(summary_text(pair, r.summary).find("best found within the budget"), std::string::npos);
   Scenario none = test::example("reduced");
   none.robots[0].charge = 3;
+  xo.max_states = 30;
   const SynthResult u = exact(none, xo);
   EXPECT_FALSE(u.summary.has_schedule());
   EXPECT_EQ(u.summary.exact->status, "unknown");

@@ -660,6 +660,7 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
 }  // namespace
 
 ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options) {
+  check_exact_limits(problem);
   Timer timer;
   const Prepared pre = prepare(problem, options.max_contamination, options.room_recurrence);
   ExactResult result;

@@ -1,6 +1,7 @@
 // Conversion between Scenario (the YAML's domain data) and PlanProblem; no algorithm.
 #include "recur/scenario/exact/plan_from_scenario.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,18 +11,9 @@ namespace recur::scenario {
 
 namespace {
 
-// The exact search packs a state into bytes: the scenario reader accepts larger values, which
-// the exact method does not handle (exit 3), never bad input (the file is fine).
-constexpr int64_t kMax = 250;
-
-[[noreturn]] void beyond(const std::string& what) {
-  throw Error::unsupported("the exact method handles " + what +
-                           " (--method grid has no such limit)");
-}
-
-int small(int64_t v, const std::string& what) {
-  if (v < 0 || v > kMax)
-    beyond(what + " up to " + std::to_string(kMax) + ", not " + std::to_string(v));
+// The reader caps numbers at 10^9, so they fit an int; anything else is a bug.
+int as_int(int64_t v) {
+  RECUR_REQUIRE(v >= INT32_MIN && v <= INT32_MAX, "scenario value beyond int");
   return static_cast<int>(v);
 }
 
@@ -30,27 +22,15 @@ int small(int64_t v, const std::string& what) {
 PlanProblem plan_problem_from(const Scenario& s) {
   PlanProblem p;
   p.name = s.name;
-  p.period = small(s.period(), "a period (steps)");
-  if (s.places.size() > static_cast<size_t>(kMax))
-    beyond("up to " + std::to_string(kMax) + " places (rooms and chargers), not " +
-           std::to_string(s.places.size()));
-  if (s.robots.size() > 8) beyond("up to 8 robots, not " + std::to_string(s.robots.size()));
-  {
-    std::vector<size_t> doors(s.places.size(), 0);
-    for (const Door& d : s.doors) ++doors[d.a], ++doors[d.b];
-    for (size_t q = 0; q < doors.size(); ++q)
-      if (doors[q] > 31)
-        beyond("up to 31 doors at a place, not " + std::to_string(doors[q]) + " (at " +
-               s.places[q].name + ")");
-  }
+  p.period = as_int(s.period());
   for (const Place& place : s.places) p.add_place(place.name, place.kind == PlaceKind::Charger);
   for (const Door& d : s.doors) p.add_door(s.places[d.a].name, s.places[d.b].name);
   for (const Room& room : s.rooms) {
     PlanRoom r;
     r.place = static_cast<int>(room.place);
-    r.rate = small(room.rate, "a room rate (" + room.name + ")");
-    r.threshold = small(room.threshold, "a room threshold (" + room.name + ")");
-    if (room.omega) r.omega = small(*room.omega, "a room omega (" + room.name + ")");
+    r.rate = as_int(room.rate);
+    r.threshold = as_int(room.threshold);
+    if (room.omega) r.omega = as_int(*room.omega);
     for (uint32_t t : room.blocked_steps) r.blocked_steps.push_back(static_cast<int>(t));
     p.rooms.push_back(r);
   }
@@ -58,10 +38,10 @@ PlanProblem plan_problem_from(const Scenario& s) {
     PlanRobot r;
     r.name = robot.name;
     r.start = static_cast<int>(robot.start);
-    r.capacity = small(robot.capacity, "a robot capacity (" + robot.name + ")");
-    r.charge = small(robot.charge, "a robot charge (" + robot.name + ")");
-    r.discharge = small(robot.discharge, "a robot discharge (" + robot.name + ")");
-    if (robot.omega) r.omega = small(*robot.omega, "a robot omega (" + robot.name + ")");
+    r.capacity = as_int(robot.capacity);
+    r.charge = as_int(robot.charge);
+    r.discharge = as_int(robot.discharge);
+    if (robot.omega) r.omega = as_int(*robot.omega);
     p.robots.push_back(r);
   }
   validate(p);

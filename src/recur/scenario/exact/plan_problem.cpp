@@ -65,11 +65,10 @@ void validate(const PlanProblem& problem) {
     throw Error::input("plan problem" + (problem.name.empty() ? "" : " " + problem.name) + ": " +
                        what);
   };
-  if (problem.period < 1 || problem.period > 250) fail("period must be in 1..250");
-  if (n < 1 || n > 250) fail("the number of places must be in 1..250");
+  if (problem.period < 1) fail("period must be at least 1");
+  if (n < 1) fail("no places");
   if (static_cast<int>(problem.doors.size()) != n) fail("doors must have one list per place");
   for (int p = 0; p < n; ++p) {
-    if (problem.doors[p].size() > 31) fail("place " + problem.places[p].name + " has more than 31 doors");
     for (int q : problem.doors[p]) {
       if (q < 0 || q >= n || q == p) fail("bad door at place " + problem.places[p].name);
       const auto& back = problem.doors[q];
@@ -83,9 +82,8 @@ void validate(const PlanProblem& problem) {
     const std::string& name = problem.places[room.place].name;
     if (problem.places[room.place].is_charger) fail("room " + name + " is a charger");
     if (++room_count[room.place] > 1) fail("room " + name + " is given twice");
-    if (room.rate < 0 || room.rate > 250) fail("room " + name + ": rate must be in 0..250");
-    if (room.threshold < 1 || room.threshold > 250)
-      fail("room " + name + ": threshold must be in 1..250");
+    if (room.rate < 0) fail("room " + name + ": rate must be non-negative");
+    if (room.threshold < 1) fail("room " + name + ": threshold must be at least 1");
     if (room.omega && (*room.omega < 0 || *room.omega >= room.threshold))
       fail("room " + name + ": omega must be in 0..threshold-1");
     for (int t : room.blocked_steps)
@@ -95,19 +93,61 @@ void validate(const PlanProblem& problem) {
     if (!problem.places[p].is_charger && room_count[p] == 0)
       fail("place " + problem.places[p].name + " is neither a charger nor a room");
   if (problem.robots.empty()) fail("no robots");
-  if (problem.robots.size() > 8) fail("at most 8 robots are supported");
   std::vector<int> starts;
   for (const PlanRobot& robot : problem.robots) {
     if (robot.start < 0 || robot.start >= n) fail("robot " + robot.name + ": bad start");
     if (std::find(starts.begin(), starts.end(), robot.start) != starts.end())
       fail("robot " + robot.name + " shares its start with another robot");
     starts.push_back(robot.start);
-    if (robot.capacity < 1 || robot.capacity > 250)
-      fail("robot " + robot.name + ": capacity must be in 1..250");
+    if (robot.capacity < 1) fail("robot " + robot.name + ": capacity must be at least 1");
     if (robot.charge < 0 || robot.discharge < 0)
       fail("robot " + robot.name + ": charge and discharge must be non-negative");
     if (robot.omega && (*robot.omega < 1 || *robot.omega > robot.capacity))
       fail("robot " + robot.name + ": omega must be in 1..capacity");
+  }
+}
+
+void check_exact_limits(const PlanProblem& problem) {
+  // The exact search packs a state into bytes: larger values are valid problems it does not
+  // handle (exit 3), never bad input.
+  constexpr int kMax = 250;
+  auto beyond = [](const std::string& what) {
+    throw Error::unsupported("the exact method handles " + what +
+                             " (--method large-scale and grid have no such limit)");
+  };
+  auto small = [&](int v, const std::string& what) {
+    if (v < 0 || v > kMax)
+      beyond(what + " up to " + std::to_string(kMax) + ", not " + std::to_string(v));
+  };
+  small(problem.period, "a period (steps)");
+  if (problem.places.size() > static_cast<size_t>(kMax))
+    beyond("up to " + std::to_string(kMax) + " places (rooms and chargers), not " +
+           std::to_string(problem.places.size()));
+  if (problem.robots.size() > 8) beyond("up to 8 robots, not " + std::to_string(problem.robots.size()));
+  for (size_t q = 0; q < problem.doors.size(); ++q)
+    if (problem.doors[q].size() > 31)
+      beyond("up to 31 doors at a place, not " + std::to_string(problem.doors[q].size()) + " (at " +
+             problem.places[q].name + ")");
+  for (const PlanRoom& room : problem.rooms) {
+    const std::string& name = problem.places[room.place].name;
+    small(room.rate, "a room rate (" + name + ")");
+    small(room.threshold, "a room threshold (" + name + ")");
+    if (room.omega) small(*room.omega, "a room omega (" + name + ")");
+  }
+  for (const PlanRobot& robot : problem.robots) {
+    small(robot.capacity, "a robot capacity (" + robot.name + ")");
+    small(robot.charge, "a robot charge (" + robot.name + ")");
+    small(robot.discharge, "a robot discharge (" + robot.name + ")");
+    if (robot.omega) small(*robot.omega, "a robot omega (" + robot.name + ")");
+  }
+}
+
+bool within_exact_limits(const PlanProblem& problem) {
+  try {
+    check_exact_limits(problem);
+    return true;
+  } catch (const Error&) {
+    return false;
   }
 }
 

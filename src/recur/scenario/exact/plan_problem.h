@@ -65,9 +65,15 @@ struct PlanProblem {
 };
 
 /// Checks the problem's consistency (indices, ranges, distinct starts, one PlanRoom per
-/// non-charger place, sizes the search supports); throws recur::Error (Input) with a
-/// message naming the offending item.
+/// non-charger place); throws recur::Error (Input) with a message naming the offending
+/// item. The exact search's size limits are check_exact_limits'.
 void validate(const PlanProblem& problem);
+
+/// The exact search's own limits (it packs a state into bytes: period, places, rates,
+/// thresholds, charges up to 250, at most 8 robots, 31 doors at a place); throws
+/// recur::Error (Unsupported) naming the first value beyond them.
+void check_exact_limits(const PlanProblem& problem);
+bool within_exact_limits(const PlanProblem& problem);
 
 /// The subproblem keeping only the robots whose indices are listed (in that order).
 PlanProblem with_robots(const PlanProblem& problem, const std::vector<int>& robot_indices);
