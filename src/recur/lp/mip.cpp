@@ -75,6 +75,7 @@ MipSolution solve_mip(const LinearProgram& program, const MipOptions& options) {
   args.push_back("-solve");
   args.push_back("-quit");
   std::vector<const char*> argv;
+  argv.reserve(args.size());
   for (const std::string& a : args) argv.push_back(a.c_str());
   CbcMain1(static_cast<int>(argv.size()), argv.data(), model);
 

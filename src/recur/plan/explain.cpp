@@ -9,7 +9,6 @@
 
 namespace recur::plan {
 
-using scenario::ExactStatus;
 using scenario::PlanProblem;
 
 namespace {

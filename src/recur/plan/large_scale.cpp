@@ -40,6 +40,7 @@ std::vector<std::vector<RobotPath>> price_all(const PlanProblem& problem,
   std::vector<std::vector<RobotPath>> out(k);
   const int n = std::max(1, std::min(threads, k));
   std::vector<std::thread> pool;
+  pool.reserve(n);
   for (int w = 0; w < n; ++w)
     pool.emplace_back([&, w] {
       for (int r = w; r < k; r += n) out[r] = price_robot(problem, r, prices, energy_weight);

@@ -185,17 +185,17 @@ int MasterProblem::separate(const std::vector<double>& values, double tolerance)
     if (paths_[col].first < 0 || values[col] <= tolerance) continue;
     const RobotPath& path = paths_[col].second;
     for (int t = 1; t < T; ++t) {
-      occupancy[{t, path.place[t]}] += values[col];
+      occupancy[std::make_pair(t, path.place[t])] += values[col];
       if (path.place[t] != path.place[t + 1]) {
         const int a = std::min(path.place[t], path.place[t + 1]);
         const int b = std::max(path.place[t], path.place[t + 1]);
-        swaps[{t, a * P + b}] += values[col];
+        swaps[std::make_pair(t, a * P + b)] += values[col];
       }
     }
     if (path.place[0] != path.place[1]) {
       const int a = std::min(path.place[0], path.place[1]);
       const int b = std::max(path.place[0], path.place[1]);
-      swaps[{0, a * P + b}] += values[col];
+      swaps[std::make_pair(0, a * P + b)] += values[col];
     }
   }
   int added = 0;
