@@ -94,8 +94,9 @@ timetable:
 
     # auto on the paper's school example is the exact search's optimum.
     rc, doc, err = synth(os.path.join(root, "examples", "school-one-robot.yaml"))
-    check(rc == 0 and doc and doc["method"] == "exact" and doc["energy"] == 60 and doc["gap"] == 0,
-          "auto on the school example: the exact optimum 60, gap 0")
+    check(rc == 0 and doc and doc["energy"] == 60 and doc["gap"] == 0 and
+          doc["exact"]["status"] == "optimal",
+          "auto on the school example: the optimum 60, gap 0")
 
 print("large_scale:", "ok" if not failures else f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

@@ -13,7 +13,7 @@ bool formula_lead(char c) {
 bool csv_needs_guard(const std::string& text) { return !text.empty() && formula_lead(text[0]); }
 
 std::string csv_text(const std::string& text) {
-  const std::string cell = csv_needs_guard(text) ? "'" + text : text;
+  std::string cell = csv_needs_guard(text) ? "'" + text : text;
   if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
   std::string out = "\"";
   for (char c : cell) {

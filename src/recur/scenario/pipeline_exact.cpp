@@ -101,7 +101,32 @@ struct EnergySolve {
   ExactStatus status = ExactStatus::Unknown;
 };
 
-// The least-energy schedule by the chosen method ("exact", "large-scale", "auto").
+// The large-scale method's run, its statistics into the report.
+plan::LargeScaleResult run_large_scale(const PlanProblem& problem, double limit_s,
+                                       const ExactSynthOptions& xo,
+                                       const logic::EngineOptions& opts, ExactReport& x) {
+  plan::LargeScaleOptions lo;
+  lo.time_limit_s = limit_s;
+  lo.threads = xo.threads;
+  lo.progress = opts.progress;
+  plan::LargeScaleResult ls = plan::solve_large_scale(problem, lo);
+  x.large_scale_ran = true;
+  x.large_scale_rounds += ls.stats.iterations;
+  x.large_scale_columns = std::max(x.large_scale_columns, ls.stats.columns);
+  x.large_scale_converged = ls.stats.lp_converged;
+  if (x.first_schedule_s < 0) x.first_schedule_s = ls.stats.first_schedule_s;
+  x.lp_s += ls.stats.lp_s;
+  x.pricing_s += ls.stats.pricing_s;
+  x.mip_s += ls.stats.mip_s;
+  x.mip_solves += ls.stats.mip_solves;
+  return ls;
+}
+
+// The least-energy schedule by the chosen method ("exact", "large-scale", "auto"). Auto on a
+// small problem: a short large-scale run first (it proves many small floors optimal in a
+// fraction of a second), then the exact search on its share, then the large-scale method
+// on the rest; on a large problem the large-scale method alone. The best schedule of all
+// runs is kept, with the best lower bound of all.
 EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo,
                          const ExactOptions& eo, const logic::EngineOptions& opts,
                          ExactReport& x) {
@@ -109,42 +134,24 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
     if (opts.progress) opts.progress(line);
   };
   const auto t0 = std::chrono::steady_clock::now();
+  auto left = [&] {
+    return xo.time_limit_s > 0 ? std::max(0.5, xo.time_limit_s - seconds_since(t0)) : 0.0;
+  };
   EnergySolve out;
-  std::optional<int64_t> exact_bound;
-  if (xo.method == "exact" || (xo.method == "auto" && exact_first(problem))) {
-    ExactOptions first = eo;
-    if (xo.method == "auto") first.time_limit_s = exact_share(xo.time_limit_s);
-    say(xo.method == "auto" ? "auto: the exact search first, for at most " +
-                                  std::to_string(static_cast<int>(first.time_limit_s)) + " s"
-                            : "exact: searching for the least-energy recurrent schedule");
-    ExactResult r = solve_exact(problem, first);
-    absorb(x, r);
-    x.method = "exact";
-    out.schedule = r.schedule;
-    out.status = r.status;
-    if (xo.method == "exact" || r.status == ExactStatus::Optimal ||
-        r.status == ExactStatus::Infeasible)
-      return out;
-    exact_bound = r.lower_bound;
-  }
-  plan::LargeScaleOptions lo;
-  if (xo.time_limit_s > 0)
-    lo.time_limit_s = std::max(0.5, xo.time_limit_s - seconds_since(t0));
-  lo.threads = xo.threads;
-  lo.progress = opts.progress;
-  say("large-scale: column generation over single-robot schedules (CLP, CBC)");
-  plan::LargeScaleResult ls = plan::solve_large_scale(problem, lo);
-  x.large_scale_ran = true;
-  x.large_scale_rounds = ls.stats.iterations;
-  x.large_scale_columns = ls.stats.columns;
-  x.large_scale_converged = ls.stats.lp_converged;
-  x.first_schedule_s = ls.stats.first_schedule_s;
-  x.lp_s = ls.stats.lp_s;
-  x.pricing_s = ls.stats.pricing_s;
-  x.mip_s = ls.stats.mip_s;
-  x.mip_solves = ls.stats.mip_solves;
-  const int64_t bound = std::max(ls.lower_bound, exact_bound.value_or(0));
-  if (ls.status == ExactStatus::Infeasible) {
+  int64_t bound = 0;
+  std::string bound_by;
+  auto consider = [&](const std::optional<ExactSchedule>& schedule, int64_t lower,
+                      const char* method) {
+    if (schedule && (!out.schedule || schedule->energy < out.schedule->energy)) {
+      out.schedule = schedule;
+      x.method = method;
+    }
+    if (lower > bound || bound_by.empty()) {
+      bound = std::max(bound, lower);
+      bound_by = method;
+    }
+  };
+  auto infeasible = [&](const plan::LargeScaleResult& ls) {
     x.method = "large-scale";
     x.status = to_string(ExactStatus::Infeasible);
     x.reason = ls.reason;
@@ -152,12 +159,48 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
     out.schedule.reset();
     out.status = ExactStatus::Infeasible;
     return out;
+  };
+  const bool small = exact_first(problem);
+  if (xo.method == "auto" && small) {
+    const double quick = xo.time_limit_s > 0 ? std::min(0.5, 0.1 * xo.time_limit_s) : 0.5;
+    say("auto: the large-scale method for at most " + std::to_string(quick) + " s");
+    plan::LargeScaleResult ls = run_large_scale(problem, quick, xo, opts, x);
+    if (ls.status == ExactStatus::Infeasible) return infeasible(ls);
+    consider(ls.schedule, ls.lower_bound, "large-scale");
+    if (ls.status == ExactStatus::Optimal) {
+      x.status = to_string(ExactStatus::Optimal);
+      x.lower_bound = ls.lower_bound;
+      x.reason = ls.reason;
+      out.status = ExactStatus::Optimal;
+      return out;
+    }
   }
-  const bool take = ls.schedule && (!out.schedule || ls.schedule->energy < out.schedule->energy);
-  if (take) {
-    out.schedule = ls.schedule;
-    x.method = "large-scale";
+  if (xo.method == "exact" || (xo.method == "auto" && small)) {
+    ExactOptions first = eo;
+    if (xo.method == "auto") first.time_limit_s = std::min(exact_share(xo.time_limit_s), left() > 0 ? left() : 1e18);
+    say(xo.method == "auto" ? "auto: the exact search, for at most " +
+                                  std::to_string(static_cast<int>(first.time_limit_s)) + " s"
+                            : "exact: searching for the least-energy recurrent schedule");
+    ExactResult r = solve_exact(problem, first);
+    if (xo.method == "exact" || r.status == ExactStatus::Optimal ||
+        r.status == ExactStatus::Infeasible || !out.schedule) {
+      absorb(x, r);
+      x.method = "exact";
+      out.schedule = r.schedule;
+      out.status = r.status;
+      if (xo.method == "exact" || r.status == ExactStatus::Optimal ||
+          r.status == ExactStatus::Infeasible)
+        return out;
+    } else {
+      x.states_expanded += r.stats.states_expanded;
+      x.states_kept += r.stats.states_kept;
+    }
+    consider(r.schedule, r.lower_bound, "exact");
   }
+  say("large-scale: column generation over single-robot schedules (CLP, CBC)");
+  plan::LargeScaleResult ls = run_large_scale(problem, left(), xo, opts, x);
+  if (ls.status == ExactStatus::Infeasible) return infeasible(ls);
+  consider(ls.schedule, ls.lower_bound, "large-scale");
   if (!out.schedule) {
     x.status = to_string(ExactStatus::Unknown);
     x.reason = ls.reason;
@@ -170,7 +213,7 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
   x.lower_bound = std::min(bound, out.schedule->energy);
   x.reason = out.status == ExactStatus::Optimal
                  ? "the schedule's energy meets the lower bound of the " +
-                       std::string(take ? "large-scale method" : "search")
+                       std::string(bound_by == "exact" ? "search" : "large-scale method")
                  : (xo.time_limit_s > 0 ? "the time budget ended the methods"
                                         : "the methods' own limits ended them");
   return out;

@@ -287,10 +287,6 @@ bool refine_sweep(const Regeneration& g, std::vector<double>& lo, std::vector<do
   return moved;
 }
 
-// Up/down by a relative margin of `units` roundings.
-inline double up(double x, double units) { return x + std::fabs(x) * units * kUnit + 1e-300; }
-inline double down(double x, double units) { return x - std::fabs(x) * units * kUnit - 1e-300; }
-
 // sum_i (choose(i) ? hi : lo)_i (f_i - lambda) is <= 0 (upper, pick hi where f > lambda) or
 // >= 0 (!upper, pick lo where f > lambda), checked with a rounding margin.
 bool ratio_check(const std::vector<double>& f, const std::vector<double>& lo,
