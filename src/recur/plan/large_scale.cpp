@@ -16,6 +16,7 @@
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/master_problem.h"
 #include "recur/plan/patrol.h"
+#include "recur/plan/subgradient.h"
 #include "recur/plan/robot_pricing.h"
 
 namespace recur::plan {
@@ -290,8 +291,42 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
         pick[master.path_robot(c)] = c, --r;
     if (std::find(pick.begin(), pick.end(), -1) == pick.end()) accept(pick);
   }
+  // On large floors the master LP converges too slowly for a bound in time (a re-solve
+  // takes seconds); subgradient steps on the covering Lagrangian give one in milliseconds
+  // per step. They get half the budget there (20 s without one), column generation the rest.
+  if (master.cover().windows.size() > 1500) {
+    SubgradientOptions so;
+    so.time_limit_s = options.time_limit_s > 0 ? 0.5 * remaining() : 20.0;
+    so.upper_bound = best ? static_cast<double>(best->energy) : 0.0;
+    so.threads = threads;
+    int candidates = 0;
+    so.on_cover = [&](const std::vector<RobotPath>& cover_paths) {
+      if (++candidates > 200) return;  // each costs a conflict check; enough of them
+      const int before = master.columns();
+      std::vector<int> pick(k, -1);
+      for (int r = 0; r < k; ++r) master.add_path(r, cover_paths[r]);
+      for (int c = before; c < master.columns(); ++c)
+        if (master.path_robot(c) >= 0) pick[master.path_robot(c)] = c;
+      for (int r = 0; r < k; ++r)
+        if (pick[r] < 0)  // already a column: find it
+          for (int c = 0; c < master.columns() && pick[r] < 0; ++c)
+            if (master.path_robot(c) == r && master.path(c).place == cover_paths[r].place &&
+                master.path(c).start_charge == cover_paths[r].start_charge)
+              pick[r] = c;
+      if (std::find(pick.begin(), pick.end(), -1) != pick.end()) return;
+      if (!master.conflict_free(pick)) return;
+      accept(pick);
+      so.upper_bound = static_cast<double>(best->energy);
+    };
+    const SubgradientResult sg = subgradient_bound(problem, master.cover(), so);
+    out.stats.subgradient_steps = sg.steps;
+    out.stats.lp_bound = std::max(out.stats.lp_bound, sg.bound);
+    bound = std::max(bound, static_cast<int64_t>(std::ceil(sg.bound - 1e-6)));
+    say("large-scale: subgradient bound " + std::to_string(bound) + " after " +
+        std::to_string(sg.steps) + " steps");
+  }
   // The final MILP and verification need time after the loop; keep a share of the budget.
-  const double loop_share = options.time_limit_s > 0 ? 0.6 * options.time_limit_s : 1e18;
+  const double loop_share = options.time_limit_s > 0 ? elapsed() + 0.6 * remaining() : 1e18;
   bool converged = false;
   std::vector<double> last_primal;
   std::vector<double> best_duals;

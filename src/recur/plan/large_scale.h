@@ -31,6 +31,7 @@ struct LargeScaleStats {
   int columns = 0;          ///< paths generated
   int rows = 0;             ///< master rows at the end (lazy rows included)
   int mip_solves = 0;
+  int subgradient_steps = 0;  ///< Lagrangian steps on large floors (subgradient.h)
   bool lp_converged = false;  ///< no path with negative reduced cost remained
   double lp_bound = 0;      ///< the last Lagrangian bound (before rounding up)
   double time_s = 0;

@@ -297,6 +297,14 @@ void MasterProblem::fix(int column) {
   }
 }
 
+bool MasterProblem::conflict_free(const std::vector<int>& columns) const {
+  for (size_t a = 0; a < columns.size(); ++a)
+    for (size_t b = a + 1; b < columns.size(); ++b)
+      if (conflicts(paths_[columns[a]].second, paths_[columns[b]].second, problem_.period))
+        return false;
+  return true;
+}
+
 void MasterProblem::undo_fixing() {
   for (int c : switched_off_) lp_.set_column_bounds(c, 0, 1);
   switched_off_.clear();

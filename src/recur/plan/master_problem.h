@@ -45,6 +45,8 @@ class MasterProblem {
   /// shares a place or swaps with it is switched off. undo_fixing() restores them all.
   void fix(int column);
   void undo_fixing();
+  /// Whether the paths of these columns (one per robot) never share a place or swap.
+  bool conflict_free(const std::vector<int>& columns) const;
   const std::vector<int>& fixed() const { return fixed_; }
   /// Adds prohibitive prices for what the fixed paths occupy (places at steps, and the
   /// reverse of their moves), so that pricing only proposes compatible paths.

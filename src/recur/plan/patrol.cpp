@@ -55,15 +55,19 @@ std::vector<int> path_within(const PlanProblem& problem, const std::vector<int>&
   return out;
 }
 
-// Closed walk from the robot's start through every room of its part, nearest room first.
+// Closed walk from the robot's start through every room of its part, nearest room first,
+// back home after every `chunk` rooms (0: only at the end). Energy grows with the square of
+// an excursion's length (charge drops every step off the charger), so several short trips can
+// beat one long tour though they walk further.
 std::vector<int> patrol_walk(const PlanProblem& problem, const std::vector<int>& owner, int r,
-                             const std::vector<int>& rooms) {
+                             const std::vector<int>& rooms, size_t chunk) {
   const int start = problem.robots[r].start;
   std::vector<int> walk{start};
   std::vector<char> seen(problem.places.size(), 0);
   size_t left = rooms.size();
   std::vector<char> wanted(problem.places.size(), 0);
   for (int p : rooms) wanted[p] = 1;
+  size_t in_trip = 0;
   while (left > 0) {
     std::vector<int> best;
     for (int p : rooms) {
@@ -77,7 +81,14 @@ std::vector<int> patrol_walk(const PlanProblem& problem, const std::vector<int>&
       if (wanted[p] && !seen[p]) {
         seen[p] = 1;
         --left;
+        ++in_trip;
       }
+    }
+    if (chunk > 0 && in_trip >= chunk && left > 0) {
+      std::vector<int> home = path_within(problem, owner, r, walk.back(), start);
+      if (home.empty()) return {};
+      walk.insert(walk.end(), home.begin(), home.end());
+      in_trip = 0;
     }
   }
   if (walk.back() != start) {
@@ -165,34 +176,44 @@ PatrolPlan patrol_schedule(const PlanProblem& problem, const RoomCover& cover) {
     const int home = problem.robots[r].start;
     Trial best;
     std::vector<int> best_place;
-    const std::vector<int> walk = rooms.empty() ? std::vector<int>{home, home}
-                                                : patrol_walk(problem, out.owner, r, rooms);
-    if (walk.empty()) {
-      out.why = problem.robots[r].name + "'s part has a room it cannot reach";
-      return out;
-    }
-    const int L = static_cast<int>(walk.size()) - 1;  // steps of one patrol
-    for (int n = rooms.empty() ? 0 : 1; n * L <= T && !best.ok; ++n) {
-      const int spacing = n ? T / n : T;
-      for (int shift = 0; shift < std::max(1, spacing); ++shift) {
-        std::vector<int> place(T + 1, home);
-        bool fits = true;
-        for (int i = 0; i < n && fits; ++i) {
-          const int s = shift + static_cast<int>(static_cast<int64_t>(i) * T / n);
-          if (s + L > T) fits = false;
-          for (int j = 0; j <= L && fits; ++j) place[s + j] = walk[j];
-        }
-        if (!fits) continue;
-        Trial trial = judge(problem, r, place, windows, blocked);
-        if (trial.ok && (!best.ok || trial.energy < best.energy)) {
-          best = trial;
-          best_place = place;
+    int longest = 0;
+    for (size_t chunk : {size_t{0}, size_t{1}, size_t{2}, size_t{3}, size_t{4}, size_t{6}}) {
+      if (chunk >= rooms.size() && chunk > 0) break;
+      const std::vector<int> walk = rooms.empty()
+                                        ? std::vector<int>{home, home}
+                                        : patrol_walk(problem, out.owner, r, rooms, chunk);
+      if (walk.empty()) {
+        out.why = problem.robots[r].name + "'s part has a room it cannot reach";
+        return out;
+      }
+      const int L = static_cast<int>(walk.size()) - 1;  // steps of one patrol
+      longest = std::max(longest, L);
+      bool found = false;
+      for (int n = rooms.empty() ? 0 : 1; n * L <= T && !found; ++n) {
+        const int spacing = n ? T / n : T;
+        for (int shift = 0; shift < std::max(1, spacing); ++shift) {
+          std::vector<int> place(T + 1, home);
+          bool fits = true;
+          for (int i = 0; i < n && fits; ++i) {
+            const int s = shift + static_cast<int>(static_cast<int64_t>(i) * T / n);
+            if (s + L > T) fits = false;
+            for (int j = 0; j <= L && fits; ++j) place[s + j] = walk[j];
+          }
+          if (!fits) continue;
+          Trial trial = judge(problem, r, place, windows, blocked);
+          if (trial.ok) found = true;
+          if (trial.ok && (!best.ok || trial.energy < best.energy)) {
+            best = trial;
+            best_place = place;
+          }
         }
       }
+      if (rooms.empty()) break;
     }
     if (!best.ok) {
       out.why = problem.robots[r].name + " cannot keep its part (" + std::to_string(rooms.size()) +
-                " rooms, a patrol of " + std::to_string(L) + " steps) by evenly spaced patrols";
+                " rooms, patrols of up to " + std::to_string(longest) +
+                " steps) by evenly spaced patrols";
       return out;
     }
     paths[r].place = best_place;

@@ -9,6 +9,8 @@
 #include <random>
 
 #include "random_plans.h"
+#include "recur/plan/cover_windows.h"
+#include "recur/plan/subgradient.h"
 #include "recur/scenario/exact/exact_search.h"
 
 namespace recur::plan {
@@ -61,6 +63,32 @@ TEST(LargeScale, AgreesWithTheExactSearch) {
   RecordProperty("optimal_both", optimal_both);
   RecordProperty("infeasible_both", infeasible_both);
   RecordProperty("bound_met", bound_met);
+}
+
+// The subgradient bound (used on large floors only) is a lower bound too, and not a trivial
+// one: on random problems it never exceeds the optimum and often comes close.
+TEST(Subgradient, BoundNeverExceedsTheOptimum) {
+  std::mt19937 rng(9);
+  int compared = 0, positive = 0;
+  for (int i = 0; i < 200; ++i) {
+    const scenario::PlanProblem pb = testing::random_plan(rng, 1 + i % 2, 8);
+    SCOPED_TRACE("instance " + std::to_string(i));
+    scenario::ExactOptions eo;
+    eo.threads = 1;
+    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    if (exact.status != ExactStatus::Optimal) continue;
+    const RoomCover cover = cover_windows(pb);
+    SubgradientOptions so;
+    so.time_limit_s = 2;
+    so.max_steps = 300;
+    so.upper_bound = static_cast<double>(exact.schedule->energy);
+    const SubgradientResult sg = subgradient_bound(pb, cover, so);
+    EXPECT_LE(sg.bound, static_cast<double>(exact.schedule->energy) + 1e-6);
+    ++compared;
+    positive += sg.bound > 0.5;
+  }
+  EXPECT_GT(compared, 40);
+  EXPECT_GT(positive, 20);
 }
 
 TEST(LargeScale, ARoomNoRobotCanReachIsExplained) {
