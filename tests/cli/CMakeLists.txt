@@ -34,4 +34,7 @@ foreach(part pr report merge sweep70 disk exact_range flood formulas model_limit
                    ${PROJECT_SOURCE_DIR} ${part})
   set_tests_properties(cli/trust_inputs_${part} PROPERTIES LABELS cli TIMEOUT 120
                        SKIP_RETURN_CODE 77)
+  if(RECUR_SANITIZE)
+    set_tests_properties(cli/trust_inputs_${part} PROPERTIES ENVIRONMENT RECUR_SANITIZED=1)
+  endif()
 endforeach()

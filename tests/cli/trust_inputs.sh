@@ -10,6 +10,14 @@ cd "$tmp" || exit 1
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 ok() { echo "ok: $*"; }
+# Time and memory bounds hold for the release build; sanitizer builds (RECUR_SANITIZED=1, set
+# by CMake for the asan-ubsan preset) run several times slower and larger, so there they are
+# reported but not enforced.
+within() {  # within VALUE LIMIT WHAT
+  if [ "$1" -le "$2" ]; then ok "$3: $1 <= $2"
+  elif [ "${RECUR_SANITIZED:-0}" = 1 ]; then ok "$3: $1 > $2 (not enforced under sanitizers)"
+  else bad "$3: $1 > $2"; fi
+}
 # run NAME command...: stdout/stderr in NAME.out/NAME.err, exit code in $rc
 run() {
   local name=$1; shift
@@ -201,7 +209,7 @@ for i in range(40000): print("%d,B1,NOPE%d" % (i % 7, i))' >rows.csv
   n=$(wc -l <rows.err)
   [ "$n" -le 61 ] && ok "$n lines of errors" || bad "$n lines of errors"
   expect_err rows "too many errors; only the first 20 are shown"
-  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
+  within "$took" 5000 "ms"
   python3 -c '
 for i in range(20000): print("    X%d: {rate: -1, threshold: 12}" % i)' >rooms.txt
   scenario "$(cat rooms.txt)" >rooms.yaml
@@ -211,7 +219,7 @@ for i in range(20000): print("    X%d: {rate: -1, threshold: 12}" % i)' >rooms.t
   expect_rc 2 rooms "20,000 bad rooms"
   n=$(wc -l <rooms.err)
   [ "$n" -le 61 ] && ok "$n lines of errors" || bad "$n lines of errors"
-  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
+  within "$took" 5000 "ms"
   ;;
 formulas)
   # Formulas that double (2^24 nodes) and a chain of 5,000 formulas.
@@ -223,7 +231,7 @@ formulas)
   took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 2 double "doubling formulas"
   expect_err double "double.prism:2:1: error: formula 'f0' expands to more than 1048576 operations"
-  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
+  within "$took" 5000 "ms"
   { echo dtmc; for i in $(seq 0 4998); do echo "formula f$i = f$((i + 1))+1;"; done
     echo "formula f4999 = 0;"
     printf 'module M\n  x : [0..3] init 0;\n  [] x<3 & f0>=0 -> (x'"'"'=x+1);\n  [] x=3 -> true;\nendmodule\n'; } >chain.prism
@@ -231,7 +239,7 @@ formulas)
   run chain "$recur" check chain.prism --prop 'P=? [ F x=3 ]'
   took=$(( ($(date +%s%N) - start) / 1000000 ))
   expect_rc 0 chain "a chain of 5,000 formulas"
-  [ "$took" -lt 5000 ] && ok "in ${took} ms" || bad "took ${took} ms"
+  within "$took" 5000 "ms"
   ;;
 model_limits)
   # recur model on 5,000 rooms wrote a 1.18 GB M.prism whatever the limits.
@@ -249,7 +257,7 @@ EOF
   expect_rc 4 big "recur model on 5,000 rooms with --memory-limit 100m"
   expect_err big "limit reached: the PRISM model M of this scenario"
   [ ! -e m/M.prism ] && ok "no M.prism written" || bad "M.prism written"
-  [ "$took" -lt 10000 ] && ok "in ${took} ms" || bad "took ${took} ms"
+  within "$took" 10000 "ms"
   ;;
 grid_memory)
   # --memory-limit 200m at --gridresolution 20 peaked 24% above the limit.
@@ -261,7 +269,7 @@ grid_memory)
   rc=$?
   expect_rc 4 grid "grid resolution 20 under --memory-limit 200m"
   peak=$(tail -1 peak.txt)
-  [ "$peak" -le $((200 * 1024)) ] && ok "peak ${peak} KB <= 200 MiB" || bad "peak ${peak} KB > 200 MiB"
+  within "$peak" $((200 * 1024)) "peak KB"
   ;;
 *) echo "unknown part $part"; exit 1 ;;
 esac

@@ -98,24 +98,26 @@ bool ProfileLU::factor(const LocalMatrix& p, size_t max_entries, double max_flop
       else
         upper_[offset_[j] + (i - first_[j])] += a;
     }
+  // Row i of L and column i of U hold entries fi..i-1 from offset_[i] on; pointers point at
+  // the start of the stored part (never before it: that would be undefined behaviour).
   for (uint32_t i = 0; i < n; ++i) {
     uint32_t fi = first_[i];
-    double* li = lower_.data() + offset_[i] - fi;  // li[k] = L[i][k]
-    double* ui = upper_.data() + offset_[i] - fi;  // ui[k] = U[k][i]
+    double* li = lower_.data() + offset_[i];  // li[k - fi] = L[i][k]
+    double* ui = upper_.data() + offset_[i];  // ui[k - fi] = U[k][i]
     for (uint32_t j = fi; j < i; ++j) {
       uint32_t fj = first_[j], k0 = std::max(fi, fj);
-      const double* lj = lower_.data() + offset_[j] - fj;
-      const double* uj = upper_.data() + offset_[j] - fj;
+      const double* lj = lower_.data() + offset_[j];
+      const double* uj = upper_.data() + offset_[j];
       double su = 0, sl = 0;
       for (uint32_t k = k0; k < j; ++k) {
-        su += lj[k] * ui[k];
-        sl += li[k] * uj[k];
+        su += lj[k - fj] * ui[k - fi];
+        sl += li[k - fi] * uj[k - fj];
       }
-      ui[j] -= su;
-      li[j] = (li[j] - sl) / diag_[j];
+      ui[j - fi] -= su;
+      li[j - fi] = (li[j - fi] - sl) / diag_[j];
     }
     double s = 0;
-    for (uint32_t k = fi; k < i; ++k) s += li[k] * ui[k];
+    for (uint32_t k = fi; k < i; ++k) s += li[k - fi] * ui[k - fi];
     diag_[i] -= s;
     if (!(diag_[i] > 0) || !std::isfinite(diag_[i])) return false;
   }
@@ -128,17 +130,17 @@ void ProfileLU::solve(std::vector<double>& b) const {
   std::vector<double>& y = work_;
   for (uint32_t i = 0; i < n; ++i) {
     uint32_t fi = first_[i];
-    const double* li = lower_.data() + offset_[i] - fi;
+    const double* li = lower_.data() + offset_[i];
     double v = b[perm_[i]];
-    for (uint32_t k = fi; k < i; ++k) v -= li[k] * y[k];
+    for (uint32_t k = fi; k < i; ++k) v -= li[k - fi] * y[k];
     y[i] = v;
   }
   for (uint32_t i = n; i-- > 0;) {
     uint32_t fi = first_[i];
-    const double* ui = upper_.data() + offset_[i] - fi;
+    const double* ui = upper_.data() + offset_[i];
     double xi = y[i] / diag_[i];
     y[i] = xi;
-    for (uint32_t k = fi; k < i; ++k) y[k] -= ui[k] * xi;
+    for (uint32_t k = fi; k < i; ++k) y[k] -= ui[k - fi] * xi;
   }
   for (uint32_t i = 0; i < n; ++i) b[perm_[i]] = y[i];
 }

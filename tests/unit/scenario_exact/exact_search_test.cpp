@@ -288,6 +288,9 @@ TEST(ExactSearch, InterchangeableRobotsWithAutoOmegaKeepEachHomesOmega) {
     opt.interchangeable = true;
     opt.threads = 1 + i % 2;
     expect_matches_brute_force(pb, opt);
+    // Which of several equal-energy schedules comes out depends on the threads' interleaving;
+    // one thread makes the exchange count below the same on every machine.
+    opt.threads = 1;
     const ExactResult got = solve_exact(pb, opt);
     if (got.schedule && got.schedule->place.back()[0] != pb.robots[0].start) {
       ++swapped_homes;
