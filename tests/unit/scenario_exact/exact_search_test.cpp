@@ -288,12 +288,13 @@ TEST(ExactSearch, InterchangeableRobotsWithAutoOmegaKeepEachHomesOmega) {
     opt.interchangeable = true;
     opt.threads = 1 + i % 2;
     expect_matches_brute_force(pb, opt);
-    // Which of several equal-energy schedules comes out depends on the threads' interleaving;
-    // one thread makes the exchange count below the same on every machine.
-    opt.threads = 1;
+    // The coverage count: instances where exchanging homes is strictly better than keeping
+    // them (by the brute force, so the same on every machine); which of several
+    // equal-energy schedules the search returns is not.
+    const auto with = brute_force(pb, true), without = brute_force(pb, false);
+    if (with && (!without || *with < *without)) ++swapped_homes;
     const ExactResult got = solve_exact(pb, opt);
     if (got.schedule && got.schedule->place.back()[0] != pb.robots[0].start) {
-      ++swapped_homes;
       const auto& x = *got.schedule;
       EXPECT_GE(x.charge.back()[0], x.robot_omega[1]);
       EXPECT_GE(x.charge.back()[1], x.robot_omega[0]);
