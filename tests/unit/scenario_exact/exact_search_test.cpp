@@ -276,7 +276,9 @@ TEST(ExactSearch, MatchesBruteForceInterchangeableRobots) {
 TEST(ExactSearch, InterchangeableRobotsWithAutoOmegaKeepEachHomesOmega) {
   std::mt19937 rng(11);
   int swapped_homes = 0;
-  for (int i = 0; i < 80; ++i) {
+  // 80 instances, and more until one where exchanging homes pays (random_problem's argument
+  // evaluation order differs between compilers, so the sample does too).
+  for (int i = 0; i < 600 && (i < 80 || swapped_homes == 0); ++i) {
     SCOPED_TRACE("instance " + std::to_string(i));
     PlanProblem pb = random_problem(rng, 2);
     pb.robots[1].capacity = pb.robots[0].capacity;
