@@ -88,6 +88,7 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
     if (options.on_cover &&
         std::all_of(g.begin(), g.end(), [](double gw) { return gw <= 0; })) {
       std::vector<RobotPath> cheapest;
+      cheapest.reserve(k);
       for (int r = 0; r < k; ++r) cheapest.push_back(paths[r].front());
       options.on_cover(cheapest);
     }
