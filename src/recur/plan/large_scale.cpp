@@ -222,7 +222,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
           int taken = 0;
           for (const RobotPath& p : more[r]) {
             if (p.cost - master.duals()[r] >= -1e-7 || taken >= 2 || p.cost >= 1e8) break;
-            if (master.add_path(r, p)) ++added, ++taken;
+            if (master.add_path(r, p).added) ++added, ++taken;
           }
         }
         if (!added) break;
@@ -280,16 +280,8 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   double next_mip = options.time_limit_s > 0 ? 0.3 * options.time_limit_s : 20.0;
   if (!patrol_paths.empty()) {
     std::vector<int> pick;
-    for (int r = 0; r < k; ++r) {
-      master.add_path(r, patrol_paths[r]);
-      pick.push_back(-1);
-    }
-    // The patrol's columns are the last k path columns added.
-    for (int c = master.columns() - 1, r = k - 1; c >= 0 && r >= 0; --c)
-      if (master.path_robot(c) >= 0 && pick[master.path_robot(c)] < 0 &&
-          master.path(c).place == patrol_paths[master.path_robot(c)].place)
-        pick[master.path_robot(c)] = c, --r;
-    if (std::find(pick.begin(), pick.end(), -1) == pick.end()) accept(pick);
+    for (int r = 0; r < k; ++r) pick.push_back(master.add_path(r, patrol_paths[r]).column);
+    accept(pick);
   }
   // On large floors the master LP converges too slowly for a bound in time (a re-solve
   // takes seconds); subgradient steps on the covering Lagrangian give one in milliseconds
@@ -302,18 +294,8 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     int candidates = 0;
     so.on_cover = [&](const std::vector<RobotPath>& cover_paths) {
       if (++candidates > 200) return;  // each costs a conflict check; enough of them
-      const int before = master.columns();
       std::vector<int> pick(k, -1);
-      for (int r = 0; r < k; ++r) master.add_path(r, cover_paths[r]);
-      for (int c = before; c < master.columns(); ++c)
-        if (master.path_robot(c) >= 0) pick[master.path_robot(c)] = c;
-      for (int r = 0; r < k; ++r)
-        if (pick[r] < 0)  // already a column: find it
-          for (int c = 0; c < master.columns() && pick[r] < 0; ++c)
-            if (master.path_robot(c) == r && master.path(c).place == cover_paths[r].place &&
-                master.path(c).start_charge == cover_paths[r].start_charge)
-              pick[r] = c;
-      if (std::find(pick.begin(), pick.end(), -1) != pick.end()) return;
+      for (int r = 0; r < k; ++r) pick[r] = master.add_path(r, cover_paths[r]).column;
       if (!master.conflict_free(pick)) return;
       accept(pick);
       so.upper_bound = static_cast<double>(best->energy);
@@ -365,7 +347,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
         int taken = 0;
         for (const RobotPath& p : paths[r]) {
           if (p.cost - mu >= -1e-7 || taken >= 4) break;
-          if (master.add_path(r, p)) ++added, ++taken;
+          if (master.add_path(r, p).added) ++added, ++taken;
         }
       }
       const double lagrange = master.lagrangian_bound(cheapest);

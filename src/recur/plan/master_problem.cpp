@@ -144,8 +144,14 @@ std::vector<double> MasterProblem::entries_for(const RobotPath& path, std::vecto
   return values;
 }
 
-bool MasterProblem::add_path(int robot, const RobotPath& path) {
-  if (!seen_.insert(path_hash(robot, path)).second) return false;
+MasterProblem::PathColumn MasterProblem::add_path(int robot, const RobotPath& path) {
+  const uint64_t key = path_hash(robot, path);
+  // A hash is not a proof of equality: a different path with the same hash is added.
+  for (auto [it, end] = column_of_hash_.equal_range(key); it != end; ++it) {
+    const auto& [r, known] = paths_[it->second];
+    if (r == robot && known.start_charge == path.start_charge && known.place == path.place)
+      return {it->second, false};
+  }
   lp::Column c;
   c.cost = static_cast<double>(path.energy);
   c.upper = 1;
@@ -157,13 +163,14 @@ bool MasterProblem::add_path(int robot, const RobotPath& path) {
   const int column = lp_.add_column(c);
   mirror_.add_column(std::move(c));
   paths_.push_back({robot, path});
+  column_of_hash_.emplace(key, column);
   for (int f : fixed_)
     if (paths_[f].first == robot || conflicts(paths_[f].second, path, problem_.period)) {
       lp_.set_column_bounds(column, 0, 0);
       switched_off_.push_back(column);
       break;
     }
-  return true;
+  return {column, true};
 }
 
 lp::LpSolution MasterProblem::solve_lp(double time_limit_s) {

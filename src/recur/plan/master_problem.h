@@ -13,7 +13,7 @@
 // the same duals give the Lagrangian lower bound.
 #include <cstdint>
 #include <map>
-#include <unordered_set>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -27,8 +27,12 @@ class MasterProblem {
  public:
   MasterProblem(const scenario::PlanProblem& problem, RoomCover cover, double penalty);
 
-  /// Adds a path of `robot` unless it is already in; returns whether it was new.
-  bool add_path(int robot, const RobotPath& path);
+  struct PathColumn {
+    int column;  ///< the path's column, new or already there
+    bool added;  ///< whether this call added it
+  };
+  /// Adds a path of `robot` unless it is already in.
+  PathColumn add_path(int robot, const RobotPath& path);
   /// Solves the LP relaxation (warm); the row duals are kept for prices() and bound().
   lp::LpSolution solve_lp(double time_limit_s);
   /// Adds the occupancy and swap rows the given column values violate; returns how many.
@@ -93,7 +97,7 @@ class MasterProblem {
   std::map<std::pair<int, int>, int> occupancy_row_;  // (t, place) -> row
   std::map<std::pair<int, int>, int> swap_row_;       // (t, slot of the lower place) -> row
   std::vector<std::vector<int>> window_of_room_;      // room -> windows
-  std::unordered_set<uint64_t> seen_;
+  std::unordered_multimap<uint64_t, int> column_of_hash_;  // path hash -> column
   std::vector<double> duals_;
   std::vector<int> row_kind_;  // 0 convexity, 1 window, 2 occupancy, 3 swap, 4 link
   std::vector<int> fixed_;     // columns fixed by fix()

@@ -34,7 +34,7 @@ TEST(CoverWindows, AreContaminationOnRandomWalks) {
   std::mt19937 rng(11);
   int kept = 0, broken = 0, auto_rooms = 0, fixed_rooms = 0;
   for (int i = 0; i < 400; ++i) {
-    PlanProblem pb = testing::random_plan(rng, 1 + i % 2, 10);
+    PlanProblem pb = testing::plan_of(rng, 1 + i % 2, 10);
     const bool recurrence = i % 5 != 0;
     const int k = static_cast<int>(pb.robots.size());
     // random walks along doors (sharing does not matter for contamination)

@@ -22,7 +22,7 @@ TEST(LargeScale, AgreesWithTheExactSearch) {
   std::mt19937 rng(7);
   int optimal_both = 0, infeasible_both = 0, bound_met = 0, compared = 0;
   for (int i = 0; i < 300; ++i) {
-    const scenario::PlanProblem pb = testing::random_plan(rng, 1 + i % 2, i % 2 ? 6 : 9);
+    const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, i % 2 ? 6 : 9);
     SCOPED_TRACE("instance " + std::to_string(i));
     scenario::ExactOptions eo;
     eo.threads = 1;
@@ -71,7 +71,7 @@ TEST(Subgradient, BoundNeverExceedsTheOptimum) {
   std::mt19937 rng(9);
   int compared = 0, positive = 0;
   for (int i = 0; i < 200; ++i) {
-    const scenario::PlanProblem pb = testing::random_plan(rng, 1 + i % 2, 8);
+    const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, 8);
     SCOPED_TRACE("instance " + std::to_string(i));
     scenario::ExactOptions eo;
     eo.threads = 1;

@@ -13,6 +13,7 @@
 #include "recur/scenario/exact/example_problems.h"
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
+#include "support/random_plan.h"
 
 namespace recur::scenario {
 namespace {
@@ -162,31 +163,9 @@ std::optional<long> brute_force(const PlanProblem& pb, bool interchangeable = fa
 }
 
 PlanProblem random_problem(std::mt19937& rng, int robots) {
-  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-  PlanProblem pb;
-  pb.period = pick(3, robots == 1 ? 8 : 5);
-  const int chargers = pick(robots, robots + 1);
-  const int rooms = pick(1, robots == 1 ? 3 : 3);
-  for (int c = 0; c < chargers; ++c) pb.add_place("C" + std::to_string(c), true);
-  for (int j = 0; j < rooms; ++j) {
-    const std::optional<int> no;
-    PlanRoom& room = pb.add_room("R" + std::to_string(j), pick(0, 2), pick(2, 7), no);
-    if (pick(0, 2) == 0) room.omega = pick(0, room.threshold - 1);
-    if (pick(0, 2) == 0) room.blocked_steps.push_back(pick(0, pb.period - 1));
-  }
-  const int n = static_cast<int>(pb.places.size());
-  // a spanning tree plus a few extra doors
-  for (int p = 1; p < n; ++p) pb.add_door(pb.places[p].name, pb.places[pick(0, p - 1)].name);
-  for (int e = pick(0, 2); e > 0; --e) {
-    const int a = pick(0, n - 1), b = pick(0, n - 1);
-    if (a != b) pb.add_door(pb.places[a].name, pb.places[b].name);
-  }
-  for (int r = 0; r < robots; ++r) {
-    PlanRobot& robot = pb.add_robot("B" + std::to_string(r), "C" + std::to_string(r), pick(2, 5),
-                                    pick(1, 3), pick(1, 2));
-    if (pick(0, 1) == 0) robot.omega = pick(1, robot.capacity);
-  }
-  return pb;
+  recur::testing::RandomPlanShape shape;
+  shape.max_period = robots == 1 ? 8 : 5;
+  return recur::testing::random_plan(rng, robots, shape);
 }
 
 void expect_matches_brute_force(const PlanProblem& pb, const ExactOptions& opt) {
