@@ -20,6 +20,7 @@
 #include "cli/scenario_common.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
+#include "recur/scenario/explain_values.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/pipeline.h"
 #include "recur/scenario/schedule.h"
@@ -63,7 +64,9 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
 
 int run_synth(const CliOptions& o) {
   if (o.explain) {
-    std::cout << scenario::defaults_text();
+    const scenario::Scenario s = load_scenario(o.scenario_file);
+    std::cout << scenario::explain_values(SourceFile{o.scenario_file, read_file(o.scenario_file)},
+                                          s);
     return 0;
   }
   const std::string method = o.method.empty() ? "auto" : o.method;

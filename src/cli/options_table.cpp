@@ -126,7 +126,7 @@ const std::vector<OptionRow>& rows() {
        "exact method: the least number of the scenario's robots with a recurrent schedule, "
        "and its energy",
        {"synth"}, flag(&CliOptions::min_robots)},
-      {"--explain", "print every default of the scenario format and exit", {"synth"},
+      {"--explain", "print every value the scenario resolves to, with its line in the file or the default it takes, and exit", {"synth"},
        flag(&CliOptions::explain)},
       {"--a-bit", "sweep: a_bit values, e.g. 1,3,6 or 1:100:10 (default: the paper's ten)",
        {"sweep"}, value(&CliOptions::a_bit_values)},

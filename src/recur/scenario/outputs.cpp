@@ -360,16 +360,5 @@ std::string report_markdown(const Scenario& s, const RunSummary& r) {
   return o;
 }
 
-std::string defaults_text() {
-  std::string o = "Defaults of the scenario format (design/scenario-format.md):\n";
-  size_t w = 0;
-  for (const auto& d : scenario_defaults()) w = std::max(w, d.key.size() + d.value.size() + 3);
-  for (const auto& d : scenario_defaults()) {
-    std::string kv = d.key + " = " + d.value;
-    kv.resize(w, ' ');
-    o += "  " + kv + "  " + d.meaning + "\n";
-  }
-  return o;
-}
 
 }  // namespace recur::scenario

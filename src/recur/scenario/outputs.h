@@ -1,6 +1,6 @@
 #pragma once
 // The documents `recur verify` and `recur synth` write: verdicts.json, report.md, the --json
-// document of design/scenario-format.md, and the plain-text summary for the terminal. Pure
+// document of docs/scenario-format.md, and the plain-text summary for the terminal. Pure
 // functions from results to text.
 #include <cstdint>
 #include <optional>
@@ -99,8 +99,5 @@ std::string report_markdown(const Scenario& s, const RunSummary& r);
 /// A few lines for the terminal: the schedule table, each failing requirement with subject and
 /// first step, the energy and the verdict.
 std::string summary_text(const Scenario& s, const RunSummary& r);
-
-/// The explanation of every default, one per line, for `recur synth --explain`.
-std::string defaults_text();
 
 }  // namespace recur::scenario

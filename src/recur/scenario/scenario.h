@@ -2,7 +2,7 @@
 // The scenario as plain domain data: a building (places joined by doors), a robot
 // collective and a room-use timetable resolved to steps. This is what the YAML reader
 // produces and what every generator, simulator and planner consumes; it holds no YAML and
-// no PRISM. Format and meaning: design/scenario-format.md.
+// no PRISM. Format and meaning: docs/scenario-format.md.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Schedules as files and tables: the CSV of design/scenario-format.md (step,robot,place) read
+// Schedules as files and tables: the CSV of docs/scenario-format.md (step,robot,place) read
 // with located errors and written back, schedule.json, and the paper's Figure 4c table (a row
 // per robot, a column per step, place names).
 #include <optional>

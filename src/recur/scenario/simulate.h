@@ -1,5 +1,5 @@
 #pragma once
-// A plain simulator of the integer dynamics (design/scenario-format.md, "Meaning"), independent
+// A plain simulator of the integer dynamics (docs/scenario-format.md, "Meaning"), independent
 // of the PRISM models: it replays a schedule from the worst state of ω and judges every
 // requirement of the paper's Table 2 per robot and room, plus the legality of the moves. Its
 // verdicts must equal the model checker's on M^sigma, so it follows M^sigma's conventions

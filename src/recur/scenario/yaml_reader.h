@@ -1,5 +1,5 @@
 #pragma once
-// Reads a scenario file (design/scenario-format.md, format 1) into plain domain types. Every
+// Reads a scenario file (docs/scenario-format.md, format 1) into plain domain types. Every
 // problem is a located diagnostic (`file:line:col: error: ...`); the reader never throws on
 // bad input and never prints.
 #include <optional>

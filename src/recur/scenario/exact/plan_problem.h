@@ -1,5 +1,5 @@
 #pragma once
-// The integer planning problem behind a scenario (design/scenario-format.md, "Meaning"):
+// The integer planning problem behind a scenario (docs/scenario-format.md, "Meaning"):
 // places with chargers, doors, rooms with contamination, robots with batteries, the
 // room-use timetable as blocked steps, and the period T. Plain data: the exact search
 // (exact_search.h) reads nothing else, so tests and benchmarks build problems by hand.
