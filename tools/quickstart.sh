@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ python3 libcli11-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev
           libgtest-dev libgmock-dev libgmp-dev libbenchmark-dev cppcheck clang libclang-rt-14-dev graphviz gnuplot-nox libtbb-dev
-          coinor-libcbc-dev pkg-config
+          coinor-libcbc-dev pkg-config python3-icalendar
           chromium)  # chromium: only the report page test, which is skipped without it
 
 install_missing() {

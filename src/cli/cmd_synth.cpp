@@ -13,6 +13,8 @@
 // --max-states) stopped the exact method before it found any schedule.
 #include <filesystem>
 #include <iostream>
+#include <ctime>
+#include <set>
 #include <system_error>
 
 #include "cli/commands.h"
@@ -21,6 +23,7 @@
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
 #include "recur/scenario/explain_values.h"
+#include "recur/scenario/exports.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/pipeline.h"
 #include "recur/scenario/schedule.h"
@@ -29,8 +32,47 @@ namespace recur::cli {
 
 namespace {
 
+// Removes the files schedule-*.ics in `dir` that are not in `keep`.
+void drop_stale_calendars(const std::string& dir, const std::set<std::string>& keep) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() > 13 && n.rfind("schedule-", 0) == 0 && n.substr(n.size() - 4) == ".ics" &&
+        !keep.count(n))
+      fs::remove(e.path(), ec);
+  }
+}
+
+scenario::CalendarDate calendar_date(const CliOptions& o) {
+  scenario::CalendarDate d;
+  if (!o.calendar_date.empty() && scenario::parse_calendar_date(o.calendar_date, d)) return d;
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  return {utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday};
+}
+
+// The schedule in the formats of fleets and calendars (exports.h): a clock-time CSV, one
+// calendar for the collective and one per robot, waypoints. Per-robot calendars of an
+// earlier run with other robots are removed.
+void write_exports(const std::string& dir, const scenario::Scenario& s,
+                   const scenario::Schedule& schedule, const scenario::CalendarDate& day) {
+  write_output(dir, "schedule-clock.csv", scenario::clock_csv(s, schedule));
+  write_output(dir, "schedule.ics", scenario::icalendar(s, schedule, day));
+  write_output(dir, "waypoints.json", scenario::waypoints_json(s, schedule));
+  std::set<std::string> written;
+  for (uint32_t r = 0; r < s.robots.size(); ++r) {
+    std::string name = "schedule-" + scenario::file_name_part(s.robots[r].name) + ".ics";
+    if (written.count(name)) name = "schedule-" + std::to_string(r + 1) + "-" + name.substr(9);
+    written.insert(name);
+    write_output(dir, name, scenario::icalendar(s, schedule, day, {r}));
+  }
+  drop_stale_calendars(dir, written);
+}
+
 void write_outputs(const std::string& dir, const scenario::Scenario& s,
-                   const scenario::SynthResult& r) {
+                   const scenario::SynthResult& r, const scenario::CalendarDate& day) {
   make_dir(dir);
   // Files of a previous run that this one does not produce would contradict its verdict.
   auto drop = [&](const char* name) {
@@ -47,8 +89,12 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
     write_output(dir, "strategy", r.strategy);
     write_output(dir, "schedule.csv", scenario::write_schedule_csv(s, r.summary.schedule));
     write_output(dir, "schedule.json", scenario::schedule_json(s, r.summary.schedule) + "\n");
+    write_exports(dir, s, r.summary.schedule, day);
   } else {
-    for (const char* name : {"strategy", "schedule.csv", "schedule.json"}) drop(name);
+    for (const char* name : {"strategy", "schedule.csv", "schedule.json", "schedule-clock.csv",
+                             "schedule.ics", "waypoints.json"})
+      drop(name);
+    drop_stale_calendars(dir, {});
   }
   if (!r.msigma.prism.empty()) {
     write_output(dir, "Msigma.prism", r.msigma.prism);
@@ -104,7 +150,7 @@ int run_synth(const CliOptions& o) {
   }
   const scenario::Scenario& used = r.subset ? *r.subset : s;
   if (!o.out_dir.empty()) {
-    write_outputs(o.out_dir, used, r);
+    write_outputs(o.out_dir, used, r, calendar_date(o));
     // The scenario beside its results, for `recur report DIR`.
     write_output(o.out_dir, "scenario.yaml", read_file(o.scenario_file));
   }

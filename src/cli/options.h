@@ -47,6 +47,7 @@ struct CliOptions {
   std::string method;     // synth: exact | grid ("" = default: exact)
   std::string objective;  // synth --method exact: energy | max-contamination | pareto
   bool min_robots = false;  // synth --method exact: least number of robots first
+  std::string calendar_date;  // synth: first day of schedule.ics (YYYY-MM-DD; "" = today, UTC)
   bool explain = false;
 
   // Parameter study (sweep).

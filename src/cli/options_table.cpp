@@ -10,6 +10,7 @@
 
 #include "cli/options.h"
 #include "recur/base/error.h"
+#include "recur/scenario/exports.h"
 
 namespace recur::cli {
 
@@ -126,6 +127,15 @@ const std::vector<OptionRow>& rows() {
        "exact method: the least number of the scenario's robots with a recurrent schedule, "
        "and its energy",
        {"synth"}, flag(&CliOptions::min_robots)},
+      {"--calendar-date",
+       "the day the calendars (schedule.ics) start on, YYYY-MM-DD (default: today, UTC)",
+       {"synth"}, value(&CliOptions::calendar_date),
+       [](const std::string& text) {
+         scenario::CalendarDate d;
+         return scenario::parse_calendar_date(text, d)
+                    ? std::string()
+                    : "not a date YYYY-MM-DD: \"" + text + "\"";
+       }},
       {"--explain", "print every value the scenario resolves to, with its line in the file or the default it takes, and exit", {"synth"},
        flag(&CliOptions::explain)},
       {"--a-bit", "sweep: a_bit values, e.g. 1,3,6 or 1:100:10 (default: the paper's ten)",

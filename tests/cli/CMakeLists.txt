@@ -38,3 +38,9 @@ foreach(part pr report merge sweep70 disk exact_range flood formulas model_limit
     set_tests_properties(cli/trust_inputs_${part} PROPERTIES ENVIRONMENT RECUR_SANITIZED=1)
   endif()
 endforeach()
+
+# Schedules out (issue 15): clock-time CSV, iCalendar read back by Python's icalendar, waypoints.
+add_test(NAME cli/exports
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/exports PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)

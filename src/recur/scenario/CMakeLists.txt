@@ -1,5 +1,5 @@
 recur_layer(NAME recur_scenario
-  SOURCES scenario.cpp format_number.cpp yaml_reader.cpp explain_values.cpp generate.cpp simulate.cpp schedule.cpp
+  SOURCES scenario.cpp format_number.cpp yaml_reader.cpp explain_values.cpp exports.cpp generate.cpp simulate.cpp schedule.cpp
           outputs.cpp
   DEPS recur_base
   PRIVATE_DEPS yaml-cpp)
