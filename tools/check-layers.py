@@ -13,7 +13,7 @@ ALLOWED = {
     "model": {"base"},
     "model/build": {"base", "lang", "model"},
     "model/io": {"base", "model"},
-    "solve": {"base", "model"},
+    "solve": {"base", "model", "lp"},
     "solve/pomdp": {"base", "model", "solve"},
     "strategy": {"base", "model", "solve", "solve/pomdp"},
     "logic": {"base", "lang", "model", "model/build", "solve", "solve/pomdp", "strategy"},

@@ -271,6 +271,11 @@ int run_check(const CliOptions& o) {
           jr["error_bound"] = nullptr;
           jr["note"] = kNoBound;
         }
+        if (!r.pareto.empty()) {
+          jr["value"] = nullptr;
+          jr["pareto"] = nlohmann::json::array();
+          for (const auto& pt : r.pareto) jr["pareto"].push_back({json_number(pt[0]), json_number(pt[1])});
+        }
         if (!r.name.empty()) jr["name"] = r.name;
         if (!consts.empty()) jr["constants"] = consts;
         if (r.grid_stats) {
@@ -284,7 +289,12 @@ int run_check(const CliOptions& o) {
         if (!o.json) {
           std::cout << "\n" << (r.name.empty() ? "" : "\"" + r.name + "\": ") << r.text;
           if (!consts.empty()) std::cout << "  [" << consts << "]";
-          std::cout << "\nResult: " << logic::to_string(r);
+          if (r.pareto.empty()) {
+            std::cout << "\nResult: " << logic::to_string(r);
+          } else {
+            std::cout << "\nResult: Pareto curve, " << r.pareto.size() << " points:";
+            for (const auto& pt : r.pareto) std::cout << " (" << pt[0] << ", " << pt[1] << ")";
+          }
           if (r.grid_stats) std::cout << " (grid resolution " << r.grid_resolution << ")";
           if (auto eb = logic::error_bound(r))
             std::cout << " (+/- " << bound_text(*eb) << ")";

@@ -6,6 +6,7 @@
 #include "recur/logic/checker.h"
 
 #include "recur/logic/state_values.h"
+#include "recur/logic/multi_objective.h"
 
 #include <algorithm>
 #include <charconv>
@@ -746,7 +747,7 @@ Values Checker::eval(const ExprPtr& ep) {
     case ExprKind::Unary:
     case ExprKind::Binary:
     case ExprKind::Call: {
-      if (e.name == "multi") throw Error::unsupported("multi-objective queries (multi(...))");
+      if (e.name == "multi") throw Error::unsupported("multi(...) inside another expression (only a whole property)");
       [[fallthrough]];
     }
     case ExprKind::Ite: {
@@ -765,6 +766,14 @@ Values Checker::eval(const ExprPtr& ep) {
 
 PropertyResult Checker::check(const ExprPtr& e) {
   Timer timer;
+  if (is_multi(e)) {  // multi-objective queries: logic/multi_objective.h
+    MultiHooks hooks{[this](const ExprPtr& x) { return eval_set(x); },
+                     [this](const ExprPtr& x) { return const_double(x); },
+                     [this](const ExprPtr& x) { return const_int(x, "a time bound"); }, error_fn()};
+    check_multi(m_, *e, hooks, opts_.max_states, result_);
+    result_.seconds = timer.seconds();
+    return std::move(result_);
+  }
   Values v = eval(e);
   const auto& init = m_.initial_states;
   if (v.is_bounds) {

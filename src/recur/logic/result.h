@@ -1,6 +1,7 @@
 #pragma once
 // What checking one property gives: a value (bool, number or POMDP bounds), warnings, and
 // the strategy behind an optimising query.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,8 @@ struct PropertyResult {
   /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]
   /// with negative values).
   bool unverified = false;
+  /// multi(...) with two =? objectives: the vertices of the Pareto curve (value is NaN).
+  std::vector<std::array<double, 2>> pareto;
 };
 
 /// The half-width of the enclosure around the value: max(upper - value, value - lower), 0

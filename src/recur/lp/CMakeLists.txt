@@ -4,6 +4,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(COIN_CBC REQUIRED IMPORTED_TARGET cbc osi-clp clp)
 recur_layer(NAME recur_lp
-  SOURCES linear_program.cpp column_lp.cpp mip.cpp
+  SOURCES linear_program.cpp column_lp.cpp mip.cpp solve_lp.cpp
   DEPS recur_base
   PRIVATE_DEPS PkgConfig::COIN_CBC)

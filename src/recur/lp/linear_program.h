@@ -55,6 +55,9 @@ struct LpSolution {
   std::vector<double> duals;
 };
 
+/// Solves the program as an LP (integrality is ignored) from scratch with CLP's simplex.
+LpSolution solve_lp(const LinearProgram& program);
+
 /// An LP that grows by rows and columns and is re-solved warm (the restricted master
 /// problem of column generation). Not copyable; one per solve.
 class ColumnLp {
