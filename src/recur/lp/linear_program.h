@@ -4,14 +4,17 @@
 // (solve_mip, on CBC). The solver is a dependency, not a project: this header is the whole
 // interface, and COIN-OR's headers never leave lp/*.cpp (DESIGN.md, "Dependencies").
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace recur::lp {
 
 inline constexpr double kInfinity = 1e30;
 
-/// One sparse column: objective coefficient, bounds, integrality and its row entries.
+/// One sparse column: objective coefficient, bounds, integrality and its row entries (solve_lp
+/// and exact_vertex sum repeated rows; the other solvers want each row once).
 struct Column {
   double cost = 0;
   double lower = 0;
@@ -48,15 +51,36 @@ const char* to_string(Status status);
 
 /// Result of an LP solve: primal values, row duals (d_j = c_j - y.A_j; >= rows have
 /// y >= 0 and <= rows y <= 0 in a minimisation) and the objective.
+/// Where a variable (column, or a row's activity) sits in the final simplex basis.
+enum class BasisStatus : int8_t { Basic, AtLower, AtUpper, Free, Other };
+
 struct LpSolution {
   Status status = Status::Error;
   double objective = 0;
   std::vector<double> primal;
   std::vector<double> duals;
+  /// solve_lp only: the final basis, per column and per row.
+  std::vector<BasisStatus> column_basis, row_basis;
 };
 
 /// Solves the program as an LP (integrality is ignored) from scratch with CLP's simplex.
 LpSolution solve_lp(const LinearProgram& program);
+
+/// The vertex of `solution`'s final basis recomputed in exact rational arithmetic (GMP), each
+/// of the program's doubles read as the shortest decimal that rounds to it (0.1 as 1/10, so
+/// that decimal data keep their decimal relations): whether that vertex is
+/// feasible, whether the basis is optimal (its duals feasible), and its objective value's sign.
+struct ExactVertex {
+  bool feasible = false;
+  bool optimal = false;
+  int objective_sign = 0;  ///< -1, 0 or 1, exactly
+  double objective = 0;    ///< rounded
+};
+
+/// nullopt when the basis is not a vertex (superbasic variables), singular, or has more than
+/// `max_size` non-basic rows (the dense rational elimination is cubic).
+std::optional<ExactVertex> exact_vertex(const LinearProgram& program, const LpSolution& solution,
+                                        size_t max_size = 300);
 
 /// An LP that grows by rows and columns and is re-solved warm (the restricted master
 /// problem of column generation). Not copyable; one per solve.

@@ -4,6 +4,9 @@
 
 #include "recur/lp/linear_program.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace recur::lp {
 
 LpSolution solve_lp(const LinearProgram& program) {
@@ -17,8 +20,20 @@ LpSolution solve_lp(const LinearProgram& program) {
   cost.reserve(static_cast<size_t>(ncols));
   for (int j = 0; j < ncols; ++j) {
     const Column& c = program.columns[static_cast<size_t>(j)];
-    index.insert(index.end(), c.rows.begin(), c.rows.end());
-    value.insert(value.end(), c.values.begin(), c.values.end());
+    // Entries of one row are summed (CLP wants each row once per column).
+    std::vector<std::pair<int, double>> entries;
+    entries.reserve(c.rows.size());
+    for (size_t e = 0; e < c.rows.size(); ++e) entries.emplace_back(c.rows[e], c.values[e]);
+    std::sort(entries.begin(), entries.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (size_t e = 0; e < entries.size(); ++e) {
+      if (e > 0 && entries[e].first == entries[e - 1].first) {
+        value.back() += entries[e].second;
+      } else {
+        index.push_back(entries[e].first);
+        value.push_back(entries[e].second);
+      }
+    }
     starts[static_cast<size_t>(j) + 1] = static_cast<CoinBigIndex>(index.size());
     col_lo.push_back(c.lower);
     col_hi.push_back(c.upper);
@@ -49,6 +64,17 @@ LpSolution solve_lp(const LinearProgram& program) {
   const double* y = clp.dualRowSolution();
   out.primal.assign(x, x + ncols);
   out.duals.assign(y, y + nrows);
+  auto basis = [](ClpSimplex::Status st) {
+    switch (st) {
+      case ClpSimplex::basic: return BasisStatus::Basic;
+      case ClpSimplex::atLowerBound: case ClpSimplex::isFixed: return BasisStatus::AtLower;
+      case ClpSimplex::atUpperBound: return BasisStatus::AtUpper;
+      case ClpSimplex::isFree: return BasisStatus::Free;
+      default: return BasisStatus::Other;
+    }
+  };
+  for (int j = 0; j < ncols; ++j) out.column_basis.push_back(basis(clp.getColumnStatus(j)));
+  for (int i = 0; i < nrows; ++i) out.row_basis.push_back(basis(clp.getRowStatus(i)));
   return out;
 }
 

@@ -161,20 +161,17 @@ FlowLp flow_lp(const Product& p, const Query& q, const Builder& b) {
   Bitset eligible(p.matrix.num_rows(), true);
   for (uint32_t s = 0; s < n; ++s) {
     for (uint32_t r = p.matrix.first_row(s); r < p.matrix.end_row(s); ++r) {
+      // Outflow 1 at s, inflow -p at each successor (a self-loop's two entries are summed
+      // by the LP layer, exactly by exact_vertex).
       lp::Column c;
-      double self = 0;
+      c.rows.push_back(static_cast<int>(s));
+      c.values.push_back(1.0);
       auto cols = p.matrix.row_cols(r);
       auto vals = p.matrix.row_vals(r);
       for (size_t k = 0; k < cols.size(); ++k) {
-        if (cols[k] == s) {
-          self += vals[k];
-        } else {
-          c.rows.push_back(static_cast<int>(cols[k]));
-          c.values.push_back(-vals[k]);
-        }
+        c.rows.push_back(static_cast<int>(cols[k]));
+        c.values.push_back(-vals[k]);
       }
-      c.rows.push_back(static_cast<int>(s));
-      c.values.push_back(1.0 - self);
       const int col = f.program.add_column(std::move(c));
       for (size_t j = 0; j < objs.size(); ++j) {
         const Objective& o = objs[j];
@@ -383,11 +380,22 @@ Outcome check(const model::Model& m, const Query& q) {
     if (s.status != lp::Status::Optimal)
       throw Error::unsupported(std::string("multi-objective LP: the LP solver reports \"") +
                                lp::to_string(s.status) + "\"");
-    const double margin = s.primal[static_cast<size_t>(d)];
-    if (std::fabs(margin) <= q.tolerance)
-      throw Error::unsupported(
-          "deciding multi(...): the bounds can be met only within the LP's tolerance (margin " +
-          std::to_string(margin) + "), too close to decide from a floating-point LP");
+    double margin = s.primal[static_cast<size_t>(d)];
+    if (std::fabs(margin) <= q.tolerance) {
+      // Too close for the floating-point optimum: recompute the final basis exactly. A
+      // feasible vertex with delta >= 0 meets the bounds; an optimal one with delta < 0
+      // shows that they cannot be met.
+      out.exact = true;
+      auto v = lp::exact_vertex(lp, s);
+      if (v && v->feasible && v->objective_sign <= 0)
+        margin = 1;
+      else if (v && v->feasible && v->optimal)
+        margin = -1;
+      else
+        throw Error::unsupported(
+            "deciding multi(...): the bounds can be met only within the LP's tolerance (margin " +
+            std::to_string(margin) + "), too close to decide from a floating-point LP");
+    }
     if (margin < 0) {
       out.type = queries.empty() ? Outcome::Type::Achievable : Outcome::Type::Value;
       out.achievable = false;

@@ -58,6 +58,8 @@ struct Outcome {
   uint64_t product_states = 0;
   uint64_t lp_rows = 0, lp_columns = 0;
   int lp_solves = 0;
+  /// The bounds were decided by the exact (rational) check of an LP basis.
+  bool exact = false;
 };
 
 /// Answers the query from `q.initial`. Achievability when no objective is =?, a value when
