@@ -289,7 +289,8 @@ void pareto(const FlowLp& f, const Query& q, Outcome& out) {
     if (s->status != lp::Status::Optimal) throw infinite_minimum();
     const double best = value_of(a, *s);
     lp::LinearProgram lp = f.program;
-    add_row(lp, a, best - q.tolerance * std::max(1.0, std::fabs(best)), lp::kInfinity);
+    // Slightly below the optimum, so that the floating-point LP stays feasible.
+    add_row(lp, a, best - 1e-9 * std::max(1.0, std::fabs(best)), lp::kInfinity);
     auto t = maximise(lp, b, out);
     if (!t) throw unbounded();
     if (t->status != lp::Status::Optimal) throw infinite_minimum();
