@@ -3,6 +3,7 @@
 // a bound on each, R over C or C<=k, step bounds only as upper bounds.
 #include "recur/logic/multi_objective.h"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -169,8 +170,11 @@ void check_multi(const model::Model& m, const Expr& e, const MultiHooks& hooks, 
   Reader reader(m, hooks);
   for (const auto& a : e.args) q.objectives.push_back(reader.objective(a));
   mo::Outcome out = mo::check(m, q);
-  // The LP is solved in floating point: values carry CLP's tolerances, not a certified bound.
-  result.unverified = true;
+  // Unless the final LP basis was checked exactly, the answer carries CLP's floating-point
+  // tolerances, not a certified bound.
+  result.unverified = !out.exact;
+  if (out.exact && out.type == mo::Outcome::Type::Value && !std::isnan(out.value))
+    result.enclosure = Bounds{out.value, out.value};
   switch (out.type) {
     case mo::Outcome::Type::Achievable: result.value = out.achievable; break;
     case mo::Outcome::Type::Value: result.value = out.value; break;

@@ -233,11 +233,16 @@ double value_of(const Expr& e, const lp::LpSolution& s) {
   return v;
 }
 
-/// Solves `lp` maximising `e` (a copy with that cost); nullopt if unbounded. An infeasible
-/// flow LP (no strategy keeps every minimised reward finite) is returned as such.
-std::optional<lp::LpSolution> maximise(lp::LinearProgram lp, const Expr& e, Outcome& out) {
+/// `lp` with the cost -e (the LP layer minimises).
+lp::LinearProgram with_cost(lp::LinearProgram lp, const Expr& e) {
   for (auto& c : lp.columns) c.cost = 0;
   for (const auto& [c, w] : e) lp.columns[static_cast<size_t>(c)].cost -= w;
+  return lp;
+}
+
+/// Solves `lp`; nullopt if unbounded. An infeasible flow LP (no strategy keeps every
+/// minimised reward finite) is returned as such.
+std::optional<lp::LpSolution> solve_counted(const lp::LinearProgram& lp, Outcome& out) {
   ++out.lp_solves;
   lp::LpSolution s = lp::solve_lp(lp);
   if (s.status == lp::Status::Unbounded) return std::nullopt;
@@ -245,6 +250,10 @@ std::optional<lp::LpSolution> maximise(lp::LinearProgram lp, const Expr& e, Outc
     throw Error::unsupported(std::string("multi-objective LP: the LP solver reports \"") +
                              lp::to_string(s.status) + "\"");
   return s;
+}
+
+std::optional<lp::LpSolution> maximise(const lp::LinearProgram& lp, const Expr& e, Outcome& out) {
+  return solve_counted(with_cost(lp, e), out);
 }
 
 Error infinite_minimum() {
@@ -288,10 +297,15 @@ void pareto(const FlowLp& f, const Query& q, Outcome& out) {
     if (!s) throw unbounded();
     if (s->status != lp::Status::Optimal) throw infinite_minimum();
     const double best = value_of(a, *s);
+    // At the optimum; if the floating-point LP finds that infeasible, slightly below it.
     lp::LinearProgram lp = f.program;
-    // Slightly below the optimum, so that the floating-point LP stays feasible.
-    add_row(lp, a, best - 1e-9 * std::max(1.0, std::fabs(best)), lp::kInfinity);
+    add_row(lp, a, best, lp::kInfinity);
     auto t = maximise(lp, b, out);
+    if (t && t->status != lp::Status::Optimal) {
+      lp = f.program;
+      add_row(lp, a, best - 1e-9 * std::max(1.0, std::fabs(best)), lp::kInfinity);
+      t = maximise(lp, b, out);
+    }
     if (!t) throw unbounded();
     if (t->status != lp::Status::Optimal) throw infinite_minimum();
     return point(*t);
@@ -382,17 +396,17 @@ Outcome check(const model::Model& m, const Query& q) {
       throw Error::unsupported(std::string("multi-objective LP: the LP solver reports \"") +
                                lp::to_string(s.status) + "\"");
     double margin = s.primal[static_cast<size_t>(d)];
-    if (std::fabs(margin) <= q.tolerance) {
-      // Too close for the floating-point optimum: recompute the final basis exactly. A
-      // feasible vertex with delta >= 0 meets the bounds; an optimal one with delta < 0
-      // shows that they cannot be met.
+    // The final basis recomputed exactly decides (when the LP is small enough): a feasible
+    // vertex with delta >= 0 meets the bounds, an optimal one with delta < 0 shows that they
+    // cannot be met. Otherwise the floating-point margin decides, unless it is too small.
+    auto v = lp::exact_vertex(lp, s);
+    if (v && v->feasible && v->objective_sign <= 0) {
+      margin = 1;
       out.exact = true;
-      auto v = lp::exact_vertex(lp, s);
-      if (v && v->feasible && v->objective_sign <= 0)
-        margin = 1;
-      else if (v && v->feasible && v->optimal)
-        margin = -1;
-      else
+    } else if (v && v->feasible && v->optimal) {
+      margin = -1;
+      out.exact = true;
+    } else if (std::fabs(margin) <= q.tolerance) {
         throw Error::unsupported(
             "deciding multi(...): the bounds can be met only within the LP's tolerance (margin " +
             std::to_string(margin) + "), too close to decide from a floating-point LP");
@@ -421,8 +435,10 @@ Outcome check(const model::Model& m, const Query& q) {
       add_row(lp, f.objective[j], -lp::kInfinity, c.bound);
   }
   const double sign = o.sense == Sense::Max ? 1.0 : -1.0;
-  auto s = maximise(lp, scaled(f.objective[queries[0]], sign), out);
+  const lp::LinearProgram costed = with_cost(lp, scaled(f.objective[queries[0]], sign));
+  auto s = solve_counted(costed, out);
   out.type = Outcome::Type::Value;
+  out.exact = false;
   if (!s) {
     if (o.sense == Sense::Min) throw Error::internal("multi-objective LP unbounded below");
     out.value = std::numeric_limits<double>::infinity();
@@ -436,6 +452,11 @@ Outcome check(const model::Model& m, const Query& q) {
     return out;
   }
   out.value = clamp_value(o, value_of(f.objective[queries[0]], *s));
+  // An exactly optimal basis gives the exact optimum (the cost is -sign * objective).
+  if (auto v = lp::exact_vertex(costed, *s); v && v->feasible && v->optimal) {
+    out.value = -sign * v->objective;
+    out.exact = true;
+  }
   return out;
 }
 

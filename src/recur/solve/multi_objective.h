@@ -58,7 +58,9 @@ struct Outcome {
   uint64_t product_states = 0;
   uint64_t lp_rows = 0, lp_columns = 0;
   int lp_solves = 0;
-  /// The bounds were decided by the exact (rational) check of an LP basis.
+  /// Achievable / NaN: the bounds were decided by the exact (rational) check of the LP's
+  /// final basis; Value: the value is that basis's exact optimum, rounded to a double.
+  /// Otherwise the answer rests on the floating-point LP (CLP's tolerances, about 1e-7).
   bool exact = false;
 };
 

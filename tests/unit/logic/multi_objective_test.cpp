@@ -75,8 +75,26 @@ TEST(MultiObjective, NumericalQueries) {
   EXPECT_NEAR(num("multi(R{\"ra\"}max=? [ C<=2 ], P>=0.7 [ F \"B\" ])"), 0.5, 1e-9);
   // Bounds that cannot be met give NaN, as in PRISM.
   EXPECT_TRUE(std::isnan(num("multi(Pmax=? [ F \"A\" ], P>=0.75 [ F \"B\" ], P>=0.5 [ F \"A\" ])")));
-  // Every LP value is reported without a guaranteed error bound.
-  EXPECT_TRUE(one("multi(Pmax=? [ F \"A\" ], P>=0.75 [ F \"B\" ])").unverified);
+  // A small LP's final basis is checked exactly: the value is then certified.
+  PropertyResult r = one("multi(Pmax=? [ F \"A\" ], P>=0.75 [ F \"B\" ])");
+  EXPECT_FALSE(r.unverified);
+  ASSERT_TRUE(r.enclosure);
+  EXPECT_DOUBLE_EQ(r.enclosure->lower, 0.25);
+  EXPECT_DOUBLE_EQ(std::get<double>(r.value), 0.25);
+}
+
+// A chain of 400 states with a choice at its start: the LP is too large for the exact check,
+// so the floating-point answer is reported without a guaranteed error bound.
+TEST(MultiObjective, LargeLpIsUnverified) {
+  const char* chain =
+      "mdp\nmodule M\n  x : [0..400] init 0;\n"
+      "  [] x=0 -> 0.5 : (x'=1) + 0.5 : (x'=400);\n  [] x=0 -> (x'=1);\n"
+      "  [] x>0 & x<399 -> (x'=x+1);\n  [] x>=399 -> true;\nendmodule\n";
+  auto rs = check(chain, "multi(Pmax=? [ F x=399 ], P>=0.25 [ F x=400 ])\n");
+  ASSERT_EQ(rs.size(), 1u);
+  EXPECT_NEAR(std::get<double>(rs[0].value), 0.75, 1e-9);  // t >= 1/2 on the split: 1 - t/2
+  EXPECT_TRUE(rs[0].unverified);
+  EXPECT_FALSE(rs[0].enclosure);
 }
 
 TEST(MultiObjective, LongRunObjectives) {
