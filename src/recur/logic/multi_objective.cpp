@@ -47,7 +47,8 @@ class Reader {
     }
     if (e.kind == ExprKind::Prob) {
       if (e.relop && !(o.bound >= 0 && o.bound <= 1))
-        h_.error(e.bound->range, "probability bound " + lang::Value::of_double(o.bound).to_string() +
+        h_.error(e.bound->range, "probability bound " +
+                                     lang::Value::of_double(o.bound).to_string() +
                                      " is outside [0,1]");
       path(*e.args[0], o);
     } else {
@@ -59,12 +60,15 @@ class Reader {
  private:
   Bitset states(const ExprPtr& x) {
     if (ltl::has_temporal(x))
-      throw Error::unsupported("nested temporal operators in a multi(...) objective (recur handles F, U, G, W, R and G F)");
+      throw Error::unsupported(
+          "nested temporal operators in a multi(...) objective (recur handles F, U, G, W, R and G "
+          "F)");
     return h_.states(x);
   }
 
   uint32_t upper_bound(const Expr& p) {
-    if (p.time.lower) throw Error::unsupported("lower time bounds in multi(...) objectives (as in PRISM)");
+    if (p.time.lower)
+      throw Error::unsupported("lower time bounds in multi(...) objectives (as in PRISM)");
     if (!p.time.upper) return solve::kUnbounded;
     int64_t k = h_.integer(p.time.upper);
     if (p.time.upper_strict) --k;
@@ -74,7 +78,8 @@ class Reader {
 
   void no_time(const Expr& p) {
     if (p.time.present())
-      throw Error::unsupported("time bounds on G, W or R in multi(...) objectives (PRISM allows them on F and C only)");
+      throw Error::unsupported(
+          "time bounds on G, W or R in multi(...) objectives (PRISM allows them on F and C only)");
   }
 
   void path(const Expr& p, mo::Objective& o) {
@@ -119,7 +124,8 @@ class Reader {
         return;
       }
       default:
-        throw Error::unsupported("this path formula in a multi(...) objective (recur handles F, U, G, W, R and G F)");
+        throw Error::unsupported(
+            "this path formula in a multi(...) objective (recur handles F, U, G, W, R and G F)");
     }
   }
 
@@ -130,25 +136,29 @@ class Reader {
       if (r < 0) {
         std::vector<std::string> names;
         for (const auto& rs : m_.rewards) names.push_back(rs.name);
-        h_.error(e.range, "unknown reward structure \"" + e.name + "\"" + did_you_mean(e.name, names));
+        h_.error(e.range,
+                 "unknown reward structure \"" + e.name + "\"" + did_you_mean(e.name, names));
       }
     } else if (e.reward_index) {
       r = static_cast<int>(h_.integer(e.reward_index)) - 1;
       if (r < 0 || r >= static_cast<int>(m_.rewards.size()))
-        h_.error(e.reward_index->range, "reward structure " + std::to_string(r + 1) + " does not exist");
+        h_.error(e.reward_index->range,
+                 "reward structure " + std::to_string(r + 1) + " does not exist");
     } else if (m_.rewards.empty()) {
       h_.error(e.range, "the model has no reward structure");
     }
     const Expr& p = *e.args[0];
     if (p.kind != ExprKind::Cumul)
-      throw Error::unsupported("R[...] other than C and C<=k in multi(...) objectives (as in PRISM)");
+      throw Error::unsupported(
+          "R[...] other than C and C<=k in multi(...) objectives (as in PRISM)");
     o.kind = mo::Kind::Reward;
     o.step_bound = upper_bound(p);
     const model::RewardStructure& rs = m_.rewards[static_cast<size_t>(r)];
     o.reward.assign(m_.num_choices(), 0.0);
     for (uint32_t s = 0; s < m_.num_states(); ++s)
       for (uint32_t row = m_.matrix.first_row(s); row < m_.matrix.end_row(s); ++row)
-        o.reward[row] = (rs.has_state() ? rs.state[s] : 0.0) + (rs.has_choice() ? rs.choice[row] : 0.0);
+        o.reward[row] =
+            (rs.has_state() ? rs.state[s] : 0.0) + (rs.has_choice() ? rs.choice[row] : 0.0);
   }
 
   const model::Model& m_;
@@ -163,7 +173,9 @@ void check_multi(const model::Model& m, const Expr& e, const MultiHooks& hooks, 
                  PropertyResult& result) {
   if (m.type == model::ModelType::Pomdp) throw Error::unsupported("multi(...) on a POMDP");
   if (m.initial_states.size() != 1)
-    throw Error::unsupported("multi(...) on a model with several initial states (PRISM computes multi-objective values from a single state)");
+    throw Error::unsupported(
+        "multi(...) on a model with several initial states (PRISM computes multi-objective values "
+        "from a single state)");
   mo::Query q;
   q.initial = m.initial_states.front();
   if (max_states) q.max_product_states = max_states;
@@ -176,8 +188,12 @@ void check_multi(const model::Model& m, const Expr& e, const MultiHooks& hooks, 
   if (out.exact && out.type == mo::Outcome::Type::Value && !std::isnan(out.value))
     result.enclosure = Bounds{out.value, out.value};
   switch (out.type) {
-    case mo::Outcome::Type::Achievable: result.value = out.achievable; break;
-    case mo::Outcome::Type::Value: result.value = out.value; break;
+    case mo::Outcome::Type::Achievable:
+      result.value = out.achievable;
+      break;
+    case mo::Outcome::Type::Value:
+      result.value = out.value;
+      break;
     case mo::Outcome::Type::Pareto:
       result.value = std::numeric_limits<double>::quiet_NaN();
       result.pareto = out.pareto;

@@ -30,15 +30,15 @@ mpq_class decimal(double x) {
   std::string digits;
   long exponent = 0;
   for (; i < text.size() && text[i] != 'e'; ++i) {
-    if (text[i] == '.')
-      continue;
+    if (text[i] == '.') continue;
     digits += text[i];
     if (text.find('.') != std::string::npos && i > text.find('.')) --exponent;
   }
   if (i < text.size()) exponent += std::stol(text.substr(i + 1));
   mpq_class q(mpz_class(digits.empty() ? "0" : digits, 10));
   mpz_class ten = 10, power;
-  mpz_pow_ui(power.get_mpz_t(), ten.get_mpz_t(), static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
+  mpz_pow_ui(power.get_mpz_t(), ten.get_mpz_t(),
+             static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
   if (exponent < 0)
     q /= power;
   else
@@ -101,8 +101,11 @@ std::optional<ExactVertex> exact_vertex(const LinearProgram& program, const LpSo
         if (!finite(c.upper)) return std::nullopt;
         x[j] = decimal(c.upper);
         break;
-      case BasisStatus::Free: x[j] = 0; break;
-      case BasisStatus::Other: return std::nullopt;
+      case BasisStatus::Free:
+        x[j] = 0;
+        break;
+      case BasisStatus::Other:
+        return std::nullopt;
     }
   }
   const size_t k = rows.size();
@@ -113,7 +116,8 @@ std::optional<ExactVertex> exact_vertex(const LinearProgram& program, const LpSo
   for (size_t r = 0; r < k; ++r) {
     const Row& row = program.rows[rows[r]];
     rhs[r] = decimal(solution.row_basis[rows[r]] == BasisStatus::AtLower ? row.lower : row.upper);
-    if (!finite(solution.row_basis[rows[r]] == BasisStatus::AtLower ? row.lower : row.upper)) return std::nullopt;
+    if (!finite(solution.row_basis[rows[r]] == BasisStatus::AtLower ? row.lower : row.upper))
+      return std::nullopt;
   }
   for (size_t j = 0; j < n; ++j) {
     const Column& c = program.columns[j];
@@ -144,8 +148,10 @@ std::optional<ExactVertex> exact_vertex(const LinearProgram& program, const LpSo
       activity[static_cast<size_t>(c.rows[e])] += decimal(c.values[e]) * x[j];
   }
   for (size_t i = 0; i < m; ++i) {
-    if (finite(program.rows[i].lower) && activity[i] < decimal(program.rows[i].lower)) out.feasible = false;
-    if (finite(program.rows[i].upper) && activity[i] > decimal(program.rows[i].upper)) out.feasible = false;
+    if (finite(program.rows[i].lower) && activity[i] < decimal(program.rows[i].lower))
+      out.feasible = false;
+    if (finite(program.rows[i].upper) && activity[i] > decimal(program.rows[i].upper))
+      out.feasible = false;
   }
   out.objective_sign = sgn(objective);
   out.objective = objective.get_d();
@@ -175,9 +181,15 @@ std::optional<ExactVertex> exact_vertex(const LinearProgram& program, const LpSo
     }
     if (c.lower == c.upper) continue;
     switch (solution.column_basis[j]) {
-      case BasisStatus::AtLower: out.optimal = sgn(d) >= 0; break;
-      case BasisStatus::AtUpper: out.optimal = sgn(d) <= 0; break;
-      default: out.optimal = sgn(d) == 0; break;
+      case BasisStatus::AtLower:
+        out.optimal = sgn(d) >= 0;
+        break;
+      case BasisStatus::AtUpper:
+        out.optimal = sgn(d) <= 0;
+        break;
+      default:
+        out.optimal = sgn(d) == 0;
+        break;
     }
   }
   return out;

@@ -1,11 +1,10 @@
 // solve_lp on CLP's ClpSimplex: the plain-data program is loaded column-wise in one call and
 // solved once (the multi-objective LPs of model checking are built whole, then solved).
+#include <algorithm>
 #include <coin/ClpSimplex.hpp>
+#include <utility>
 
 #include "recur/lp/linear_program.h"
-
-#include <algorithm>
-#include <utility>
 
 namespace recur::lp {
 
@@ -53,11 +52,21 @@ LpSolution solve_lp(const LinearProgram& program) {
   clp.initialSolve();
   LpSolution out;
   switch (clp.status()) {
-    case 0: out.status = Status::Optimal; break;
-    case 1: out.status = Status::Infeasible; break;
-    case 2: out.status = Status::Unbounded; break;
-    case 3: out.status = Status::Limit; break;
-    default: out.status = Status::Error; break;
+    case 0:
+      out.status = Status::Optimal;
+      break;
+    case 1:
+      out.status = Status::Infeasible;
+      break;
+    case 2:
+      out.status = Status::Unbounded;
+      break;
+    case 3:
+      out.status = Status::Limit;
+      break;
+    default:
+      out.status = Status::Error;
+      break;
   }
   out.objective = clp.objectiveValue();
   const double* x = clp.primalColumnSolution();
@@ -66,11 +75,17 @@ LpSolution solve_lp(const LinearProgram& program) {
   out.duals.assign(y, y + nrows);
   auto basis = [](ClpSimplex::Status st) {
     switch (st) {
-      case ClpSimplex::basic: return BasisStatus::Basic;
-      case ClpSimplex::atLowerBound: case ClpSimplex::isFixed: return BasisStatus::AtLower;
-      case ClpSimplex::atUpperBound: return BasisStatus::AtUpper;
-      case ClpSimplex::isFree: return BasisStatus::Free;
-      default: return BasisStatus::Other;
+      case ClpSimplex::basic:
+        return BasisStatus::Basic;
+      case ClpSimplex::atLowerBound:
+      case ClpSimplex::isFixed:
+        return BasisStatus::AtLower;
+      case ClpSimplex::atUpperBound:
+        return BasisStatus::AtUpper;
+      case ClpSimplex::isFree:
+        return BasisStatus::Free;
+      default:
+        return BasisStatus::Other;
     }
   };
   for (int j = 0; j < ncols; ++j) out.column_basis.push_back(basis(clp.getColumnStatus(j)));

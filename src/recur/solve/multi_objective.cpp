@@ -58,7 +58,8 @@ class Builder {
       const Objective& o = q.objectives[i];
       if (o.step_bound != kUnbounded) horizon_ = std::max(horizon_, o.step_bound);
       if (o.kind != Kind::Until) continue;
-      if (until_.size() >= 39) throw Error::unsupported("multi(...) with more than 39 until objectives");
+      if (until_.size() >= 39)
+        throw Error::unsupported("multi(...) with more than 39 until objectives");
       until_.push_back(i);
       pow3_.push_back(p);
       p *= 3;
@@ -289,7 +290,8 @@ void pareto(const FlowLp& f, const Query& q, Outcome& out) {
   using Point = std::array<double, 2>;  // signed (both maximised)
   auto point = [&](const lp::LpSolution& s) { return Point{value_of(f1, s), value_of(f2, s)}; };
   auto unbounded = [] {
-    return Error::unsupported("a Pareto curve with an objective that is unbounded (infinite reward)");
+    return Error::unsupported(
+        "a Pareto curve with an objective that is unbounded (infinite reward)");
   };
   // The extreme point of one objective, the other maximised among its optima.
   auto extreme = [&](const Expr& a, const Expr& b) {
@@ -312,7 +314,8 @@ void pareto(const FlowLp& f, const Query& q, Outcome& out) {
   };
   const Point a = extreme(f1, f2), b = extreme(f2, f1);
   std::vector<Point> pts{a};
-  std::function<void(const Point&, const Point&, int)> refine = [&](const Point& l, const Point& r, int depth) {
+  std::function<void(const Point&, const Point&, int)> refine = [&](const Point& l, const Point& r,
+                                                                    int depth) {
     const double w1 = r[1] - l[1], w2 = l[0] - r[0];  // normal of the chord, outwards
     if (w1 <= q.tolerance && w2 <= q.tolerance) return;
     if (depth > 40 || out.pareto.size() + pts.size() > 1000) return;
@@ -352,9 +355,12 @@ Outcome check(const model::Model& m, const Query& q) {
     if (o.kind == Kind::Buchi && (o.sense == Sense::AtMost || o.sense == Sense::Min))
       throw Error::unsupported("an upper bound or minimum on P[G F ...] in multi(...)");
   }
-  if (queries.size() > 2) throw Error::unsupported("multi(...) with more than two =? objectives (Pareto sets in 3 or more dimensions)");
+  if (queries.size() > 2)
+    throw Error::unsupported(
+        "multi(...) with more than two =? objectives (Pareto sets in 3 or more dimensions)");
   if (queries.size() == 2 && !bounds.empty())
-    throw Error::unsupported("a Pareto curve (two =? objectives) together with bounded objectives, as in PRISM");
+    throw Error::unsupported(
+        "a Pareto curve (two =? objectives) together with bounded objectives, as in PRISM");
 
   Builder builder(m, q);
   const Product p = builder.build();
@@ -407,9 +413,9 @@ Outcome check(const model::Model& m, const Query& q) {
       margin = -1;
       out.exact = true;
     } else if (std::fabs(margin) <= q.tolerance) {
-        throw Error::unsupported(
-            "deciding multi(...): the bounds can be met only within the LP's tolerance (margin " +
-            std::to_string(margin) + "), too close to decide from a floating-point LP");
+      throw Error::unsupported(
+          "deciding multi(...): the bounds can be met only within the LP's tolerance (margin " +
+          std::to_string(margin) + "), too close to decide from a floating-point LP");
     }
     if (margin < 0) {
       out.type = queries.empty() ? Outcome::Type::Achievable : Outcome::Type::Value;
@@ -447,7 +453,8 @@ Outcome check(const model::Model& m, const Query& q) {
   if (s->status != lp::Status::Optimal) {
     // Without bounds, an empty flow LP means that every strategy earns the minimised reward
     // forever (the only minimised reward is the =? one).
-    if (!bounds.empty() || o.kind != Kind::Reward || o.sense != Sense::Min) throw infinite_minimum();
+    if (!bounds.empty() || o.kind != Kind::Reward || o.sense != Sense::Min)
+      throw infinite_minimum();
     out.value = std::numeric_limits<double>::infinity();
     return out;
   }

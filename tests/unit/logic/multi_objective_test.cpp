@@ -51,7 +51,7 @@ std::string error_of(const std::string& props) {
 }
 
 TEST(MultiObjective, AchievabilityOnEitherSideOfTheFrontier) {
-  EXPECT_TRUE(truth("multi(P>=0.3 [ F \"A\" ], P>=0.6 [ F \"B\" ])"));   // 0.9 < 1
+  EXPECT_TRUE(truth("multi(P>=0.3 [ F \"A\" ], P>=0.6 [ F \"B\" ])"));    // 0.9 < 1
   EXPECT_FALSE(truth("multi(P>=0.3 [ F \"A\" ], P>=0.75 [ F \"B\" ])"));  // 1.05 > 1
   EXPECT_FALSE(truth("multi(P>=0.7 [ F \"A\" ], P>=0 [ F \"B\" ])"));     // A is at most 0.6
   // On the frontier (0.3 + 0.7 = 1): decided by the exact check of the LP basis.
@@ -74,7 +74,8 @@ TEST(MultiObjective, NumericalQueries) {
   EXPECT_NEAR(num("multi(R{\"ra\"}max=? [ C<=1 ], P>=0 [ F \"B\" ])"), 0.0, 1e-12);
   EXPECT_NEAR(num("multi(R{\"ra\"}max=? [ C<=2 ], P>=0.7 [ F \"B\" ])"), 0.5, 1e-9);
   // Bounds that cannot be met give NaN, as in PRISM.
-  EXPECT_TRUE(std::isnan(num("multi(Pmax=? [ F \"A\" ], P>=0.75 [ F \"B\" ], P>=0.5 [ F \"A\" ])")));
+  EXPECT_TRUE(
+      std::isnan(num("multi(Pmax=? [ F \"A\" ], P>=0.75 [ F \"B\" ], P>=0.5 [ F \"A\" ])")));
   // A small LP's final basis is checked exactly: the value is then certified.
   PropertyResult r = one("multi(Pmax=? [ F \"A\" ], P>=0.75 [ F \"B\" ])");
   EXPECT_FALSE(r.unverified);
@@ -120,16 +121,22 @@ TEST(MultiObjective, ParetoCurve) {
 }
 
 TEST(MultiObjective, ErrorsAndUnsupported) {
-  EXPECT_NE(error_of("multi(P>0.3 [ F \"A\" ], P>=0.6 [ F \"B\" ])").find("strict"), std::string::npos);
-  EXPECT_NE(error_of("multi(Pmax=? [ F \"A\" ], Pmax=? [ F \"B\" ], Pmax=? [ G !\"A\" ])").find("unsupported: multi(...) with more than two =? objectives"),
+  EXPECT_NE(error_of("multi(P>0.3 [ F \"A\" ], P>=0.6 [ F \"B\" ])").find("strict"),
             std::string::npos);
-  EXPECT_NE(error_of("multi(Pmax=? [ F \"A\" ], Pmax=? [ F \"B\" ], P>=0.1 [ F \"B\" ])").find("unsupported: a Pareto curve"),
+  EXPECT_NE(error_of("multi(Pmax=? [ F \"A\" ], Pmax=? [ F \"B\" ], Pmax=? [ G !\"A\" ])")
+                .find("unsupported: multi(...) with more than two =? objectives"),
             std::string::npos);
-  EXPECT_NE(error_of("multi(R{\"ra\"}max=? [ F \"B\" ], P>=0.1 [ F \"B\" ])").find("unsupported: R[...] other than C"),
+  EXPECT_NE(error_of("multi(Pmax=? [ F \"A\" ], Pmax=? [ F \"B\" ], P>=0.1 [ F \"B\" ])")
+                .find("unsupported: a Pareto curve"),
             std::string::npos);
-  EXPECT_NE(error_of("multi(Pmin=? [ G F \"B\" ], P>=0.1 [ F \"A\" ])").find("unsupported: an upper bound or minimum on P[G F"),
+  EXPECT_NE(error_of("multi(R{\"ra\"}max=? [ F \"B\" ], P>=0.1 [ F \"B\" ])")
+                .find("unsupported: R[...] other than C"),
             std::string::npos);
-  EXPECT_NE(error_of("1 + multi(Pmax=? [ F \"A\" ])").find("unsupported: multi(...) inside another expression"),
+  EXPECT_NE(error_of("multi(Pmin=? [ G F \"B\" ], P>=0.1 [ F \"A\" ])")
+                .find("unsupported: an upper bound or minimum on P[G F"),
+            std::string::npos);
+  EXPECT_NE(error_of("1 + multi(Pmax=? [ F \"A\" ])")
+                .find("unsupported: multi(...) inside another expression"),
             std::string::npos);
 }
 

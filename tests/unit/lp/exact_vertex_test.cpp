@@ -1,7 +1,7 @@
 // solve_lp and exact_vertex on LPs whose optima are known exactly.
-#include "recur/lp/linear_program.h"
-
 #include <gtest/gtest.h>
+
+#include "recur/lp/linear_program.h"
 
 namespace recur::lp {
 namespace {
