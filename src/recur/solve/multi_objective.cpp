@@ -431,6 +431,7 @@ Outcome check(const model::Model& m, const Query& q) {
   }
 
   // Phase 2: the optimum of the =? objective subject to the exact bounds.
+  if (queries.empty()) throw Error::internal("multi(...) without objectives");
   const Objective& o = q.objectives[queries[0]];
   lp::LinearProgram lp = f.program;
   for (size_t j : bounds) {
