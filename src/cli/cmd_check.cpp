@@ -58,7 +58,8 @@ std::vector<ConstRange> parse_ranges(const std::string& text) {
       for (int k = 0;; ++k) {
         double v = lo + k * st;
         if (v > hi + 1e-12 * std::max(1.0, std::fabs(hi))) break;
-        r.values.push_back(ints ? std::to_string(static_cast<long long>(std::llround(v))) : number_text(v));
+        r.values.push_back(ints ? std::to_string(static_cast<long long>(std::llround(v)))
+                                : number_text(v));
         if (k > 1000000) throw Error::usage("error: --const " + name + ": range too long");
       }
       // An empty range would mean no run at all, which is never what was meant.
@@ -74,7 +75,8 @@ std::vector<ConstRange> parse_ranges(const std::string& text) {
 
 // Per belief state of the strategy's unfolding: observation, belief support, action.
 std::string belief_strategy_text(const model::Model& m, const solve::pomdp::BeliefStrategy& bs) {
-  std::string out = "# belief state, observation, action, belief (state:probability ...), successors\n";
+  std::string out =
+      "# belief state, observation, action, belief (state:probability ...), successors\n";
   for (uint32_t i = 0; i < bs.num_states(); ++i) {
     out += std::to_string(i) + " obs=" + std::to_string(bs.observation[i]);
     if (!m.observable_names.empty() && bs.observation[i] < m.num_observations) {
@@ -82,18 +84,22 @@ std::string belief_strategy_text(const model::Model& m, const solve::pomdp::Beli
       for (size_t k = 0; k < m.observable_names.size(); ++k) {
         if (k) out += ",";
         out += m.observable_names[k] + "=" +
-               std::to_string(m.observation_valuations[size_t{bs.observation[i]} * m.observable_names.size() + k]);
+               std::to_string(
+                   m.observation_valuations[size_t{bs.observation[i]} * m.observable_names.size() +
+                                            k]);
       }
       out += ")";
     }
     out += " action=" + (bs.action[i] < 0 ? std::string("-") : bs.action_name(i)) + " belief=";
     auto st = bs.belief_states(i);
     auto pr = bs.belief_probs(i);
-    for (size_t k = 0; k < st.size(); ++k) out += (k ? " " : "") + std::to_string(st[k]) + ":" + number_text(pr[k]);
+    for (size_t k = 0; k < st.size(); ++k)
+      out += (k ? " " : "") + std::to_string(st[k]) + ":" + number_text(pr[k]);
     out += " ->";
     auto su = bs.successors(i);
     auto sp = bs.successor_probs(i);
-    for (size_t k = 0; k < su.size(); ++k) out += " " + std::to_string(su[k]) + ":" + number_text(sp[k]);
+    for (size_t k = 0; k < su.size(); ++k)
+      out += " " + std::to_string(su[k]) + ":" + number_text(sp[k]);
     out += "\n";
   }
   return out;
@@ -112,11 +118,13 @@ void export_strategy(const std::string& file, const logic::LoadedModel& lm,
     std::string tra = std::to_string(bs.num_states()) + " " + std::to_string(bs.succ.size()) + "\n";
     for (uint32_t b = 0; b < bs.num_states(); ++b) {
       dot += "  b" + std::to_string(b) + " [label=\"" + std::to_string(b) + ": obs " +
-             std::to_string(bs.observation[b]) + "\\n" + (bs.action[b] < 0 ? "-" : bs.action_name(b)) + "\"];\n";
+             std::to_string(bs.observation[b]) + "\\n" +
+             (bs.action[b] < 0 ? "-" : bs.action_name(b)) + "\"];\n";
       auto su = bs.successors(b);
       auto sp = bs.successor_probs(b);
       for (size_t k = 0; k < su.size(); ++k) {
-        dot += "  b" + std::to_string(b) + " -> b" + std::to_string(su[k]) + " [label=\"" + number_text(sp[k]) + "\"];\n";
+        dot += "  b" + std::to_string(b) + " -> b" + std::to_string(su[k]) + " [label=\"" +
+               number_text(sp[k]) + "\"];\n";
         tra += std::to_string(b) + " " + std::to_string(su[k]) + " " + number_text(sp[k]) + "\n";
       }
     }
@@ -151,7 +159,8 @@ void export_strategy(const std::string& file, const logic::LoadedModel& lm,
   double a = num(r), b = num(again);
   bool same = a == b || std::fabs(a - b) <= 1e-6 * std::max(1.0, std::fabs(a));
   if (!same)
-    std::cerr << "warning: the exported strategy gives " << b << " on its induced DTMC, not " << a << "\n";
+    std::cerr << "warning: the exported strategy gives " << b << " on its induced DTMC, not " << a
+              << "\n";
   else if (!quiet)
     std::cerr << "strategy re-checked on its induced DTMC (" << induced.dtmc.num_states()
               << " states): " << b << "\n";
@@ -190,6 +199,68 @@ nlohmann::json value_json(const logic::PropertyResult& r) {
   return {{"lower", num(b.lower)}, {"upper", num(b.upper)}};
 }
 
+// One run of the model per combination of --const values.
+struct Run {
+  std::string consts;              // "N=3,p=0.5" as given to the loader
+  std::vector<std::string> names;  // the constants in order
+};
+
+nlohmann::json model_json_of(const logic::LoadedModel& lm) {
+  nlohmann::json j = {
+      {"type", model::model_type_name(lm.model.type)},    {"states", lm.model.num_states()},
+      {"transitions", lm.model.num_transitions()},        {"choices", lm.model.num_choices()},
+      {"initial_states", lm.model.initial_states.size()}, {"build_seconds", lm.stats.seconds}};
+  if (lm.model.type == model::ModelType::Pomdp) j["observations"] = lm.model.num_observations;
+  return j;
+}
+
+void print_model_header(const std::string& file, const logic::LoadedModel& lm,
+                        const std::string& consts) {
+  if (!consts.empty()) std::cout << "Constants: " << consts << "\n";
+  std::cout << "Model: " << file << " (" << model::model_type_name(lm.model.type) << ")\n"
+            << "States: " << lm.model.num_states() << " (" << lm.model.initial_states.size()
+            << " initial)\nTransitions: " << lm.model.num_transitions() << "\n";
+  if (lm.model.is_nondeterministic()) std::cout << "Choices: " << lm.model.num_choices() << "\n";
+  if (lm.model.type == model::ModelType::Pomdp)
+    std::cout << "Observations: " << lm.model.num_observations << "\n";
+  std::cout << "Build time: " << lm.stats.seconds << " s\n";
+}
+
+// The --const values of a run as a JSON object with typed values ({"N": 3, "b": true}), as
+// the model or properties file declares them.
+nlohmann::json constants_json(const Run& run, const std::map<std::string, lang::Value>& typed) {
+  nlohmann::json j = nlohmann::json::object();
+  const auto given = logic::parse_constants(run.consts);
+  for (const auto& name : run.names) {
+    auto t = typed.find(name);
+    if (t == typed.end()) {
+      j[name] = given.at(name);  // not declared anywhere: as written
+    } else if (t->second.type == lang::ast::Type::Bool) {
+      j[name] = t->second.as_bool();
+    } else if (t->second.type == lang::ast::Type::Int) {
+      j[name] = t->second.i;
+    } else {
+      j[name] = json_number(t->second.d);
+    }
+  }
+  return j;
+}
+
+// A property that fails on its own (bad input in it, or an unsupported feature) is reported
+// and the others are still checked; the worst such failure decides the exit code:
+// 2 (bad input) over 3 (unsupported) over 0. Limits (4) and internal errors stop the run.
+bool is_property_failure(const Error& e) {
+  return e.kind() == ErrorKind::Input || e.kind() == ErrorKind::Usage ||
+         e.kind() == ErrorKind::Unsupported;
+}
+
+int worse_exit(int a, int b) {
+  auto rank = [](int c) { return c == 2 ? 2 : c == 3 ? 1 : 0; };
+  return rank(b) > rank(a) ? b : a;
+}
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
 }  // namespace
 
 int run_check(const CliOptions& o) {
@@ -197,14 +268,12 @@ int run_check(const CliOptions& o) {
   std::string props_text;
   std::string props_name = o.props_file.empty() ? "<--prop>" : o.props_file;
   if (!o.props_file.empty()) props_text = read_file(o.props_file);
-  size_t file_props_end = 0;
   for (const auto& p : o.prop_texts) {
     // ';' ends each --prop, so a following one that starts with '-' or '(' is not read as
     // the continuation of the previous expression (properties files may omit semicolons).
     if (!props_text.empty() && props_text.back() != '\n') props_text += "\n";
     props_text += p + ";\n";
   }
-  (void)file_props_end;
   SourceFile props_src{props_name, props_text};
 
   logic::EngineOptions eo = engine_options(o);
@@ -213,40 +282,36 @@ int run_check(const CliOptions& o) {
   eo.progress = progress.sink();
 
   std::vector<ConstRange> ranges = parse_ranges(o.constants);
+  size_t num_runs = 1;
+  for (const auto& r : ranges) num_runs *= r.values.size();
   std::vector<size_t> pick(ranges.size(), 0);
   nlohmann::json results = nlohmann::json::array();
+  nlohmann::json runs_json = nlohmann::json::array();
   nlohmann::json model_json;
   bool first_run = true;
+  int exit = 0;
   while (true) {
-    std::string consts;
+    Run run;
     for (size_t i = 0; i < ranges.size(); ++i) {
-      if (i) consts += ",";
-      consts += ranges[i].name + "=" + ranges[i].values[pick[i]];
+      if (i) run.consts += ",";
+      run.consts += ranges[i].name + "=" + ranges[i].values[pick[i]];
+      run.names.push_back(ranges[i].name);
     }
+    const std::string& consts = run.consts;
     logic::LoadedModel lm = logic::load_model(model_src, consts, eo);
     for (const auto& w : lm.warnings) std::cerr << w << "\n";
-    if (first_run) {
-      model_json = {{"type", model::model_type_name(lm.model.type)},
-                    {"states", lm.model.num_states()},
-                    {"transitions", lm.model.num_transitions()},
-                    {"choices", lm.model.num_choices()},
-                    {"initial_states", lm.model.initial_states.size()},
-                    {"build_seconds", lm.stats.seconds}};
-      if (lm.model.type == model::ModelType::Pomdp) model_json["observations"] = lm.model.num_observations;
-      if (!o.json) {
-        std::cout << "Model: " << o.model_file << " (" << model::model_type_name(lm.model.type) << ")\n"
-                  << "States: " << lm.model.num_states() << " (" << lm.model.initial_states.size()
-                  << " initial)\nTransitions: " << lm.model.num_transitions() << "\n";
-        if (lm.model.is_nondeterministic()) std::cout << "Choices: " << lm.model.num_choices() << "\n";
-        if (lm.model.type == model::ModelType::Pomdp)
-          std::cout << "Observations: " << lm.model.num_observations << "\n";
-        std::cout << "Build time: " << lm.stats.seconds << " s\n";
-      }
-      if (!o.export_model.empty()) model::io::export_model(lm.model, o.export_model);
-      first_run = false;
+    // Every run has its own model (its size depends on the constants): one header each.
+    model_json = model_json_of(lm);
+    if (!o.json) {
+      if (!first_run) std::cout << "\n";
+      print_model_header(o.model_file, lm, num_runs > 1 ? consts : "");
     }
+    if (first_run && !o.export_model.empty()) model::io::export_model(lm.model, o.export_model);
+    first_run = false;
+    nlohmann::json cj = constants_json(run, lm.program->constants);
     if (!props_text.empty()) {
       logic::PropertyList list = logic::parse_property_list(lm, props_src, consts);
+      cj = constants_json(run, list.context.constants);
       std::vector<size_t> which;
       size_t nfile = list.properties.size();
       if (o.property_indices.empty()) {
@@ -260,9 +325,31 @@ int run_check(const CliOptions& o) {
         }
       }
       for (size_t i : which) {
-        logic::PropertyResult r = logic::check_one(lm, list, i, eo);
+        const auto& prop = list.properties[i];
+        logic::PropertyResult r;
+        try {
+          r = logic::check_one(lm, list, i, eo);
+        } catch (const Error& e) {
+          if (!is_property_failure(e)) throw;
+          int code = exit_code(e.kind());
+          exit = worse_exit(exit, code);
+          std::string msg = e.what();
+          while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+          std::cerr << msg << "\n";
+          nlohmann::json jr = {{"property", prop.text}, {"error", msg}, {"exit_code", code}};
+          if (!prop.name.empty()) jr["name"] = prop.name;
+          if (!consts.empty()) jr["constants"] = cj;
+          results.push_back(jr);
+          if (!o.json) {
+            std::cout << "\n" << (prop.name.empty() ? "" : "\"" + prop.name + "\": ") << prop.text;
+            if (!consts.empty()) std::cout << "  [" << consts << "]";
+            std::cout << "\nError: " << first_line(msg) << "\n";
+          }
+          continue;
+        }
         for (const auto& w : r.warnings) std::cerr << w << "\n";
-        nlohmann::json jr = {{"property", r.text}, {"value", value_json(r)}, {"seconds", r.seconds}};
+        nlohmann::json jr = {
+            {"property", r.text}, {"value", value_json(r)}, {"seconds", r.seconds}};
         if (auto eb = logic::error_bound(r)) {
           jr["error_bound"] = json_number(*eb);
           jr["lower"] = json_number(r.enclosure->lower);
@@ -272,7 +359,7 @@ int run_check(const CliOptions& o) {
           jr["note"] = kNoBound;
         }
         if (!r.name.empty()) jr["name"] = r.name;
-        if (!consts.empty()) jr["constants"] = consts;
+        if (!consts.empty()) jr["constants"] = cj;
         if (r.grid_stats) {
           jr["grid"] = {{"resolution", r.grid_resolution},
                         {"observations", r.grid_stats->observations},
@@ -296,12 +383,22 @@ int run_check(const CliOptions& o) {
           export_strategy(o.export_strategy, lm, list, i, r, eo, o.json);
       }
     }
+    runs_json.push_back({{"constants", cj}, {"model", model_json}});
     size_t k = 0;
     while (k < pick.size() && ++pick[k] == ranges[k].values.size()) pick[k++] = 0;
     if (k == pick.size()) break;
   }
-  if (o.json) std::cout << nlohmann::json{{"model", model_json}, {"results", results}}.dump(2) << "\n";
-  return 0;
+  if (o.json) {
+    // With several runs (--const ranges) each has its own model: "runs" lists them, and no
+    // single "model" is claimed for all.
+    nlohmann::json doc = {{"results", results}};
+    if (num_runs > 1)
+      doc["runs"] = runs_json;
+    else
+      doc["model"] = model_json;
+    std::cout << doc.dump(2) << "\n";
+  }
+  return exit;
 }
 
 }  // namespace recur::cli

@@ -2,17 +2,11 @@
 # exit: 0
 --- stdout
 {
-  "model": {
-    "build_seconds": <t>,
-    "choices": 13,
-    "initial_states": 1,
-    "states": 13,
-    "transitions": 20,
-    "type": "dtmc"
-  },
   "results": [
     {
-      "constants": "K=1",
+      "constants": {
+        "K": 1
+      },
       "error_bound": 2.4444335444684384e-13,
       "lower": 0.16666666666642221,
       "property": "P=? [ F s=7 & d=K ]",
@@ -21,7 +15,9 @@
       "value": 0.16666666666666666
     },
     {
-      "constants": "K=2",
+      "constants": {
+        "K": 2
+      },
       "error_bound": 2.4444335444684384e-13,
       "lower": 0.16666666666642221,
       "property": "P=? [ F s=7 & d=K ]",
@@ -30,13 +26,56 @@
       "value": 0.16666666666666666
     },
     {
-      "constants": "K=3",
+      "constants": {
+        "K": 3
+      },
       "error_bound": 2.4444335444684384e-13,
       "lower": 0.16666666666642221,
       "property": "P=? [ F s=7 & d=K ]",
       "seconds": <t>,
       "upper": 0.1666666666669111,
       "value": 0.16666666666666666
+    }
+  ],
+  "runs": [
+    {
+      "constants": {
+        "K": 1
+      },
+      "model": {
+        "build_seconds": <t>,
+        "choices": 13,
+        "initial_states": 1,
+        "states": 13,
+        "transitions": 20,
+        "type": "dtmc"
+      }
+    },
+    {
+      "constants": {
+        "K": 2
+      },
+      "model": {
+        "build_seconds": <t>,
+        "choices": 13,
+        "initial_states": 1,
+        "states": 13,
+        "transitions": 20,
+        "type": "dtmc"
+      }
+    },
+    {
+      "constants": {
+        "K": 3
+      },
+      "model": {
+        "build_seconds": <t>,
+        "choices": 13,
+        "initial_states": 1,
+        "states": 13,
+        "transitions": 20,
+        "type": "dtmc"
+      }
     }
   ]
 }

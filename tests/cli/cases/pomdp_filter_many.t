@@ -7,5 +7,8 @@ Transitions: 6
 Choices: 4
 Observations: 2
 Build time: <t> s
+
+filter(max, Pmax=? [ F t=1 ], t=0)
+Error: unsupported: filter(max, ...) over 3 states of a POMDP (POMDPs are solved from a single start state, as in PRISM)
 --- stderr
 unsupported: filter(max, ...) over 3 states of a POMDP (POMDPs are solved from a single start state, as in PRISM)
