@@ -31,7 +31,14 @@ out = ["# Errors for bad input", "",
        "caret under the culprit. Exit codes: 2 bad input or usage, 3 unsupported feature",
        "(`unsupported: <what>`), 4 a limit was reached. A scenario or schedule file reports every",
        "error it finds, up to 20 (then \"too many errors\", as compilers do; the table shows the",
-       "first); `tests/unit/scenario/` pins their full text.", ""]
+       "first); `tests/unit/scenario/` pins their full text.", "",
+       "`recur check` reports an error in one property (bad input in it, exit 2, or an unsupported",
+       "feature, exit 3) on its own: after the property's text, `Error: <first line>` on stdout,",
+       "the whole message on stderr, and `{\"property\": ..., \"error\": ..., \"exit_code\": N}` in",
+       "`--json`; the other properties are still checked. The exit code is then the worst one,",
+       "2 over 3 over 0 (a definite error in the input outranks a missing feature). A syntax error",
+       "in the properties file, an error in the model, a limit (exit 4) or an internal error stop",
+       "the whole run; `--property N` exits with property N's own code.", ""]
 by_group = {}
 for r in rows:
     key = r[0].split("_")[0]

@@ -19,6 +19,7 @@
 #include "recur/base/timer.h"
 #include "recur/lang/compile.h"
 #include "recur/logic/ltl/ltl_check.h"
+#include "recur/solve/bounded_ctl.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/pomdp/fixed_grid.h"
 #include "recur/solve/reach.h"
@@ -78,6 +79,10 @@ class Checker {
   int64_t const_int(const ExprPtr& e, const char* what);
   double const_double(const ExprPtr& e);
   void bounds_of(const Expr& path, uint32_t& lo, uint32_t& hi);
+  void check_path_bounds(const Expr& path);
+  Values eval_bounded_ctl(const Expr& path, bool exists);
+  void check_non_negative(const model::RewardStructure& rew, const Expr& e);
+  std::string state_text(uint32_t s) const;
   Values pomdp_query(const Expr& e, bool reward);
   void note_solution(const solve::Solution& s, bool top);
   std::optional<Values> eval_recurrence(const Expr& e, Direction dir, const ExprPtr& path);
@@ -180,6 +185,20 @@ void Checker::bounds_of(const Expr& p, uint32_t& lo, uint32_t& hi) {
     if (h < 0) error(p.time.upper->range, "time bound must not be negative");
     hi = static_cast<uint32_t>(h);
   }
+  // PRISM refuses an interval without a step in it ("Empty bound in ...").
+  if (lo > hi)
+    error(p.range, "empty time bound [" + std::to_string(lo) + "," + std::to_string(hi) +
+                       "]: no step lies in it");
+}
+
+// PRISM's validity rules for bounds on temporal operators (PropertiesSemanticCheck and
+// CheckValid): X takes none, and W takes no lower bound.
+void Checker::check_path_bounds(const Expr& p) {
+  if (p.kind == ExprKind::Next && p.time.present())
+    error(p.range, "bounds cannot be attached to the X operator (PRISM refuses them too)");
+  if (p.kind == ExprKind::WeakUntil && p.time.lower)
+    error(p.time.lower->range,
+          "the weak until operator (W) with a lower bound is not supported by PRISM, whose semantics recur follows");
 }
 
 Direction Checker::direction(const Expr& e, const char* op) {
@@ -279,6 +298,7 @@ Values Checker::pomdp_query(const Expr& e, bool reward) {
     if (!e.name.empty()) r = m_.reward_index(e.name);
     else if (e.reward_index) r = static_cast<int>(const_int(e.reward_index, "a reward structure index")) - 1;
     if (r < 0 || r >= static_cast<int>(m_.rewards.size())) error(e.range, "unknown reward structure");
+    check_non_negative(m_.rewards[static_cast<size_t>(r)], e);
     Bitset target = eval_set(path.args[0]);
     gr = solve::pomdp::fixed_grid_reward(m_, m_.rewards[static_cast<size_t>(r)], target, go);
   }
@@ -341,7 +361,7 @@ Values Checker::eval_prob(const Expr& e) {
     }
   switch (path.kind) {
     case ExprKind::Next:
-      if (path.time.present()) throw Error::unsupported("time-bounded X");
+      check_path_bounds(path);
       phi2 = eval_set(path.args[0]);
       is_next = true;
       break;
@@ -366,8 +386,8 @@ Values Checker::eval_prob(const Expr& e) {
       phi1 = a - b;
       phi2 = ~(a | b);
       negate = true;
+      check_path_bounds(path);
       bounds_of(path, lo, hi);
-      if (path.time.present()) throw Error::unsupported("time-bounded W");
       break;
     }
     case ExprKind::Release: {  // a R b = !(!a U !b)
@@ -376,7 +396,6 @@ Values Checker::eval_prob(const Expr& e) {
       phi2 = ~b;
       negate = true;
       bounds_of(path, lo, hi);
-      if (path.time.present()) throw Error::unsupported("time-bounded R (release)");
       break;
     }
     default:
@@ -569,6 +588,7 @@ Values Checker::eval_reward(const Expr& e) {
     r = 0;
   }
   const model::RewardStructure& rew = m_.rewards[static_cast<size_t>(r)];
+  check_non_negative(rew, e);
   const Expr& path = *e.args[0];
   bool top = depth_ == 1 && opts_.want_strategy;
   solve::SolveOptions so = opts_.solve;
@@ -594,7 +614,9 @@ Values Checker::eval_reward(const Expr& e) {
       if (path.time.upper) {
         int64_t k = const_int(path.time.upper, "a cumulative reward bound");
         if (path.time.upper_strict) --k;
-        if (k < 0) k = 0;
+        if (k < 0)
+          error(path.time.upper->range, "invalid time bound " + std::to_string(k) +
+                                            " in a cumulative reward formula (it must not be negative)");
         run = [&, k](const solve::SolveOptions&) { return solve::cumulative_reward(m_, rew, static_cast<uint32_t>(k), dir); };
       } else {
         run = [&](const solve::SolveOptions& o) { return solve::total_reward(m_, rew, dir, o); };
@@ -641,7 +663,7 @@ Values Checker::eval_ctl(const Expr& e) {
   const Expr& path = *pe;
   bool exists = e.kind == ExprKind::Exists;
   if (!has_bare_temporal(pe)) return bool_values(eval_set(pe));  // E[phi] = A[phi] = phi
-  if (path.time.present()) throw Error::unsupported("time-bounded CTL operators");
+  if (path.time.present()) return eval_bounded_ctl(path, exists);
   for (const auto& a : path.args)
     if (has_bare_temporal(a)) {  // CTL*: Büchi product (recur/logic/ltl)
       auto atom = [this](const ExprPtr& x) { return eval_set(x); };
@@ -682,6 +704,76 @@ Values Checker::eval_ctl(const Expr& e) {
     default:
       throw Error::unsupported("this path formula inside E/A");
   }
+}
+
+// E/A over a step-bounded path formula, reduced to until form as PRISM's bounded P operator
+// does (G a = !(true U !a), a W b = !((a&!b) U (!a&!b)), a R b = !(!a U !b), with the same
+// bounds); under a negation E and A swap.
+Values Checker::eval_bounded_ctl(const Expr& path, bool exists) {
+  check_path_bounds(path);
+  Bitset all(n_, true);
+  Bitset phi1, phi2;
+  bool negate = false;
+  switch (path.kind) {
+    case ExprKind::Finally:
+      phi1 = all;
+      phi2 = eval_set(path.args[0]);
+      break;
+    case ExprKind::Until:
+      phi1 = eval_set(path.args[0]);
+      phi2 = eval_set(path.args[1]);
+      break;
+    case ExprKind::Globally:
+      phi1 = all;
+      phi2 = ~eval_set(path.args[0]);
+      negate = true;
+      break;
+    case ExprKind::WeakUntil: {
+      Bitset a = eval_set(path.args[0]), b = eval_set(path.args[1]);
+      phi1 = a - b;
+      phi2 = ~(a | b);
+      negate = true;
+      break;
+    }
+    case ExprKind::Release:
+      phi1 = ~eval_set(path.args[0]);
+      phi2 = ~eval_set(path.args[1]);
+      negate = true;
+      break;
+    default:
+      throw Error::unsupported("this time-bounded path formula inside E/A");
+  }
+  uint32_t lo = 0, hi = solve::kUnbounded;
+  bounds_of(path, lo, hi);
+  bool some = exists != negate;  // !E[psi] = A[!psi]
+  Bitset res = some ? solve::exists_bounded_until(m_, phi1, phi2, lo, hi)
+                    : solve::forall_bounded_until(m_, phi1, phi2, lo, hi);
+  return bool_values(negate ? ~res : res);
+}
+
+std::string Checker::state_text(uint32_t s) const {
+  const size_t nv = m_.variable_names.size();
+  std::string out = "(";
+  for (size_t k = 0; k < nv; ++k)
+    out += (k ? "," : "") + m_.variable_names[k] + "=" + std::to_string(m_.valuations[size_t{s} * nv + k]);
+  return out + ")";
+}
+
+// As PRISM (both engines), an R operator refuses a reward structure with a negative reward
+// in a (reachable) state or on a choice.
+void Checker::check_non_negative(const model::RewardStructure& rew, const Expr& e) {
+  auto refuse = [&](const char* what, double v, uint32_t s) {
+    error(e.range, std::string(what) + " " + lang::Value::of_double(v).to_string() + " in state " +
+                       state_text(s) + " of reward structure" +
+                       (rew.name.empty() ? std::string() : " \"" + rew.name + "\"") +
+                       ": the R operator needs non-negative rewards, as in PRISM");
+  };
+  for (uint32_t s = 0; s < n_ && rew.has_state(); ++s)
+    if (rew.state[s] < 0) refuse("negative state reward", rew.state[s], s);
+  if (rew.has_choice())
+    for (uint32_t s = 0; s < n_; ++s)
+      for (uint32_t row = m_.matrix.first_row(s); row < m_.matrix.end_row(s); ++row)
+        if (rew.choice[row] < 0) refuse("negative transition reward", rew.choice[row], s);
 }
 
 Values Checker::eval_filter(const Expr& e) {

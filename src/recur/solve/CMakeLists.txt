@@ -1,3 +1,3 @@
 recur_layer(NAME recur_solve
-  SOURCES graph.cpp scc.cpp equations.cpp profile_lu.cpp policy_iteration.cpp certify.cpp quotient.cpp reach.cpp reward.cpp steady.cpp
+  SOURCES graph.cpp scc.cpp equations.cpp profile_lu.cpp policy_iteration.cpp certify.cpp quotient.cpp reach.cpp reward.cpp steady.cpp bounded_ctl.cpp
   DEPS recur_model)
