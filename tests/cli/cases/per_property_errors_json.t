@@ -1,5 +1,5 @@
 # args: check grow.prism --props mixed.props --const N=2,fast=false --json
-# exit: 3
+# exit: 2
 --- stdout
 {
   "model": {
@@ -25,8 +25,8 @@
         "N": 2,
         "fast": false
       },
-      "error": "unsupported: time-bounded X",
-      "exit_code": 3,
+      "error": "mixed.props:3:7: error: bounds cannot be attached to the X operator (PRISM refuses them too)\nP=? [ X<=2 x=1 ]\n      ^~~~~~~~",
+      "exit_code": 2,
       "property": "P=? [ X<=2 x=1 ]"
     },
     {
@@ -46,9 +46,9 @@
         "N": 2,
         "fast": false
       },
-      "property": "P=? [ F[2,1] x=N ]",
-      "seconds": <t>,
-      "value": 0.0
+      "error": "mixed.props:5:7: error: empty time bound [2,1]: no step lies in it\nP=? [ F[2,1] x=N ]\n      ^~~~~~~~~~",
+      "exit_code": 2,
+      "property": "P=? [ F[2,1] x=N ]"
     },
     {
       "constants": {
@@ -62,4 +62,9 @@
   ]
 }
 --- stderr
-unsupported: time-bounded X
+mixed.props:3:7: error: bounds cannot be attached to the X operator (PRISM refuses them too)
+P=? [ X<=2 x=1 ]
+      ^~~~~~~~
+mixed.props:5:7: error: empty time bound [2,1]: no step lies in it
+P=? [ F[2,1] x=N ]
+      ^~~~~~~~~~

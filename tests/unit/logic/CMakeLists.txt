@@ -1,1 +1,1 @@
-recur_test(NAME recur_logic_tests SOURCES session_test.cpp DEPS recur_logic)
+recur_test(NAME recur_logic_tests SOURCES session_test.cpp temporal_bounds_test.cpp DEPS recur_logic)
