@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -80,6 +81,7 @@ class Checker {
   double const_double(const ExprPtr& e);
   void bounds_of(const Expr& path, uint32_t& lo, uint32_t& hi);
   void check_path_bounds(const Expr& path);
+  Error undecided_threshold(const Expr& e, const solve::Solution& sol, double b) const;
   Values eval_bounded_ctl(const Expr& path, bool exists);
   void check_non_negative(const model::RewardStructure& rew, const Expr& e);
   std::string state_text(uint32_t s) const;
@@ -455,6 +457,35 @@ Values Checker::eval_prob(const Expr& e) {
   return threshold(e, run, so, top);
 }
 
+// Why a bound could not be decided, naming the first state (an initial one if it is among
+// them) whose value stays on both sides of it.
+Error Checker::undecided_threshold(const Expr& e, const solve::Solution& sol, double b) const {
+  auto num = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return std::string(buf);
+  };
+  auto straddles = [&](uint32_t s) {
+    if (!std::isfinite(sol.values[s]) || sol.values[s] == b) return false;
+    if (sol.lower.empty()) return true;
+    return compare(sol.lower[s], *e.relop, b) != compare(sol.upper[s], *e.relop, b);
+  };
+  uint32_t at = solve::kNoState;
+  for (uint32_t s : m_.initial_states)
+    if (at == solve::kNoState && straddles(s)) at = s;
+  for (uint32_t s = 0; s < n_ && at == solve::kNoState; ++s)
+    if (straddles(s)) at = s;
+  std::string what = "deciding " + std::string(lang::ast::op_text(*e.relop)) + " " + num(b) + ": ";
+  if (at == solve::kNoState) return Error::unsupported(what + "the value stays too close to the bound");
+  if (!sol.lower.empty())
+    return Error::unsupported(what + "the certified bounds [" + num(sol.lower[at]) + ", " + num(sol.upper[at]) +
+                              "] of the value in state " + state_text(at) +
+                              " contain the bound, also after a more precise solve (recur does not guess)");
+  return Error::unsupported(what + "the value " + num(sol.values[at]) + " in state " + state_text(at) +
+                            " is within the solver's accuracy of the bound, also after a more precise solve, "
+                            "and has no certified error bound (recur does not guess)");
+}
+
 Values Checker::threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,
                           solve::SolveOptions so, bool top) {
   solve::Solution sol = run(so);
@@ -488,11 +519,7 @@ Values Checker::threshold(const Expr& e, const std::function<solve::Solution(con
     so.epsilon = std::max(so.epsilon * 1e-4, 1e-15);
     sol = run(so);
   }
-  if (ambiguous(sol))
-    throw Error::unsupported("deciding " + std::string(lang::ast::op_text(*e.relop)) + " " +
-                             std::to_string(b) +
-                             ": the computed value is too close to the bound for the solver's "
-                             "accuracy (try --sound)");
+  if (ambiguous(sol)) throw undecided_threshold(e, sol, b);
   Values v = numbers(std::move(sol.values));
   for (auto& y : v.v) y = compare(y, *e.relop, b) ? 1 : 0;
   v.type = Type::Bool;
@@ -754,8 +781,11 @@ Values Checker::eval_bounded_ctl(const Expr& path, bool exists) {
 std::string Checker::state_text(uint32_t s) const {
   const size_t nv = m_.variable_names.size();
   std::string out = "(";
-  for (size_t k = 0; k < nv; ++k)
-    out += (k ? "," : "") + m_.variable_names[k] + "=" + std::to_string(m_.valuations[size_t{s} * nv + k]);
+  for (size_t k = 0; k < nv; ++k) {
+    int32_t v = m_.valuations[size_t{s} * nv + k];
+    bool is_bool = k < m_.variable_is_bool.size() && m_.variable_is_bool[k];
+    out += (k ? "," : "") + m_.variable_names[k] + "=" + (is_bool ? (v ? "true" : "false") : std::to_string(v));
+  }
   return out + ")";
 }
 
