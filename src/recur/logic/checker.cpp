@@ -5,8 +5,6 @@
 // decided by graph algorithms, and G/W/R via the complement of an until.
 #include "recur/logic/checker.h"
 
-#include "recur/logic/state_values.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -20,6 +18,7 @@
 #include "recur/base/timer.h"
 #include "recur/lang/compile.h"
 #include "recur/logic/ltl/ltl_check.h"
+#include "recur/logic/state_values.h"
 #include "recur/solve/bounded_ctl.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/pomdp/fixed_grid.h"
@@ -200,7 +199,8 @@ void Checker::check_path_bounds(const Expr& p) {
     error(p.range, "bounds cannot be attached to the X operator (PRISM refuses them too)");
   if (p.kind == ExprKind::WeakUntil && p.time.lower)
     error(p.time.lower->range,
-          "the weak until operator (W) with a lower bound is not supported by PRISM, whose semantics recur follows");
+          "the weak until operator (W) with a lower bound is not supported by PRISM, whose "
+          "semantics recur follows");
 }
 
 Direction Checker::direction(const Expr& e, const char* op) {
@@ -476,14 +476,17 @@ Error Checker::undecided_threshold(const Expr& e, const solve::Solution& sol, do
   for (uint32_t s = 0; s < n_ && at == solve::kNoState; ++s)
     if (straddles(s)) at = s;
   std::string what = "deciding " + std::string(lang::ast::op_text(*e.relop)) + " " + num(b) + ": ";
-  if (at == solve::kNoState) return Error::unsupported(what + "the value stays too close to the bound");
+  if (at == solve::kNoState)
+    return Error::unsupported(what + "the value stays too close to the bound");
   if (!sol.lower.empty())
-    return Error::unsupported(what + "the certified bounds [" + num(sol.lower[at]) + ", " + num(sol.upper[at]) +
-                              "] of the value in state " + state_text(at) +
-                              " contain the bound, also after a more precise solve (recur does not guess)");
-  return Error::unsupported(what + "the value " + num(sol.values[at]) + " in state " + state_text(at) +
-                            " is within the solver's accuracy of the bound, also after a more precise solve, "
-                            "and has no certified error bound (recur does not guess)");
+    return Error::unsupported(
+        what + "the certified bounds [" + num(sol.lower[at]) + ", " + num(sol.upper[at]) +
+        "] of the value in state " + state_text(at) +
+        " contain the bound, also after a more precise solve (recur does not guess)");
+  return Error::unsupported(
+      what + "the value " + num(sol.values[at]) + " in state " + state_text(at) +
+      " is within the solver's accuracy of the bound, also after a more precise solve, "
+      "and has no certified error bound (recur does not guess)");
 }
 
 Values Checker::threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,
@@ -642,8 +645,9 @@ Values Checker::eval_reward(const Expr& e) {
         int64_t k = const_int(path.time.upper, "a cumulative reward bound");
         if (path.time.upper_strict) --k;
         if (k < 0)
-          error(path.time.upper->range, "invalid time bound " + std::to_string(k) +
-                                            " in a cumulative reward formula (it must not be negative)");
+          error(path.time.upper->range,
+                "invalid time bound " + std::to_string(k) +
+                    " in a cumulative reward formula (it must not be negative)");
         run = [&, k](const solve::SolveOptions&) { return solve::cumulative_reward(m_, rew, static_cast<uint32_t>(k), dir); };
       } else {
         run = [&](const solve::SolveOptions& o) { return solve::total_reward(m_, rew, dir, o); };
@@ -784,7 +788,8 @@ std::string Checker::state_text(uint32_t s) const {
   for (size_t k = 0; k < nv; ++k) {
     int32_t v = m_.valuations[size_t{s} * nv + k];
     bool is_bool = k < m_.variable_is_bool.size() && m_.variable_is_bool[k];
-    out += (k ? "," : "") + m_.variable_names[k] + "=" + (is_bool ? (v ? "true" : "false") : std::to_string(v));
+    out += (k ? "," : "") + m_.variable_names[k] + "=" +
+           (is_bool ? (v ? "true" : "false") : std::to_string(v));
   }
   return out + ")";
 }

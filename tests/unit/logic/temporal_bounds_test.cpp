@@ -39,7 +39,8 @@ std::vector<PropertyResult> check(const std::string& model, const std::string& p
 
 double num(const PropertyResult& r) { return std::get<double>(r.value); }
 
-std::string error_of(const std::string& model, const std::string& props, ErrorKind want = ErrorKind::Input) {
+std::string error_of(const std::string& model, const std::string& props,
+                     ErrorKind want = ErrorKind::Input) {
   try {
     check(model, props);
   } catch (const Error& e) {
@@ -53,8 +54,8 @@ TEST(TemporalBounds, BoundedWeakUntil) {
   // x=0 W<=2 x=2 = !(x=0 U<=2 x=1): from 0, x=1 is entered within 2 steps with 1/2 + 1/4.
   auto rs = check(kChain,
                   "P=? [ x=0 W<=2 x=2 ]\n"
-                  "P=? [ x=0 W<3 x=2 ]\n"      // the same bound, strict
-                  "P=? [ x=0 W<=0 x=2 ]\n");   // only step 0 matters: x=0 holds
+                  "P=? [ x=0 W<3 x=2 ]\n"     // the same bound, strict
+                  "P=? [ x=0 W<=0 x=2 ]\n");  // only step 0 matters: x=0 holds
   EXPECT_DOUBLE_EQ(num(rs[0]), 0.25);
   EXPECT_DOUBLE_EQ(num(rs[1]), 0.25);
   EXPECT_DOUBLE_EQ(num(rs[2]), 1.0);
@@ -86,14 +87,14 @@ double count(const PropertyResult& r) { return std::get<double>(r.value); }
 
 TEST(TemporalBounds, BoundedCtlOnAChain) {
   auto rs = check(kChain,
-                  "filter(count, E [ F<=1 x=2 ])\n"    // {1, 2}
-                  "filter(count, E [ F<=2 x=2 ])\n"    // {0, 1, 2}
-                  "filter(count, A [ F<=5 x=2 ])\n"    // {2}: 0 and 1 can loop back to 0
-                  "filter(count, E [ G<=3 x<2 ])\n"    // {0, 1}: stay in 0
-                  "filter(count, A [ G<=1 x<2 ])\n"    // {0}: 1 may step to 2
-                  "filter(count, E [ F[2,2] x=1 ])\n"  // {0, 1}: 0,0,1 and 1,0,1
-                  "filter(count, E [ x=0 W<=1 x=2 ])\n"  // {0, 2}
-                  "filter(count, A [ x<2 U>=1 x=2 ])\n"  // {}: step 0 needs x<2, and 0, 1 can loop
+                  "filter(count, E [ F<=1 x=2 ])\n"       // {1, 2}
+                  "filter(count, E [ F<=2 x=2 ])\n"       // {0, 1, 2}
+                  "filter(count, A [ F<=5 x=2 ])\n"       // {2}: 0 and 1 can loop back to 0
+                  "filter(count, E [ G<=3 x<2 ])\n"       // {0, 1}: stay in 0
+                  "filter(count, A [ G<=1 x<2 ])\n"       // {0}: 1 may step to 2
+                  "filter(count, E [ F[2,2] x=1 ])\n"     // {0, 1}: 0,0,1 and 1,0,1
+                  "filter(count, E [ x=0 W<=1 x=2 ])\n"   // {0, 2}
+                  "filter(count, A [ x<2 U>=1 x=2 ])\n"   // {}: step 0 needs x<2, and 0, 1 can loop
                   "filter(count, A [ x<=2 U>=1 x=2 ])\n"  // {2}: 2 is absorbing
                   "filter(count, E [ x=0 R[1,1] x<2 ])\n");  // {0, 1}: x<2 at 0 and 1 (or x=0 at 0)
   std::vector<double> want = {2, 3, 1, 2, 1, 2, 2, 0, 1, 2};
@@ -111,17 +112,23 @@ TEST(TemporalBounds, BoundedCtlOnAnMdp) {
 }
 
 TEST(TemporalBounds, PrismValidityRules) {
-  EXPECT_NE(error_of(kChain, "P=? [ F[2,1] x=2 ]").find("p.props:1:7: error: empty time bound [2,1]"),
+  EXPECT_NE(
+      error_of(kChain, "P=? [ F[2,1] x=2 ]").find("p.props:1:7: error: empty time bound [2,1]"),
+      std::string::npos);
+  EXPECT_NE(error_of(kChain, "P=? [ G[1,0] x<2 ]").find("empty time bound [1,0]"),
             std::string::npos);
-  EXPECT_NE(error_of(kChain, "P=? [ G[1,0] x<2 ]").find("empty time bound [1,0]"), std::string::npos);
   EXPECT_NE(error_of(kChain, "E [ F[4,3] x=2 ]").find("empty time bound [4,3]"), std::string::npos);
-  EXPECT_NE(error_of(kChain, "P=? [ X<=2 x=1 ]").find("bounds cannot be attached to the X operator"),
-            std::string::npos);
-  EXPECT_NE(error_of(kChain, "P=? [ x=0 W>=1 x=2 ]").find("weak until operator (W) with a lower bound"),
-            std::string::npos);
-  EXPECT_NE(error_of(kChain, "const int k = -1;\nR{\"pos\"}=? [ C<=k ]").find("invalid time bound -1"),
-            std::string::npos);
-  EXPECT_NE(error_of(kChain, "const int k = -1;\nP=? [ F<=k x=2 ]").find("time bound must not be negative"),
+  EXPECT_NE(
+      error_of(kChain, "P=? [ X<=2 x=1 ]").find("bounds cannot be attached to the X operator"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(kChain, "P=? [ x=0 W>=1 x=2 ]").find("weak until operator (W) with a lower bound"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(kChain, "const int k = -1;\nR{\"pos\"}=? [ C<=k ]").find("invalid time bound -1"),
+      std::string::npos);
+  EXPECT_NE(error_of(kChain, "const int k = -1;\nP=? [ F<=k x=2 ]")
+                .find("time bound must not be negative"),
             std::string::npos);
 }
 
@@ -129,7 +136,8 @@ TEST(TemporalBounds, NegativeRewardsAreRefusedByEveryROperator) {
   for (const char* p : {"R{\"neg\"}=? [ F x=2 ]", "R{\"neg\"}=? [ C<=3 ]", "R{\"neg\"}=? [ I=1 ]",
                         "R{\"neg\"}=? [ C ]", "R{\"neg\"}=? [ S ]"}) {
     std::string e = error_of(kChain, p);
-    EXPECT_NE(e.find("negative state reward -1 in state (x=1) of reward structure \"neg\""), std::string::npos)
+    EXPECT_NE(e.find("negative state reward -1 in state (x=1) of reward structure \"neg\""),
+              std::string::npos)
         << p << ": " << e;
   }
   // A structure without negative rewards is fine: C<=2 from 0 collects one reward per step.

@@ -31,9 +31,9 @@ TEST(BoundedCtl, ExistsWithUpperBounds) {
 TEST(BoundedCtl, LowerBoundsNeedPhi1BeforeThem) {
   auto m = choice_mdp();
   Bitset all(4, true), goal = bits(4, {1}), phi1 = bits(4, {0, 3});
-  EXPECT_EQ(exists_bounded_until(m, all, goal, 1, 1), bits(4, {0, 1}));     // at goal at step 1
+  EXPECT_EQ(exists_bounded_until(m, all, goal, 1, 1), bits(4, {0, 1}));  // at goal at step 1
   EXPECT_EQ(exists_bounded_until(m, all, goal, 2, 2), bits(4, {0, 1, 3}));
-  EXPECT_EQ(exists_bounded_until(m, phi1, goal, 1, 1), bits(4, {0}));       // 1 is not in phi1
+  EXPECT_EQ(exists_bounded_until(m, phi1, goal, 1, 1), bits(4, {0}));  // 1 is not in phi1
   EXPECT_EQ(exists_bounded_until(m, phi1, goal, 1, kUnbounded), bits(4, {0, 3}));
 }
 
