@@ -171,7 +171,18 @@ props = {
  "prop_unclosed_string": 'P=? [ F "done ]\n',
  "prop_steady_missing_query": "S [ x=3 ]\n",
  "prop_mismatched_parens": "P=? [ F (x=3 ]\n",
+ # PRISM's validity rules for bounds (IntegerBound, PropertiesSemanticCheck, CheckValid)
+ "prop_empty_time_bound": "P=? [ F[2,1] x=3 ]\n",
+ "prop_empty_globally_bound": "P=? [ G[1,0] x<3 ]\n",
+ "prop_empty_ctl_bound": "E [ F[3,2] x=3 ]\n",
+ "prop_bounded_next": "P=? [ X<=2 x=1 ]\n",
+ "prop_weak_until_lower_bound": "P=? [ x<2 W>=1 x=3 ]\n",
+ "prop_negative_cumulative_bound": "const int k = -1;\nR=? [ C<=k ]\n",
+ "prop_negative_step_bound": "const int k = -2;\nP=? [ F<=k x=3 ]\n",
 }
+# An R operator refuses a reward structure with negative rewards (PRISM, every engine).
+negative_reward = ("dtmc\nmodule M\n  x : [0..2] init 0;\n  [a] x<2 -> 0.5:(x'=x+1) + 0.5:(x'=x);\n"
+                   "  [] x=2 -> true;\nendmodule\nrewards \"cost\"\n  [a] x=1 : -2;\nendrewards\n")
 os.makedirs("cases", exist_ok=True)
 def w(name, text, run, enc="latin-1"):
     with open(f"cases/{name}", "wb") as f:
@@ -185,6 +196,7 @@ for n, (t, c) in const_cases.items():
 with open("cases/base.nm", "w") as f: f.write(base)
 for n, t in props.items():
     w(n + ".props", t, "check base.nm --props %s")
+w("prop_negative_reward.prism", negative_reward, "check %s --prop 'R{\"cost\"}=? [ C<=2 ]'")
 with open("cases/RUN.tsv", "w") as f:
     for n in sorted(runs): f.write(f"{n}\t{runs[n]}\n")
 print(len(runs))
