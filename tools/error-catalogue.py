@@ -37,7 +37,7 @@ out = ["# Errors for bad input", "",
        "the whole message on stderr, and `{\"property\": ..., \"error\": ..., \"exit_code\": N}` in",
        "`--json`; the other properties are still checked. The exit code is then the worst one,",
        "2 over 3 over 0 (a definite error in the input outranks a missing feature). A syntax error",
-       "in the properties file, an error in the model, a limit (exit 4) or an internal error stop",
+       "in the properties file, an error in the model or the options, a limit (exit 4) or an internal error stop",
        "the whole run; `--property N` exits with property N's own code.", ""]
 by_group = {}
 for r in rows:

@@ -248,10 +248,10 @@ nlohmann::json constants_json(const Run& run, const std::map<std::string, lang::
 
 // A property that fails on its own (bad input in it, or an unsupported feature) is reported
 // and the others are still checked; the worst such failure decides the exit code:
-// 2 (bad input) over 3 (unsupported) over 0. Limits (4) and internal errors stop the run.
+// 2 (bad input) over 3 (unsupported) over 0. Usage errors (options), limits (4) and
+// internal errors stop the run.
 bool is_property_failure(const Error& e) {
-  return e.kind() == ErrorKind::Input || e.kind() == ErrorKind::Usage ||
-         e.kind() == ErrorKind::Unsupported;
+  return e.kind() == ErrorKind::Input || e.kind() == ErrorKind::Unsupported;
 }
 
 int worse_exit(int a, int b) {
