@@ -22,6 +22,16 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+# GMP (Debian: libgmp-dev) for exact rational arithmetic (check --exact); only
+# src/recur/base/rational.cpp includes gmp.h. Found by hand: a fresh machine may lack pkg-config.
+find_path(GMP_INCLUDE_DIR gmp.h)
+find_library(GMP_LIBRARY gmp)
+if(NOT GMP_INCLUDE_DIR OR NOT GMP_LIBRARY)
+  message(FATAL_ERROR "recur needs GMP (gmp.h, libgmp): apt-get install libgmp-dev")
+endif()
+add_library(recur_gmp INTERFACE)
+target_include_directories(recur_gmp INTERFACE ${GMP_INCLUDE_DIR})
+target_link_libraries(recur_gmp INTERFACE ${GMP_LIBRARY})
 
 add_subdirectory(src)
 if(RECUR_BUILD_TESTS)

@@ -10,6 +10,7 @@
 #include "cli/progress.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
+#include "recur/base/rational.h"
 #include "recur/logic/session.h"
 #include "recur/model/io/explicit_export.h"
 #include "recur/strategy/strategy_io.h"
@@ -31,6 +32,25 @@ std::string number_text(double x) {
   return buf;
 }
 
+// A range with fractions (p=0:1/3:1, as PRISM's experiments allow): its values exactly, as
+// fractions, so that exact mode sees 1/3 and double mode the double nearest to it.
+std::vector<std::string> fraction_range(const std::string& name, const std::string& value,
+                                        const std::string& a, const std::string& step,
+                                        const std::string& b) {
+  auto lo = Rational::parse(a), st = Rational::parse(step), hi = Rational::parse(b);
+  if (!lo || !st || !hi || st->sign() <= 0)
+    throw Error::usage("error: --const " + name + "=" + value +
+                       ": expected a range low:high or low:step:high");
+  std::vector<std::string> values;
+  for (Rational v = *lo; v <= *hi; v += *st) {
+    values.push_back(v.to_string());
+    if (values.size() > 1000000) throw Error::usage("error: --const " + name + ": range too long");
+  }
+  if (values.empty())
+    throw Error::usage("error: --const " + name + "=" + value + ": the range is empty (low:step:high needs low <= high)");
+  return values;
+}
+
 // "a=1,b=1:3,c=0:0.5:1" -> one entry per constant with every value it takes.
 std::vector<ConstRange> parse_ranges(const std::string& text) {
   std::vector<ConstRange> out;
@@ -44,6 +64,11 @@ std::vector<ConstRange> parse_ranges(const std::string& text) {
       std::string a = value.substr(0, c1);
       std::string step = c2 == std::string::npos ? "1" : value.substr(c1 + 1, c2 - c1 - 1);
       std::string b = c2 == std::string::npos ? value.substr(c1 + 1) : value.substr(c2 + 1);
+      if ((a + step + b).find('/') != std::string::npos) {
+        r.values = fraction_range(name, value, a, step, b);
+        out.push_back(std::move(r));
+        continue;
+      }
       char* e1 = nullptr;
       char* e2 = nullptr;
       char* e3 = nullptr;
@@ -176,6 +201,9 @@ std::string bound_text(double e) {
 }
 
 nlohmann::json value_json(const logic::PropertyResult& r) {
+  // Exact mode: the fraction as a string ("1/3"; a tool parses it without losing digits),
+  // next to it the double nearest to it in "approx" (exact_json).
+  if (r.exact) return *r.exact;
   auto num = [](double x) -> nlohmann::json {
     if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
     if (std::isnan(x)) return "NaN";
@@ -227,6 +255,7 @@ int run_check(const CliOptions& o) {
     for (const auto& w : lm.warnings) std::cerr << w << "\n";
     if (first_run) {
       model_json = {{"type", model::model_type_name(lm.model.type)},
+                    {"exact", lm.exact},
                     {"states", lm.model.num_states()},
                     {"transitions", lm.model.num_transitions()},
                     {"choices", lm.model.num_choices()},
@@ -271,6 +300,10 @@ int run_check(const CliOptions& o) {
           jr["error_bound"] = nullptr;
           jr["note"] = kNoBound;
         }
+        if (r.exact) {
+          jr["exact"] = true;
+          jr["approx"] = json_number(std::get<double>(r.value));
+        }
         if (!r.name.empty()) jr["name"] = r.name;
         if (!consts.empty()) jr["constants"] = consts;
         if (r.grid_stats) {
@@ -284,7 +317,9 @@ int run_check(const CliOptions& o) {
         if (!o.json) {
           std::cout << "\n" << (r.name.empty() ? "" : "\"" + r.name + "\": ") << r.text;
           if (!consts.empty()) std::cout << "  [" << consts << "]";
-          std::cout << "\nResult: " << logic::to_string(r);
+          std::cout << "\nResult: " << (r.exact ? *r.exact : logic::to_string(r));
+          if (r.exact && r.exact->find('/') != std::string::npos)
+            std::cout << " (exact; ~" << logic::to_string(r) << ")";
           if (r.grid_stats) std::cout << " (grid resolution " << r.grid_resolution << ")";
           if (auto eb = logic::error_bound(r))
             std::cout << " (+/- " << bound_text(*eb) << ")";

@@ -14,6 +14,7 @@ logic::EngineOptions engine_options(const CliOptions& o) {
   eo.max_states = o.max_states;
   eo.memory_limit = parse_memory(o.memory_limit);
   eo.timeout_seconds = o.timeout;
+  eo.exact = o.exact;
   return eo;
 }
 

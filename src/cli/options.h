@@ -26,6 +26,7 @@ struct CliOptions {
   uint32_t max_iters = 100000;
   bool sound = false;     // accepted for compatibility: sound is the default
   bool plain_vi = false;  // PRISM's value iteration without certified bounds
+  bool exact = false;     // check --exact: rational arithmetic (logic/exact_checker.h)
   bool gauss_seidel = false;
   uint32_t grid_resolution = 10;
   bool no_fix_deadlocks = false;

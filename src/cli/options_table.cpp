@@ -84,6 +84,8 @@ const std::vector<OptionRow>& rows() {
        kSolvingCommands, flag(&CliOptions::sound)},
       {"--plain-vi", "PRISM's plain value iteration, for comparison: no guaranteed error bound",
        kSolvingCommands, flag(&CliOptions::plain_vi)},
+      {"--exact", "exact rational arithmetic (PRISM's -exact): results as fractions like 1/3",
+       {"check"}, flag(&CliOptions::exact)},
       {"--gauss-seidel", "Gauss-Seidel value iteration", kSolvingCommands,
        flag(&CliOptions::gauss_seidel)},
       // Not on sweep (its resolutions are --grid) nor verify (no synthesis): a flag that a

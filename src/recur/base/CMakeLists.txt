@@ -1,3 +1,4 @@
 recur_layer(NAME recur_base
-  SOURCES error.cpp source.cpp bitset.cpp edit_distance.cpp timer.cpp atomic_file.cpp csv.cpp
-  DEPS Threads::Threads)
+  SOURCES error.cpp rational.cpp source.cpp bitset.cpp edit_distance.cpp timer.cpp atomic_file.cpp csv.cpp
+  DEPS Threads::Threads
+  PRIVATE_DEPS recur_gmp)

@@ -55,6 +55,23 @@ ExprPtr make_double(double v, SourceRange r) {
   e->range = r;
   return e;
 }
+bool literal_exceeds_double(const std::string& text) {
+  // Significant digits of the mantissa: leading zeros and trailing zeros after the point do
+  // not count. A double holds 15 to 17; more than 17 may be changed by rounding.
+  std::string mant = text.substr(0, text.find_first_of("eE"));
+  if (mant.find('.') != std::string::npos)
+    while (!mant.empty() && mant.back() == '0') mant.pop_back();
+  size_t digits = 0;
+  bool leading = true;
+  for (char ch : mant) {
+    if (ch < '0' || ch > '9') continue;
+    if (leading && ch == '0') continue;
+    leading = false;
+    ++digits;
+  }
+  return digits > 17;
+}
+
 ExprPtr make_ident(std::string name, SourceRange r) {
   auto e = std::make_shared<Expr>();
   e->kind = ExprKind::Ident;

@@ -68,7 +68,8 @@ struct Expr {
   bool bool_value = false;
   int64_t int_value = 0;
   double double_value = 0;
-  std::string name;  // Ident/Label/Call name, Reward structure name, Filter operator
+  std::string name;  // Ident/Label/Call name, Reward structure name, Filter operator; for a
+                     // Double literal its source text (its exact value in exact mode)
   Op op = Op::Not;
   std::vector<ExprPtr> args;
   // Property operators.
@@ -87,6 +88,10 @@ struct Expr {
 ExprPtr make_bool(bool v, SourceRange r = {});
 ExprPtr make_int(int64_t v, SourceRange r = {});
 ExprPtr make_double(double v, SourceRange r = {});
+/// True if the decimal literal `text` has more than 17 significant digits, so that the double
+/// nearest to it may not determine it (recur's double mode exits 3 on such a literal unless
+/// exact arithmetic is on).
+bool literal_exceeds_double(const std::string& text);
 ExprPtr make_ident(std::string name, SourceRange r = {});
 ExprPtr make_unary(Op op, ExprPtr a, SourceRange r = {});
 ExprPtr make_binary(Op op, ExprPtr a, ExprPtr b, SourceRange r = {});
@@ -190,6 +195,9 @@ struct Program {
   SourceRange init_range;
   bool has_system = false;
   SourceRange system_range;
+  /// Decimal literals with more significant digits than a double holds (see
+  /// literal_exceeds_double): only exact mode keeps their value.
+  std::vector<SourceRange> long_literals;
 };
 
 /// One property of a properties file.
@@ -205,6 +213,7 @@ struct PropertiesFile {
   std::vector<LabelDecl> labels;
   std::vector<FormulaDecl> formulas;
   std::vector<Property> properties;
+  std::vector<SourceRange> long_literals;  // as in Program
 };
 
 }  // namespace recur::lang::ast

@@ -30,25 +30,6 @@ void collect_idents(const ast::ExprPtr& e, std::vector<const ast::Expr*>& out) {
   collect_idents(e->bound, out);
 }
 
-std::optional<Value> parse_override(const std::string& text, Type type) {
-  if (type == Type::Bool) {
-    if (text == "true") return Value::of_bool(true);
-    if (text == "false") return Value::of_bool(false);
-    return std::nullopt;
-  }
-  char* end = nullptr;
-  if (type == Type::Int) {
-    errno = 0;
-    long long v = std::strtoll(text.c_str(), &end, 10);
-    if (end == text.c_str() || *end != '\0') return std::nullopt;
-    if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX) return std::nullopt;  // PRISM ints are 32-bit
-    return Value::of_int(v);
-  }
-  double d = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0') return std::nullopt;
-  return Value::of_double(d);
-}
-
 void expand_module(ast::Module& m, const std::map<std::string, ast::ExprPtr>& f, Diagnostics& d) {
   for (auto& v : m.vars) {
     v.low = expand_formulas(v.low, f, d);
@@ -125,10 +106,32 @@ void collect_constraints(const ast::ExprPtr& e, const CheckedProgram& prog,
 
 }  // namespace
 
+std::optional<Value> parse_override(const std::string& text, Type type) {
+  if (type == Type::Bool) {
+    if (text == "true") return Value::of_bool(true);
+    if (text == "false") return Value::of_bool(false);
+    return std::nullopt;
+  }
+  char* end = nullptr;
+  if (type == Type::Int) {
+    errno = 0;
+    long long v = std::strtoll(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0') return std::nullopt;
+    if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX) return std::nullopt;  // PRISM ints are 32-bit
+    return Value::of_int(v);
+  }
+  double d = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() && *end == '\0') return Value::of_double(d);
+  // A fraction (PRISM accepts -const p=1/3): the double nearest to it.
+  if (auto q = Rational::parse(text)) return Value::of_double(q->to_double());
+  return std::nullopt;
+}
+
 void evaluate_constants(const std::vector<ast::ConstDecl>& decls, const ConstantOverrides& overrides,
                         std::map<std::string, Value>& constants,
                         const std::map<std::string, ast::ExprPtr>* formulas, Diagnostics& diags,
-                        std::vector<std::string>& undefined) {
+                        std::vector<std::string>& undefined,
+                        std::map<std::string, Rational>* exact_constants) {
   std::map<std::string, const ast::ConstDecl*> by_name;
   for (const auto& c : decls) by_name[c.name] = &c;
   std::set<std::string> visiting, failed;
@@ -146,6 +149,16 @@ void evaluate_constants(const std::vector<ast::ConstDecl>& decls, const Constant
       }
       if (c.type == Type::Double && v->type == Type::Int) v = Value::of_double(static_cast<double>(v->i));
       constants[c.name] = *v;
+      if (exact_constants && c.type == Type::Double) {
+        auto q = Rational::parse(ov->second);
+        if (!q) {
+          diags.error(c.range, "--const " + c.name + "=" + ov->second +
+                                   ": not a finite number or fraction (exact mode)");
+          failed.insert(c.name);
+          return;
+        }
+        (*exact_constants)[c.name] = *q;
+      }
       return;
     }
     if (!c.value) {
@@ -173,8 +186,21 @@ void evaluate_constants(const std::vector<ast::ConstDecl>& decls, const Constant
     s.constants = &constants;
     s.formulas = formulas;
     s.forbidden = &forbidden;
-    auto v = evaluate_constant(c.value, s, diags, c.type == Type::Double ? Type::Double : c.type,
-                               ("the value of constant '" + c.name + "'").c_str());
+    const Type want = c.type == Type::Double ? Type::Double : c.type;
+    const std::string what = "the value of constant '" + c.name + "'";
+    if (exact_constants) {
+      s.exact = true;
+      s.exact_constants = exact_constants;
+      auto x = evaluate_constant_exact(c.value, s, diags, want, what.c_str());
+      if (!x) {
+        failed.insert(c.name);
+        return;
+      }
+      constants[c.name] = x->to_value();
+      if (c.type == Type::Double) (*exact_constants)[c.name] = x->q;
+      return;
+    }
+    auto v = evaluate_constant(c.value, s, diags, want, what.c_str());
     if (!v) {
       failed.insert(c.name);
       return;
@@ -194,6 +220,8 @@ Scope CheckedProgram::scope() const {
   s.constants = &constants;
   s.formulas = &formulas;
   s.variables = &variable_refs;
+  s.exact = exact;
+  s.exact_constants = exact ? &exact_constants : nullptr;
   return s;
 }
 
@@ -204,7 +232,7 @@ int CheckedProgram::label_index(const std::string& name) const {
 }
 
 CheckResult<CheckedProgram> check_program(const ast::Program& input, const SourceFile& file,
-                                          const ConstantOverrides& overrides) {
+                                          const ConstantOverrides& overrides, bool exact) {
   CheckResult<CheckedProgram> result;
   Diagnostics& diags = result.diags;
   auto prog = std::make_shared<CheckedProgram>();
@@ -261,8 +289,9 @@ CheckResult<CheckedProgram> check_program(const ast::Program& input, const Sourc
       if (!names.count(v.name)) declare(v.name, v.range, "variable");
 
   // Pass 3: constants.
+  prog->exact = exact;
   evaluate_constants(p.constants, overrides, prog->constants, &prog->formulas, diags,
-                     prog->undefined_constants);
+                     prog->undefined_constants, exact ? &prog->exact_constants : nullptr);
   std::map<std::string, std::string> forbidden;
   for (const auto& u : prog->undefined_constants)
     forbidden[u] = "constant '" + u + "' is undefined (give its value with --const " + u + "=...)";
@@ -270,6 +299,8 @@ CheckResult<CheckedProgram> check_program(const ast::Program& input, const Sourc
   Scope const_scope;
   const_scope.constants = &prog->constants;
   const_scope.forbidden = &forbidden;
+  const_scope.exact = exact;
+  const_scope.exact_constants = exact ? &prog->exact_constants : nullptr;
 
   // Pass 4: variables.
   auto add_var = [&](const ast::VarDecl& v, int module) {
@@ -333,6 +364,8 @@ CheckResult<CheckedProgram> check_program(const ast::Program& input, const Sourc
   scope.constants = &prog->constants;
   scope.variables = &prog->variable_refs;
   scope.forbidden = &forbidden;
+  scope.exact = exact;
+  scope.exact_constants = exact ? &prog->exact_constants : nullptr;
   std::vector<std::string> var_names;
   for (const auto& v : prog->vars) var_names.push_back(v.name);
   for (size_t m = 0; m < p.modules.size(); ++m) {

@@ -48,6 +48,20 @@ class Compiler {
     return c;
   }
 
+  // A PushD of `d` whose exact value is `q` (exact mode only; index + 1 in the operand).
+  void push_double(Code& out, double d, const Rational* q) {
+    int64_t k = 0;
+    if (scope_.exact && q) {
+      exact_.push_back(*q);
+      k = static_cast<int64_t>(exact_.size());
+    }
+    out.push_back({Ins::PushD, k, d});
+  }
+
+ public:
+  std::vector<Rational> exact_;  // exact values of PushD operands (exact mode)
+
+ private:
   const Scope& scope_;
   Diagnostics& diags_;
   std::vector<std::string> expanding_;  // formula names being expanded, for cycle detection
@@ -158,9 +172,16 @@ Type Compiler::gen(const ast::ExprPtr& ep, Code& out) {
     case ExprKind::Int:
       emit(out, Ins::PushI, e.int_value);
       return Type::Int;
-    case ExprKind::Double:
-      out.push_back({Ins::PushD, 0, e.double_value});
+    case ExprKind::Double: {
+      if (!scope_.exact && ast::literal_exceeds_double(e.name))
+        throw Error::unsupported("the decimal literal " + e.name +
+                                 " has more digits than a double holds (exact arithmetic: "
+                                 "recur check --exact, PRISM's -exact)");
+      std::optional<Rational> q;
+      if (scope_.exact) q = e.name.empty() ? Rational::from_double(e.double_value) : Rational::parse(e.name);
+      push_double(out, e.double_value, q ? &*q : nullptr);
       return Type::Double;
+    }
     case ExprKind::Ident: {
       if (scope_.variables) {
         auto it = scope_.variables->find(e.name);
@@ -173,9 +194,14 @@ Type Compiler::gen(const ast::ExprPtr& ep, Code& out) {
         auto it = scope_.constants->find(e.name);
         if (it != scope_.constants->end()) {
           const Value& v = it->second;
-          if (v.type == Type::Double)
-            out.push_back({Ins::PushD, 0, v.d});
-          else
+          if (v.type == Type::Double) {
+            const Rational* q = nullptr;
+            if (scope_.exact_constants) {
+              auto ex = scope_.exact_constants->find(e.name);
+              if (ex != scope_.exact_constants->end()) q = &ex->second;
+            }
+            push_double(out, v.d, q);
+          } else
             emit(out, Ins::PushI, v.i);
           return v.type;
         }
@@ -295,7 +321,7 @@ std::optional<CompiledExpr> compile(const ast::ExprPtr& e, const Scope& scope, D
       c.fail(e->range, std::string(what) + " must be " + ast::type_name(expected) + ", found " +
                            ast::type_name(t));
     }
-    return CompiledExpr(std::move(code), t, e->range);
+    return CompiledExpr(std::move(code), t, e->range, std::move(c.exact_));
   } catch (Fail&) {
     return std::nullopt;
   }
@@ -303,12 +329,33 @@ std::optional<CompiledExpr> compile(const ast::ExprPtr& e, const Scope& scope, D
 
 std::optional<Value> evaluate_constant(const ast::ExprPtr& e, const Scope& scope,
                                        Diagnostics& diags, ast::Type expected, const char* what) {
+  if (scope.exact) {
+    auto x = evaluate_constant_exact(e, scope, diags, expected, what);
+    if (!x) return std::nullopt;
+    return x->to_value();
+  }
   Scope s = scope;
   s.variables = nullptr;
   auto c = compile(e, s, diags, expected, what);
   if (!c) return std::nullopt;
   try {
     return c->eval({});
+  } catch (const EvalError& err) {
+    diags.error(e->range, err.message);
+    return std::nullopt;
+  }
+}
+
+std::optional<ExactValue> evaluate_constant_exact(const ast::ExprPtr& e, const Scope& scope,
+                                                  Diagnostics& diags, ast::Type expected,
+                                                  const char* what) {
+  Scope s = scope;
+  s.variables = nullptr;
+  s.exact = true;
+  auto c = compile(e, s, diags, expected, what);
+  if (!c) return std::nullopt;
+  try {
+    return c->eval_exact({});
   } catch (const EvalError& err) {
     diags.error(e->range, err.message);
     return std::nullopt;

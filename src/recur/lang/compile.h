@@ -27,6 +27,11 @@ struct Scope {
   const std::map<std::string, std::string>* forbidden = nullptr;
   /// Extra candidate names for "did you mean".
   std::vector<std::string> extra_names;
+  /// Exact mode (check --exact): double literals and constants keep their exact rational
+  /// values in the compiled code (CompiledExpr::eval_exact). Off, a decimal literal with more
+  /// digits than a double holds exits 3.
+  bool exact = false;
+  const std::map<std::string, Rational>* exact_constants = nullptr;  // double constants
 };
 
 /// Compiles `e`; on error adds located diagnostics and returns nothing. When `expected` is
@@ -39,6 +44,12 @@ std::optional<CompiledExpr> compile(const ast::ExprPtr& e, const Scope& scope, D
 std::optional<Value> evaluate_constant(const ast::ExprPtr& e, const Scope& scope,
                                        Diagnostics& diags, ast::Type expected = ast::Type::Unknown,
                                        const char* what = "expression");
+
+/// As evaluate_constant, in exact arithmetic (eval_exact).
+std::optional<ExactValue> evaluate_constant_exact(const ast::ExprPtr& e, const Scope& scope,
+                                                  Diagnostics& diags,
+                                                  ast::Type expected = ast::Type::Unknown,
+                                                  const char* what = "expression");
 
 /// True if `e` contains a property operator (P, R, S, E, A, filter) or a temporal operator.
 bool has_property_operators(const ast::ExprPtr& e);

@@ -20,8 +20,9 @@ std::string Value::to_string() const {
   }
 }
 
-CompiledExpr::CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range)
-    : code_(std::move(code)), type_(type), range_(range) {}
+CompiledExpr::CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range,
+                           std::vector<Rational> exact)
+    : code_(std::move(code)), type_(type), range_(range), exact_(std::move(exact)) {}
 
 bool CompiledExpr::is_constant() const {
   for (const auto& in : code_)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "recur/base/rational.h"
 #include "recur/lang/ast.h"
 
 namespace recur::lang {
@@ -22,6 +23,16 @@ struct Value {
   bool as_bool() const { return i != 0; }
   /// PRISM's spelling: "true", "3", "0.5".
   std::string to_string() const;
+};
+
+/// A value of exact evaluation: bools and ints in `i`, doubles as the rational `q`.
+struct ExactValue {
+  ast::Type type = ast::Type::Int;
+  int64_t i = 0;
+  Rational q;
+  /// The Value of double mode (a double becomes the nearest double).
+  Value to_value() const;
+  Rational as_rational() const { return type == ast::Type::Double ? q : Rational(i); }
 };
 
 enum class Ins : uint8_t {
@@ -50,7 +61,10 @@ struct EvalError {
 class CompiledExpr {
  public:
   CompiledExpr() = default;
-  CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range);
+  /// `exact`: the exact values of PushD operands; a PushD with i = k > 0 pushes exact[k - 1]
+  /// in eval_exact (i = 0: the double operand itself, which is exact).
+  CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range,
+               std::vector<Rational> exact = {});
 
   ast::Type type() const { return type_; }
   SourceRange range() const { return range_; }
@@ -62,11 +76,15 @@ class CompiledExpr {
   bool eval_bool(std::span<const int32_t> vars) const { return eval(vars).i != 0; }
   int64_t eval_int(std::span<const int32_t> vars) const { return eval(vars).i; }
   double eval_double(std::span<const int32_t> vars) const { return eval(vars).as_double(); }
+  /// Exact evaluation (compiled_expr_exact.cpp): doubles are rationals, with PRISM's exact
+  /// semantics; pow with a non-integer exponent and log throw EvalError (not exact).
+  ExactValue eval_exact(std::span<const int32_t> vars) const;
 
  private:
   std::vector<Instr> code_;
   ast::Type type_ = ast::Type::Unknown;
   SourceRange range_;
+  std::vector<Rational> exact_;
 };
 
 }  // namespace recur::lang

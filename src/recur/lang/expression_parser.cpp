@@ -301,29 +301,14 @@ ExprPtr Parser::primary() {
     }
     case Tok::Double: {
       advance();
+      // Such a literal changes the model when rounded to a double; the caller decides (exact
+      // mode keeps it, double mode exits 3).
+      if (ast::literal_exceeds_double(t.text)) long_literals_.push_back(t.range);
       {
-        // recur computes in doubles; rounding a literal that needs more digits would silently
-        // change the model (PRISM's -exact mode keeps it as a rational).
-        size_t digits = 0;
-        bool leading = true;
-        for (char ch : t.text) {
-          if (ch == 'e' || ch == 'E') break;
-          if (ch < '0' || ch > '9') continue;
-          if (leading && ch == '0') continue;
-          leading = false;
-          ++digits;
-        }
-        std::string mant = t.text.substr(0, t.text.find_first_of("eE"));
-        while (mant.size() > 1 && mant.back() == '0' && mant.find('.') != std::string::npos) {
-          mant.pop_back();
-          if (digits) --digits;
-        }
-        if (digits > 17)
-          throw Error::unsupported("the decimal literal " + t.text +
-                                   " has more digits than a double holds (exact arithmetic, "
-                                   "PRISM's -exact mode)");
+        auto d = ast::make_double(std::strtod(t.text.c_str(), nullptr), t.range);
+        d->name = t.text;
+        return d;
       }
-      return ast::make_double(std::strtod(t.text.c_str(), nullptr), t.range);
     }
     case Tok::String: {
       advance();

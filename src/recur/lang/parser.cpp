@@ -373,6 +373,7 @@ ParseResult<ast::Program> parse_program(const SourceFile& file) {
   ParseResult<ast::Program> r;
   Parser p(file, r.diags);
   ast::Program prog = p.program();
+  prog.long_literals = p.long_literals();
   if (!r.diags.has_errors()) r.value = std::move(prog);
   return r;
 }
@@ -381,6 +382,7 @@ ParseResult<ast::PropertiesFile> parse_properties(const SourceFile& file) {
   ParseResult<ast::PropertiesFile> r;
   Parser p(file, r.diags);
   ast::PropertiesFile pf = p.properties();
+  pf.long_literals = p.long_literals();
   if (!r.diags.has_errors()) r.value = std::move(pf);
   return r;
 }

@@ -24,6 +24,7 @@ struct Recover {};  // thrown inside the parser only, caught at the next resync 
 
 class Parser {
  public:
+  const std::vector<SourceRange>& long_literals() const { return long_literals_; }
   Parser(const SourceFile& f, Diagnostics& d) : file_(f), diags_(d) {
     toks_ = tokenize(f.text, diags_);
   }
@@ -186,6 +187,7 @@ class Parser {
 
   const SourceFile& file_;
   Diagnostics& diags_;
+  std::vector<SourceRange> long_literals_;  // decimal literals a double cannot hold
   std::vector<Token> toks_;
   size_t pos_ = 0;
   uint32_t nesting_ = 0;

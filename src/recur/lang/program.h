@@ -92,6 +92,10 @@ struct CheckedProgram {
   std::map<std::string, ast::ExprPtr> label_exprs;
   /// Constants left undefined (allowed only when the model does not need them).
   std::vector<std::string> undefined_constants;
+  /// Exact mode (check --exact): every expression was evaluated, and is compiled to be
+  /// evaluated, in rational arithmetic; the exact values of the double constants.
+  bool exact = false;
+  std::map<std::string, Rational> exact_constants;
 
   /// A Scope for compiling property sub-expressions against this program.
   Scope scope() const;
@@ -110,13 +114,18 @@ struct CheckResult {
 /// Runs the checking passes in order (rename modules, evaluate constants, resolve names and
 /// type-check while compiling, model-type semantics) and returns the checked program.
 CheckResult<CheckedProgram> check_program(const ast::Program& prog, const SourceFile& file,
-                                          const ConstantOverrides& overrides);
+                                          const ConstantOverrides& overrides, bool exact = false);
 
 /// Evaluates the constants of a properties file (after the model's) with overrides; adds them
 /// to `constants`. Diagnostics are located in the properties file.
 void evaluate_constants(const std::vector<ast::ConstDecl>& decls, const ConstantOverrides& overrides,
                         std::map<std::string, Value>& constants,
                         const std::map<std::string, ast::ExprPtr>* formulas, Diagnostics& diags,
-                        std::vector<std::string>& undefined);
+                        std::vector<std::string>& undefined,
+                        std::map<std::string, Rational>* exact_constants = nullptr);
+
+/// A --const value for a constant of type `type`: "true"/"false", a 32-bit integer, or for a
+/// double a decimal number or a fraction ("1/3", the nearest double). nullopt if malformed.
+std::optional<Value> parse_override(const std::string& text, ast::Type type);
 
 }  // namespace recur::lang

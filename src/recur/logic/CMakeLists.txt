@@ -1,3 +1,3 @@
 recur_layer(NAME recur_logic
-  SOURCES checker.cpp state_values.cpp session.cpp ltl/formula.cpp ltl/automaton.cpp ltl/ltl_check.cpp
+  SOURCES checker.cpp exact_checker.cpp state_values.cpp session.cpp ltl/formula.cpp ltl/automaton.cpp ltl/ltl_check.cpp
   DEPS recur_lang recur_model_build recur_solve recur_solve_pomdp recur_strategy)

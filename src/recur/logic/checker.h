@@ -22,6 +22,7 @@ struct PropertyContext {
   std::map<std::string, lang::ast::ExprPtr> properties;  // named properties
   std::map<std::string, std::string> undefined;          // undefined constants -> message
   std::shared_ptr<const SourceFile> source;              // for located errors
+  std::map<std::string, Rational> exact_constants;       // exact mode: double constants
 };
 
 /// Checks one property expression. Throws Error{Input} (located) for errors in the property,

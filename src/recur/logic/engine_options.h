@@ -16,6 +16,8 @@ struct EngineOptions {
   size_t memory_limit = 0;   // bytes; 0: no limit
   double timeout_seconds = 0;
   bool want_strategy = false;  // keep MDP strategies of optimising queries
+  /// Exact rational arithmetic throughout (check --exact, PRISM's -exact; exact_checker.h).
+  bool exact = false;
   std::function<void(const std::string&)> progress;
 };
 

@@ -34,6 +34,9 @@ struct PropertyResult {
   /// is that of one unbounded P, R or S operator (R[S] included; directly, through a named property or a
   /// filter state/first/min/max/sum/avg) solved in sound mode.
   std::optional<Bounds> enclosure;
+  /// Exact mode (check --exact): the exact value as PRISM prints it ("1/3", "Infinity");
+  /// `value` is then the double nearest to it.
+  std::optional<std::string> exact;
   /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]
   /// with negative values).
   bool unverified = false;

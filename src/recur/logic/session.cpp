@@ -5,6 +5,7 @@
 #include "recur/base/error.h"
 #include "recur/lang/parser.h"
 #include "recur/lang/rename.h"
+#include "recur/logic/exact_checker.h"
 
 namespace recur::logic {
 
@@ -30,7 +31,17 @@ LoadedModel load_model(const SourceFile& src, const std::string& constants,
   lm.constants = parse_constants(constants);
   auto parsed = lang::parse_program(src);
   if (!parsed.value) throw Error::input(parsed.diags.render_all(src));
-  auto checked = lang::check_program(*parsed.value, src, lm.constants);
+  lm.exact = opts.exact;
+  if (!lm.exact && !parsed.value->long_literals.empty()) {
+    // Rounding such a literal to a double would change the model (1/3 = 0.333333333333333333
+    // would hold); exact arithmetic keeps it, so recur switches rather than refuses.
+    Diagnostic d{Severity::Warning, parsed.value->long_literals.front(),
+                 "this decimal literal has more digits than a double holds: checking in exact "
+                 "rational arithmetic (as with --exact)"};
+    lm.warnings.push_back(render(src, d));
+    lm.exact = true;
+  }
+  auto checked = lang::check_program(*parsed.value, src, lm.constants, lm.exact);
   if (!checked.value) throw Error::input(checked.diags.render_all(src));
   for (const auto& d : checked.diags.all())
     if (d.severity == Severity::Warning) lm.warnings.push_back(render(src, d));
@@ -43,10 +54,14 @@ LoadedModel load_model(const SourceFile& src, const std::string& constants,
   bo.memory_limit = opts.memory_limit;
   bo.timeout_seconds = opts.timeout_seconds;
   bo.progress = opts.progress;
+  bo.exact = lm.exact;
+  if (lm.exact && lm.program->type != lang::ast::ModelType::Dtmc && lm.program->type != lang::ast::ModelType::Mdp)
+    throw Error::unsupported("exact mode for models other than DTMCs and MDPs (POMDPs)");
   auto built = model::build::build_model(*lm.program, bo);
   lm.model = std::move(built.model);
   lm.stats = built.stats;
   lm.discovery_order = std::move(built.discovery_order);
+  lm.exact_model = std::move(built.exact);
   for (auto& w : built.warnings) lm.warnings.push_back(std::move(w));
   return lm;
 }
@@ -60,6 +75,7 @@ PropertyList parse_property_list(const LoadedModel& lm, const SourceFile& props,
   PropertyContext& ctx = list.context;
   ctx.source = std::make_shared<SourceFile>(props);
   ctx.constants = prog.constants;
+  ctx.exact_constants = prog.exact_constants;
   Diagnostics diags;
   std::map<std::string, lang::ast::ExprPtr> formulas = prog.formulas;
   for (const auto& f : parsed.value->formulas) formulas[f.name] = f.value;
@@ -69,7 +85,7 @@ PropertyList parse_property_list(const LoadedModel& lm, const SourceFile& props,
     if (prog.constants.count(c.name) || prog.variable_refs.count(c.name))
       diags.error(c.range, "constant '" + c.name + "' is already defined in the model");
   lang::evaluate_constants(parsed.value->constants, overrides, ctx.constants, &formulas, diags,
-                           undefined);
+                           undefined, lm.exact ? &ctx.exact_constants : nullptr);
   for (const auto& u : prog.undefined_constants)
     ctx.undefined[u] = "constant '" + u + "' is undefined (give its value with --const " + u + "=...)";
   for (const auto& u : undefined)
@@ -93,6 +109,12 @@ PropertyList parse_property_list(const LoadedModel& lm, const SourceFile& props,
 PropertyResult check_one(const LoadedModel& lm, const PropertyList& list, size_t index,
                          const EngineOptions& opts) {
   const auto& p = list.properties.at(index);
+  if (lm.exact) {
+    PropertyResult r = check_property_exact(lm.model, *lm.exact_model, *lm.program, list.context, p.expr, opts);
+    r.name = p.name;
+    r.text = p.text;
+    return r;
+  }
   PropertyResult r = check_property(lm.model, *lm.program, list.context, p.expr, opts,
                                     lm.discovery_order);
   r.name = p.name;

@@ -22,6 +22,10 @@ struct LoadedModel {
   std::vector<std::string> warnings;
   std::vector<uint32_t> discovery_order;
   lang::ConstantOverrides constants;  // the --const values used
+  /// Exact mode: asked for (EngineOptions::exact) or switched on because the model has a
+  /// decimal literal a double cannot hold; the rational probabilities and rewards.
+  bool exact = false;
+  std::shared_ptr<const model::ExactModel> exact_model;
   uint32_t states() const { return model.num_states(); }
   uint64_t transitions() const { return model.num_transitions(); }
 };

@@ -1,3 +1,4 @@
 recur_layer(NAME recur_solve
   SOURCES graph.cpp scc.cpp equations.cpp profile_lu.cpp policy_iteration.cpp certify.cpp quotient.cpp reach.cpp reward.cpp steady.cpp
+          exact/linear_solve.cpp exact/exact_solve.cpp
   DEPS recur_model)

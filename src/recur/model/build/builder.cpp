@@ -48,11 +48,14 @@ struct Branch {
   std::vector<int32_t> vars;
   double prob;
 };
+// Exact mode: the rational probability of each Branch of a distribution (same order).
+using ExactDist = std::vector<Rational>;
 
 class Explorer {
  public:
   Explorer(const CheckedProgram& p, const BuildOptions& o)
-      : prog_(p), opts_(o), nvars_(p.vars.size()) {
+      : prog_(p), opts_(o), exact_(o.exact), nvars_(p.vars.size()) {
+    RECUR_REQUIRE(!o.exact || p.exact, "an exact build needs a program checked in exact mode");
     std::vector<int32_t> lo, hi;
     for (const auto& v : p.vars) {
       lo.push_back(v.low);
@@ -86,6 +89,7 @@ class Explorer {
       covered_[m] = cov;
     }
     trans_rewards_.resize(p.rewards.size());
+    qtrans_rewards_.resize(p.rewards.size());
   }
 
   BuildResult run();
@@ -94,9 +98,43 @@ class Explorer {
   uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
   void explore_state(uint32_t s, std::span<const int32_t> vars);
   void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
-                            std::vector<Branch>& dist);
+                            std::vector<Branch>& dist, ExactDist& qdist);
+  Rational eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
+  // Guards, assignments, labels: exact evaluation in exact mode (a double comparison may be
+  // decided differently), compiled double code otherwise.
+  lang::Value value_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
+    return exact_ ? e.eval_exact(vars).to_value() : e.eval(vars);
+  }
+  bool bool_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
+    return exact_ ? e.eval_exact(vars).i != 0 : e.eval_bool(vars);
+  }
+  Rational exact_reward(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
+    return item.value.eval_exact(vars).as_rational();
+  }
   double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
   void check_limits();
+  // Exact mode: one row from successors and rational probabilities (duplicates summed).
+  void add_exact_row(const std::vector<uint32_t>& succ, const ExactDist& q, uint32_t action) {
+    std::vector<std::pair<uint32_t, Rational>> r;
+    r.reserve(succ.size());
+    for (size_t b = 0; b < succ.size(); ++b) r.emplace_back(succ[b], q[b]);
+    std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    size_t w = 0;
+    for (size_t k = 0; k < r.size(); ++k) {
+      if (w > 0 && r[w - 1].first == r[k].first)
+        r[w - 1].second += r[k].second;
+      else
+        r[w++] = r[k];
+    }
+    r.resize(w);
+    for (auto& [c, p] : r) {
+      cols_.push_back(c);
+      vals_.push_back(p.to_double());
+      qvals_.push_back(std::move(p));
+    }
+    row_start_.push_back(cols_.size());
+    actions_.push_back(action);
+  }
   std::vector<uint32_t> initial_states();
   // A reward must be a finite number; PRISM rejects infinite and NaN rewards at build time.
   double reward_value(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
@@ -110,6 +148,7 @@ class Explorer {
 
   const CheckedProgram& prog_;
   const BuildOptions& opts_;
+  bool exact_ = false;
   size_t nvars_;
   StateEncoding enc_;
   std::unique_ptr<StateStore> store_;
@@ -138,6 +177,8 @@ class Explorer {
   std::vector<double> vals_;
   std::vector<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
+  std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
+  std::vector<std::vector<Rational>> qtrans_rewards_;  // exact mode: parallel to trans_rewards_
   std::vector<uint32_t> deadlocks_;
   std::vector<uint64_t> key_;
 };
@@ -192,20 +233,46 @@ double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t>
   return p;
 }
 
+Rational Explorer::eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars,
+                                   SourceRange r) {
+  if (e.empty()) return Rational(1);
+  Rational p;
+  try {
+    p = e.eval_exact(vars).as_rational();
+  } catch (const lang::EvalError& err) {
+    located(prog_, r, err.message + " in state " + valuation_text(prog_, vars));
+  }
+  if (p.sign() < 0)
+    located(prog_, r, "update probability " + p.to_string() + " is not a valid probability in state " +
+                          valuation_text(prog_, vars));
+  return p;
+}
+
 void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
-                                    std::vector<Branch>& dist) {
+                                    std::vector<Branch>& dist, ExactDist& qdist) {
   std::vector<Branch> out;
+  ExactDist qout;
   double sum = 0;
+  Rational qsum;
   for (const auto& u : c.updates) {
-    double p = eval_prob(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
-    sum += p;
-    if (p == 0) continue;
+    double p;
+    Rational qp;
+    if (exact_) {
+      qp = eval_prob_exact(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
+      qsum += qp;
+      p = qp.to_double();
+      if (qp.is_zero()) continue;
+    } else {
+      p = eval_prob(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
+      sum += p;
+      if (p == 0) continue;
+    }
     // Assignments read the source state; modules write disjoint variables.
     std::vector<std::pair<uint32_t, int32_t>> writes;
     for (const auto& a : u.assignments) {
       int64_t v;
       try {
-        v = a.value.eval_int(src);
+        v = value_of(a.value, src).i;
       } catch (const lang::EvalError& err) {
         located(prog_, a.range, err.message + " in state " + valuation_text(prog_, src));
       }
@@ -217,13 +284,22 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
                     std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
       writes.emplace_back(a.var, static_cast<int32_t>(v));
     }
-    for (const auto& b : dist) {
+    for (size_t k = 0; k < dist.size(); ++k) {
+      const auto& b = dist[k];
       Branch nb{b.vars, b.prob * p};
       for (auto [var, v] : writes) nb.vars[var] = v;
       out.push_back(std::move(nb));
+      if (exact_) qout.push_back(qdist[k] * qp);
     }
   }
-  if (prog_.type != lang::ast::ModelType::Pomdp || true) {
+  if (exact_) {
+    // Exact mode: the sum must be exactly 1 (PRISM's exact engine checks the same).
+    if (qsum != Rational(1))
+      located(prog_, c.range,
+              "update probabilities sum to " + qsum.to_string() + ", not 1, in state " +
+                  valuation_text(prog_, src) + " (exact arithmetic)");
+    qdist = std::move(qout);
+  } else {
     if (std::fabs(sum - 1.0) > 1e-6)
       located(prog_, c.range,
               "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
@@ -264,16 +340,19 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     uint32_t action;
     std::vector<Branch> dist;
     std::vector<double> rewards;
+    ExactDist qdist = {};                // exact mode
+    std::vector<Rational> qrewards = {};  // exact mode
   };
   std::vector<Choice> choices;
   auto guard = [&](const CompiledCommand& c) {
     try {
-      return c.guard.eval_bool(vars);
+      return bool_of(c.guard, vars);
     } catch (const lang::EvalError& err) {
       located(prog_, c.guard.range(), err.message + " in state " + valuation_text(prog_, vars));
     }
   };
   auto start = [&]() { return std::vector<Branch>{{std::vector<int32_t>(vars.begin(), vars.end()), 1.0}}; };
+  auto qstart = [&]() { return exact_ ? ExactDist{Rational(1)} : ExactDist{}; };
   // Enabled commands, found through each module's index on one variable's value.
   unlabelled_.clear();
   touched_.clear();
@@ -308,8 +387,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
   }
   for (uint32_t ci : unlabelled_) {
-    Choice ch{0, start(), {}};
-    add_command_branches(prog_.commands[ci], vars, ch.dist);
+    Choice ch{0, start(), {}, qstart()};
+    add_command_branches(prog_.commands[ci], vars, ch.dist, ch.qdist);
     choices.push_back(std::move(ch));
   }
   std::sort(touched_.begin(), touched_.end());
@@ -327,9 +406,9 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     if (ok) {
       std::vector<size_t> pick(enabled.size(), 0);
       while (true) {
-        Choice ch{a, start(), {}};
+        Choice ch{a, start(), {}, qstart()};
         for (size_t k = 0; k < enabled.size(); ++k)
-          add_command_branches(prog_.commands[(*enabled[k])[pick[k]]], vars, ch.dist);
+          add_command_branches(prog_.commands[(*enabled[k])[pick[k]]], vars, ch.dist, ch.qdist);
         choices.push_back(std::move(ch));
         size_t k = 0;
         while (k < pick.size() && ++pick[k] == enabled[k]->size()) pick[k++] = 0;
@@ -341,11 +420,17 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   // Transition rewards of each choice, from the source state and the choice's action.
   for (auto& ch : choices) {
     ch.rewards.assign(prog_.rewards.size(), 0.0);
+    if (exact_) ch.qrewards.assign(prog_.rewards.size(), Rational());
     for (size_t r = 0; r < prog_.rewards.size(); ++r) {
       for (const auto& item : prog_.rewards[r].items) {
         if (!item.transition || item.action != ch.action) continue;
         try {
-          if (item.guard.eval_bool(vars)) ch.rewards[r] += reward_value(item, vars);
+          if (exact_) {
+            if (bool_of(item.guard, vars)) ch.qrewards[r] += exact_reward(item, vars);
+            ch.rewards[r] = ch.qrewards[r].to_double();
+          } else if (item.guard.eval_bool(vars)) {
+            ch.rewards[r] += reward_value(item, vars);
+          }
         } catch (const lang::EvalError& err) {
           located(prog_, item.range, err.message + " in state " + valuation_text(prog_, vars));
         }
@@ -358,17 +443,26 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       throw Error::input(prog_.file_name + ": error: deadlock in state " +
                          valuation_text(prog_, vars) +
                          " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
-    Choice ch{0, start(), std::vector<double>(prog_.rewards.size(), 0.0)};
+    Choice ch{0, start(), std::vector<double>(prog_.rewards.size(), 0.0), qstart()};
+    if (exact_) ch.qrewards.assign(prog_.rewards.size(), Rational());
     choices.push_back(std::move(ch));
   }
   if (prog_.type == lang::ast::ModelType::Dtmc && choices.size() > 1) {
     // PRISM resolves a DTMC's overlapping commands uniformly at random.
     Choice merged{0, {}, std::vector<double>(prog_.rewards.size(), 0.0)};
     double w = 1.0 / static_cast<double>(choices.size());
+    Rational qw(1, static_cast<int64_t>(choices.size()));
+    if (exact_) merged.qrewards.assign(prog_.rewards.size(), Rational());
     for (auto& ch : choices) {
       for (auto& b : ch.dist) merged.dist.push_back({std::move(b.vars), b.prob * w});
       for (size_t r = 0; r < ch.rewards.size(); ++r) merged.rewards[r] += ch.rewards[r] * w;
+      if (exact_) {
+        for (const auto& q : ch.qdist) merged.qdist.push_back(q * qw);
+        for (size_t r = 0; r < ch.qrewards.size(); ++r) merged.qrewards[r] += ch.qrewards[r] * qw;
+      }
     }
+    if (exact_)
+      for (size_t k = 0; k < merged.dist.size(); ++k) merged.dist[k].prob = merged.qdist[k].to_double();
     choices.clear();
     choices.push_back(std::move(merged));
   }
@@ -386,6 +480,14 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   std::vector<std::pair<uint32_t, double>> row;
   for (size_t ci : choice_order) {
     auto& ch = choices[ci];
+    if (exact_) {
+      add_exact_row(succ_ids[ci], ch.qdist, ch.action);
+      for (size_t r = 0; r < trans_rewards_.size(); ++r) {
+        trans_rewards_[r].push_back(ch.qrewards[r].to_double());
+        qtrans_rewards_[r].push_back(ch.qrewards[r]);
+      }
+      continue;
+    }
     row.clear();
     for (size_t b = 0; b < ch.dist.size(); ++b) row.emplace_back(succ_ids[ci][b], ch.dist[b].prob);
     std::sort(row.begin(), row.end());
@@ -425,7 +527,7 @@ std::vector<uint32_t> Explorer::initial_states() {
   while (true) {
     bool ok;
     try {
-      ok = prog_.init.eval_bool(vars);
+      ok = bool_of(prog_.init, vars);
     } catch (const lang::EvalError& err) {
       located(prog_, prog_.init.range(), err.message);
     }
@@ -488,16 +590,36 @@ BuildResult Explorer::run() {
     m.rewards[r].name = prog_.rewards[r].name;
     if (prog_.rewards[r].has_transition_items) m.rewards[r].choice.reserve(actions_.size());
   }
+  std::shared_ptr<ExactModel> ex;
+  if (exact_) {
+    ex = std::make_shared<ExactModel>();
+    ex->probs.reserve(qvals_.size());
+    ex->rewards.resize(prog_.rewards.size());
+  }
   std::vector<std::pair<uint32_t, double>> row;
+  std::vector<std::pair<uint32_t, uint64_t>> qrow;  // exact mode: (column, index into qvals_)
   for (uint32_t ns = 0; ns < n; ++ns) {
     uint32_t os = order[ns];
     for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
-      row.clear();
-      for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row.emplace_back(new_id[cols_[k]], vals_[k]);
-      std::sort(row.begin(), row.end());
-      for (auto [c, p] : row) {
-        mx.cols.push_back(c);
-        mx.vals.push_back(p);
+      if (exact_) {
+        qrow.clear();
+        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) qrow.emplace_back(new_id[cols_[k]], k);
+        std::sort(qrow.begin(), qrow.end());
+        for (auto [c, k] : qrow) {
+          mx.cols.push_back(c);
+          mx.vals.push_back(vals_[k]);
+          ex->probs.push_back(qvals_[k]);
+        }
+        for (size_t rw = 0; rw < prog_.rewards.size(); ++rw)
+          if (prog_.rewards[rw].has_transition_items) ex->rewards[rw].choice.push_back(qtrans_rewards_[rw][r]);
+      } else {
+        row.clear();
+        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row.emplace_back(new_id[cols_[k]], vals_[k]);
+        std::sort(row.begin(), row.end());
+        for (auto [c, p] : row) {
+          mx.cols.push_back(c);
+          mx.vals.push_back(p);
+        }
       }
       mx.row_start.push_back(mx.cols.size());
       m.choice_action.push_back(actions_[r]);
@@ -510,6 +632,8 @@ BuildResult Explorer::run() {
   cols_.shrink_to_fit();
   vals_.clear();
   vals_.shrink_to_fit();
+  qvals_.clear();
+  qvals_.shrink_to_fit();
 
   for (const auto& v : prog_.vars) {
     m.variable_names.push_back(v.name);
@@ -533,7 +657,10 @@ BuildResult Explorer::run() {
 
   // State rewards and labels from each state's valuation.
   for (size_t r = 0; r < prog_.rewards.size(); ++r)
-    if (prog_.rewards[r].has_state_items) m.rewards[r].state.assign(n, 0.0);
+    if (prog_.rewards[r].has_state_items) {
+      m.rewards[r].state.assign(n, 0.0);
+      if (ex) ex->rewards[r].state.assign(n, Rational());
+    }
   std::vector<Bitset> labels(prog_.labels.size(), Bitset(n));
   for (uint32_t s = 0; s < n; ++s) {
     std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
@@ -541,7 +668,14 @@ BuildResult Explorer::run() {
       for (const auto& item : prog_.rewards[r].items) {
         if (item.transition) continue;
         try {
-          if (item.guard.eval_bool(v)) m.rewards[r].state[s] += reward_value(item, v);
+          if (ex) {
+            if (bool_of(item.guard, v)) {
+              ex->rewards[r].state[s] += exact_reward(item, v);
+              m.rewards[r].state[s] = ex->rewards[r].state[s].to_double();
+            }
+          } else if (item.guard.eval_bool(v)) {
+            m.rewards[r].state[s] += reward_value(item, v);
+          }
         } catch (const lang::EvalError& err) {
           located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
         }
@@ -549,7 +683,7 @@ BuildResult Explorer::run() {
     }
     for (size_t l = 0; l < prog_.labels.size(); ++l) {
       try {
-        if (prog_.labels[l].second.eval_bool(v)) labels[l].set(s);
+        if (bool_of(prog_.labels[l].second, v)) labels[l].set(s);
       } catch (const lang::EvalError& err) {
         located(prog_, prog_.labels[l].second.range(), err.message);
       }
@@ -567,7 +701,7 @@ BuildResult Explorer::run() {
       for (size_t k = 0; k < o.size(); ++k) {
         lang::Value val;
         try {
-          val = prog_.observables[k].eval(v);
+          val = value_of(prog_.observables[k], v);
         } catch (const lang::EvalError& err) {
           located(prog_, prog_.observables[k].range(), err.message + " in state " + valuation_text(prog_, v));
         }
@@ -600,6 +734,7 @@ BuildResult Explorer::run() {
     }
   }
 
+  res.exact = std::move(ex);
   res.stats.states = n;
   res.stats.choices = mx.num_rows();
   res.stats.transitions = mx.num_entries();

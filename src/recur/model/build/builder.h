@@ -2,10 +2,12 @@
 // Explicit-state construction of a checked PRISM program: reachable states from the initial
 // states, PRISM's synchronisation semantics, deadlock handling, labels, rewards, observations.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "recur/lang/program.h"
+#include "recur/model/exact_model.h"
 #include "recur/model/model.h"
 
 namespace recur::model::build {
@@ -16,6 +18,10 @@ struct BuildOptions {
   size_t memory_limit = 0;      // bytes; 0: no limit
   double timeout_seconds = 0;   // 0: no limit
   bool sort_states = true;      // PRISM numbers states in lexicographic order of valuations
+  /// Exact mode (the program must be checked with exact = true): guards, updates, labels and
+  /// rewards are evaluated in rational arithmetic and BuildResult::exact holds the rational
+  /// probabilities and rewards; probabilities must sum to exactly 1.
+  bool exact = false;
   std::function<void(const std::string&)> progress;
 };
 
@@ -34,6 +40,7 @@ struct BuildResult {
   std::vector<std::string> warnings;
   /// States (new ids) in the order exploration first met them (PRISM's construction order).
   std::vector<uint32_t> discovery_order;
+  std::shared_ptr<const ExactModel> exact;  // exact mode only
 };
 
 /// Builds the reachable part of `prog`. Throws Error{Input} with a located message for

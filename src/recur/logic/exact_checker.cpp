@@ -1,0 +1,374 @@
+#include "recur/logic/exact_checker.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "recur/base/edit_distance.h"
+#include "recur/base/error.h"
+#include "recur/base/timer.h"
+#include "recur/lang/compile.h"
+#include "recur/solve/exact/exact_solve.h"
+
+namespace recur::logic {
+
+namespace {
+
+using lang::ast::Expr;
+using lang::ast::ExprKind;
+using lang::ast::ExprPtr;
+using lang::ast::MinMax;
+using lang::ast::Op;
+using lang::ast::Type;
+using solve::Direction;
+using solve::exact::QVec;
+
+[[noreturn]] void unsupported(const std::string& what) {
+  throw Error::unsupported(what + " in exact mode");
+}
+
+// Per state: a bool, or a rational with +Infinity marked (rewards).
+struct ExactValues {
+  Type type = Type::Double;
+  Bitset truth;    // Bool
+  QVec q;          // Int/Double
+  Bitset infinite; // Int/Double: +Infinity
+};
+
+class ExactChecker {
+ public:
+  ExactChecker(const model::Model& m, const model::ExactModel& ex, const lang::CheckedProgram& p,
+               const PropertyContext& c)
+      : m_(m), ex_(ex), view_{m, ex}, prog_(p), ctx_(c), n_(m.num_states()) {
+    for (const auto& [k, v] : p.formulas) formulas_[k] = v;
+    for (const auto& [k, v] : c.formulas) formulas_[k] = v;
+    scope_.constants = &ctx_.constants;
+    scope_.formulas = &formulas_;
+    scope_.variables = &prog_.variable_refs;
+    scope_.forbidden = &ctx_.undefined;
+    scope_.exact = true;
+    scope_.exact_constants = &ctx_.exact_constants;
+  }
+
+  PropertyResult check(const ExprPtr& e);
+
+ private:
+  [[noreturn]] void error(SourceRange r, const std::string& msg) const {
+    Diagnostic d{Severity::Error, r, msg};
+    throw Error::input(ctx_.source ? render(*ctx_.source, d) : "error: " + msg);
+  }
+  ExactValues eval(const ExprPtr& e);
+  ExactValues eval_plain(const ExprPtr& e);
+  Bitset eval_set(const ExprPtr& e);
+  ExactValues eval_label(const Expr& e);
+  ExactValues eval_prob(const Expr& e);
+  ExactValues eval_reward(const Expr& e);
+  ExactValues with_bound(const Expr& e, ExactValues v);
+  Direction direction(const Expr& e, const char* op) const;
+  Rational constant(const ExprPtr& e, const char* what);
+  uint32_t upper_bound(const Expr& path);
+
+  const model::Model& m_;
+  const model::ExactModel& ex_;
+  solve::exact::ExactView view_;
+  const lang::CheckedProgram& prog_;
+  const PropertyContext& ctx_;
+  uint32_t n_;
+  std::map<std::string, ExprPtr> formulas_;
+  lang::Scope scope_;
+  std::vector<std::string> refs_;
+};
+
+ExactValues numbers(QVec q, Bitset inf) {
+  ExactValues v;
+  v.q = std::move(q);
+  v.infinite = std::move(inf);
+  return v;
+}
+
+ExactValues bools(Bitset b) {
+  ExactValues v;
+  v.type = Type::Bool;
+  v.truth = std::move(b);
+  return v;
+}
+
+Direction ExactChecker::direction(const Expr& e, const char* op) const {
+  if (e.minmax == MinMax::Min) return Direction::Min;
+  if (e.minmax == MinMax::Max) return Direction::Max;
+  if (!m_.is_nondeterministic()) return Direction::Max;
+  if (e.relop) return (*e.relop == Op::Gt || *e.relop == Op::Ge) ? Direction::Min : Direction::Max;
+  error(e.range, std::string("\"") + op + "=?\" needs \"" + op + "min=?\" or \"" + op +
+                     "max=?\" for nondeterministic models");
+}
+
+Rational ExactChecker::constant(const ExprPtr& e, const char* what) {
+  Diagnostics d;
+  auto v = lang::evaluate_constant_exact(e, scope_, d, Type::Unknown, what);
+  if (!v) error(d.all().empty() ? e->range : d.all().front().range,
+                d.all().empty() ? "bad constant" : d.all().front().message);
+  if (v->type == Type::Bool) error(e->range, std::string(what) + " must be a number");
+  return v->as_rational();
+}
+
+// The largest step of a path formula bounded by `<=k` or `<k`; other bounds exit 3.
+uint32_t ExactChecker::upper_bound(const Expr& path) {
+  if (path.time.lower) unsupported("lower time bounds (>=k, >k, =k, [a,b])");
+  Rational k = constant(path.time.upper, "a time bound");
+  auto ki = k.to_int64();
+  if (!ki) error(path.time.upper->range, "a time bound must be an integer");
+  int64_t h = *ki - (path.time.upper_strict ? 1 : 0);
+  if (h < 0) error(path.time.upper->range, "time bound must not be negative");
+  if (h > 10000000) unsupported("time bounds above 10^7");
+  return static_cast<uint32_t>(h);
+}
+
+ExactValues ExactChecker::eval_plain(const ExprPtr& e) {
+  Diagnostics d;
+  auto c = lang::compile(e, scope_, d);
+  if (!c) {
+    const auto& first = d.all().front();
+    error(first.range, first.message);
+  }
+  ExactValues v;
+  v.type = c->type();
+  const size_t nv = m_.variable_names.size();
+  if (v.type == Type::Bool) v.truth = Bitset(n_);
+  else {
+    v.q.assign(n_, Rational());
+    v.infinite = Bitset(n_);
+  }
+  try {
+    std::optional<lang::ExactValue> same;
+    if (c->is_constant()) same = c->eval_exact({});
+    for (uint32_t s = 0; s < n_; ++s) {
+      lang::ExactValue x =
+          same ? *same : c->eval_exact(std::span<const int32_t>(m_.valuations.data() + size_t{s} * nv, nv));
+      if (v.type == Type::Bool) v.truth.set(s, x.i != 0);
+      else v.q[s] = x.as_rational();
+    }
+  } catch (const lang::EvalError& err) {
+    error(e->range, err.message);
+  }
+  return v;
+}
+
+Bitset ExactChecker::eval_set(const ExprPtr& e) {
+  ExactValues v = eval(e);
+  if (v.type != Type::Bool)
+    error(e->range, std::string("expected a bool (state formula), found ") + lang::ast::type_name(v.type));
+  return v.truth;
+}
+
+ExactValues ExactChecker::eval_label(const Expr& e) {
+  auto it = m_.labels.find(e.name);
+  if (it != m_.labels.end() && (e.name == "init" || e.name == "deadlock" || prog_.label_index(e.name) >= 0))
+    return bools(it->second);
+  auto fl = ctx_.labels.find(e.name);
+  if (fl != ctx_.labels.end()) return eval(fl->second);
+  auto pr = ctx_.properties.find(e.name);
+  if (pr != ctx_.properties.end()) {
+    if (std::count(refs_.begin(), refs_.end(), e.name)) error(e.range, "property \"" + e.name + "\" refers to itself");
+    refs_.push_back(e.name);
+    ExactValues v = eval(pr->second);
+    refs_.pop_back();
+    return v;
+  }
+  std::vector<std::string> names{"init", "deadlock"};
+  for (const auto& [k, v] : m_.labels) names.push_back(k);
+  for (const auto& [k, v] : ctx_.labels) names.push_back(k);
+  error(e.range, "unknown label \"" + e.name + "\"" + did_you_mean(e.name, names));
+}
+
+ExactValues ExactChecker::with_bound(const Expr& e, ExactValues v) {
+  if (!e.relop) return v;
+  Rational b = constant(e.bound, "a probability or reward bound");
+  Bitset out(n_);
+  for (uint32_t s = 0; s < n_; ++s) {
+    bool inf = v.infinite.size() && v.infinite.test(s);
+    const Rational& x = v.q[s];
+    bool holds = false;
+    switch (*e.relop) {
+      case Op::Lt: holds = !inf && x < b; break;
+      case Op::Le: holds = !inf && x <= b; break;
+      case Op::Gt: holds = inf || x > b; break;
+      case Op::Ge: holds = inf || x >= b; break;
+      default: error(e.range, "bad comparison in a bound");
+    }
+    out.set(s, holds);
+  }
+  return bools(std::move(out));
+}
+
+ExactValues ExactChecker::eval_prob(const Expr& e) {
+  if (m_.type == model::ModelType::Pomdp) unsupported("POMDPs");
+  Direction dir = direction(e, "P");
+  auto flip = [](Direction d) { return d == Direction::Min ? Direction::Max : Direction::Min; };
+  auto complement = [](QVec q) {
+    for (auto& x : q) x = Rational(1) - x;
+    return q;
+  };
+  const Expr& path = *e.args[0];
+  auto set = [&](size_t i) { return eval_set(path.args[i]); };
+  Bitset all(n_, true);
+  QVec q;
+  switch (path.kind) {
+    case ExprKind::Next:
+      if (path.time.present()) unsupported("time-bounded X");
+      q = solve::exact::next(view_, set(0), dir);
+      break;
+    case ExprKind::Finally:
+    case ExprKind::Until: {
+      Bitset phi1 = path.kind == ExprKind::Until ? set(0) : all;
+      Bitset phi2 = set(path.kind == ExprKind::Until ? 1 : 0);
+      q = path.time.present() ? solve::exact::bounded_until(view_, phi1, phi2, upper_bound(path), dir)
+                              : solve::exact::until(view_, phi1, phi2, dir);
+      break;
+    }
+    case ExprKind::Globally: {
+      // G phi = not F not phi, optimised the other way.
+      Bitset bad = ~set(0);
+      q = complement(path.time.present() ? solve::exact::bounded_until(view_, all, bad, upper_bound(path), flip(dir))
+                                         : solve::exact::until(view_, all, bad, flip(dir)));
+      break;
+    }
+    case ExprKind::WeakUntil:
+    case ExprKind::Release: {
+      if (path.time.present()) unsupported("time-bounded W and R");
+      // a W b = not (!b U (!a & !b)); a R b = not (!a U !b).
+      Bitset a = set(0), b = set(1);
+      q = path.kind == ExprKind::WeakUntil ? complement(solve::exact::until(view_, ~b, ~a & ~b, flip(dir)))
+                                           : complement(solve::exact::until(view_, ~a, ~b, flip(dir)));
+      break;
+    }
+    default:
+      unsupported("this path formula inside P (LTL)");
+  }
+  return with_bound(e, numbers(std::move(q), Bitset(n_)));
+}
+
+ExactValues ExactChecker::eval_reward(const Expr& e) {
+  if (m_.type == model::ModelType::Pomdp) unsupported("POMDPs");
+  Direction dir = direction(e, "R");
+  int r = -1;
+  if (!e.name.empty()) {
+    r = m_.reward_index(e.name);
+    if (r < 0) error(e.range, "unknown reward structure \"" + e.name + "\"");
+  } else if (e.reward_index) {
+    auto k = constant(e.reward_index, "a reward structure index").to_int64();
+    r = k ? static_cast<int>(*k) - 1 : -1;
+    if (r < 0 || r >= static_cast<int>(m_.rewards.size()))
+      error(e.reward_index->range, "reward structure does not exist");
+  } else {
+    if (m_.rewards.empty()) error(e.range, "the model has no reward structure");
+    r = 0;
+  }
+  const model::ExactRewards& rew = ex_.rewards[static_cast<size_t>(r)];
+  const Expr& path = *e.args[0];
+  ExactValues v;
+  switch (path.kind) {
+    case ExprKind::Finally: {
+      if (path.time.present()) unsupported("time-bounded F inside R");
+      auto res = solve::exact::reach_reward(view_, rew.state, rew.choice, eval_set(path.args[0]), dir);
+      v = numbers(std::move(res.value), std::move(res.infinite));
+      break;
+    }
+    case ExprKind::Cumul:
+      if (!path.time.upper) unsupported("total reward R[C]");
+      v = numbers(solve::exact::cumulative_reward(view_, rew.state, rew.choice, upper_bound(path), dir), Bitset(n_));
+      break;
+    case ExprKind::Inst: {
+      uint32_t k = upper_bound(path);
+      v = numbers(solve::exact::instantaneous_reward(view_, rew.state, k, dir), Bitset(n_));
+      break;
+    }
+    default:
+      unsupported("this reward operator (R[S], co-safe LTL)");
+  }
+  return with_bound(e, std::move(v));
+}
+
+ExactValues ExactChecker::eval(const ExprPtr& ep) {
+  const Expr& e = *ep;
+  if (!lang::has_property_operators(ep)) return eval_plain(ep);
+  switch (e.kind) {
+    case ExprKind::Label:
+      return eval_label(e);
+    case ExprKind::Prob:
+      return eval_prob(e);
+    case ExprKind::Reward:
+      return eval_reward(e);
+    case ExprKind::Ident: {
+      auto f = formulas_.find(e.name);
+      if (f != formulas_.end()) return eval(f->second);
+      return eval_plain(ep);
+    }
+    case ExprKind::Unary:
+      if (e.op == Op::Not) {
+        Bitset a = eval_set(e.args[0]);
+        return bools(~a);
+      }
+      break;
+    case ExprKind::Binary:
+      if (e.op == Op::And || e.op == Op::Or || e.op == Op::Implies || e.op == Op::Iff) {
+        Bitset a = eval_set(e.args[0]), b = eval_set(e.args[1]);
+        switch (e.op) {
+          case Op::And: return bools(a & b);
+          case Op::Or: return bools(a | b);
+          case Op::Implies: return bools(~a | b);
+          default: return bools((a & b) | (~a & ~b));
+        }
+      }
+      break;
+    default:
+      break;
+  }
+  switch (e.kind) {
+    case ExprKind::Steady: unsupported("steady-state probabilities (S)");
+    case ExprKind::Exists:
+    case ExprKind::Forall: unsupported("CTL E[...]/A[...]");
+    case ExprKind::Filter: unsupported("filters");
+    default: unsupported("arithmetic over property results");
+  }
+}
+
+PropertyResult ExactChecker::check(const ExprPtr& e) {
+  Timer timer;
+  ExactValues v = eval(e);
+  PropertyResult res;
+  const auto& init = m_.initial_states;
+  if (v.type == Type::Bool) {
+    bool all = true;
+    for (uint32_t s : init) all = all && v.truth.test(s);
+    res.value = all;
+  } else {
+    uint32_t s0 = init.front();
+    auto same = [&](uint32_t s) {
+      bool i0 = v.infinite.size() && v.infinite.test(s0), i1 = v.infinite.size() && v.infinite.test(s);
+      return i0 == i1 && (i0 || v.q[s] == v.q[s0]);
+    };
+    for (uint32_t s : init)
+      if (!same(s)) unsupported("several initial states with different values");
+    if (v.infinite.size() && v.infinite.test(s0)) {
+      res.value = std::numeric_limits<double>::infinity();
+      res.exact = "Infinity";
+    } else {
+      res.value = v.q[s0].to_double();
+      res.exact = v.q[s0].to_string();
+    }
+    res.is_int = v.type == Type::Int;
+  }
+  res.seconds = timer.seconds();
+  return res;
+}
+
+}  // namespace
+
+PropertyResult check_property_exact(const model::Model& model, const model::ExactModel& exact,
+                                    const lang::CheckedProgram& prog, const PropertyContext& ctx,
+                                    const lang::ast::ExprPtr& expr, const EngineOptions& opts) {
+  if (opts.want_strategy) unsupported("strategy export");
+  ExactChecker c(model, exact, prog, ctx);
+  return c.check(expr);
+}
+
+}  // namespace recur::logic
