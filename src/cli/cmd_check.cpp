@@ -255,13 +255,13 @@ int run_check(const CliOptions& o) {
     for (const auto& w : lm.warnings) std::cerr << w << "\n";
     if (first_run) {
       model_json = {{"type", model::model_type_name(lm.model.type)},
-                    {"exact", lm.exact},
                     {"states", lm.model.num_states()},
                     {"transitions", lm.model.num_transitions()},
                     {"choices", lm.model.num_choices()},
                     {"initial_states", lm.model.initial_states.size()},
                     {"build_seconds", lm.stats.seconds}};
       if (lm.model.type == model::ModelType::Pomdp) model_json["observations"] = lm.model.num_observations;
+      if (lm.exact) model_json["exact"] = true;
       if (!o.json) {
         std::cout << "Model: " << o.model_file << " (" << model::model_type_name(lm.model.type) << ")\n"
                   << "States: " << lm.model.num_states() << " (" << lm.model.initial_states.size()

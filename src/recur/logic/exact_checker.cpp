@@ -282,7 +282,7 @@ ExactValues ExactChecker::eval_reward(const Expr& e) {
       break;
     }
     default:
-      unsupported("this reward operator (R[S], co-safe LTL)");
+      unsupported(path.kind == ExprKind::SteadyRew ? "long-run rewards R[S]" : "co-safe LTL rewards");
   }
   return with_bound(e, std::move(v));
 }
@@ -327,6 +327,14 @@ ExactValues ExactChecker::eval(const ExprPtr& ep) {
     case ExprKind::Exists:
     case ExprKind::Forall: unsupported("CTL E[...]/A[...]");
     case ExprKind::Filter: unsupported("filters");
+    case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
+    case ExprKind::WeakUntil: case ExprKind::Release:
+      unsupported("LTL path formulas (temporal operators nested inside P or R)");
+    case ExprKind::Cumul: case ExprKind::Inst: case ExprKind::SteadyRew:
+      error(e.range, "a path formula must be inside P[ ], R[ ], E[ ] or A[ ]");
+    case ExprKind::Call:
+      if (e.name == "multi") unsupported("multi-objective queries (multi(...))");
+      unsupported("arithmetic over property results");
     default: unsupported("arithmetic over property results");
   }
 }

@@ -18,6 +18,7 @@ Options:
   --max-iters UINT            iteration cap of iterative methods (default 100000)
   --sound                     certified results within epsilon, with their error bound (the default)
   --plain-vi                  PRISM's plain value iteration, for comparison: no guaranteed error bound
+  --exact                     exact rational arithmetic (PRISM's -exact): results as fractions like 1/3
   --gauss-seidel              Gauss-Seidel value iteration
   --gridresolution UINT       POMDP fixed-grid resolution (default 10; synth: the scenario's)
   --no-fix-deadlocks          treat deadlock states as an error instead of adding self-loops

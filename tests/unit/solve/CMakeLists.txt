@@ -14,5 +14,5 @@ target_link_libraries(recur_test_gmpxx INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY}
 
 recur_test(NAME recur_solve_tests
   SOURCES graph_test.cpp reach_test.cpp reward_test.cpp steady_test.cpp random_test.cpp
-          exact_test.cpp exact_rational.cpp rational_models.cpp
+          exact_test.cpp exact_rational.cpp rational_models.cpp exact_solve_test.cpp
   DEPS recur_solve recur_test_gmpxx)

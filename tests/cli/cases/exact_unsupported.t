@@ -1,0 +1,9 @@
+# args: check exact.prism --props exact_steady.props --exact --const p=1/2
+# exit: 3
+--- stdout
+Model: exact.prism (dtmc)
+States: 3 (1 initial)
+Transitions: 4
+Build time: <t> s
+--- stderr
+unsupported: steady-state probabilities (S) in exact mode
