@@ -8,6 +8,7 @@
 #include "recur/base/timer.h"
 #include "recur/lang/compile.h"
 #include "recur/solve/exact/exact_solve.h"
+#include "recur/solve/graph.h"
 
 namespace recur::logic {
 
@@ -63,6 +64,10 @@ class ExactChecker {
   ExactValues eval_prob(const Expr& e);
   ExactValues eval_reward(const Expr& e);
   ExactValues with_bound(const Expr& e, ExactValues v);
+  ExactValues eval_filter(const Expr& e);
+  ExactValues eval_ctl(const Expr& e);
+  QVec bounded(const Expr& path, const Bitset& phi1, const Bitset& phi2, Direction dir);
+  ExactValues combine(const Expr& e);
   Direction direction(const Expr& e, const char* op) const;
   Rational constant(const ExprPtr& e, const char* what);
   uint32_t upper_bound(const Expr& path);
@@ -120,6 +125,65 @@ uint32_t ExactChecker::upper_bound(const Expr& path) {
   if (h < 0) error(path.time.upper->range, "time bound must not be negative");
   if (h > 10000000) unsupported("time bounds above 10^7");
   return static_cast<uint32_t>(h);
+}
+
+// P(phi1 U[lo,hi] phi2): phi1 U<=hi-lo phi2 (or unbounded), then lo steps through phi1.
+QVec ExactChecker::bounded(const Expr& path, const Bitset& phi1, const Bitset& phi2, Direction dir) {
+  auto step_of = [&](const ExprPtr& b, bool strict, int64_t shift) {
+    Rational k = constant(b, "a time bound");
+    auto ki = k.to_int64();
+    if (!ki) error(b->range, "a time bound must be an integer");
+    int64_t h = *ki + (strict ? shift : 0);
+    if (h < 0) error(b->range, "time bound must not be negative");
+    if (h > 10000000) unsupported("time bounds above 10^7");
+    return static_cast<uint32_t>(h);
+  };
+  uint32_t lo = path.time.lower ? step_of(path.time.lower, path.time.lower_strict, 1) : 0;
+  if (!path.time.upper) {
+    QVec x = solve::exact::until(view_, phi1, phi2, dir);
+    return solve::exact::bounded_until(view_, phi1, Bitset(n_), lo, dir, &x);
+  }
+  uint32_t hi = step_of(path.time.upper, path.time.upper_strict, -1);
+  if (hi < lo) return QVec(n_);
+  QVec x = solve::exact::bounded_until(view_, phi1, phi2, hi - lo, dir);
+  if (lo == 0) return x;
+  return solve::exact::bounded_until(view_, phi1, Bitset(n_), lo, dir, &x);
+}
+
+ExactValues ExactChecker::eval_ctl(const Expr& e) {
+  const Expr& path = *e.args[0];
+  const bool exists = e.kind == ExprKind::Exists;
+  if (path.time.present()) unsupported("time-bounded CTL operators");
+  Bitset all(n_, true);
+  auto set = [&](size_t i) { return eval_set(path.args[i]); };
+  // The graph algorithms of the double checker: no arithmetic, so exact as they are.
+  switch (path.kind) {
+    case ExprKind::Next:
+      return bools(exists ? solve::exists_next(m_, set(0)) : solve::forall_next(m_, set(0)));
+    case ExprKind::Finally:
+      return bools(exists ? solve::exists_until(m_, all, set(0)) : solve::forall_until(m_, all, set(0)));
+    case ExprKind::Until: {
+      Bitset a = set(0), b = set(1);
+      return bools(exists ? solve::exists_until(m_, a, b) : solve::forall_until(m_, a, b));
+    }
+    case ExprKind::Globally: {
+      Bitset p = set(0);
+      return bools(exists ? solve::exists_globally(m_, p) : ~solve::exists_until(m_, all, ~p));
+    }
+    case ExprKind::WeakUntil: {
+      Bitset a = set(0), b = set(1);
+      if (exists) return bools(solve::exists_until(m_, a, b) | solve::exists_globally(m_, a));
+      return bools(~solve::exists_until(m_, a - b, ~(a | b)));
+    }
+    case ExprKind::Release: {
+      Bitset a = set(0), b = set(1);
+      if (exists) return bools(~solve::forall_until(m_, ~a, ~b));
+      return bools(~solve::exists_until(m_, ~a, ~b));
+    }
+    default:
+      if (!lang::has_property_operators(e.args[0])) return eval(e.args[0]);
+      unsupported("CTL* inside E/A");
+  }
 }
 
 ExactValues ExactChecker::eval_plain(const ExprPtr& e) {
@@ -220,14 +284,13 @@ ExactValues ExactChecker::eval_prob(const Expr& e) {
     case ExprKind::Until: {
       Bitset phi1 = path.kind == ExprKind::Until ? set(0) : all;
       Bitset phi2 = set(path.kind == ExprKind::Until ? 1 : 0);
-      q = path.time.present() ? solve::exact::bounded_until(view_, phi1, phi2, upper_bound(path), dir)
-                              : solve::exact::until(view_, phi1, phi2, dir);
+      q = path.time.present() ? bounded(path, phi1, phi2, dir) : solve::exact::until(view_, phi1, phi2, dir);
       break;
     }
     case ExprKind::Globally: {
       // G phi = not F not phi, optimised the other way.
       Bitset bad = ~set(0);
-      q = complement(path.time.present() ? solve::exact::bounded_until(view_, all, bad, upper_bound(path), flip(dir))
+      q = complement(path.time.present() ? bounded(path, all, bad, flip(dir))
                                          : solve::exact::until(view_, all, bad, flip(dir)));
       break;
     }
@@ -287,6 +350,152 @@ ExactValues ExactChecker::eval_reward(const Expr& e) {
   return with_bound(e, std::move(v));
 }
 
+// filter(op, prop, states): the result is the same in every state.
+ExactValues ExactChecker::eval_filter(const Expr& e) {
+  const std::string& op = e.name;
+  Bitset states = e.args.size() > 1 ? eval_set(e.args[1]) : Bitset(n_, true);
+  ExactValues prop = eval(e.args[0]);
+  std::vector<uint32_t> idx = states.indices();
+  const bool num = prop.type != Type::Bool;
+  auto need = [&](bool want_num) {
+    if (num != want_num)
+      error(e.range, "filter(" + op + ", ...) needs a " + (want_num ? "numeric" : "bool") + " property");
+  };
+  auto inf = [&](uint32_t s) { return num && prop.infinite.size() && prop.infinite.test(s); };
+  if (idx.empty() && op != "count" && op != "sum" && op != "+" && op != "forall" && op != "&" &&
+      op != "exists" && op != "|")
+    error(e.range, "filter(" + op + ", ...) over an empty set of states");
+  auto constant_number = [&](const Rational& x, bool infinite, Type t) {
+    ExactValues v = numbers(QVec(n_, x), Bitset(n_, infinite));
+    v.type = t;
+    return v;
+  };
+  if (op == "forall" || op == "&" || op == "exists" || op == "|") {
+    need(false);
+    bool all = op == "forall" || op == "&";
+    bool r = all;
+    for (uint32_t s : idx) r = all ? r && prop.truth.test(s) : r || prop.truth.test(s);
+    return bools(Bitset(n_, r));
+  }
+  if (op == "count") {
+    need(false);
+    int64_t c = 0;
+    for (uint32_t s : idx) c += prop.truth.test(s);
+    return constant_number(Rational(c), false, Type::Int);
+  }
+  if (op == "state" || op == "first") {
+    if (op == "state" && idx.size() != 1)
+      error(e.range, "filter(state, ...) needs exactly one state, but " + std::to_string(idx.size()) +
+                         " satisfy the filter");
+    uint32_t s = idx.front();
+    if (!num) return bools(Bitset(n_, prop.truth.test(s)));
+    return constant_number(prop.q[s], inf(s), prop.type);
+  }
+  if (op == "min" || op == "max") {
+    need(true);
+    uint32_t best = idx.front();
+    for (uint32_t s : idx) {
+      if (inf(best) || inf(s)) {
+        if (op == "min" ? inf(best) && !inf(s) : inf(s)) best = s;
+      } else if (op == "min" ? prop.q[s] < prop.q[best] : prop.q[s] > prop.q[best]) {
+        best = s;
+      }
+    }
+    return constant_number(prop.q[best], inf(best), prop.type);
+  }
+  if (op == "sum" || op == "+" || op == "avg") {
+    need(true);
+    Rational sum;
+    bool infinite = false;
+    for (uint32_t s : idx) {
+      infinite = infinite || inf(s);
+      if (!inf(s)) sum += prop.q[s];
+    }
+    if (op == "avg") return constant_number(infinite ? Rational() : sum / Rational(static_cast<int64_t>(idx.size())), infinite, Type::Double);
+    return constant_number(sum, infinite, prop.type);
+  }
+  unsupported("filter(" + op + ", ...)");
+}
+
+// Operators over evaluated operands, state by state (PRISM's arithmetic on results).
+ExactValues ExactChecker::combine(const Expr& e) {
+  std::vector<ExactValues> a;
+  for (const auto& x : e.args) a.push_back(eval(x));
+  auto any_inf = [&](uint32_t s) {
+    for (const auto& v : a)
+      if (v.type != Type::Bool && v.infinite.size() && v.infinite.test(s)) return true;
+    return false;
+  };
+  auto is_num = [](const ExactValues& v) { return v.type != Type::Bool; };
+  ExactValues out;
+  if (e.kind == ExprKind::Ite) {
+    if (a[0].type != Type::Bool) error(e.range, "the condition of '? :' must be bool");
+    if (is_num(a[1]) != is_num(a[2])) error(e.range, "the branches of '? :' have incompatible types");
+    out = a[1];
+    if (is_num(a[1])) {
+      out.type = a[1].type == Type::Int && a[2].type == Type::Int ? Type::Int : Type::Double;
+      for (uint32_t s = 0; s < n_; ++s)
+        if (!a[0].truth.test(s)) {
+          out.q[s] = a[2].q[s];
+          out.infinite.set(s, a[2].infinite.test(s));
+        }
+    } else {
+      out.truth = (a[0].truth & a[1].truth) | (~a[0].truth & a[2].truth);
+    }
+    return out;
+  }
+  for (const auto& v : a)
+    if (!is_num(v)) unsupported("this operator over property results");
+  for (uint32_t s = 0; s < n_; ++s)
+    if (any_inf(s)) unsupported("arithmetic with an infinite result");
+  bool ints = std::all_of(a.begin(), a.end(), [](const ExactValues& v) { return v.type == Type::Int; });
+  if (e.kind == ExprKind::Unary && e.op == Op::Neg) {
+    out = a[0];
+    for (auto& x : out.q) x = -x;
+    return out;
+  }
+  if (e.kind == ExprKind::Call && (e.name == "min" || e.name == "max")) {
+    out = a[0];
+    out.type = ints ? Type::Int : Type::Double;
+    for (size_t k = 1; k < a.size(); ++k)
+      for (uint32_t s = 0; s < n_; ++s)
+        if (e.name == "min" ? a[k].q[s] < out.q[s] : a[k].q[s] > out.q[s]) out.q[s] = a[k].q[s];
+    return out;
+  }
+  if (e.kind == ExprKind::Call && (e.name == "floor" || e.name == "ceil" || e.name == "round") && a.size() == 1) {
+    out = a[0];
+    out.type = Type::Int;
+    for (auto& x : out.q) x = e.name == "floor" ? x.floor() : e.name == "ceil" ? x.ceil() : (x + Rational(1, 2)).floor();
+    return out;
+  }
+  if (e.kind != ExprKind::Binary) unsupported("this function over property results");
+  Bitset truth(n_);
+  out = numbers(QVec(n_), Bitset(n_));
+  out.type = ints && e.op != Op::Div ? Type::Int : Type::Double;
+  for (uint32_t s = 0; s < n_; ++s) {
+    const Rational &x = a[0].q[s], &y = a[1].q[s];
+    switch (e.op) {
+      case Op::Add: out.q[s] = x + y; break;
+      case Op::Sub: out.q[s] = x - y; break;
+      case Op::Mul: out.q[s] = x * y; break;
+      case Op::Div:
+        if (y.is_zero()) unsupported("division by zero over property results");
+        out.q[s] = x / y;
+        break;
+      case Op::Eq: truth.set(s, x == y); break;
+      case Op::Neq: truth.set(s, x != y); break;
+      case Op::Lt: truth.set(s, x < y); break;
+      case Op::Le: truth.set(s, x <= y); break;
+      case Op::Gt: truth.set(s, x > y); break;
+      case Op::Ge: truth.set(s, x >= y); break;
+      default: unsupported("this operator over property results");
+    }
+  }
+  if (e.op == Op::Eq || e.op == Op::Neq || e.op == Op::Lt || e.op == Op::Le || e.op == Op::Gt || e.op == Op::Ge)
+    return bools(std::move(truth));
+  return out;
+}
+
 ExactValues ExactChecker::eval(const ExprPtr& ep) {
   const Expr& e = *ep;
   if (!lang::has_property_operators(ep)) return eval_plain(ep);
@@ -307,7 +516,7 @@ ExactValues ExactChecker::eval(const ExprPtr& ep) {
         Bitset a = eval_set(e.args[0]);
         return bools(~a);
       }
-      break;
+      return combine(e);
     case ExprKind::Binary:
       if (e.op == Op::And || e.op == Op::Or || e.op == Op::Implies || e.op == Op::Iff) {
         Bitset a = eval_set(e.args[0]), b = eval_set(e.args[1]);
@@ -318,15 +527,19 @@ ExactValues ExactChecker::eval(const ExprPtr& ep) {
           default: return bools((a & b) | (~a & ~b));
         }
       }
-      break;
+      return combine(e);
+    case ExprKind::Ite:
+      return combine(e);
+    case ExprKind::Filter:
+      return eval_filter(e);
+    case ExprKind::Exists:
+    case ExprKind::Forall:
+      return eval_ctl(e);
     default:
       break;
   }
   switch (e.kind) {
     case ExprKind::Steady: unsupported("steady-state probabilities (S)");
-    case ExprKind::Exists:
-    case ExprKind::Forall: unsupported("CTL E[...]/A[...]");
-    case ExprKind::Filter: unsupported("filters");
     case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
     case ExprKind::WeakUntil: case ExprKind::Release:
       unsupported("LTL path formulas (temporal operators nested inside P or R)");
@@ -334,7 +547,7 @@ ExactValues ExactChecker::eval(const ExprPtr& ep) {
       error(e.range, "a path formula must be inside P[ ], R[ ], E[ ] or A[ ]");
     case ExprKind::Call:
       if (e.name == "multi") unsupported("multi-objective queries (multi(...))");
-      unsupported("arithmetic over property results");
+      return combine(e);
     default: unsupported("arithmetic over property results");
   }
 }

@@ -126,9 +126,19 @@ QVec until(const ExactView& m, const Bitset& phi1, const Bitset& phi2, Direction
 }
 
 QVec bounded_until(const ExactView& m, const Bitset& phi1, const Bitset& phi2, uint32_t k,
-                   Direction dir) {
+                   Direction dir, const QVec* from) {
   const uint32_t n = m.model.num_states();
   QVec x(n);
+  if (from) {
+    // Steps before the lower bound: through phi1 only (phi2 does not count yet).
+    x = *from;
+    for (uint32_t i = 0; i < k; ++i) {
+      x = bellman(m, x, nullptr, nullptr, dir);
+      for (uint32_t s = 0; s < n; ++s)
+        if (!phi1.test(s)) x[s] = Rational();
+    }
+    return x;
+  }
   for (uint32_t s = phi2.first(); s < n; s = phi2.next(s + 1)) x[s] = Rational(1);
   Bitset keep = phi2 | ~phi1;  // 1 in phi2, 0 outside phi1 (and not phi2)
   for (uint32_t i = 0; i < k; ++i) x = bellman(m, x, nullptr, &keep, dir);

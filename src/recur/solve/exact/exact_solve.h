@@ -31,9 +31,10 @@ struct Values {
 
 /// P(phi1 U phi2) per state; on an MDP its minimum or maximum over all strategies.
 QVec until(const ExactView& m, const Bitset& phi1, const Bitset& phi2, Direction dir);
-/// P(phi1 U<=k phi2): k exact steps of the Bellman operator.
+/// P(phi1 U<=k phi2): k exact steps of the Bellman operator. With `from` (lower time
+/// bounds), phi2 is ignored: k steps carry the values `from` back through phi1 (0 outside).
 QVec bounded_until(const ExactView& m, const Bitset& phi1, const Bitset& phi2, uint32_t k,
-                   Direction dir);
+                   Direction dir, const QVec* from = nullptr);
 /// P(X phi).
 QVec next(const ExactView& m, const Bitset& phi, Direction dir);
 
