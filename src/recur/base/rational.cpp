@@ -75,7 +75,8 @@ std::optional<Rational> Rational::parse(const std::string& text) {
   while (i < text.size() && text[i] >= '0' && text[i] <= '9') digits += text[i++], any = true;
   if (i < text.size() && text[i] == '.') {
     ++i;
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9') digits += text[i++], --scale, any = true;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
+      digits += text[i++], --scale, any = true;
   }
   if (!any) return std::nullopt;
   if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
@@ -131,10 +132,14 @@ Rational Rational::operator-() const {
   return r;
 }
 
-bool operator==(const Rational& a, const Rational& b) { return mpq_equal(q(a.raw_), q(b.raw_)) != 0; }
+bool operator==(const Rational& a, const Rational& b) {
+  return mpq_equal(q(a.raw_), q(b.raw_)) != 0;
+}
 std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
   int c = mpq_cmp(q(a.raw_), q(b.raw_));
-  return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
+  return c < 0   ? std::strong_ordering::less
+         : c > 0 ? std::strong_ordering::greater
+                 : std::strong_ordering::equal;
 }
 
 int Rational::sign() const { return mpq_sgn(q(raw_)); }
@@ -164,12 +169,12 @@ double Rational::to_double() const {
   mpz_srcptr den = mpq_denref(q(raw_));
   // Choose k so that |num| * 2^k / den has 65..66 bits: the 64-bit truncated quotient plus a
   // sticky bit gives correct rounding to 53 bits.
-  long k = static_cast<long>(mpz_sizeinbase(den, 2)) - static_cast<long>(mpz_sizeinbase(num, 2)) + 65;
+  long k =
+      static_cast<long>(mpz_sizeinbase(den, 2)) - static_cast<long>(mpz_sizeinbase(num, 2)) + 65;
   mpz_t a, quo, rem;
   mpz_inits(a, quo, rem, nullptr);
   mpz_abs(a, num);
-  if (k >= 0)
-    mpz_mul_2exp(a, a, static_cast<unsigned long>(k));
+  if (k >= 0) mpz_mul_2exp(a, a, static_cast<unsigned long>(k));
   mpz_t d;
   mpz_init_set(d, den);
   if (k < 0) mpz_mul_2exp(d, d, static_cast<unsigned long>(-k));
@@ -187,7 +192,8 @@ double Rational::to_double() const {
   uint64_t low = m & lowmask, half = uint64_t{1} << 9;
   uint64_t hi = m >> 10;
   if (low > half || (low == half && (hi & 1))) ++hi;
-  double r = std::ldexp(static_cast<double>(hi), static_cast<int>(shift) + 10 - static_cast<int>(k));
+  double r =
+      std::ldexp(static_cast<double>(hi), static_cast<int>(shift) + 10 - static_cast<int>(k));
   mpz_clears(a, quo, rem, d, nullptr);
   return mpq_sgn(q(raw_)) < 0 ? -r : r;
 }

@@ -24,7 +24,8 @@ struct Slot {
 };
 
 int64_t check32(int64_t v, const char* op) {
-  if (v < INT32_MIN || v > INT32_MAX) throw EvalError{std::string("integer overflow in '") + op + "'"};
+  if (v < INT32_MIN || v > INT32_MAX)
+    throw EvalError{std::string("integer overflow in '") + op + "'"};
   return v;
 }
 
@@ -76,40 +77,109 @@ ExactValue CompiledExpr::eval_exact(std::span<const int32_t> vars) const {
   for (size_t pc = 0; pc < n; ++pc) {
     const Instr& in = code_[pc];
     switch (in.op) {
-      case Ins::PushI: st[static_cast<size_t>(++sp)].i = in.i; break;
+      case Ins::PushI:
+        st[static_cast<size_t>(++sp)].i = in.i;
+        break;
       case Ins::PushD:
         st[static_cast<size_t>(++sp)].q =
             in.i > 0 ? exact_[static_cast<size_t>(in.i - 1)] : Rational::from_double(in.d);
         break;
-      case Ins::Load: st[static_cast<size_t>(++sp)].i = vars[static_cast<size_t>(in.i)]; break;
-      case Ins::I2D: top().q = Rational(top().i); break;
-      case Ins::AddI: --sp; top().i = check32(top().i + below().i, "+"); break;
-      case Ins::SubI: --sp; top().i = check32(top().i - below().i, "-"); break;
-      case Ins::MulI: --sp; top().i = check32(top().i * below().i, "*"); break;
-      case Ins::NegI: top().i = check32(-top().i, "-"); break;
-      case Ins::AddD: --sp; top().q += below().q; break;
-      case Ins::SubD: --sp; top().q -= below().q; break;
-      case Ins::MulD: --sp; top().q *= below().q; break;
+      case Ins::Load:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<size_t>(in.i)];
+        break;
+      case Ins::I2D:
+        top().q = Rational(top().i);
+        break;
+      case Ins::AddI:
+        --sp;
+        top().i = check32(top().i + below().i, "+");
+        break;
+      case Ins::SubI:
+        --sp;
+        top().i = check32(top().i - below().i, "-");
+        break;
+      case Ins::MulI:
+        --sp;
+        top().i = check32(top().i * below().i, "*");
+        break;
+      case Ins::NegI:
+        top().i = check32(-top().i, "-");
+        break;
+      case Ins::AddD:
+        --sp;
+        top().q += below().q;
+        break;
+      case Ins::SubD:
+        --sp;
+        top().q -= below().q;
+        break;
+      case Ins::MulD:
+        --sp;
+        top().q *= below().q;
+        break;
       case Ins::DivD:
         --sp;
         if (below().q.is_zero()) throw EvalError{"division by zero (in exact arithmetic)"};
         top().q /= below().q;
         break;
-      case Ins::NegD: top().q = -top().q; break;
-      case Ins::Not: top().i = !top().i; break;
-      case Ins::Iff: --sp; top().i = (top().i != 0) == (below().i != 0); break;
-      case Ins::EqI: --sp; top().i = top().i == below().i; break;
-      case Ins::NeqI: --sp; top().i = top().i != below().i; break;
-      case Ins::LtI: --sp; top().i = top().i < below().i; break;
-      case Ins::LeI: --sp; top().i = top().i <= below().i; break;
-      case Ins::GtI: --sp; top().i = top().i > below().i; break;
-      case Ins::GeI: --sp; top().i = top().i >= below().i; break;
-      case Ins::EqD: --sp; top().i = top().q == below().q; break;
-      case Ins::NeqD: --sp; top().i = top().q != below().q; break;
-      case Ins::LtD: --sp; top().i = top().q < below().q; break;
-      case Ins::LeD: --sp; top().i = top().q <= below().q; break;
-      case Ins::GtD: --sp; top().i = top().q > below().q; break;
-      case Ins::GeD: --sp; top().i = top().q >= below().q; break;
+      case Ins::NegD:
+        top().q = -top().q;
+        break;
+      case Ins::Not:
+        top().i = !top().i;
+        break;
+      case Ins::Iff:
+        --sp;
+        top().i = (top().i != 0) == (below().i != 0);
+        break;
+      case Ins::EqI:
+        --sp;
+        top().i = top().i == below().i;
+        break;
+      case Ins::NeqI:
+        --sp;
+        top().i = top().i != below().i;
+        break;
+      case Ins::LtI:
+        --sp;
+        top().i = top().i < below().i;
+        break;
+      case Ins::LeI:
+        --sp;
+        top().i = top().i <= below().i;
+        break;
+      case Ins::GtI:
+        --sp;
+        top().i = top().i > below().i;
+        break;
+      case Ins::GeI:
+        --sp;
+        top().i = top().i >= below().i;
+        break;
+      case Ins::EqD:
+        --sp;
+        top().i = top().q == below().q;
+        break;
+      case Ins::NeqD:
+        --sp;
+        top().i = top().q != below().q;
+        break;
+      case Ins::LtD:
+        --sp;
+        top().i = top().q < below().q;
+        break;
+      case Ins::LeD:
+        --sp;
+        top().i = top().q <= below().q;
+        break;
+      case Ins::GtD:
+        --sp;
+        top().i = top().q > below().q;
+        break;
+      case Ins::GeD:
+        --sp;
+        top().i = top().q >= below().q;
+        break;
       case Ins::JumpIfFalseKeep:
         if (!top().i) pc += static_cast<size_t>(in.i) - 1;
         break;
@@ -119,17 +189,45 @@ ExactValue CompiledExpr::eval_exact(std::span<const int32_t> vars) const {
       case Ins::JumpIfFalse:
         if (!st[static_cast<size_t>(sp--)].i) pc += static_cast<size_t>(in.i) - 1;
         break;
-      case Ins::Jump: pc += static_cast<size_t>(in.i) - 1; break;
-      case Ins::Pop: --sp; break;
-      case Ins::MinI: --sp; top().i = std::min(top().i, below().i); break;
-      case Ins::MaxI: --sp; top().i = std::max(top().i, below().i); break;
-      case Ins::MinD: --sp; if (below().q < top().q) top().q = below().q; break;
-      case Ins::MaxD: --sp; if (below().q > top().q) top().q = below().q; break;
-      case Ins::Floor: top().i = to_int(top().q.floor(), "floor"); break;
-      case Ins::Ceil: top().i = to_int(top().q.ceil(), "ceil"); break;
-      case Ins::Round: top().i = to_int((top().q + Rational(1, 2)).floor(), "round"); break;
-      case Ins::PowI: --sp; top().i = int_pow(top().i, below().i); break;
-      case Ins::PowD: --sp; top().q = rational_pow(top().q, below().q); break;
+      case Ins::Jump:
+        pc += static_cast<size_t>(in.i) - 1;
+        break;
+      case Ins::Pop:
+        --sp;
+        break;
+      case Ins::MinI:
+        --sp;
+        top().i = std::min(top().i, below().i);
+        break;
+      case Ins::MaxI:
+        --sp;
+        top().i = std::max(top().i, below().i);
+        break;
+      case Ins::MinD:
+        --sp;
+        if (below().q < top().q) top().q = below().q;
+        break;
+      case Ins::MaxD:
+        --sp;
+        if (below().q > top().q) top().q = below().q;
+        break;
+      case Ins::Floor:
+        top().i = to_int(top().q.floor(), "floor");
+        break;
+      case Ins::Ceil:
+        top().i = to_int(top().q.ceil(), "ceil");
+        break;
+      case Ins::Round:
+        top().i = to_int((top().q + Rational(1, 2)).floor(), "round");
+        break;
+      case Ins::PowI:
+        --sp;
+        top().i = int_pow(top().i, below().i);
+        break;
+      case Ins::PowD:
+        --sp;
+        top().q = rational_pow(top().q, below().q);
+        break;
       case Ins::Mod: {
         --sp;
         int64_t a = top().i, b = below().i;
@@ -141,7 +239,8 @@ ExactValue CompiledExpr::eval_exact(std::span<const int32_t> vars) const {
         top().i = r;
         break;
       }
-      case Ins::Log: throw Error::unsupported("log in exact mode (the result is not a rational)");
+      case Ins::Log:
+        throw Error::unsupported("log in exact mode (the result is not a rational)");
     }
   }
   ExactValue v;

@@ -30,9 +30,9 @@ using solve::exact::QVec;
 // Per state: a bool, or a rational with +Infinity marked (rewards).
 struct ExactValues {
   Type type = Type::Double;
-  Bitset truth;    // Bool
-  QVec q;          // Int/Double
-  Bitset infinite; // Int/Double: +Infinity
+  Bitset truth;     // Bool
+  QVec q;           // Int/Double
+  Bitset infinite;  // Int/Double: +Infinity
 };
 
 class ExactChecker {
@@ -109,8 +109,9 @@ Direction ExactChecker::direction(const Expr& e, const char* op) const {
 Rational ExactChecker::constant(const ExprPtr& e, const char* what) {
   Diagnostics d;
   auto v = lang::evaluate_constant_exact(e, scope_, d, Type::Unknown, what);
-  if (!v) error(d.all().empty() ? e->range : d.all().front().range,
-                d.all().empty() ? "bad constant" : d.all().front().message);
+  if (!v)
+    error(d.all().empty() ? e->range : d.all().front().range,
+          d.all().empty() ? "bad constant" : d.all().front().message);
   if (v->type == Type::Bool) error(e->range, std::string(what) + " must be a number");
   return v->as_rational();
 }
@@ -128,7 +129,8 @@ uint32_t ExactChecker::upper_bound(const Expr& path) {
 }
 
 // P(phi1 U[lo,hi] phi2): phi1 U<=hi-lo phi2 (or unbounded), then lo steps through phi1.
-QVec ExactChecker::bounded(const Expr& path, const Bitset& phi1, const Bitset& phi2, Direction dir) {
+QVec ExactChecker::bounded(const Expr& path, const Bitset& phi1, const Bitset& phi2,
+                           Direction dir) {
   auto step_of = [&](const ExprPtr& b, bool strict, int64_t shift) {
     Rational k = constant(b, "a time bound");
     auto ki = k.to_int64();
@@ -161,7 +163,8 @@ ExactValues ExactChecker::eval_ctl(const Expr& e) {
     case ExprKind::Next:
       return bools(exists ? solve::exists_next(m_, set(0)) : solve::forall_next(m_, set(0)));
     case ExprKind::Finally:
-      return bools(exists ? solve::exists_until(m_, all, set(0)) : solve::forall_until(m_, all, set(0)));
+      return bools(exists ? solve::exists_until(m_, all, set(0))
+                          : solve::forall_until(m_, all, set(0)));
     case ExprKind::Until: {
       Bitset a = set(0), b = set(1);
       return bools(exists ? solve::exists_until(m_, a, b) : solve::forall_until(m_, a, b));
@@ -196,7 +199,8 @@ ExactValues ExactChecker::eval_plain(const ExprPtr& e) {
   ExactValues v;
   v.type = c->type();
   const size_t nv = m_.variable_names.size();
-  if (v.type == Type::Bool) v.truth = Bitset(n_);
+  if (v.type == Type::Bool)
+    v.truth = Bitset(n_);
   else {
     v.q.assign(n_, Rational());
     v.infinite = Bitset(n_);
@@ -206,9 +210,12 @@ ExactValues ExactChecker::eval_plain(const ExprPtr& e) {
     if (c->is_constant()) same = c->eval_exact({});
     for (uint32_t s = 0; s < n_; ++s) {
       lang::ExactValue x =
-          same ? *same : c->eval_exact(std::span<const int32_t>(m_.valuations.data() + size_t{s} * nv, nv));
-      if (v.type == Type::Bool) v.truth.set(s, x.i != 0);
-      else v.q[s] = x.as_rational();
+          same ? *same
+               : c->eval_exact(std::span<const int32_t>(m_.valuations.data() + size_t{s} * nv, nv));
+      if (v.type == Type::Bool)
+        v.truth.set(s, x.i != 0);
+      else
+        v.q[s] = x.as_rational();
     }
   } catch (const lang::EvalError& err) {
     error(e->range, err.message);
@@ -219,19 +226,22 @@ ExactValues ExactChecker::eval_plain(const ExprPtr& e) {
 Bitset ExactChecker::eval_set(const ExprPtr& e) {
   ExactValues v = eval(e);
   if (v.type != Type::Bool)
-    error(e->range, std::string("expected a bool (state formula), found ") + lang::ast::type_name(v.type));
+    error(e->range,
+          std::string("expected a bool (state formula), found ") + lang::ast::type_name(v.type));
   return v.truth;
 }
 
 ExactValues ExactChecker::eval_label(const Expr& e) {
   auto it = m_.labels.find(e.name);
-  if (it != m_.labels.end() && (e.name == "init" || e.name == "deadlock" || prog_.label_index(e.name) >= 0))
+  if (it != m_.labels.end() &&
+      (e.name == "init" || e.name == "deadlock" || prog_.label_index(e.name) >= 0))
     return bools(it->second);
   auto fl = ctx_.labels.find(e.name);
   if (fl != ctx_.labels.end()) return eval(fl->second);
   auto pr = ctx_.properties.find(e.name);
   if (pr != ctx_.properties.end()) {
-    if (std::count(refs_.begin(), refs_.end(), e.name)) error(e.range, "property \"" + e.name + "\" refers to itself");
+    if (std::count(refs_.begin(), refs_.end(), e.name))
+      error(e.range, "property \"" + e.name + "\" refers to itself");
     refs_.push_back(e.name);
     ExactValues v = eval(pr->second);
     refs_.pop_back();
@@ -252,11 +262,20 @@ ExactValues ExactChecker::with_bound(const Expr& e, ExactValues v) {
     const Rational& x = v.q[s];
     bool holds = false;
     switch (*e.relop) {
-      case Op::Lt: holds = !inf && x < b; break;
-      case Op::Le: holds = !inf && x <= b; break;
-      case Op::Gt: holds = inf || x > b; break;
-      case Op::Ge: holds = inf || x >= b; break;
-      default: error(e.range, "bad comparison in a bound");
+      case Op::Lt:
+        holds = !inf && x < b;
+        break;
+      case Op::Le:
+        holds = !inf && x <= b;
+        break;
+      case Op::Gt:
+        holds = inf || x > b;
+        break;
+      case Op::Ge:
+        holds = inf || x >= b;
+        break;
+      default:
+        error(e.range, "bad comparison in a bound");
     }
     out.set(s, holds);
   }
@@ -284,7 +303,8 @@ ExactValues ExactChecker::eval_prob(const Expr& e) {
     case ExprKind::Until: {
       Bitset phi1 = path.kind == ExprKind::Until ? set(0) : all;
       Bitset phi2 = set(path.kind == ExprKind::Until ? 1 : 0);
-      q = path.time.present() ? bounded(path, phi1, phi2, dir) : solve::exact::until(view_, phi1, phi2, dir);
+      q = path.time.present() ? bounded(path, phi1, phi2, dir)
+                              : solve::exact::until(view_, phi1, phi2, dir);
       break;
     }
     case ExprKind::Globally: {
@@ -299,8 +319,9 @@ ExactValues ExactChecker::eval_prob(const Expr& e) {
       if (path.time.present()) unsupported("time-bounded W and R");
       // a W b = not (!b U (!a & !b)); a R b = not (!a U !b).
       Bitset a = set(0), b = set(1);
-      q = path.kind == ExprKind::WeakUntil ? complement(solve::exact::until(view_, ~b, ~a & ~b, flip(dir)))
-                                           : complement(solve::exact::until(view_, ~a, ~b, flip(dir)));
+      q = path.kind == ExprKind::WeakUntil
+              ? complement(solve::exact::until(view_, ~b, ~a & ~b, flip(dir)))
+              : complement(solve::exact::until(view_, ~a, ~b, flip(dir)));
       break;
     }
     default:
@@ -331,13 +352,16 @@ ExactValues ExactChecker::eval_reward(const Expr& e) {
   switch (path.kind) {
     case ExprKind::Finally: {
       if (path.time.present()) unsupported("time-bounded F inside R");
-      auto res = solve::exact::reach_reward(view_, rew.state, rew.choice, eval_set(path.args[0]), dir);
+      auto res =
+          solve::exact::reach_reward(view_, rew.state, rew.choice, eval_set(path.args[0]), dir);
       v = numbers(std::move(res.value), std::move(res.infinite));
       break;
     }
     case ExprKind::Cumul:
       if (!path.time.upper) unsupported("total reward R[C]");
-      v = numbers(solve::exact::cumulative_reward(view_, rew.state, rew.choice, upper_bound(path), dir), Bitset(n_));
+      v = numbers(
+          solve::exact::cumulative_reward(view_, rew.state, rew.choice, upper_bound(path), dir),
+          Bitset(n_));
       break;
     case ExprKind::Inst: {
       uint32_t k = upper_bound(path);
@@ -345,7 +369,8 @@ ExactValues ExactChecker::eval_reward(const Expr& e) {
       break;
     }
     default:
-      unsupported(path.kind == ExprKind::SteadyRew ? "long-run rewards R[S]" : "co-safe LTL rewards");
+      unsupported(path.kind == ExprKind::SteadyRew ? "long-run rewards R[S]"
+                                                   : "co-safe LTL rewards");
   }
   return with_bound(e, std::move(v));
 }
@@ -359,7 +384,8 @@ ExactValues ExactChecker::eval_filter(const Expr& e) {
   const bool num = prop.type != Type::Bool;
   auto need = [&](bool want_num) {
     if (num != want_num)
-      error(e.range, "filter(" + op + ", ...) needs a " + (want_num ? "numeric" : "bool") + " property");
+      error(e.range,
+            "filter(" + op + ", ...) needs a " + (want_num ? "numeric" : "bool") + " property");
   };
   auto inf = [&](uint32_t s) { return num && prop.infinite.size() && prop.infinite.test(s); };
   if (idx.empty() && op != "count" && op != "sum" && op != "+" && op != "forall" && op != "&" &&
@@ -385,8 +411,8 @@ ExactValues ExactChecker::eval_filter(const Expr& e) {
   }
   if (op == "state" || op == "first") {
     if (op == "state" && idx.size() != 1)
-      error(e.range, "filter(state, ...) needs exactly one state, but " + std::to_string(idx.size()) +
-                         " satisfy the filter");
+      error(e.range, "filter(state, ...) needs exactly one state, but " +
+                         std::to_string(idx.size()) + " satisfy the filter");
     uint32_t s = idx.front();
     if (!num) return bools(Bitset(n_, prop.truth.test(s)));
     return constant_number(prop.q[s], inf(s), prop.type);
@@ -411,7 +437,10 @@ ExactValues ExactChecker::eval_filter(const Expr& e) {
       infinite = infinite || inf(s);
       if (!inf(s)) sum += prop.q[s];
     }
-    if (op == "avg") return constant_number(infinite ? Rational() : sum / Rational(static_cast<int64_t>(idx.size())), infinite, Type::Double);
+    if (op == "avg")
+      return constant_number(
+          infinite ? Rational() : sum / Rational(static_cast<int64_t>(idx.size())), infinite,
+          Type::Double);
     return constant_number(sum, infinite, prop.type);
   }
   unsupported("filter(" + op + ", ...)");
@@ -430,7 +459,8 @@ ExactValues ExactChecker::combine(const Expr& e) {
   ExactValues out;
   if (e.kind == ExprKind::Ite) {
     if (a[0].type != Type::Bool) error(e.range, "the condition of '? :' must be bool");
-    if (is_num(a[1]) != is_num(a[2])) error(e.range, "the branches of '? :' have incompatible types");
+    if (is_num(a[1]) != is_num(a[2]))
+      error(e.range, "the branches of '? :' have incompatible types");
     out = a[1];
     if (is_num(a[1])) {
       out.type = a[1].type == Type::Int && a[2].type == Type::Int ? Type::Int : Type::Double;
@@ -448,7 +478,8 @@ ExactValues ExactChecker::combine(const Expr& e) {
     if (!is_num(v)) unsupported("this operator over property results");
   for (uint32_t s = 0; s < n_; ++s)
     if (any_inf(s)) unsupported("arithmetic with an infinite result");
-  bool ints = std::all_of(a.begin(), a.end(), [](const ExactValues& v) { return v.type == Type::Int; });
+  bool ints =
+      std::all_of(a.begin(), a.end(), [](const ExactValues& v) { return v.type == Type::Int; });
   if (e.kind == ExprKind::Unary && e.op == Op::Neg) {
     out = a[0];
     for (auto& x : out.q) x = -x;
@@ -462,10 +493,14 @@ ExactValues ExactChecker::combine(const Expr& e) {
         if (e.name == "min" ? a[k].q[s] < out.q[s] : a[k].q[s] > out.q[s]) out.q[s] = a[k].q[s];
     return out;
   }
-  if (e.kind == ExprKind::Call && (e.name == "floor" || e.name == "ceil" || e.name == "round") && a.size() == 1) {
+  if (e.kind == ExprKind::Call && (e.name == "floor" || e.name == "ceil" || e.name == "round") &&
+      a.size() == 1) {
     out = a[0];
     out.type = Type::Int;
-    for (auto& x : out.q) x = e.name == "floor" ? x.floor() : e.name == "ceil" ? x.ceil() : (x + Rational(1, 2)).floor();
+    for (auto& x : out.q)
+      x = e.name == "floor"  ? x.floor()
+          : e.name == "ceil" ? x.ceil()
+                             : (x + Rational(1, 2)).floor();
     return out;
   }
   if (e.kind != ExprKind::Binary) unsupported("this function over property results");
@@ -475,23 +510,43 @@ ExactValues ExactChecker::combine(const Expr& e) {
   for (uint32_t s = 0; s < n_; ++s) {
     const Rational &x = a[0].q[s], &y = a[1].q[s];
     switch (e.op) {
-      case Op::Add: out.q[s] = x + y; break;
-      case Op::Sub: out.q[s] = x - y; break;
-      case Op::Mul: out.q[s] = x * y; break;
+      case Op::Add:
+        out.q[s] = x + y;
+        break;
+      case Op::Sub:
+        out.q[s] = x - y;
+        break;
+      case Op::Mul:
+        out.q[s] = x * y;
+        break;
       case Op::Div:
         if (y.is_zero()) unsupported("division by zero over property results");
         out.q[s] = x / y;
         break;
-      case Op::Eq: truth.set(s, x == y); break;
-      case Op::Neq: truth.set(s, x != y); break;
-      case Op::Lt: truth.set(s, x < y); break;
-      case Op::Le: truth.set(s, x <= y); break;
-      case Op::Gt: truth.set(s, x > y); break;
-      case Op::Ge: truth.set(s, x >= y); break;
-      default: unsupported("this operator over property results");
+      case Op::Eq:
+        truth.set(s, x == y);
+        break;
+      case Op::Neq:
+        truth.set(s, x != y);
+        break;
+      case Op::Lt:
+        truth.set(s, x < y);
+        break;
+      case Op::Le:
+        truth.set(s, x <= y);
+        break;
+      case Op::Gt:
+        truth.set(s, x > y);
+        break;
+      case Op::Ge:
+        truth.set(s, x >= y);
+        break;
+      default:
+        unsupported("this operator over property results");
     }
   }
-  if (e.op == Op::Eq || e.op == Op::Neq || e.op == Op::Lt || e.op == Op::Le || e.op == Op::Gt || e.op == Op::Ge)
+  if (e.op == Op::Eq || e.op == Op::Neq || e.op == Op::Lt || e.op == Op::Le || e.op == Op::Gt ||
+      e.op == Op::Ge)
     return bools(std::move(truth));
   return out;
 }
@@ -521,10 +576,14 @@ ExactValues ExactChecker::eval(const ExprPtr& ep) {
       if (e.op == Op::And || e.op == Op::Or || e.op == Op::Implies || e.op == Op::Iff) {
         Bitset a = eval_set(e.args[0]), b = eval_set(e.args[1]);
         switch (e.op) {
-          case Op::And: return bools(a & b);
-          case Op::Or: return bools(a | b);
-          case Op::Implies: return bools(~a | b);
-          default: return bools((a & b) | (~a & ~b));
+          case Op::And:
+            return bools(a & b);
+          case Op::Or:
+            return bools(a | b);
+          case Op::Implies:
+            return bools(~a | b);
+          default:
+            return bools((a & b) | (~a & ~b));
         }
       }
       return combine(e);
@@ -539,16 +598,24 @@ ExactValues ExactChecker::eval(const ExprPtr& ep) {
       break;
   }
   switch (e.kind) {
-    case ExprKind::Steady: unsupported("steady-state probabilities (S)");
-    case ExprKind::Next: case ExprKind::Until: case ExprKind::Finally: case ExprKind::Globally:
-    case ExprKind::WeakUntil: case ExprKind::Release:
+    case ExprKind::Steady:
+      unsupported("steady-state probabilities (S)");
+    case ExprKind::Next:
+    case ExprKind::Until:
+    case ExprKind::Finally:
+    case ExprKind::Globally:
+    case ExprKind::WeakUntil:
+    case ExprKind::Release:
       unsupported("LTL path formulas (temporal operators nested inside P or R)");
-    case ExprKind::Cumul: case ExprKind::Inst: case ExprKind::SteadyRew:
+    case ExprKind::Cumul:
+    case ExprKind::Inst:
+    case ExprKind::SteadyRew:
       error(e.range, "a path formula must be inside P[ ], R[ ], E[ ] or A[ ]");
     case ExprKind::Call:
       if (e.name == "multi") unsupported("multi-objective queries (multi(...))");
       return combine(e);
-    default: unsupported("arithmetic over property results");
+    default:
+      unsupported("arithmetic over property results");
   }
 }
 
@@ -564,7 +631,8 @@ PropertyResult ExactChecker::check(const ExprPtr& e) {
   } else {
     uint32_t s0 = init.front();
     auto same = [&](uint32_t s) {
-      bool i0 = v.infinite.size() && v.infinite.test(s0), i1 = v.infinite.size() && v.infinite.test(s);
+      bool i0 = v.infinite.size() && v.infinite.test(s0),
+           i1 = v.infinite.size() && v.infinite.test(s);
       return i0 == i1 && (i0 || v.q[s] == v.q[s0]);
     };
     for (uint32_t s : init)

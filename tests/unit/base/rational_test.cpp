@@ -51,13 +51,15 @@ TEST(Rational, ToDoubleIsCorrectlyRounded) {
   for (int i = 0; i < 20000; ++i) {
     int64_t p = i % 2 ? big(rng) : small(rng), q = i % 3 ? big(rng) : small(rng);
     if (i % 5 == 0) p = -p;
-    EXPECT_EQ(Rational(p, q).to_double(), static_cast<double>(p) / static_cast<double>(q)) << p << "/" << q;
+    EXPECT_EQ(Rational(p, q).to_double(), static_cast<double>(p) / static_cast<double>(q))
+        << p << "/" << q;
   }
   EXPECT_EQ(Rational(1, 3).to_double(), 1.0 / 3.0);
   EXPECT_EQ(Rational().to_double(), 0.0);
   EXPECT_EQ(Rational::parse("0.1")->to_double(), 0.1);
   EXPECT_EQ(Rational::parse("1e300")->to_double(), 1e300);
-  EXPECT_EQ(Rational::parse("123456789012345678901234567890")->to_double(), 123456789012345678901234567890.0);
+  EXPECT_EQ(Rational::parse("123456789012345678901234567890")->to_double(),
+            123456789012345678901234567890.0);
 }
 
 }  // namespace

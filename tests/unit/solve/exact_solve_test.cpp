@@ -61,7 +61,8 @@ ex::Shape shape_of(int round, uint32_t n, uint32_t max_choices) {
   ex::Shape shape;
   shape.max_choices = max_choices;
   shape.progress = round % 4 == 3;
-  shape.absorbing = shape.progress ? 1 : std::min<uint32_t>(static_cast<uint32_t>(round % 3), n - 1);
+  shape.absorbing =
+      shape.progress ? 1 : std::min<uint32_t>(static_cast<uint32_t>(round % 3), n - 1);
   return shape;
 }
 
@@ -95,7 +96,8 @@ TEST(ExactSolve, RandomDtmcsEqualGaussianElimination) {
     }
     std::vector<ex::Reward> r = ex::reach_reward(q, target);
     Values rv = reach_reward(view, e.rewards[0].state, e.rewards[0].choice, target, Direction::Min);
-    for (uint32_t s = 0; s < n; ++s) expect_reward(rv, s, r[s], where + " R state " + std::to_string(s));
+    for (uint32_t s = 0; s < n; ++s)
+      expect_reward(rv, s, r[s], where + " R state " + std::to_string(s));
     const uint32_t k = std::uniform_int_distribution<uint32_t>(0, 8)(rng);
     std::vector<ex::Q> b = ex::bounded_until(q, phi1, target, k, true);
     QVec bv = bounded_until(view, phi1, target, k, Direction::Max);
@@ -118,17 +120,22 @@ TEST(ExactSolve, RandomMdpsEqualPolicyEnumeration) {
     Bitset all(n, true);
     ex::Optima opt = ex::optima(q, target);
     const std::string where = "round " + std::to_string(round);
-    QVec pmin = until(view, all, target, Direction::Min), pmax = until(view, all, target, Direction::Max);
+    QVec pmin = until(view, all, target, Direction::Min),
+         pmax = until(view, all, target, Direction::Max);
     for (uint32_t s = 0; s < n; ++s) {
       EXPECT_EQ(pmin[s], to_rational(opt.pmin[s])) << where << " Pmin state " << s;
       EXPECT_EQ(pmax[s], to_rational(opt.pmax[s])) << where << " Pmax state " << s;
       strict += opt.pmin[s] < opt.pmax[s];
     }
-    Values rmax = reach_reward(view, e.rewards[0].state, e.rewards[0].choice, target, Direction::Max);
-    for (uint32_t s = 0; s < n; ++s) expect_reward(rmax, s, opt.rmax[s], where + " Rmax state " + std::to_string(s));
+    Values rmax =
+        reach_reward(view, e.rewards[0].state, e.rewards[0].choice, target, Direction::Max);
+    for (uint32_t s = 0; s < n; ++s)
+      expect_reward(rmax, s, opt.rmax[s], where + " Rmax state " + std::to_string(s));
     try {
-      Values rmin = reach_reward(view, e.rewards[0].state, e.rewards[0].choice, target, Direction::Min);
-      for (uint32_t s = 0; s < n; ++s) expect_reward(rmin, s, opt.rmin[s], where + " Rmin state " + std::to_string(s));
+      Values rmin =
+          reach_reward(view, e.rewards[0].state, e.rewards[0].choice, target, Direction::Min);
+      for (uint32_t s = 0; s < n; ++s)
+        expect_reward(rmin, s, opt.rmin[s], where + " Rmin state " + std::to_string(s));
     } catch (const Error& err) {
       ADD_FAILURE() << where << ": Rmin: " << err.what();
     }

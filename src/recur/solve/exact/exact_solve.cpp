@@ -11,7 +11,8 @@ namespace {
 Rational row_dot(const ExactView& m, uint32_t r, const QVec& x) {
   const auto& mx = m.model.matrix;
   Rational v;
-  for (uint64_t k = mx.row_start[r]; k < mx.row_start[r + 1]; ++k) v += m.exact.probs[k] * x[mx.cols[k]];
+  for (uint64_t k = mx.row_start[r]; k < mx.row_start[r + 1]; ++k)
+    v += m.exact.probs[k] * x[mx.cols[k]];
   return v;
 }
 
@@ -179,8 +180,9 @@ Values reach_reward(const ExactView& m, const QVec& state_rew, const QVec& choic
   // Rmax: Infinity where some strategy misses the target (Pmin < 1); Rmin: where every
   // strategy may (Pmax < 1).
   std::vector<int32_t> choice(n, 0);
-  Bitset finite = dir == Direction::Min && md.is_nondeterministic() ? prob1e(md, all, target, &choice)
-                                                                    : prob1(md, all, target, Direction::Min);
+  Bitset finite = dir == Direction::Min && md.is_nondeterministic()
+                      ? prob1e(md, all, target, &choice)
+                      : prob1(md, all, target, Direction::Min);
   Values out;
   out.infinite = ~finite;
   out.value.assign(n, Rational());

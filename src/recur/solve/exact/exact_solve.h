@@ -25,8 +25,8 @@ struct ExactView {
 
 /// Optimisation: none for a DTMC (every state has one choice; the direction is ignored).
 struct Values {
-  QVec value;        // per state
-  Bitset infinite;   // rewards: states with value +Infinity (value entry unused)
+  QVec value;       // per state
+  Bitset infinite;  // rewards: states with value +Infinity (value entry unused)
 };
 
 /// P(phi1 U phi2) per state; on an MDP its minimum or maximum over all strategies.

@@ -18,8 +18,9 @@ QVec solve_fixed_point(std::vector<QRow> rows, QVec b) {
     if (self != rs.end()) {
       Rational d = Rational(1) - self->second;
       if (d.is_zero())
-        throw Error::unsupported("a singular linear system in exact mode (a set of states that never "
-                                 "leaves itself)");
+        throw Error::unsupported(
+            "a singular linear system in exact mode (a set of states that never "
+            "leaves itself)");
       rs.erase(self);
       for (auto& [j, v] : rs) v /= d;
       b[s] /= d;
