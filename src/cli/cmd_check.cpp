@@ -47,7 +47,8 @@ std::vector<std::string> fraction_range(const std::string& name, const std::stri
     if (values.size() > 1000000) throw Error::usage("error: --const " + name + ": range too long");
   }
   if (values.empty())
-    throw Error::usage("error: --const " + name + "=" + value + ": the range is empty (low:step:high needs low <= high)");
+    throw Error::usage("error: --const " + name + "=" + value +
+                       ": the range is empty (low:step:high needs low <= high)");
   return values;
 }
 

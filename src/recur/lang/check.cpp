@@ -117,7 +117,8 @@ std::optional<Value> parse_override(const std::string& text, Type type) {
     errno = 0;
     long long v = std::strtoll(text.c_str(), &end, 10);
     if (end == text.c_str() || *end != '\0') return std::nullopt;
-    if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX) return std::nullopt;  // PRISM ints are 32-bit
+    if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX)
+      return std::nullopt;  // PRISM ints are 32-bit
     return Value::of_int(v);
   }
   double d = std::strtod(text.c_str(), &end);
@@ -127,8 +128,8 @@ std::optional<Value> parse_override(const std::string& text, Type type) {
   return std::nullopt;
 }
 
-void evaluate_constants(const std::vector<ast::ConstDecl>& decls, const ConstantOverrides& overrides,
-                        std::map<std::string, Value>& constants,
+void evaluate_constants(const std::vector<ast::ConstDecl>& decls,
+                        const ConstantOverrides& overrides, std::map<std::string, Value>& constants,
                         const std::map<std::string, ast::ExprPtr>* formulas, Diagnostics& diags,
                         std::vector<std::string>& undefined,
                         std::map<std::string, Rational>* exact_constants) {

@@ -178,7 +178,8 @@ Type Compiler::gen(const ast::ExprPtr& ep, Code& out) {
                                  " has more digits than a double holds (exact arithmetic: "
                                  "recur check --exact, PRISM's -exact)");
       std::optional<Rational> q;
-      if (scope_.exact) q = e.name.empty() ? Rational::from_double(e.double_value) : Rational::parse(e.name);
+      if (scope_.exact)
+        q = e.name.empty() ? Rational::from_double(e.double_value) : Rational::parse(e.name);
       push_double(out, e.double_value, q ? &*q : nullptr);
       return Type::Double;
     }

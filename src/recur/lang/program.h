@@ -118,8 +118,8 @@ CheckResult<CheckedProgram> check_program(const ast::Program& prog, const Source
 
 /// Evaluates the constants of a properties file (after the model's) with overrides; adds them
 /// to `constants`. Diagnostics are located in the properties file.
-void evaluate_constants(const std::vector<ast::ConstDecl>& decls, const ConstantOverrides& overrides,
-                        std::map<std::string, Value>& constants,
+void evaluate_constants(const std::vector<ast::ConstDecl>& decls,
+                        const ConstantOverrides& overrides, std::map<std::string, Value>& constants,
                         const std::map<std::string, ast::ExprPtr>* formulas, Diagnostics& diags,
                         std::vector<std::string>& undefined,
                         std::map<std::string, Rational>* exact_constants = nullptr);

@@ -55,7 +55,8 @@ LoadedModel load_model(const SourceFile& src, const std::string& constants,
   bo.timeout_seconds = opts.timeout_seconds;
   bo.progress = opts.progress;
   bo.exact = lm.exact;
-  if (lm.exact && lm.program->type != lang::ast::ModelType::Dtmc && lm.program->type != lang::ast::ModelType::Mdp)
+  if (lm.exact && lm.program->type != lang::ast::ModelType::Dtmc &&
+      lm.program->type != lang::ast::ModelType::Mdp)
     throw Error::unsupported("exact mode for models other than DTMCs and MDPs (POMDPs)");
   auto built = model::build::build_model(*lm.program, bo);
   lm.model = std::move(built.model);
@@ -110,7 +111,8 @@ PropertyResult check_one(const LoadedModel& lm, const PropertyList& list, size_t
                          const EngineOptions& opts) {
   const auto& p = list.properties.at(index);
   if (lm.exact) {
-    PropertyResult r = check_property_exact(lm.model, *lm.exact_model, *lm.program, list.context, p.expr, opts);
+    PropertyResult r =
+        check_property_exact(lm.model, *lm.exact_model, *lm.program, list.context, p.expr, opts);
     r.name = p.name;
     r.text = p.text;
     return r;

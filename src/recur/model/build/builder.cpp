@@ -99,7 +99,8 @@ class Explorer {
   void explore_state(uint32_t s, std::span<const int32_t> vars);
   void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
                             std::vector<Branch>& dist, ExactDist& qdist);
-  Rational eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
+  Rational eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars,
+                           SourceRange r);
   // Guards, assignments, labels: exact evaluation in exact mode (a double comparison may be
   // decided differently), compiled double code otherwise.
   lang::Value value_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
@@ -177,7 +178,7 @@ class Explorer {
   std::vector<double> vals_;
   std::vector<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
-  std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
+  std::vector<Rational> qvals_;                     // exact mode: parallel to vals_
   std::vector<std::vector<Rational>> qtrans_rewards_;  // exact mode: parallel to trans_rewards_
   std::vector<uint32_t> deadlocks_;
   std::vector<uint64_t> key_;
@@ -243,8 +244,9 @@ Rational Explorer::eval_prob_exact(const lang::CompiledExpr& e, std::span<const 
     located(prog_, r, err.message + " in state " + valuation_text(prog_, vars));
   }
   if (p.sign() < 0)
-    located(prog_, r, "update probability " + p.to_string() + " is not a valid probability in state " +
-                          valuation_text(prog_, vars));
+    located(prog_, r,
+            "update probability " + p.to_string() + " is not a valid probability in state " +
+                valuation_text(prog_, vars));
   return p;
 }
 
@@ -340,7 +342,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     uint32_t action;
     std::vector<Branch> dist;
     std::vector<double> rewards;
-    ExactDist qdist = {};                // exact mode
+    ExactDist qdist = {};                 // exact mode
     std::vector<Rational> qrewards = {};  // exact mode
   };
   std::vector<Choice> choices;
@@ -462,7 +464,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       }
     }
     if (exact_)
-      for (size_t k = 0; k < merged.dist.size(); ++k) merged.dist[k].prob = merged.qdist[k].to_double();
+      for (size_t k = 0; k < merged.dist.size(); ++k)
+        merged.dist[k].prob = merged.qdist[k].to_double();
     choices.clear();
     choices.push_back(std::move(merged));
   }
@@ -603,7 +606,8 @@ BuildResult Explorer::run() {
     for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
       if (exact_) {
         qrow.clear();
-        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) qrow.emplace_back(new_id[cols_[k]], k);
+        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
+          qrow.emplace_back(new_id[cols_[k]], k);
         std::sort(qrow.begin(), qrow.end());
         for (auto [c, k] : qrow) {
           mx.cols.push_back(c);
@@ -611,10 +615,12 @@ BuildResult Explorer::run() {
           ex->probs.push_back(qvals_[k]);
         }
         for (size_t rw = 0; rw < prog_.rewards.size(); ++rw)
-          if (prog_.rewards[rw].has_transition_items) ex->rewards[rw].choice.push_back(qtrans_rewards_[rw][r]);
+          if (prog_.rewards[rw].has_transition_items)
+            ex->rewards[rw].choice.push_back(qtrans_rewards_[rw][r]);
       } else {
         row.clear();
-        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row.emplace_back(new_id[cols_[k]], vals_[k]);
+        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
+          row.emplace_back(new_id[cols_[k]], vals_[k]);
         std::sort(row.begin(), row.end());
         for (auto [c, p] : row) {
           mx.cols.push_back(c);
