@@ -92,7 +92,7 @@ TEST(ExactSolve, RandomDtmcsEqualGaussianElimination) {
     QVec got = until(view, phi1, target, Direction::Max);
     for (uint32_t s = 0; s < n; ++s) {
       EXPECT_EQ(got[s], to_rational(p[s])) << where << " state " << s;
-      nontrivial += p[s] > 0 && p[s] < 1;
+      if (sgn(p[s]) > 0 && cmp(p[s], 1) < 0) ++nontrivial;
     }
     std::vector<ex::Reward> r = ex::reach_reward(q, target);
     Values rv = reach_reward(view, e.rewards[0].state, e.rewards[0].choice, target, Direction::Min);
@@ -159,8 +159,8 @@ TEST(ExactSolve, HandSolvedMdp) {
   m.type = model::ModelType::Mdp;
   auto& mx = m.matrix;
   model::ExactModel e;
-  auto row = [&](std::vector<std::pair<uint32_t, Rational>> d) {
-    for (auto& [t, p] : d) {
+  auto row = [&](const std::vector<std::pair<uint32_t, Rational>>& d) {
+    for (const auto& [t, p] : d) {
       mx.cols.push_back(t);
       mx.vals.push_back(p.to_double());
       e.probs.push_back(p);
