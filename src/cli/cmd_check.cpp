@@ -256,8 +256,10 @@ void print_model_header(const std::string& file, const logic::LoadedModel& lm,
 }
 
 // The --const values of a run as a JSON object with typed values ({"N": 3, "b": true}), as
-// the model or properties file declares them.
-nlohmann::json constants_json(const Run& run, const std::map<std::string, lang::Value>& typed) {
+// the model or properties file declares them. In exact mode a double given as a fraction
+// stays the fraction's text ("1/3"): the run used that value, not the nearest double.
+nlohmann::json constants_json(const Run& run, const std::map<std::string, lang::Value>& typed,
+                              bool exact) {
   nlohmann::json j = nlohmann::json::object();
   const auto given = logic::parse_constants(run.consts);
   for (const auto& name : run.names) {
@@ -268,6 +270,8 @@ nlohmann::json constants_json(const Run& run, const std::map<std::string, lang::
       j[name] = t->second.as_bool();
     } else if (t->second.type == lang::ast::Type::Int) {
       j[name] = t->second.i;
+    } else if (exact && given.at(name).find('/') != std::string::npos) {
+      j[name] = given.at(name);
     } else {
       j[name] = json_number(t->second.d);
     }
@@ -338,10 +342,10 @@ int run_check(const CliOptions& o) {
     }
     if (first_run && !o.export_model.empty()) model::io::export_model(lm.model, o.export_model);
     first_run = false;
-    nlohmann::json cj = constants_json(run, lm.program->constants);
+    nlohmann::json cj = constants_json(run, lm.program->constants, lm.exact);
     if (!props_text.empty()) {
       logic::PropertyList list = logic::parse_property_list(lm, props_src, consts);
-      cj = constants_json(run, list.context.constants);
+      cj = constants_json(run, list.context.constants, lm.exact);
       std::vector<size_t> which;
       size_t nfile = list.properties.size();
       if (o.property_indices.empty()) {

@@ -14,7 +14,9 @@
   "results": [
     {
       "approx": 0.5555555555555556,
-      "constants": "p=1/3",
+      "constants": {
+        "p": "1/3"
+      },
       "exact": true,
       "property": "P=? [ F<=2 s=1 ]",
       "seconds": <t>,
@@ -22,20 +24,26 @@
     },
     {
       "approx": 3.0,
-      "constants": "p=1/3",
+      "constants": {
+        "p": "1/3"
+      },
       "exact": true,
       "property": "R{\"flips\"}=? [ F s=1 ]",
       "seconds": <t>,
       "value": "3"
     },
     {
-      "constants": "p=1/3",
+      "constants": {
+        "p": "1/3"
+      },
       "property": "P>=5/9 [ F<=2 s=1 ]",
       "seconds": <t>,
       "value": true
     },
     {
-      "constants": "p=1/3",
+      "constants": {
+        "p": "1/3"
+      },
       "property": "P>5/9 [ F<=2 s=1 ]",
       "seconds": <t>,
       "value": false
