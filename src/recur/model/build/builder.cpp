@@ -44,9 +44,41 @@ std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> 
   throw Error::input(prog.source ? render(*prog.source, d) : prog.file_name + ": error: " + msg);
 }
 
-struct Branch {
+// An append-only array in blocks of 2^20 elements: growing never copies what is stored (no
+// reallocation peak, no overshoot beyond one block), which matters for the transitions.
+template <class T>
+class Blocks {
+ public:
+  static constexpr size_t kShift = 20, kSize = size_t{1} << kShift;
+  void push_back(T x) {
+    if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);
+    blocks_.back().push_back(x);
+    ++size_;
+  }
+  T& operator[](size_t i) { return blocks_[i >> kShift][i & (kSize - 1)]; }
+  T operator[](size_t i) const { return blocks_[i >> kShift][i & (kSize - 1)]; }
+  size_t size() const { return size_; }
+  void clear() {
+    blocks_.clear();
+    blocks_.shrink_to_fit();
+    size_ = 0;
+  }
+
+ private:
+  std::vector<std::vector<T>> blocks_;
+  size_t size_ = 0;
+};
+
+// The branches of the choices of one state under construction: valuations side by side in
+// one flat array (nvars values each) and their probabilities.
+struct Branches {
   std::vector<int32_t> vars;
-  double prob;
+  std::vector<double> prob;
+  size_t size() const { return prob.size(); }
+  void clear() {
+    vars.clear();
+    prob.clear();
+  }
 };
 
 class Explorer {
@@ -93,8 +125,9 @@ class Explorer {
  private:
   uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
   void explore_state(uint32_t s, std::span<const int32_t> vars);
-  void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
-                            std::vector<Branch>& dist);
+  void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src);
+  void begin_choice(uint32_t action, std::span<const int32_t> src);
+  void end_choice();
   double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
   void check_limits();
   std::vector<uint32_t> initial_states();
@@ -127,15 +160,31 @@ class Explorer {
   std::vector<std::vector<uint32_t>> enabled_;  // per (action, module): enabled commands
   std::vector<uint32_t> stamp_;                 // per action: state id + 1 when touched
   std::vector<uint32_t> touched_, unlabelled_, follow_;
+  std::vector<const std::vector<uint32_t>*> enabled_lists_;
+  std::vector<size_t> pick_;
   std::vector<bool> covered_;                          // per module: see explore_state
   std::vector<std::vector<uint32_t>> module_action_cmds_;  // per (action, module)
   Timer timer_;
 
+  // The choices of the state being explored: action, branches [first, end) in arena_, and
+  // (per reward structure) the transition reward.
+  struct Choice {
+    uint32_t action;
+    size_t first, end;
+  };
+  std::vector<Choice> choices_;
+  std::vector<double> choice_rewards_;  // choices_.size() x number of reward structures
+  Branches arena_, cur_, next_;
+  std::vector<std::pair<uint32_t, int32_t>> writes_;
+  std::vector<uint32_t> succ_;
+  std::vector<size_t> choice_order_;
+  std::vector<std::pair<uint32_t, double>> row_;
+
   // Rows as built, in state-id order (BFS explores states in id order).
   std::vector<uint32_t> group_start_{0};
   std::vector<uint64_t> row_start_{0};
-  std::vector<uint32_t> cols_;
-  std::vector<double> vals_;
+  Blocks<uint32_t> cols_;
+  Blocks<double> vals_;
   std::vector<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
   std::vector<uint32_t> deadlocks_;
@@ -192,16 +241,31 @@ double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t>
   return p;
 }
 
-void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
-                                    std::vector<Branch>& dist) {
-  std::vector<Branch> out;
+void Explorer::begin_choice(uint32_t action, std::span<const int32_t> src) {
+  choices_.push_back({action, 0, 0});
+  cur_.clear();
+  cur_.vars.insert(cur_.vars.end(), src.begin(), src.end());
+  cur_.prob.push_back(1.0);
+}
+
+void Explorer::end_choice() {
+  Choice& ch = choices_.back();
+  ch.first = arena_.size();
+  arena_.vars.insert(arena_.vars.end(), cur_.vars.begin(), cur_.vars.end());
+  arena_.prob.insert(arena_.prob.end(), cur_.prob.begin(), cur_.prob.end());
+  ch.end = arena_.size();
+}
+
+// Multiplies the branches in cur_ by the updates of c.
+void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src) {
+  next_.clear();
   double sum = 0;
   for (const auto& u : c.updates) {
     double p = eval_prob(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
     sum += p;
     if (p == 0) continue;
     // Assignments read the source state; modules write disjoint variables.
-    std::vector<std::pair<uint32_t, int32_t>> writes;
+    writes_.clear();
     for (const auto& a : u.assignments) {
       int64_t v;
       try {
@@ -215,21 +279,21 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
                 "variable '" + var.name + "' would take value " + std::to_string(v) +
                     ", outside its range [" + std::to_string(var.low) + ".." +
                     std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
-      writes.emplace_back(a.var, static_cast<int32_t>(v));
+      writes_.emplace_back(a.var, static_cast<int32_t>(v));
     }
-    for (const auto& b : dist) {
-      Branch nb{b.vars, b.prob * p};
-      for (auto [var, v] : writes) nb.vars[var] = v;
-      out.push_back(std::move(nb));
+    for (size_t b = 0; b < cur_.size(); ++b) {
+      const size_t at = next_.vars.size();
+      next_.vars.insert(next_.vars.end(), cur_.vars.begin() + static_cast<ptrdiff_t>(b * nvars_),
+                        cur_.vars.begin() + static_cast<ptrdiff_t>((b + 1) * nvars_));
+      for (auto [var, v] : writes_) next_.vars[at + var] = v;
+      next_.prob.push_back(cur_.prob[b] * p);
     }
   }
-  if (prog_.type != lang::ast::ModelType::Pomdp || true) {
-    if (std::fabs(sum - 1.0) > 1e-6)
-      located(prog_, c.range,
-              "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
-                  valuation_text(prog_, src));
-  }
-  dist = std::move(out);
+  if (std::fabs(sum - 1.0) > 1e-6)
+    located(prog_, c.range,
+            "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
+                valuation_text(prog_, src));
+  std::swap(cur_, next_);
 }
 
 uint32_t Explorer::intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue) {
@@ -260,12 +324,6 @@ void Explorer::check_limits() {
 }
 
 void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
-  struct Choice {
-    uint32_t action;
-    std::vector<Branch> dist;
-    std::vector<double> rewards;
-  };
-  std::vector<Choice> choices;
   auto guard = [&](const CompiledCommand& c) {
     try {
       return c.guard.eval_bool(vars);
@@ -273,7 +331,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       located(prog_, c.guard.range(), err.message + " in state " + valuation_text(prog_, vars));
     }
   };
-  auto start = [&]() { return std::vector<Branch>{{std::vector<int32_t>(vars.begin(), vars.end()), 1.0}}; };
+  choices_.clear();
+  arena_.clear();
   // Enabled commands, found through each module's index on one variable's value.
   unlabelled_.clear();
   touched_.clear();
@@ -308,13 +367,14 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
   }
   for (uint32_t ci : unlabelled_) {
-    Choice ch{0, start(), {}};
-    add_command_branches(prog_.commands[ci], vars, ch.dist);
-    choices.push_back(std::move(ch));
+    begin_choice(0, vars);
+    add_command_branches(prog_.commands[ci], vars);
+    end_choice();
   }
   std::sort(touched_.begin(), touched_.end());
+  std::vector<const std::vector<uint32_t>*>& enabled = enabled_lists_;
   for (uint32_t a : touched_) {
-    std::vector<const std::vector<uint32_t>*> enabled;
+    enabled.clear();
     bool ok = !sync_modules_[a].empty();
     for (uint32_t m : sync_modules_[a]) {
       const auto& list = enabled_[size_t{a} * nmod + m];
@@ -325,85 +385,90 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       enabled.push_back(&list);
     }
     if (ok) {
-      std::vector<size_t> pick(enabled.size(), 0);
+      pick_.assign(enabled.size(), 0);
       while (true) {
-        Choice ch{a, start(), {}};
+        begin_choice(a, vars);
         for (size_t k = 0; k < enabled.size(); ++k)
-          add_command_branches(prog_.commands[(*enabled[k])[pick[k]]], vars, ch.dist);
-        choices.push_back(std::move(ch));
+          add_command_branches(prog_.commands[(*enabled[k])[pick_[k]]], vars);
+        end_choice();
         size_t k = 0;
-        while (k < pick.size() && ++pick[k] == enabled[k]->size()) pick[k++] = 0;
-        if (k == pick.size()) break;
+        while (k < pick_.size() && ++pick_[k] == enabled[k]->size()) pick_[k++] = 0;
+        if (k == pick_.size()) break;
       }
     }
     for (uint32_t m : sync_modules_[a]) enabled_[size_t{a} * nmod + m].clear();
   }
+  const bool dead = choices_.empty();
+  if (dead) {
+    deadlocks_.push_back(s);
+    if (!opts_.fix_deadlocks)
+      throw Error::input(prog_.file_name + ": error: deadlock in state " +
+                         valuation_text(prog_, vars) +
+                         " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
+    begin_choice(0, vars);
+    end_choice();
+  }
   // Transition rewards of each choice, from the source state and the choice's action.
-  for (auto& ch : choices) {
-    ch.rewards.assign(prog_.rewards.size(), 0.0);
-    for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+  const size_t nrew = prog_.rewards.size();
+  choice_rewards_.assign(choices_.size() * nrew, 0.0);
+  for (size_t r = 0; r < nrew && !dead; ++r) {
+    if (!prog_.rewards[r].has_transition_items) continue;
+    for (size_t k = 0; k < choices_.size(); ++k) {
       for (const auto& item : prog_.rewards[r].items) {
-        if (!item.transition || item.action != ch.action) continue;
+        if (!item.transition || item.action != choices_[k].action) continue;
         try {
-          if (item.guard.eval_bool(vars)) ch.rewards[r] += reward_value(item, vars);
+          if (item.guard.eval_bool(vars)) choice_rewards_[k * nrew + r] += reward_value(item, vars);
         } catch (const lang::EvalError& err) {
           located(prog_, item.range, err.message + " in state " + valuation_text(prog_, vars));
         }
       }
     }
   }
-  if (choices.empty()) {
-    deadlocks_.push_back(s);
-    if (!opts_.fix_deadlocks)
-      throw Error::input(prog_.file_name + ": error: deadlock in state " +
-                         valuation_text(prog_, vars) +
-                         " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
-    Choice ch{0, start(), std::vector<double>(prog_.rewards.size(), 0.0)};
-    choices.push_back(std::move(ch));
-  }
-  if (prog_.type == lang::ast::ModelType::Dtmc && choices.size() > 1) {
-    // PRISM resolves a DTMC's overlapping commands uniformly at random.
-    Choice merged{0, {}, std::vector<double>(prog_.rewards.size(), 0.0)};
-    double w = 1.0 / static_cast<double>(choices.size());
-    for (auto& ch : choices) {
-      for (auto& b : ch.dist) merged.dist.push_back({std::move(b.vars), b.prob * w});
-      for (size_t r = 0; r < ch.rewards.size(); ++r) merged.rewards[r] += ch.rewards[r] * w;
+  if (prog_.type == lang::ast::ModelType::Dtmc && choices_.size() > 1) {
+    // PRISM resolves a DTMC's overlapping commands uniformly at random. The branches of all
+    // choices lie side by side in the arena: one choice over all of them.
+    double w = 1.0 / static_cast<double>(choices_.size());
+    for (double& p : arena_.prob) p *= w;
+    for (size_t r = 0; r < nrew; ++r) {
+      double sum = 0;
+      for (size_t k = 0; k < choices_.size(); ++k) sum += choice_rewards_[k * nrew + r] * w;
+      choice_rewards_[r] = sum;
     }
-    choices.clear();
-    choices.push_back(std::move(merged));
+    choice_rewards_.resize(nrew);
+    choices_.assign(1, {0, 0, arena_.size()});
   }
   // Successors are numbered in generation order (PRISM's discovery order), before any
   // reordering of the choices.
-  std::vector<std::vector<uint32_t>> succ_ids(choices.size());
-  for (size_t k = 0; k < choices.size(); ++k)
-    for (const auto& b : choices[k].dist) succ_ids[k].push_back(intern(b.vars, nullptr));
-  std::vector<size_t> choice_order(choices.size());
-  std::iota(choice_order.begin(), choice_order.end(), 0);
+  succ_.resize(arena_.size());
+  for (size_t b = 0; b < arena_.size(); ++b)
+    succ_[b] = intern(std::span<const int32_t>(arena_.vars.data() + b * nvars_, nvars_), nullptr);
+  choice_order_.resize(choices_.size());
+  std::iota(choice_order_.begin(), choice_order_.end(), 0);
   if (prog_.type == lang::ast::ModelType::Pomdp)
-    std::stable_sort(choice_order.begin(), choice_order.end(), [&](size_t x, size_t y) {
-      return choices[x].action < choices[y].action;
+    std::stable_sort(choice_order_.begin(), choice_order_.end(), [&](size_t x, size_t y) {
+      return choices_[x].action < choices_[y].action;
     });
-  std::vector<std::pair<uint32_t, double>> row;
-  for (size_t ci : choice_order) {
-    auto& ch = choices[ci];
-    row.clear();
-    for (size_t b = 0; b < ch.dist.size(); ++b) row.emplace_back(succ_ids[ci][b], ch.dist[b].prob);
-    std::sort(row.begin(), row.end());
+  for (size_t ci : choice_order_) {
+    const Choice& ch = choices_[ci];
+    row_.clear();
+    for (size_t b = ch.first; b < ch.end; ++b) row_.emplace_back(succ_[b], arena_.prob[b]);
+    std::sort(row_.begin(), row_.end());
     size_t w = 0;
-    for (size_t k = 0; k < row.size(); ++k) {
-      if (w > 0 && row[w - 1].first == row[k].first)
-        row[w - 1].second += row[k].second;
+    for (size_t k = 0; k < row_.size(); ++k) {
+      if (w > 0 && row_[w - 1].first == row_[k].first)
+        row_[w - 1].second += row_[k].second;
       else
-        row[w++] = row[k];
+        row_[w++] = row_[k];
     }
-    row.resize(w);
-    for (auto [c, p] : row) {
+    row_.resize(w);
+    for (auto [c, p] : row_) {
       cols_.push_back(c);
       vals_.push_back(p);
     }
     row_start_.push_back(cols_.size());
     actions_.push_back(ch.action);
-    for (size_t r = 0; r < trans_rewards_.size(); ++r) trans_rewards_[r].push_back(ch.rewards[r]);
+    for (size_t r = 0; r < nrew; ++r)
+      if (prog_.rewards[r].has_transition_items) trans_rewards_[r].push_back(choice_rewards_[ci * nrew + r]);
   }
   group_start_.push_back(static_cast<uint32_t>(actions_.size()));
 }
@@ -452,23 +517,24 @@ BuildResult Explorer::run() {
   BuildResult res;
   std::vector<uint32_t> init = initial_states();
   std::vector<int32_t> vars(nvars_);
-  std::vector<int32_t> valuations;
   for (uint32_t s = 0; s < store_->size(); ++s) {
     enc_.unpack(store_->key(s), vars);
-    valuations.insert(valuations.end(), vars.begin(), vars.end());
     explore_state(s, vars);
   }
   const uint32_t n = store_->size();
+  store_->drop_table();
+  arena_ = {};
+  cur_ = {};
+  next_ = {};
 
-  // PRISM's state order: lexicographic in the variables' values.
-  std::vector<uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
+  // PRISM's state order: lexicographic in the variables' values, which is the order of the
+  // packed keys.
+  std::vector<uint32_t> order;
   if (opts_.sort_states && nvars_ > 0) {
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      const int32_t* va = valuations.data() + size_t{a} * nvars_;
-      const int32_t* vb = valuations.data() + size_t{b} * nvars_;
-      return std::lexicographical_compare(va, va + nvars_, vb, vb + nvars_);
-    });
+    order = store_->sorted_ids(enc_);
+  } else {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
   }
   std::vector<uint32_t> new_id(n);
   for (uint32_t i = 0; i < n; ++i) new_id[order[i]] = i;
@@ -479,47 +545,73 @@ BuildResult Explorer::run() {
                                                        : ModelType::Mdp;
   m.action_names = prog_.action_names;
   auto& mx = m.matrix;
-  mx.group_start.assign(1, 0);
-  mx.row_start.assign(1, 0);
-  mx.cols.reserve(cols_.size());
-  mx.vals.reserve(vals_.size());
-  m.rewards.resize(prog_.rewards.size());
-  for (size_t r = 0; r < prog_.rewards.size(); ++r) {
-    m.rewards[r].name = prog_.rewards[r].name;
-    if (prog_.rewards[r].has_transition_items) m.rewards[r].choice.reserve(actions_.size());
-  }
-  std::vector<std::pair<uint32_t, double>> row;
-  for (uint32_t ns = 0; ns < n; ++ns) {
-    uint32_t os = order[ns];
-    for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
-      row.clear();
-      for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row.emplace_back(new_id[cols_[k]], vals_[k]);
-      std::sort(row.begin(), row.end());
-      for (auto [c, p] : row) {
-        mx.cols.push_back(c);
-        mx.vals.push_back(p);
-      }
-      mx.row_start.push_back(mx.cols.size());
-      m.choice_action.push_back(actions_[r]);
-      for (size_t rw = 0; rw < prog_.rewards.size(); ++rw)
-        if (prog_.rewards[rw].has_transition_items) m.rewards[rw].choice.push_back(trans_rewards_[rw][r]);
+  const uint32_t nrows = static_cast<uint32_t>(actions_.size());
+  const uint64_t nnz = cols_.size();
+  // Renumber the columns and sort each row by its new columns, in place.
+  for (uint32_t r = 0; r < nrows; ++r) {
+    row_.clear();
+    for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row_.emplace_back(new_id[cols_[k]], vals_[k]);
+    std::sort(row_.begin(), row_.end());
+    uint64_t k = row_start_[r];
+    for (auto [c, p] : row_) {
+      cols_[k] = c;
+      vals_[k++] = p;
     }
-    mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
   }
-  cols_.clear();
-  cols_.shrink_to_fit();
-  vals_.clear();
-  vals_.shrink_to_fit();
+  // The rows in the new state order: first the structure, then the columns (freeing the old
+  // ones), then the values, so that at most one and a half copies of the transitions exist.
+  mx.group_start.resize(size_t{n} + 1);
+  mx.row_start.resize(size_t{nrows} + 1);
+  m.choice_action.resize(nrows);
+  mx.group_start[0] = 0;
+  mx.row_start[0] = 0;
+  {
+    uint32_t row = 0;
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      uint32_t os = order[ns];
+      for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r, ++row) {
+        mx.row_start[row + 1] = mx.row_start[row] + (row_start_[r + 1] - row_start_[r]);
+        m.choice_action[row] = actions_[r];
+      }
+      mx.group_start[ns + 1] = row;
+    }
+  }
+  auto permute_rows = [&](auto& from, auto& to) {
+    to.resize(nnz);
+    uint32_t row = 0;
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      uint32_t os = order[ns];
+      for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r, ++row) {
+        uint64_t at = mx.row_start[row];
+        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) to[at++] = from[k];
+      }
+    }
+    from.clear();
+  };
+  permute_rows(cols_, mx.cols);
+  permute_rows(vals_, mx.vals);
+  m.rewards.resize(prog_.rewards.size());
+  for (size_t rw = 0; rw < prog_.rewards.size(); ++rw) {
+    m.rewards[rw].name = prog_.rewards[rw].name;
+    if (!prog_.rewards[rw].has_transition_items) continue;
+    auto& out = m.rewards[rw].choice;
+    out.resize(nrows);
+    uint32_t row = 0;
+    for (uint32_t ns = 0; ns < n; ++ns)
+      for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r) out[row++] = trans_rewards_[rw][r];
+    trans_rewards_[rw] = {};
+  }
+  row_start_ = {};
+  actions_ = {};
 
   for (const auto& v : prog_.vars) {
     m.variable_names.push_back(v.name);
     m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
   }
-  m.valuations.resize(valuations.size());
+  m.valuations.resize(size_t{n} * nvars_);
   for (uint32_t ns = 0; ns < n; ++ns)
-    std::copy_n(valuations.data() + size_t{order[ns]} * nvars_, nvars_, m.valuations.data() + size_t{ns} * nvars_);
-  valuations.clear();
-  valuations.shrink_to_fit();
+    enc_.unpack(store_->key(order[ns]), std::span<int32_t>(m.valuations.data() + size_t{ns} * nvars_, nvars_));
+  store_.reset();
 
   res.discovery_order.resize(n);
   for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];

@@ -1,5 +1,6 @@
 #include "recur/model/build/state_store.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -7,17 +8,21 @@ namespace recur::model::build {
 
 StateEncoding::StateEncoding(const std::vector<int32_t>& low, const std::vector<int32_t>& high)
     : low_(low) {
-  uint32_t bit = 0;
+  uint32_t bit = 0;  // bits used so far, counted from the top of word 0
   for (size_t i = 0; i < low.size(); ++i) {
     uint64_t span = static_cast<uint64_t>(static_cast<int64_t>(high[i]) - low[i]);
     uint32_t w = span == 0 ? 0 : static_cast<uint32_t>(64 - std::countl_zero(span));
     // A variable never straddles two words: simpler and faster to pack.
-    if (bit / 64 != (bit + w - (w ? 1 : 0)) / 64) bit = (bit / 64 + 1) * 64;
-    offset_.push_back(bit);
+    if (w && bit % 64 + w > 64) bit = (bit / 64 + 1) * 64;
+    word_.push_back(bit / 64);
+    shift_.push_back(w ? 64 - bit % 64 - w : 0);
     width_.push_back(w);
     bit += w;
   }
   words_ = std::max<uint32_t>(1, (bit + 63) / 64);
+  used_.assign(words_, 0);
+  for (size_t i = 0; i < low.size(); ++i)
+    if (width_[i]) used_[word_[i]] = std::max(used_[word_[i]], 64 - shift_[i]);
 }
 
 void StateEncoding::pack(std::span<const int32_t> vars, uint64_t* out) const {
@@ -25,7 +30,7 @@ void StateEncoding::pack(std::span<const int32_t> vars, uint64_t* out) const {
   for (size_t i = 0; i < low_.size(); ++i) {
     if (!width_[i]) continue;
     uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(vars[i]) - low_[i]);
-    out[offset_[i] / 64] |= v << (offset_[i] % 64);
+    out[word_[i]] |= v << shift_[i];
   }
 }
 
@@ -36,7 +41,7 @@ void StateEncoding::unpack(const uint64_t* in, std::span<int32_t> vars) const {
       continue;
     }
     uint64_t mask = width_[i] == 64 ? ~uint64_t{0} : ((uint64_t{1} << width_[i]) - 1);
-    uint64_t v = (in[offset_[i] / 64] >> (offset_[i] % 64)) & mask;
+    uint64_t v = (in[word_[i]] >> shift_[i]) & mask;
     vars[i] = static_cast<int32_t>(static_cast<int64_t>(v) + low_[i]);
   }
 }
@@ -64,24 +69,78 @@ void StateStore::grow() {
   table_.swap(bigger);
 }
 
+uint32_t StateStore::find(const uint64_t* k) const {
+  if (table_.empty()) return UINT32_MAX;
+  const size_t mask = table_.size() - 1;
+  for (size_t pos = hash(k) & mask;; pos = (pos + 1) & mask) {
+    uint32_t id = table_[pos];
+    if (id == UINT32_MAX) return UINT32_MAX;
+    if (std::memcmp(key(id), k, static_cast<size_t>(words_) * 8) == 0) return id;
+  }
+}
+
 uint32_t StateStore::intern(const uint64_t* k, bool& inserted) {
   if ((size_t{count_} + 1) * 10 > table_.size() * 7) grow();
   const size_t mask = table_.size() - 1;
   size_t pos = hash(k) & mask;
-  while (true) {
-    uint32_t id = table_[pos];
-    if (id == UINT32_MAX) break;
-    if (std::memcmp(key(id), k, static_cast<size_t>(words_) * 8) == 0) {
-      inserted = false;
-      return id;
+  if (words_ == 1) {
+    // One-word keys (most models): compare in place, no memcmp call.
+    while (true) {
+      uint32_t id = table_[pos];
+      if (id == UINT32_MAX) break;
+      if (keys_[id] == k[0]) {
+        inserted = false;
+        return id;
+      }
+      pos = (pos + 1) & mask;
     }
-    pos = (pos + 1) & mask;
+  } else {
+    while (true) {
+      uint32_t id = table_[pos];
+      if (id == UINT32_MAX) break;
+      if (std::memcmp(key(id), k, static_cast<size_t>(words_) * 8) == 0) {
+        inserted = false;
+        return id;
+      }
+      pos = (pos + 1) & mask;
+    }
   }
   uint32_t id = count_++;
   keys_.insert(keys_.end(), k, k + words_);
   table_[pos] = id;
   inserted = true;
   return id;
+}
+
+std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc) const {
+  const uint32_t n = count_;
+  std::vector<uint32_t> ids(n), tmp(n);
+  for (uint32_t i = 0; i < n; ++i) ids[i] = i;
+  constexpr uint32_t kDigit = 11;
+  std::vector<uint32_t> count(size_t{1} << kDigit);
+  std::vector<uint16_t> digit(n);
+  // Least significant word first, least significant used digit first; each pass is stable.
+  for (uint32_t w = words_; w-- > 0;) {
+    const uint32_t used = enc.bits_in_word(w);
+    for (uint32_t low = 64 - used; low < 64; low += kDigit) {
+      const uint32_t width = std::min(kDigit, 64 - low);
+      const uint64_t mask = (uint64_t{1} << width) - 1;
+      std::fill(count.begin(), count.end(), 0);
+      for (uint32_t i = 0; i < n; ++i) {
+        digit[i] = static_cast<uint16_t>((keys_[size_t{ids[i]} * words_ + w] >> low) & mask);
+        ++count[digit[i]];
+      }
+      uint32_t sum = 0;
+      for (auto& c : count) {
+        uint32_t x = c;
+        c = sum;
+        sum += x;
+      }
+      for (uint32_t i = 0; i < n; ++i) tmp[count[digit[i]]++] = ids[i];
+      ids.swap(tmp);
+    }
+  }
+  return ids;
 }
 
 }  // namespace recur::model::build

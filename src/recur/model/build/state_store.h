@@ -1,6 +1,10 @@
 #pragma once
 // Bit-packed states (each variable in ceil(log2(range)) bits, as Storm's VariableInformation)
 // interned in an open-addressing hash table: a state costs its packed words plus one id.
+//
+// The packing preserves order: the first variable sits in the highest bits of the first word,
+// so comparing two packed states word by word as unsigned numbers compares their valuations
+// lexicographically (PRISM's state order), and sorting the states needs no unpacking.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -13,23 +17,39 @@ class StateEncoding {
   StateEncoding(const std::vector<int32_t>& low, const std::vector<int32_t>& high);
   uint32_t words() const { return words_; }
   uint32_t num_vars() const { return static_cast<uint32_t>(low_.size()); }
+  /// Bits used in word w (the others are always zero).
+  uint32_t bits_in_word(uint32_t w) const { return used_[w]; }
+  /// Values must lie within [low, high] of their variable.
   void pack(std::span<const int32_t> vars, uint64_t* out) const;
   void unpack(const uint64_t* in, std::span<int32_t> vars) const;
 
  private:
   std::vector<int32_t> low_;
-  std::vector<uint32_t> offset_, width_;
+  std::vector<uint32_t> word_, shift_, width_;
+  std::vector<uint32_t> used_;  // per word: bits used, counted from the top
   uint32_t words_ = 1;
 };
 
 class StateStore {
  public:
   explicit StateStore(uint32_t words);
-  /// Id of the packed state, inserting it if new; `inserted` tells which.
+  /// Id of the packed state, inserting it if new; `inserted` tells which. Ids are dense and
+  /// given in insertion order.
   uint32_t intern(const uint64_t* key, bool& inserted);
+  /// Id of the packed state, or UINT32_MAX if absent.
+  uint32_t find(const uint64_t* key) const;
   uint32_t size() const { return count_; }
+  uint32_t words() const { return words_; }
   const uint64_t* key(uint32_t id) const { return keys_.data() + size_t{id} * words_; }
   size_t memory_bytes() const { return keys_.capacity() * 8 + table_.capacity() * 4; }
+  /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
+  /// sort over the `bits_in_word` used bits of each word.
+  std::vector<uint32_t> sorted_ids(const StateEncoding& enc) const;
+  /// Frees the hash table (the keys stay readable).
+  void drop_table() {
+    table_.clear();
+    table_.shrink_to_fit();
+  }
 
  private:
   uint64_t hash(const uint64_t* key) const;
