@@ -19,6 +19,7 @@
 //    point (optimistic value iteration, Hartmanns & Kaminski, CAV 2020).
 #include "recur/solve/equations.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -379,8 +380,93 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
 // a state that fans out to every SCC (the initial state of many models) no longer widens
 // one large LU profile. False (x reset to 0 on the unknown states) when some block cannot
 // be solved or certified; true with x and `out` filled otherwise, precise or not.
+// Interval iteration on one block (Gauss-Seidel, in place), the states it reaches fixed at
+// their bounds in lo and hi: the topological interval iteration of Baier et al. (CAV 2017).
+// On entry lo holds valid lower bounds of the block (the caller's start values); hi gets
+// `upper` (probabilities) or, without it, a guessed upper bound verified by raising until
+// one sweep raises nothing (then F(hi) <= hi: hi is above the least fixed point, see
+// guess_upper). Stops when every half-width is within epsilon / 4 or when a sweep moves no
+// bound by more than 1e-4 epsilon (the block cannot be tighter than the states it reaches);
+// false when no upper bound verified or the iteration budget ran out.
+bool interval_block(const Equations& block, std::vector<double>& lo, std::vector<double>& hi,
+                    const std::vector<double>* upper, const SolveOptions& opts,
+                    SolveStats& stats) {
+  const double eps = opts.epsilon / 4;
+  auto rel = [&](double d, double v) {
+    if (!opts.relative) return d;
+    double a = std::fabs(v);
+    return a > 0 ? d / a : (d > 0 ? kInfinity : 0);
+  };
+  if (upper) {
+    for (uint32_t s : block.unknown) hi[s] = (*upper)[s];
+  } else {
+    // Converge from below, then guess above and verify.
+    for (uint32_t it = 0;; ++it) {
+      if (stats.iterations >= opts.max_iterations) return false;
+      double diff = 0;
+      for (uint32_t s : block.unknown) {
+        double v = std::max(lo[s], bellman(block, s, lo.data(), nullptr));
+        diff = std::max(diff, rel(v - lo[s], v));
+        lo[s] = v;
+      }
+      ++stats.iterations;
+      if (diff < eps) break;
+    }
+    bool verified = false;
+    for (double delta = eps; !verified && delta < 1; delta *= 100) {
+      for (uint32_t s : block.unknown) hi[s] = lo[s] + std::max(std::fabs(lo[s]) * delta, delta);
+      uint32_t budget = std::max<uint32_t>(100, stats.iterations);
+      for (uint32_t k = 0; k < budget && stats.iterations < opts.max_iterations; ++k) {
+        bool none_rose = true;
+        for (uint32_t s : block.unknown) {
+          double v = bellman(block, s, hi.data(), nullptr);
+          if (v > hi[s]) {
+            none_rose = false;
+            hi[s] = v;
+          }
+        }
+        ++stats.iterations;
+        if (none_rose) {
+          verified = true;
+          break;
+        }
+      }
+    }
+    if (!verified) return false;
+  }
+  while (stats.iterations < opts.max_iterations) {
+    double width = 0, moved = 0;
+    for (uint32_t s : block.unknown) {
+      double l = std::max(lo[s], bellman(block, s, lo.data(), nullptr));
+      double h = std::min(hi[s], bellman(block, s, hi.data(), nullptr));
+      moved = std::max({moved, rel(l - lo[s], h), rel(hi[s] - h, h)});
+      lo[s] = l;
+      hi[s] = h;
+      width = std::max(width, rel((h - l) / 2, l + (h - l) / 2));
+    }
+    ++stats.iterations;
+    if (width <= eps || moved <= 1e-4 * eps) return true;
+  }
+  return false;
+}
+
+// Block by block (topological value iteration's order, Dai et al. 2011, with direct
+// solves): the SCCs of the unknown part, successors first, each solved by policy iteration
+// with the states it reaches fixed at their values, and certified with the bounds of those
+// states: with r the residual of the candidate x on the block, w = |r| + 1e-13 |x| and d the
+// half-widths of the states the block reaches, h = (I - P)^{-1} (4w + P_out d) on the
+// block (the same factorisation), and x -/+ h are checked by verify_bound against the
+// downstream bounds (for the policy's row, b + P_in (x + h) + P_out (x + d) =
+// x + r + h - 4w <= x + h - 3w, likewise below; other rows and rounding are what the
+// check's rounds repair). The widths add up along the SCC graph instead of multiplying, and
+// a state that fans out to every SCC (the initial state of many models) no longer widens
+// one large LU profile. A block whose factorisation would be too costly (a policy round
+// above 2e8 multiply-adds, i.e. about a tenth of a second), or whose solve does not
+// certify, gets interval iteration instead (interval_block), with the same downstream
+// bounds. False (x reset to the start values on the unknown states) when some block can be
+// solved neither way; true with x and `out` filled otherwise, precise or not.
 bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                 SolveStats& stats) {
+                 const std::vector<double>* upper, const SolveOptions& opts, SolveStats& stats) {
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
   Bitset unknown(n);
@@ -395,19 +481,31 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t s : eq.unknown) members[fill[comp.of[s]]++] = s;
   }
+  const std::vector<double> x_in = x;  // valid lower bounds (the caller's start values)
   std::vector<double> lo = x, hi = x;
   std::vector<uint32_t> rows(n, kNoState);
   BlockWorkspace ws(m);
   Equations block = eq;
   std::vector<double> h;
   auto fail = [&] {
-    for (uint32_t s : eq.unknown) x[s] = 0;
+    for (uint32_t s : eq.unknown) x[s] = x_in[s];
     return false;
   };
+  DirectLimits limits;
+  limits.max_flops = 2e8;
   for (uint32_t k = 0; k < comp.count; ++k) {  // Tarjan closes successor components first
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
+    auto by_intervals = [&] {
+      for (uint32_t s : block.unknown) lo[s] = x_in[s];
+      if (!interval_block(block, lo, hi, upper, opts, stats)) return false;
+      for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
+      return true;
+    };
     ProfileLU lu;
-    if (!block_policy_iteration(block, x, rows, lu, DirectLimits{}, ws, stats)) return fail();
+    if (!block_policy_iteration(block, x, rows, lu, limits, ws, stats)) {
+      if (!by_intervals()) return fail();
+      continue;
+    }
     for (uint32_t i = 0; i < block.unknown.size(); ++i) ws.local[block.unknown[i]] = i;
     h.assign(block.unknown.size(), 0.0);
     bool finite = true;
@@ -424,16 +522,22 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
       h[i] = 4 * (std::fabs(v - x[s]) + 1e-13 * std::fabs(x[s])) + out_width;
     }
     for (uint32_t s : block.unknown) ws.local[s] = kNoState;
-    if (!finite) return fail();
-    lu.solve(h);
-    for (size_t i = 0; i < block.unknown.size(); ++i) {
-      if (!(h[i] >= 0) || !std::isfinite(h[i])) return fail();
-      uint32_t s = block.unknown[i];
-      lo[s] = x[s] - h[i];
-      hi[s] = x[s] + h[i];
+    bool certified = finite;
+    if (certified) {
+      lu.solve(h);
+      for (size_t i = 0; i < block.unknown.size() && certified; ++i) {
+        if (!(h[i] >= 0) || !std::isfinite(h[i])) {
+          certified = false;
+          break;
+        }
+        uint32_t s = block.unknown[i];
+        lo[s] = x[s] - h[i];
+        hi[s] = x[s] + h[i];
+      }
     }
-    if (!verify_bound(block, hi, true, 50, stats) || !verify_bound(block, lo, false, 50, stats))
-      return fail();
+    certified = certified && verify_bound(block, hi, true, 50, stats) &&
+                verify_bound(block, lo, false, 50, stats);
+    if (!certified && !by_intervals()) return fail();
   }
   out = {std::move(lo), std::move(hi)};
   return true;
@@ -486,7 +590,7 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     return stats;
   }
   std::vector<double> lo, hi;
-  if (block_solve(eq_pos, x, out, stats) || direct_solve(eq_pos, x, out, stats)) {
+  if (block_solve(eq_pos, x, out, upper, opts, stats) || direct_solve(eq_pos, x, out, stats)) {
     if (precise(eq_pos, x, out.lower, out.upper, opts)) {
       stats.residual = 0;
       stats.seconds = seconds_since(t0);
