@@ -46,7 +46,12 @@ void StateEncoding::unpack(const uint64_t* in, std::span<int32_t> vars) const {
   }
 }
 
-StateStore::StateStore(uint32_t words) : words_(words), table_(1024, UINT32_MAX) {}
+StateStore::StateStore(uint32_t words) : words_(words) {
+  if (words_ == 1)
+    table1_.assign(1024, Slot1{0, UINT32_MAX});
+  else
+    table_.assign(1024, UINT32_MAX);
+}
 
 uint64_t StateStore::hash(const uint64_t* key) const {
   uint64_t h = 0x9E3779B97F4A7C15ull;
@@ -59,6 +64,18 @@ uint64_t StateStore::hash(const uint64_t* key) const {
 }
 
 void StateStore::grow() {
+  if (words_ == 1) {
+    std::vector<Slot1> bigger(table1_.size() * 2, Slot1{0, UINT32_MAX});
+    const size_t mask = bigger.size() - 1;
+    for (const Slot1& e : table1_) {
+      if (e.id == UINT32_MAX) continue;
+      size_t pos = hash(&e.key) & mask;
+      while (bigger[pos].id != UINT32_MAX) pos = (pos + 1) & mask;
+      bigger[pos] = e;
+    }
+    table1_.swap(bigger);
+    return;
+  }
   std::vector<uint32_t> bigger(table_.size() * 2, UINT32_MAX);
   const size_t mask = bigger.size() - 1;
   for (uint32_t id = 0; id < count_; ++id) {
@@ -70,6 +87,14 @@ void StateStore::grow() {
 }
 
 uint32_t StateStore::find(const uint64_t* k) const {
+  if (words_ == 1) {
+    if (table1_.empty()) return UINT32_MAX;
+    const size_t mask = table1_.size() - 1;
+    for (size_t pos = hash(k) & mask;; pos = (pos + 1) & mask) {
+      const Slot1& e = table1_[pos];
+      if (e.id == UINT32_MAX || e.key == k[0]) return e.id;
+    }
+  }
   if (table_.empty()) return UINT32_MAX;
   const size_t mask = table_.size() - 1;
   for (size_t pos = hash(k) & mask;; pos = (pos + 1) & mask) {
@@ -80,30 +105,35 @@ uint32_t StateStore::find(const uint64_t* k) const {
 }
 
 uint32_t StateStore::intern(const uint64_t* k, bool& inserted) {
-  if ((size_t{count_} + 1) * 10 > table_.size() * 7) grow();
+  if ((size_t{count_} + 1) * 10 > slots() * 7) grow();
+  if (words_ == 1) {
+    const size_t mask = table1_.size() - 1;
+    size_t pos = hash(k) & mask;
+    while (true) {
+      Slot1& e = table1_[pos];
+      if (e.id == UINT32_MAX) break;
+      if (e.key == k[0]) {
+        inserted = false;
+        return e.id;
+      }
+      pos = (pos + 1) & mask;
+    }
+    uint32_t id = count_++;
+    keys_.push_back(k[0]);
+    table1_[pos] = {k[0], id};
+    inserted = true;
+    return id;
+  }
   const size_t mask = table_.size() - 1;
   size_t pos = hash(k) & mask;
-  if (words_ == 1) {
-    // One-word keys (most models): compare in place, no memcmp call.
-    while (true) {
-      uint32_t id = table_[pos];
-      if (id == UINT32_MAX) break;
-      if (keys_[id] == k[0]) {
-        inserted = false;
-        return id;
-      }
-      pos = (pos + 1) & mask;
+  while (true) {
+    uint32_t id = table_[pos];
+    if (id == UINT32_MAX) break;
+    if (std::equal(k, k + words_, key(id))) {
+      inserted = false;
+      return id;
     }
-  } else {
-    while (true) {
-      uint32_t id = table_[pos];
-      if (id == UINT32_MAX) break;
-      if (std::memcmp(key(id), k, static_cast<size_t>(words_) * 8) == 0) {
-        inserted = false;
-        return id;
-      }
-      pos = (pos + 1) & mask;
-    }
+    pos = (pos + 1) & mask;
   }
   uint32_t id = count_++;
   keys_.insert(keys_.end(), k, k + words_);

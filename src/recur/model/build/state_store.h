@@ -41,14 +41,16 @@ class StateStore {
   uint32_t size() const { return count_; }
   uint32_t words() const { return words_; }
   const uint64_t* key(uint32_t id) const { return keys_.data() + size_t{id} * words_; }
-  size_t memory_bytes() const { return keys_.capacity() * 8 + table_.capacity() * 4; }
+  size_t memory_bytes() const {
+    return keys_.capacity() * 8 + table_.capacity() * 4 + table1_.capacity() * sizeof(Slot1);
+  }
   /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
   /// sort over the `bits_in_word` used bits of each word.
   std::vector<uint32_t> sorted_ids(const StateEncoding& enc) const;
   /// Frees the hash table (the keys stay readable).
   void drop_table() {
-    table_.clear();
-    table_.shrink_to_fit();
+    table_ = {};
+    table1_ = {};
   }
 
  private:
@@ -57,7 +59,15 @@ class StateStore {
   uint32_t words_;
   uint32_t count_ = 0;
   std::vector<uint64_t> keys_;
-  std::vector<uint32_t> table_;  // UINT32_MAX = empty
+  std::vector<uint32_t> table_;  // UINT32_MAX = empty (keys of two words or more)
+  // One-word keys (most models) sit in the table beside their id: a probe touches one
+  // cache line instead of two (the slot, then the key).
+  struct Slot1 {
+    uint64_t key;
+    uint32_t id;  // UINT32_MAX = empty
+  };
+  std::vector<Slot1> table1_;
+  size_t slots() const { return words_ == 1 ? table1_.size() : table_.size(); }
 };
 
 }  // namespace recur::model::build
