@@ -20,12 +20,78 @@ std::string Value::to_string() const {
   }
 }
 
+namespace {
+
+bool is_jump(Ins op) {
+  return op == Ins::JumpIfFalseKeep || op == Ins::JumpIfTrueKeep || op == Ins::JumpIfFalse ||
+         op == Ins::Jump;
+}
+
+// The fused form of comparison `op` of a variable with a constant, or Ins::Pop if none.
+Ins fused(Ins op) {
+  switch (op) {
+    case Ins::EqI: return Ins::VarEqI;
+    case Ins::NeqI: return Ins::VarNeqI;
+    case Ins::LtI: return Ins::VarLtI;
+    case Ins::LeI: return Ins::VarLeI;
+    case Ins::GtI: return Ins::VarGtI;
+    case Ins::GeI: return Ins::VarGeI;
+    default: return Ins::Pop;
+  }
+}
+
+// Peephole pass: "Load v; PushI c; <cmp>I" becomes one instruction (a third of the dispatches
+// of a guard like `p1=0 & b=b1`), unless a jump lands inside the triple. Relative jumps are
+// re-targeted to the new positions.
+std::vector<Instr> fuse(std::vector<Instr> code) {
+  const size_t n = code.size();
+  std::vector<bool> target(n + 1, false);
+  for (size_t pc = 0; pc < n; ++pc)
+    if (is_jump(code[pc].op)) {
+      int64_t t = static_cast<int64_t>(pc) + code[pc].i;
+      if (t < 0 || t > static_cast<int64_t>(n)) return code;  // not ours to understand
+      target[static_cast<size_t>(t)] = true;
+    }
+  std::vector<Instr> out;
+  std::vector<size_t> new_pc(n + 1, 0);
+  std::vector<size_t> old_of_new;
+  for (size_t pc = 0; pc < n;) {
+    new_pc[pc] = out.size();
+    if (pc + 2 < n && code[pc].op == Ins::Load && code[pc + 1].op == Ins::PushI &&
+        fused(code[pc + 2].op) != Ins::Pop && !target[pc + 1] && !target[pc + 2] &&
+        code[pc].i >= 0 && code[pc].i <= INT32_MAX && code[pc + 1].i >= INT32_MIN &&
+        code[pc + 1].i <= INT32_MAX) {
+      Instr f{fused(code[pc + 2].op)};
+      f.i = static_cast<int64_t>((static_cast<uint64_t>(static_cast<uint32_t>(code[pc + 1].i)) << 32) |
+                                 static_cast<uint64_t>(code[pc].i));
+      out.push_back(f);
+      old_of_new.push_back(pc);
+      new_pc[pc + 1] = new_pc[pc + 2] = out.size() - 1;
+      pc += 3;
+      continue;
+    }
+    out.push_back(code[pc]);
+    old_of_new.push_back(pc);
+    ++pc;
+  }
+  new_pc[n] = out.size();
+  for (size_t k = 0; k < out.size(); ++k)
+    if (is_jump(out[k].op)) {
+      size_t old = old_of_new[k];
+      size_t t = static_cast<size_t>(static_cast<int64_t>(old) + code[old].i);
+      out[k].i = static_cast<int64_t>(new_pc[t]) - static_cast<int64_t>(k);
+    }
+  return out;
+}
+
+}  // namespace
+
 CompiledExpr::CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range)
-    : code_(std::move(code)), type_(type), range_(range) {}
+    : code_(fuse(std::move(code))), type_(type), range_(range) {}
 
 bool CompiledExpr::is_constant() const {
   for (const auto& in : code_)
-    if (in.op == Ins::Load) return false;
+    if (in.op == Ins::Load || (in.op >= Ins::VarEqI && in.op <= Ins::VarGeI)) return false;
   return true;
 }
 
@@ -81,6 +147,12 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
       case Ins::PushI: st[++sp].i = in.i; break;
       case Ins::PushD: st[++sp].d = in.d; break;
       case Ins::Load: st[++sp].i = vars[static_cast<size_t>(in.i)]; break;
+      case Ins::VarEqI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] == (in.i >> 32); break;
+      case Ins::VarNeqI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] != (in.i >> 32); break;
+      case Ins::VarLtI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] < (in.i >> 32); break;
+      case Ins::VarLeI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] <= (in.i >> 32); break;
+      case Ins::VarGtI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] > (in.i >> 32); break;
+      case Ins::VarGeI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] >= (in.i >> 32); break;
       case Ins::I2D: st[sp].d = static_cast<double>(st[sp].i); break;
       case Ins::AddI: --sp; st[sp].i = check32(st[sp].i + st[sp + 1].i, "+"); break;
       case Ins::SubI: --sp; st[sp].i = check32(st[sp].i - st[sp + 1].i, "-"); break;

@@ -34,6 +34,9 @@ enum class Ins : uint8_t {
   MinI, MaxI, MinD, MaxD,  // binary
   Floor, Ceil, Round,      // double -> int
   PowI, PowD, Mod, Log,
+  // Fused "Load v; PushI c; <cmp>I" (the guards' `x = 3` tests): operand i holds the variable
+  // index in its low 32 bits and the constant in its high 32 bits.
+  VarEqI, VarNeqI, VarLtI, VarLeI, VarGtI, VarGeI,
 };
 
 struct Instr {

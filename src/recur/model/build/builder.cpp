@@ -177,6 +177,7 @@ class Explorer {
   Branches arena_, cur_, next_;
   std::vector<std::pair<uint32_t, int32_t>> writes_;
   std::vector<uint32_t> succ_;
+  std::vector<uint64_t> succ_keys_;
   std::vector<size_t> choice_order_;
   std::vector<std::pair<uint32_t, double>> row_;
 
@@ -439,9 +440,20 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   }
   // Successors are numbered in generation order (PRISM's discovery order), before any
   // reordering of the choices.
+  // Pack all successors, prefetch their table slots, then look them up: the lookups' cache
+  // misses overlap instead of following one another.
+  const size_t words = enc_.words();
   succ_.resize(arena_.size());
-  for (size_t b = 0; b < arena_.size(); ++b)
-    succ_[b] = intern(std::span<const int32_t>(arena_.vars.data() + b * nvars_, nvars_), nullptr);
+  succ_keys_.resize(arena_.size() * words);
+  for (size_t b = 0; b < arena_.size(); ++b) {
+    enc_.pack(std::span<const int32_t>(arena_.vars.data() + b * nvars_, nvars_), succ_keys_.data() + b * words);
+    store_->prefetch(succ_keys_.data() + b * words);
+  }
+  for (size_t b = 0; b < arena_.size(); ++b) {
+    bool inserted = false;
+    succ_[b] = store_->intern(succ_keys_.data() + b * words, inserted);
+    if (inserted) check_limits();
+  }
   choice_order_.resize(choices_.size());
   std::iota(choice_order_.begin(), choice_order_.end(), 0);
   if (prog_.type == lang::ast::ModelType::Pomdp)

@@ -65,7 +65,7 @@ uint64_t StateStore::hash(const uint64_t* key) const {
 
 void StateStore::grow() {
   if (words_ == 1) {
-    std::vector<Slot1> bigger(table1_.size() * 2, Slot1{0, UINT32_MAX});
+    std::vector<Slot1, HugePageAllocator<Slot1>> bigger(table1_.size() * 2, Slot1{0, UINT32_MAX});
     const size_t mask = bigger.size() - 1;
     for (const Slot1& e : table1_) {
       if (e.id == UINT32_MAX) continue;
@@ -76,7 +76,7 @@ void StateStore::grow() {
     table1_.swap(bigger);
     return;
   }
-  std::vector<uint32_t> bigger(table_.size() * 2, UINT32_MAX);
+  std::vector<uint32_t, HugePageAllocator<uint32_t>> bigger(table_.size() * 2, UINT32_MAX);
   const size_t mask = bigger.size() - 1;
   for (uint32_t id = 0; id < count_; ++id) {
     size_t pos = hash(key(id)) & mask;

@@ -5,11 +5,45 @@
 // The packing preserves order: the first variable sits in the highest bits of the first word,
 // so comparing two packed states word by word as unsigned numbers compares their valuations
 // lexicographically (PRISM's state order), and sorting the states needs no unpacking.
+#include <sys/mman.h>
+
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <span>
 #include <vector>
 
 namespace recur::model::build {
+
+/// Allocator for the big tables: blocks of 4 MiB or more are 2 MiB-aligned and marked for
+/// transparent huge pages (madvise), so that the random probes of a hash table of a few
+/// gigabytes do not each miss the TLB as well as the cache.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr size_t kHuge = size_t{2} << 20;
+  HugePageAllocator() = default;
+  template <class U>
+  explicit HugePageAllocator(const HugePageAllocator<U>& /*other*/) {}
+  T* allocate(size_t n) {
+    size_t bytes = n * sizeof(T);
+    void* p = nullptr;
+    if (bytes >= 2 * kHuge) {
+      bytes = (bytes + kHuge - 1) / kHuge * kHuge;
+      p = std::aligned_alloc(kHuge, bytes);
+      if (p) madvise(p, bytes, MADV_HUGEPAGE);
+    } else {
+      p = std::malloc(bytes ? bytes : 1);
+    }
+    if (!p) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, size_t /*n*/) { std::free(p); }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>& /*other*/) const {
+    return true;
+  }
+};
 
 class StateEncoding {
  public:
@@ -36,6 +70,16 @@ class StateStore {
   /// Id of the packed state, inserting it if new; `inserted` tells which. Ids are dense and
   /// given in insertion order.
   uint32_t intern(const uint64_t* key, bool& inserted);
+  /// Hints that `key` will be looked up soon (loads its table slot into the cache).
+  void prefetch(const uint64_t* key) const {
+    const size_t n = slots();
+    if (n == 0) return;
+    const size_t pos = hash(key) & (n - 1);
+    if (words_ == 1)
+      __builtin_prefetch(table1_.data() + pos);
+    else
+      __builtin_prefetch(table_.data() + pos);
+  }
   /// Id of the packed state, or UINT32_MAX if absent.
   uint32_t find(const uint64_t* key) const;
   uint32_t size() const { return count_; }
@@ -58,15 +102,15 @@ class StateStore {
   void grow();
   uint32_t words_;
   uint32_t count_ = 0;
-  std::vector<uint64_t> keys_;
-  std::vector<uint32_t> table_;  // UINT32_MAX = empty (keys of two words or more)
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> keys_;
+  std::vector<uint32_t, HugePageAllocator<uint32_t>> table_;  // UINT32_MAX = empty (keys of two words or more)
   // One-word keys (most models) sit in the table beside their id: a probe touches one
   // cache line instead of two (the slot, then the key).
   struct Slot1 {
     uint64_t key;
     uint32_t id;  // UINT32_MAX = empty
   };
-  std::vector<Slot1> table1_;
+  std::vector<Slot1, HugePageAllocator<Slot1>> table1_;
   size_t slots() const { return words_ == 1 ? table1_.size() : table_.size(); }
 };
 
