@@ -14,7 +14,7 @@ They are written to a temporary folder at start.
 
 usage: PRISM_DIR=/work/prism/prism flock /work/cpu.lock bench/prism_examples.py \
            [--tool build/release/src/cli/recur] [--examples /work/prism] [--timeout 600] \
-           [--rows crowds,consensus-min,...] [--no-prism]
+           [--row-timeout rabin=150,...] [--rows crowds,consensus-min,...] [--prism-skip KEYS] [--no-prism]
 """
 import argparse
 import json
@@ -31,6 +31,9 @@ ap.add_argument("--tool", default=os.path.join(here, "..", "build", "release", "
 ap.add_argument("--examples", default="/work/prism",
                 help="PRISM's source tree (holding prism-examples and prism-tests)")
 ap.add_argument("--timeout", type=float, default=600, help="seconds per run (per tool and row)")
+ap.add_argument("--row-timeout", default="", help="per-row timeouts, e.g. rabin=150,consensus-rmax=150")
+ap.add_argument("--prism-skip", default="consensus-rmax",
+                help="comma-separated rows without a PRISM run (default: consensus-rmax, not measured by the issue)")
 ap.add_argument("--rows", default="", help="comma-separated row keys (default: all)")
 ap.add_argument("--no-prism", action="store_true", help="recur's columns only")
 ap.add_argument("--recur-args", default="", help="extra arguments for recur check")
@@ -81,18 +84,22 @@ if args.rows:
     rows = [r for r in rows if r[0] in keep]
 
 
-def run_measured(cmd):
+row_timeout = dict((k, float(v)) for k, v in (x.split("=") for x in args.row_timeout.split(",") if x))
+prism_skip = set(x for x in args.prism_skip.split(",") if x)
+
+
+def run_measured(cmd, timeout):
     """Runs cmd in its own process; returns (exit code or 'timeout', stdout, stderr, wall s, peak MB)."""
     t0 = time.time()
     with tempfile.TemporaryFile() as fo, tempfile.TemporaryFile() as fe:
-        p = subprocess.Popen(cmd, stdout=fo, stderr=fe)
+        p = subprocess.Popen(cmd, stdout=fo, stderr=fe, start_new_session=True)
         timed_out = False
         while True:
             pid, status, usage = os.wait4(p.pid, os.WNOHANG)
             if pid:
                 break
-            if time.time() - t0 > args.timeout:
-                p.kill()
+            if time.time() - t0 > timeout:
+                os.killpg(p.pid, 9)  # the whole group: PRISM's script runs a JVM below it
                 timed_out = True
                 _, status, usage = os.wait4(p.pid, 0)
                 break
@@ -105,10 +112,10 @@ def run_measured(cmd):
     return code, out, err, wall, usage.ru_maxrss / 1024.0
 
 
-def recur_row(model, consts, prop):
+def recur_row(model, consts, prop, timeout):
     cmd = [args.tool, "check", model, "--prop", prop, "--json"] + (["--const", consts] if consts else [])
     cmd += args.recur_args.split()
-    code, out, err, wall, peak = run_measured(cmd)
+    code, out, err, wall, peak = run_measured(cmd, timeout)
     if code != 0:
         msg = (err.strip().splitlines() or ["?"])[-1][:60] if code != "timeout" else ""
         return {"wall": wall, "peak": peak, "result": "%s %s" % ("timeout" if code == "timeout" else "exit %s" % code, msg)}
@@ -122,13 +129,13 @@ def recur_row(model, consts, prop):
             "build": m.get("build_seconds", m.get("seconds")), "check": r.get("seconds"), "result": text}
 
 
-def prism_row(model, consts, prop):
+def prism_row(model, consts, prop, timeout):
     pf = os.path.join(tmp, "prop.props")
     open(pf, "w").write(prop + "\n")
     cmd = [os.path.join(prism_dir, "bin", "prism"), "-javamaxmem", "8g", model, pf]
     if consts:
         cmd += ["-const", consts]
-    code, out, err, wall, peak = run_measured(cmd)
+    code, out, err, wall, peak = run_measured(cmd, timeout)
     m = re.search(r"^Result: (.*)$", out, re.M)
     if code != 0 or not m:
         lines = [l for l in (out + err).splitlines() if "rror" in l]
@@ -154,13 +161,16 @@ for key, name, model, consts, prop in rows:
     if not os.path.exists(model):
         print("| %s | (missing: %s) |" % (name, model))
         continue
-    r = recur_row(model, consts, prop)
+    timeout = row_timeout.get(key, args.timeout)
+    r = recur_row(model, consts, prop, timeout)
     line = "| %s | %s | %s | `%s` | %s | %s | %s | %.0f | %s |" % (
         name, "{:,}".format(r["states"]) if r.get("states") is not None else "-",
         "{:,}".format(r["transitions"]) if r.get("transitions") is not None else "-", prop,
         fmt(r.get("build")), fmt(r.get("check")), fmt(r["wall"]), r["peak"], r["result"])
-    if prism_dir:
-        p = prism_row(model, consts, prop)
+    if prism_dir and key in prism_skip:
+        line += " - | - | (not run) | - |"
+    elif prism_dir:
+        p = prism_row(model, consts, prop, timeout)
         ratio = p["wall"] / r["wall"] if r["wall"] > 0 else 0
         line += " %s | %.0f | %s | %.1f |" % (fmt(p["wall"]), p["peak"], p["result"], ratio)
     print(line)

@@ -62,8 +62,9 @@ std::vector<Instr> fuse(std::vector<Instr> code) {
         code[pc].i >= 0 && code[pc].i <= INT32_MAX && code[pc + 1].i >= INT32_MIN &&
         code[pc + 1].i <= INT32_MAX) {
       Instr f{fused(code[pc + 2].op)};
-      f.i = static_cast<int64_t>((static_cast<uint64_t>(static_cast<uint32_t>(code[pc + 1].i)) << 32) |
-                                 static_cast<uint64_t>(code[pc].i));
+      f.i = static_cast<int64_t>(
+          (static_cast<uint64_t>(static_cast<uint32_t>(code[pc + 1].i)) << 32) |
+          static_cast<uint64_t>(code[pc].i));
       out.push_back(f);
       old_of_new.push_back(pc);
       new_pc[pc + 1] = new_pc[pc + 2] = out.size() - 1;

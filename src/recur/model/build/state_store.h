@@ -103,7 +103,8 @@ class StateStore {
   uint32_t words_;
   uint32_t count_ = 0;
   std::vector<uint64_t, HugePageAllocator<uint64_t>> keys_;
-  std::vector<uint32_t, HugePageAllocator<uint32_t>> table_;  // UINT32_MAX = empty (keys of two words or more)
+  std::vector<uint32_t, HugePageAllocator<uint32_t>>
+      table_;  // UINT32_MAX = empty (keys of two words or more)
   // One-word keys (most models) sit in the table beside their id: a probe touches one
   // cache line instead of two (the slot, then the key).
   struct Slot1 {
