@@ -124,7 +124,12 @@ def recur_row(model, consts, prop, timeout):
     r = d["results"][0]
     value = r.get("value")
     bound = r.get("error_bound")
-    text = str(value) if bound is None else "%s (+/- %.2g)" % (value, bound)
+    if bound is None:
+        text = str(value)
+    elif isinstance(bound, (int, float)):
+        text = "%s (+/- %.2g)" % (value, bound)
+    else:
+        text = "%s (+/- %s)" % (value, bound)
     return {"wall": wall, "peak": peak, "states": m.get("states"), "transitions": m.get("transitions"),
             "build": m.get("build_seconds", m.get("seconds")), "check": r.get("seconds"), "result": text}
 

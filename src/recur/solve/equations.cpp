@@ -368,18 +368,6 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   return true;
 }
 
-// Block by block (topological value iteration's order, Dai et al. 2011, with direct
-// solves): the SCCs of the unknown part, successors first, each solved by policy iteration
-// with the states it reaches fixed at their values, and certified with the bounds of those
-// states: with r the residual of the candidate x on the block, w = |r| + 1e-13 |x| and d the
-// half-widths of the states the block reaches, h = (I - P)^{-1} (4w + P_out d) on the
-// block (the same factorisation), and x -/+ h are checked by verify_bound against the
-// downstream bounds (for the policy's row, b + P_in (x + h) + P_out (x + d) =
-// x + r + h - 4w <= x + h - 3w, likewise below; other rows and rounding are what the
-// check's rounds repair). The widths add up along the SCC graph instead of multiplying, and
-// a state that fans out to every SCC (the initial state of many models) no longer widens
-// one large LU profile. False (x reset to 0 on the unknown states) when some block cannot
-// be solved or certified; true with x and `out` filled otherwise, precise or not.
 // Interval iteration on one block (Gauss-Seidel, in place), the states it reaches fixed at
 // their bounds in lo and hi: the topological interval iteration of Baier et al. (CAV 2017).
 // On entry lo holds valid lower bounds of the block (the caller's start values); hi gets
@@ -392,6 +380,9 @@ bool interval_block(const Equations& block, std::vector<double>& lo, std::vector
                     const std::vector<double>* upper, const SolveOptions& opts,
                     SolveStats& stats) {
   const double eps = opts.epsilon / 4;
+  // Each block has the whole iteration budget of its own: the blocks are separate problems.
+  const uint32_t first = stats.iterations;
+  auto budget_left = [&] { return stats.iterations - first < opts.max_iterations; };
   auto rel = [&](double d, double v) {
     if (!opts.relative) return d;
     double a = std::fabs(v);
@@ -402,7 +393,7 @@ bool interval_block(const Equations& block, std::vector<double>& lo, std::vector
   } else {
     // Converge from below, then guess above and verify.
     for (uint32_t it = 0;; ++it) {
-      if (stats.iterations >= opts.max_iterations) return false;
+      if (!budget_left()) return false;
       double diff = 0;
       for (uint32_t s : block.unknown) {
         double v = std::max(lo[s], bellman(block, s, lo.data(), nullptr));
@@ -415,8 +406,8 @@ bool interval_block(const Equations& block, std::vector<double>& lo, std::vector
     bool verified = false;
     for (double delta = eps; !verified && delta < 1; delta *= 100) {
       for (uint32_t s : block.unknown) hi[s] = lo[s] + std::max(std::fabs(lo[s]) * delta, delta);
-      uint32_t budget = std::max<uint32_t>(100, stats.iterations);
-      for (uint32_t k = 0; k < budget && stats.iterations < opts.max_iterations; ++k) {
+      uint32_t budget = std::max<uint32_t>(100, stats.iterations - first);
+      for (uint32_t k = 0; k < budget && budget_left(); ++k) {
         bool none_rose = true;
         for (uint32_t s : block.unknown) {
           double v = bellman(block, s, hi.data(), nullptr);
@@ -434,7 +425,7 @@ bool interval_block(const Equations& block, std::vector<double>& lo, std::vector
     }
     if (!verified) return false;
   }
-  while (stats.iterations < opts.max_iterations) {
+  while (budget_left()) {
     double width = 0, moved = 0;
     for (uint32_t s : block.unknown) {
       double l = std::max(lo[s], bellman(block, s, lo.data(), nullptr));
@@ -590,11 +581,20 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     return stats;
   }
   std::vector<double> lo, hi;
-  if (block_solve(eq_pos, x, out, upper, opts, stats) || direct_solve(eq_pos, x, out, stats)) {
+  bool solved = block_solve(eq_pos, x, out, upper, opts, stats) || direct_solve(eq_pos, x, out, stats);
+  // The iterations the direct and block solves spent (policy rounds, per-block interval
+  // sweeps) are reported but leave the iterative paths below their whole budget.
+  const uint32_t direct_iterations = stats.iterations;
+  stats.iterations = 0;
+  auto finish = [&] {
+    stats.iterations += direct_iterations;
+    stats.seconds = seconds_since(t0);
+    return stats;
+  };
+  if (solved) {
     if (precise(eq_pos, x, out.lower, out.upper, opts)) {
       stats.residual = 0;
-      stats.seconds = seconds_since(t0);
-      return stats;
+      return finish();
     }
     // Certified but too wide (ill-conditioned): both bounds are valid starts.
     lo = out.lower;
@@ -630,16 +630,14 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
       for (uint32_t s : eq_pos.unknown) hi[s] = kInfinity;
       out = {lo, hi};
       stats.converged = false;
-      stats.seconds = seconds_since(t0);
-      return stats;
+      return finish();
     }
   }
   interval_iteration(eq_pos, lo, hi, opts, stats);
   x = lo;
   for (uint32_t s : eq_pos.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
   out = {std::move(lo), std::move(hi)};
-  stats.seconds = seconds_since(t0);
-  return stats;
+  return finish();
 }
 
 void choose(const Equations& eq, const std::vector<double>& x, double tolerance, bool relative,

@@ -53,12 +53,19 @@ StateStore::StateStore(uint32_t words) : words_(words) {
     table_.assign(1024, UINT32_MAX);
 }
 
+// Each word goes through a full 64-bit finaliser (splitmix64) before it is folded in: the
+// packing puts a state's bits at the top of its words, and a plain multiply only carries
+// bits upwards, so without the finaliser the low bits (the table index) would hardly vary.
 uint64_t StateStore::hash(const uint64_t* key) const {
   uint64_t h = 0x9E3779B97F4A7C15ull;
   for (uint32_t i = 0; i < words_; ++i) {
-    h ^= key[i] + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-    h *= 0xBF58476D1CE4E5B9ull;
-    h ^= h >> 31;
+    uint64_t x = key[i] ^ h;
+    x ^= x >> 30;
+    x *= 0xBF58476D1CE4E5B9ull;
+    x ^= x >> 27;
+    x *= 0x94D049BB133111EBull;
+    x ^= x >> 31;
+    h = x + 0x9E3779B97F4A7C15ull * (i + 1);
   }
   return h;
 }
