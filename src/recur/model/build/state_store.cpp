@@ -164,7 +164,8 @@ std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc) const {
       const uint64_t mask = (uint64_t{1} << width) - 1;
       std::fill(count.begin(), count.end(), 0);
       for (uint32_t i = 0; i < n; ++i) {
-        digit[i] = static_cast<uint16_t>((keys_[size_t{ids[i]} * words_ + w] >> low) & mask);
+        const size_t at = static_cast<size_t>(ids[i]) * words_ + w;
+        digit[i] = static_cast<uint16_t>((keys_[at] >> low) & mask);
         ++count[digit[i]];
       }
       uint32_t sum = 0;
