@@ -87,6 +87,26 @@ ExactValue CompiledExpr::eval_exact(std::span<const int32_t> vars) const {
       case Ins::Load:
         st[static_cast<size_t>(++sp)].i = vars[static_cast<size_t>(in.i)];
         break;
+      // The fused "Load v; PushI c; <cmp>I" of the compiler's peephole pass (operand: c in
+      // the high 32 bits, v in the low ones).
+      case Ins::VarEqI:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<uint32_t>(in.i)] == (in.i >> 32);
+        break;
+      case Ins::VarNeqI:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<uint32_t>(in.i)] != (in.i >> 32);
+        break;
+      case Ins::VarLtI:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<uint32_t>(in.i)] < (in.i >> 32);
+        break;
+      case Ins::VarLeI:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<uint32_t>(in.i)] <= (in.i >> 32);
+        break;
+      case Ins::VarGtI:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<uint32_t>(in.i)] > (in.i >> 32);
+        break;
+      case Ins::VarGeI:
+        st[static_cast<size_t>(++sp)].i = vars[static_cast<uint32_t>(in.i)] >= (in.i >> 32);
+        break;
       case Ins::I2D:
         top().q = Rational(top().i);
         break;
