@@ -9,6 +9,10 @@ const std::vector<Command>& commands() {
       {"synth", "synthesise a schedule for a scenario and verify it (the paper's pipeline)",
        run_synth},
       {"verify", "check a schedule (--schedule FILE) against a scenario", run_verify},
+      {"robustness",
+       "the probability that a schedule (--schedule FILE) violates each requirement under the "
+       "scenario's disturbances",
+       run_robustness},
       {"sweep", "the parameter study: synthesise and verify over a_bit x pr x grid (RQ2)",
        run_sweep},
       {"sweep-merge", "join the folders of sharded sweeps into one result (--out DIR)",

@@ -21,6 +21,7 @@ const std::vector<Command>& commands();
 int run_check(const CliOptions&);
 int run_model(const CliOptions&);
 int run_verify(const CliOptions&);
+int run_robustness(const CliOptions&);
 int run_synth(const CliOptions&);
 int run_sweep(const CliOptions&);
 int run_sweep_merge(const CliOptions&);

@@ -1,8 +1,12 @@
 recur_layer(NAME recur_scenario
   SOURCES scenario.cpp format_number.cpp yaml_reader.cpp generate.cpp simulate.cpp schedule.cpp
-          outputs.cpp
+          outputs.cpp disturbances_reader.cpp robustness_model.cpp
+          robustness.cpp robustness_exact.cpp robustness_outputs.cpp
   DEPS recur_base
   PRIVATE_DEPS yaml-cpp)
+# The exact robustness analysis bounds its rounding by switching the rounding mode
+# (robustness_exact.cpp): the compiler must not assume round-to-nearest there.
+set_source_files_properties(robustness_exact.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
 
 # The pipeline needs the engine; it is its own library so that the reader, the generators and
 # the simulator build and test without it.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "recur/base/source.h"
+#include "recur/scenario/disturbances.h"
 
 namespace recur::scenario {
 
@@ -91,6 +92,9 @@ struct Scenario {
   std::vector<Door> doors;    ///< in file order
   std::vector<Robot> robots;  ///< in file order
   Synthesis synthesis;
+  /// The optional `disturbances:` section (docs/robustness.md); only `recur robustness` and
+  /// `synth --margin`'s report use it. Its vectors are empty when the section is absent.
+  Disturbances disturbances;
   SourceRange rooms_where;    ///< the "rooms" key in the file (errors about all rooms)
 
   uint32_t period() const { return time.period; }

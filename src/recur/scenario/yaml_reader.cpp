@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "recur/base/edit_distance.h"
+#include "recur/scenario/disturbances_reader.h"
 #include "recur/scenario/format_number.h"
 
 namespace recur::scenario {
@@ -314,7 +315,7 @@ ReadResult Reader::run() {
     return {std::nullopt, diag_};
   }
   static const std::vector<std::string> kTop = {"format",   "name",      "time",     "building",
-                                                "robots",   "timetable", "synthesis"};
+                                                "robots",   "timetable", "synthesis", "disturbances"};
   auto f = fields(root, kTop, "in the scenario");
   if (!f.count("format")) {
     error(SourceRange{0, 0}, "missing \"format: 1\" (the version of the scenario format)");
@@ -341,6 +342,10 @@ ReadResult Reader::run() {
   if (f.count("timetable") && building_ok_ && time_ok_) read_timetable(f["timetable"].second);
   if (f.count("synthesis")) read_synthesis(f["synthesis"].second);
   if (building_ok_) check_reachability();
+  // Disturbances name rooms, robots and windows: only once those are read.
+  if (f.count("disturbances") && building_ok_ && time_ok_)
+    read_disturbances(f["disturbances"].first, f["disturbances"].second, s_,
+                      [this](const YAML::Node& x) { return at(x); }, diag_);
   for (auto& r : s_.rooms) {
     if (!r.pr_given) r.pr = static_cast<double>(r.rate) / static_cast<double>(r.threshold);
   }
