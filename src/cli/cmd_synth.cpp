@@ -11,6 +11,9 @@
 // Exit 0 only when the schedule is correct and recurrent; 1 when it is not, or when the
 // exact method's complete search found no recurrent schedule; 4 when a budget (--timeout,
 // --max-states) stopped the exact method before it found any schedule.
+#include <algorithm>
+#include <climits>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -22,6 +25,7 @@
 #include "recur/base/error.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/pipeline.h"
+#include "recur/scenario/robustness.h"
 #include "recur/scenario/schedule.h"
 
 namespace recur::cli {
@@ -59,6 +63,55 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
   write_output(dir, "report.md", scenario::report_markdown(s, r.summary));
 }
 
+// The robustness of the synthesised schedule (docs/robustness.md, "Robust synthesis"): its
+// nominal slack, and under the scenario's disturbances, when it has any, the probability
+// of a violation within one period. Notes for the text and report.md, and a JSON object.
+std::string robustness_of(const scenario::Scenario& s, const CliOptions& o,
+                          scenario::RunSummary& summary) {
+  scenario::RobustnessResult r;
+  scenario::nominal_slack(s, summary.schedule, r);
+  int64_t room_slack = INT64_MAX, robot_slack = INT64_MAX;
+  for (const auto& q : r.rooms) room_slack = std::min(room_slack, q.slack_steps);
+  for (const auto& q : r.robots) robot_slack = std::min(robot_slack, q.slack_steps);
+  summary.notes.push_back("margin " + std::to_string(o.margin) + ": every room keeps at least " +
+                          std::to_string(room_slack) +
+                          " steps below its threshold and every battery at least " +
+                          std::to_string(robot_slack) + " steps above empty on the nominal day");
+  std::string json = "{\"margin\": " + std::to_string(o.margin) +
+                     ", \"room_slack\": " + std::to_string(room_slack) +
+                     ", \"battery_slack\": " + std::to_string(robot_slack);
+  if (s.disturbances.present && !s.disturbances.none() &&
+      summary.simulation.verdict == scenario::Verdict::Recurrent) {
+    scenario::RobustnessOptions ro;
+    ro.samples = 20000;
+    ro.time_limit_s = 30;
+    const scenario::RobustnessResult d = scenario::analyse_robustness(s, summary.schedule, ro);
+    const scenario::Estimate& safety = d.requirements[d.requirements.size() - 2].first_period;
+    const scenario::Estimate& any = d.requirements.back().first_period;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.6g (%s: [%.6g, %.6g])", any.value,
+                  d.method == "exact" ? "exact, rounding bounds" : "Monte Carlo, 99 %", any.lower,
+                  any.upper);
+    std::string any_text = buf;
+    std::snprintf(buf, sizeof buf, "%.6g (%s: [%.6g, %.6g])", safety.value,
+                  d.method == "exact" ? "exact, rounding bounds" : "Monte Carlo, 99 %",
+                  safety.lower, safety.upper);
+    summary.notes.push_back(std::string("under the scenario's disturbances, the probability "
+                                        "within one period of a safety violation (MOVE, BC, "
+                                        "CT, UT) is ") + buf + ", of any violation " + any_text +
+                            " (recur robustness gives each requirement)");
+    auto estimate = [](const scenario::Estimate& e) {
+      char b[160];
+      std::snprintf(b, sizeof b, "{\"value\": %.17g, \"lower\": %.17g, \"upper\": %.17g}",
+                    e.value, e.lower, e.upper);
+      return std::string(b);
+    };
+    json += ", \"method\": \"" + d.method + "\", \"safety_violation_first_period\": " +
+            estimate(safety) + ", \"violation_first_period\": " + estimate(any);
+  }
+  return json + "}";
+}
+
 }  // namespace
 
 int run_synth(const CliOptions& o) {
@@ -79,6 +132,11 @@ int run_synth(const CliOptions& o) {
                        (o.min_robots ? "--min-robots" : "--objective " + objective) +
                        " needs --method auto or exact (the grid method minimises the paper's "
                        "combined reward)");
+  if (o.margin < 0 || o.margin > 1000000)
+    throw Error::usage("error: --margin must lie in [0, 1000000], not " + std::to_string(o.margin));
+  if (method == "grid" && o.margin > 0)
+    throw Error::unsupported("--margin with --method grid (the POMDP M has no margin; use "
+                             "--method auto, exact or large-scale)");
   scenario::Scenario s = load_scenario(o.scenario_file);
   logic::EngineOptions eo = engine_options(o, s);
   Progress progress(o);
@@ -97,15 +155,23 @@ int run_synth(const CliOptions& o) {
     // before, so that its best schedule is still verified and written.
     xo.time_limit_s = o.timeout > 0 ? 0.75 * o.timeout : 0;
     xo.max_states = o.max_states;
+    xo.margin = static_cast<int>(o.margin);
     r = scenario::synthesise_exact(s, xo, eo);
   }
   const scenario::Scenario& used = r.subset ? *r.subset : s;
+  std::string robustness;
+  if (r.summary.has_schedule() && (o.margin > 0 || used.disturbances.present))
+    robustness = robustness_of(used, o, r.summary);
   if (!o.out_dir.empty()) {
     write_outputs(o.out_dir, used, r);
     // The scenario beside its results, for `recur report DIR`.
     write_output(o.out_dir, "scenario.yaml", read_file(o.scenario_file));
   }
-  if (o.json)
+  if (o.json && !robustness.empty()) {
+    std::string j = scenario::summary_json(used, r.summary);  // "{...}\n"
+    j.erase(j.find_last_of('}'));
+    std::cout << j << ", \"robustness\": " << robustness << "}\n";
+  } else if (o.json)
     std::cout << scenario::summary_json(used, r.summary);
   else if (!o.quiet)
     std::cout << scenario::summary_text(used, r.summary);

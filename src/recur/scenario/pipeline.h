@@ -66,6 +66,9 @@ struct ExactSynthOptions {
   double time_limit_s = 0;  ///< budget of all exact solves together; 0 = none
   uint64_t max_states = 0;  ///< per exact solve; 0 = none
   int threads = 0;          ///< 0 = every core
+  /// Keep every room this many steps below its threshold and every battery this many steps
+  /// above empty, as hard constraints (exact/margin.h); 0 = the scenario's own limits.
+  int margin = 0;
 };
 
 /// The exact method: the optimal recurrent schedule, or that none exists (both by a complete

@@ -11,6 +11,7 @@
 #include "recur/plan/large_scale.h"
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
+#include "recur/scenario/exact/margin.h"
 #include "recur/scenario/exact/plan_from_scenario.h"
 #include "recur/scenario/generate.h"
 #include "recur/scenario/pipeline.h"
@@ -245,7 +246,9 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
   eo.time_limit_s = xo.time_limit_s;
   eo.max_states = xo.max_states;
   eo.threads = xo.threads;
-  PlanProblem problem = plan_problem_from(s);
+  // The margin tightens the planning problem only: verification below is against the
+  // scenario's own thresholds and capacities.
+  PlanProblem problem = with_margin(plan_problem_from(s), xo.margin);
 
   std::optional<ExactSchedule> best;
   ExactStatus best_status = ExactStatus::Unknown;

@@ -44,8 +44,8 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
   const uint64_t horizon = static_cast<uint64_t>(T) * o.periods;
   const size_t m = s.rooms.size(), n = subjects.size();
   Tally t;
-  t.hits_first.assign(n + 1, 0);
-  t.hits_all.assign(n + 1, 0);
+  t.hits_first.assign(n + 2, 0);
+  t.hits_all.assign(n + 2, 0);
   t.worst_first.assign(m, 0);
   t.worst_all.assign(m, 0);
   t.worst_first_sq.assign(m, 0);
@@ -55,7 +55,7 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
     step.resize(m);
     for (size_t i = 0; i < m; ++i) step[i].assign(static_cast<size_t>(s.rooms[i].threshold) + 1, 0);
   }
-  std::vector<bool> hit(n + 1);
+  std::vector<bool> hit(n + 2);  // by subject, then safety, then any
   std::vector<int64_t> worst(m);
   for (uint64_t run = from; run < to; ++run) {
     SplitMix rng{o.seed * 0x2545F4914F6CDD1Dull + run * 0x9e3779b97f4a7c15ull};
@@ -72,16 +72,18 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
     std::fill(hit.begin(), hit.end(), false);
     DisturbedState x = model.initial();
     auto check = [&](const DisturbedState& a, const DisturbedState& b, uint64_t g) {
-      bool any = false;
+      bool any = false, safety = false;
       for (size_t j = 0; j < n; ++j)
         if (model.violated(subjects[j], a, b, g)) {
           hit[j] = true;
           any = true;
+          safety = safety || subjects[j].safety();
         }
-      if (any) hit[n] = true;
+      if (safety) hit[n] = true;
+      if (any) hit[n + 1] = true;
     };
     auto count = [&](std::vector<uint64_t>& into) {
-      for (size_t j = 0; j <= n; ++j)
+      for (size_t j = 0; j < n + 2; ++j)
         if (hit[j]) ++into[j];
     };
     check(x, x, 0);
@@ -228,9 +230,10 @@ RobustnessResult analyse_monte_carlo(const Scenario& s, const Schedule& schedule
   Tally t = std::move(parts[0]);
   for (uint64_t i = 1; i < threads; ++i) add(t, parts[i]);
   const auto& subjects = model.subjects();
-  for (size_t j = 0; j <= subjects.size(); ++j) {
-    const bool any = j == subjects.size();
-    out.requirements.push_back({any ? "any" : subjects[j].id, any ? "all" : subjects[j].subject,
+  const size_t n = subjects.size();
+  for (size_t j = 0; j < n + 2; ++j) {
+    const std::string id = j < n ? subjects[j].id : j == n ? "safety" : "any";
+    out.requirements.push_back({id, j < n ? subjects[j].subject : "all",
                                 wilson(t.hits_first[j], o.samples),
                                 wilson(t.hits_all[j], o.samples)});
   }

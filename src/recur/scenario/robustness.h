@@ -63,7 +63,9 @@ struct RobustnessResult {
   uint64_t samples = 0, seed = 0;  ///< Monte Carlo only
   uint64_t largest_layer = 0;      ///< exact: most states at one step
   bool disturbed = false;          ///< the scenario has a disturbance that is random
-  std::vector<RequirementRisk> requirements;  ///< verify's order, then "any"
+  /// verify's order, then "safety" (some MOVE, BC, CT or UT: the run is incorrect) and
+  /// "any" (some requirement: the run is not correct and recurrent), both of subject "all"
+  std::vector<RequirementRisk> requirements;
   std::vector<RoomRisk> rooms;
   std::vector<RobotRisk> robots;
 };

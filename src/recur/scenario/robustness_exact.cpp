@@ -73,6 +73,7 @@ void successors(const DisturbedModel& model, const DisturbedState& x, uint64_t g
 struct Watch {
   const RiskSubject* who = nullptr;
   bool any = false;
+  bool safety_only = false;  ///< with any: only MOVE, BC, CT, UT
   int tracked_room = -1;  ///< CT runs also follow the room's worst contamination
 };
 
@@ -95,7 +96,7 @@ class Propagation {
         w.tracked_room >= 0 ? model_.scenario().rooms[static_cast<size_t>(w.tracked_room)].threshold : 0;
     RunOutcome out;
     auto hit = [&](const DisturbedState& x, const DisturbedState& y, uint64_t g) {
-      if (w.any) return model_.any_violated(x, y, g);
+      if (w.any) return model_.any_violated(x, y, g, w.safety_only);
       return w.who != nullptr && model_.violated(*w.who, x, y, g);
     };
     double killed = 0;
@@ -241,11 +242,15 @@ RobustnessResult analyse_exact(const Scenario& s, const Schedule& schedule,
       room.expected_worst_all = between(lo.worst_all, hi.worst_all, thr);
     }
   }
-  Watch any;
-  any.any = true;
-  auto [lo, hi] = bounded([&] { return prop.run(any); });
-  out.requirements.push_back({"any", "all", between(lo.killed_first, hi.killed_first, 1),
-                              between(lo.killed_all, hi.killed_all, 1)});
+  for (const bool safety : {true, false}) {
+    Watch any;
+    any.any = true;
+    any.safety_only = safety;
+    auto [lo, hi] = bounded([&] { return prop.run(any); });
+    out.requirements.push_back({safety ? "safety" : "any", "all",
+                                between(lo.killed_first, hi.killed_first, 1),
+                                between(lo.killed_all, hi.killed_all, 1)});
+  }
   const auto h = prop.marginals(out.largest_layer);
   for (size_t i = 0; i < s.rooms.size(); ++i) {
     auto& fan = out.rooms[i].fan;

@@ -157,9 +157,9 @@ bool DisturbedModel::violated(const RiskSubject& who, const DisturbedState& x,
 }
 
 bool DisturbedModel::any_violated(const DisturbedState& x, const DisturbedState& y,
-                                  uint64_t g) const {
+                                  uint64_t g, bool safety_only) const {
   for (const RiskSubject& who : subjects_)
-    if (violated(who, x, y, g)) return true;
+    if ((!safety_only || who.safety()) && violated(who, x, y, g)) return true;
   return false;
 }
 

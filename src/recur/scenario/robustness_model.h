@@ -35,6 +35,8 @@ struct RiskSubject {
   std::string subject;  ///< robot or room name
   uint32_t index = 0;   ///< robot or room index
   bool is_room = false;
+  /// MOVE, BC, CT, UT: a violation makes the run incorrect (simulate.h's classify).
+  bool safety() const { return id != "FR" && id != "omegaR" && id != "omegaC"; }
 };
 
 /// Returns an index in [0, n) for a choice with these probabilities (they add up to 1 up to
@@ -58,7 +60,10 @@ class DisturbedModel {
   /// Whether `who` is violated at step g in state y, reached from x at g-1 (x = y at g = 0).
   bool violated(const RiskSubject& who, const DisturbedState& x, const DisturbedState& y,
                 uint64_t g) const;
-  bool any_violated(const DisturbedState& x, const DisturbedState& y, uint64_t g) const;
+  /// Some requirement is violated (safety_only: one of MOVE, BC, CT, UT, whose violation
+  /// makes a run incorrect rather than only not recurrent).
+  bool any_violated(const DisturbedState& x, const DisturbedState& y, uint64_t g,
+                    bool safety_only = false) const;
   /// Robot r's place in state x.
   PlaceId place(const DisturbedState& x, uint32_t r) const { return place_at(r, x.index[r]); }
   /// The room is in use at global step g in state x (timetable or overrun).
