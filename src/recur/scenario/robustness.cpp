@@ -58,8 +58,9 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
   std::vector<bool> hit(n + 2);  // by subject, then safety, then any
   std::vector<int64_t> worst(m);
   for (uint64_t run = from; run < to; ++run) {
-    SplitMix rng{o.seed * 0x2545F4914F6CDD1Dull + run * 0x9e3779b97f4a7c15ull};
-    rng.next();
+    // Each run starts at a hashed position: runs whose starts were a step apart would see
+    // the same stream shifted by one, and their results would be correlated.
+    SplitMix rng{SplitMix{SplitMix{o.seed}.next() ^ run}.next()};
     const Chooser choose = [&rng](const std::vector<double>& ps) {
       const double u = rng.uniform();
       double c = 0;
