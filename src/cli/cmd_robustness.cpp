@@ -14,8 +14,7 @@ namespace recur::cli {
 
 int run_robustness(const CliOptions& o) {
   scenario::Scenario s = load_scenario(o.scenario_file);
-  if (o.schedule_file.empty())
-    throw Error::usage("error: recur robustness needs --schedule FILE");
+  if (o.schedule_file.empty()) throw Error::usage("error: recur robustness needs --schedule FILE");
   scenario::Schedule sc = load_schedule(s, o.schedule_file);
   scenario::RobustnessOptions ro;
   ro.periods = o.periods;

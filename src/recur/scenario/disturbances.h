@@ -17,7 +17,9 @@ namespace recur::scenario {
 /// Empty means "always 0".
 struct IntDistribution {
   std::vector<std::pair<int64_t, double>> outcomes;
-  bool trivial() const { return outcomes.empty() || (outcomes.size() == 1 && outcomes[0].first == 0); }
+  bool trivial() const {
+    return outcomes.empty() || (outcomes.size() == 1 && outcomes[0].first == 0);
+  }
   int64_t max_value() const { return outcomes.empty() ? 0 : outcomes.back().first; }
 };
 

@@ -40,8 +40,9 @@ class SectionReader {
     d.robots.assign(s_.robots.size(), RobotFailure{});
     if (n.IsNull()) return;  // an empty section: the nominal day
     if (!n.IsMap()) {
-      error(n, "\"disturbances\" must be a map with the keys rooms, moves and robots, as "
-               "moves: {delay: 0.1}");
+      error(n,
+            "\"disturbances\" must be a map with the keys rooms, moves and robots, as "
+            "moves: {delay: 0.1}");
       return;
     }
     auto f = fields(n, {"rooms", "moves", "robots"}, "in disturbances");
@@ -160,8 +161,9 @@ class SectionReader {
 
   void read_rooms(const YAML::Node& n) {
     if (!n.IsMap()) {
-      error(n, "\"rooms\" in disturbances must be a map of room names to their disturbances, "
-               "as R1: {extra: {0: 0.9, 1: 0.1}}");
+      error(n,
+            "\"rooms\" in disturbances must be a map of room names to their disturbances, "
+            "as R1: {extra: {0: 0.9, 1: 0.1}}");
       return;
     }
     std::set<std::string> seen;
@@ -204,8 +206,8 @@ class SectionReader {
       }
       if (f.count("overrun")) {
         if (room.windows.empty())
-          error(f["overrun"], "room " + quote(nm) +
-                                  " has no use windows in the timetable, so none can overrun");
+          error(f["overrun"],
+                "room " + quote(nm) + " has no use windows in the timetable, so none can overrun");
         else if (auto d = distribution(f["overrun"], "\"overrun\" of room " + quote(nm),
                                        s_.time.period, "up to the period"))
           rd.overrun = *d;
@@ -226,8 +228,9 @@ class SectionReader {
 
   void read_robots(const YAML::Node& n) {
     if (!n.IsMap()) {
-      error(n, "\"robots\" in disturbances must be a map of robot names to their failures, as "
-               "B1: {fail: 0.01, down: 3}");
+      error(n,
+            "\"robots\" in disturbances must be a map of robot names to their failures, as "
+            "B1: {fail: 0.01, down: 3}");
       return;
     }
     std::set<std::string> seen;
@@ -236,8 +239,9 @@ class SectionReader {
       const std::string nm = k.IsScalar() ? k.Scalar() : "";
       auto r = nm.empty() ? std::nullopt : s_.find_robot(nm);
       if (!r) {
-        error(k, "unknown robot " + shown(k) + " in disturbances" +
-                     (nm.empty() || diag_.full() ? std::string() : did_you_mean(nm, robot_names())));
+        error(k,
+              "unknown robot " + shown(k) + " in disturbances" +
+                  (nm.empty() || diag_.full() ? std::string() : did_you_mean(nm, robot_names())));
         continue;
       }
       if (!seen.insert(nm).second) {

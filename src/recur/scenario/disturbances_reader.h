@@ -2,9 +2,9 @@
 // The `disturbances:` section of a scenario file (docs/robustness.md). Called by the
 // scenario reader once the rooms, robots and timetable are read; every problem is a located
 // diagnostic like the rest of the reader's.
-#include <functional>
-
 #include <yaml-cpp/yaml.h>
+
+#include <functional>
 
 #include "recur/base/source.h"
 #include "recur/scenario/scenario.h"

@@ -30,9 +30,9 @@ struct SplitMix {
 };
 
 struct Tally {
-  std::vector<uint64_t> hits_first, hits_all;  // by subject, then "any"
-  std::vector<int64_t> worst_first, worst_all;        // sums by room
-  std::vector<double> worst_first_sq, worst_all_sq;   // sums of squares (for intervals)
+  std::vector<uint64_t> hits_first, hits_all;           // by subject, then "any"
+  std::vector<int64_t> worst_first, worst_all;          // sums by room
+  std::vector<double> worst_first_sq, worst_all_sq;     // sums of squares (for intervals)
   std::vector<std::vector<std::vector<uint64_t>>> fan;  // [step][room][value]
 };
 
@@ -191,9 +191,8 @@ void nominal_slack(const Scenario& s, const Schedule& schedule, RobustnessResult
     r.name = s.rooms[i].name;
     r.threshold = s.rooms[i].threshold;
     for (const auto& row : tr.contamination) r.nominal_worst = std::max(r.nominal_worst, row[i]);
-    r.slack_steps = r.nominal_worst >= r.threshold
-                        ? -1
-                        : (r.threshold - 1 - r.nominal_worst) / s.rooms[i].rate;
+    r.slack_steps =
+        r.nominal_worst >= r.threshold ? -1 : (r.threshold - 1 - r.nominal_worst) / s.rooms[i].rate;
     out.rooms.push_back(r);
   }
   for (size_t k = 0; k < s.robots.size(); ++k) {
@@ -201,10 +200,10 @@ void nominal_slack(const Scenario& s, const Schedule& schedule, RobustnessResult
     r.name = s.robots[k].name;
     r.capacity = s.robots[k].capacity;
     r.nominal_least_charge = r.capacity;
-    for (const auto& row : tr.charge) r.nominal_least_charge = std::min(r.nominal_least_charge, row[k]);
-    r.slack_steps = r.nominal_least_charge <= 0
-                        ? -1
-                        : (r.nominal_least_charge - 1) / s.robots[k].discharge;
+    for (const auto& row : tr.charge)
+      r.nominal_least_charge = std::min(r.nominal_least_charge, row[k]);
+    r.slack_steps =
+        r.nominal_least_charge <= 0 ? -1 : (r.nominal_least_charge - 1) / s.robots[k].discharge;
     out.robots.push_back(r);
   }
 }
@@ -246,7 +245,8 @@ RobustnessResult analyse_monte_carlo(const Scenario& s, const Schedule& schedule
     for (const auto& step : t.fan) {
       const auto& c = step[i];
       double mean = 0;
-      for (size_t v = 0; v < c.size(); ++v) mean += static_cast<double>(v) * static_cast<double>(c[v]);
+      for (size_t v = 0; v < c.size(); ++v)
+        mean += static_cast<double>(v) * static_cast<double>(c[v]);
       mean /= static_cast<double>(o.samples);
       r.fan.push_back({quantile(c, o.samples, 0.05), quantile(c, o.samples, 0.25),
                        quantile(c, o.samples, 0.5), quantile(c, o.samples, 0.75),
@@ -263,12 +263,11 @@ RobustnessResult analyse_robustness(const Scenario& s, const Schedule& schedule,
   if (o.method == "exact") return analyse_exact(s, schedule, o);
   if (o.method == "monte-carlo") return analyse_monte_carlo(s, schedule, o);
   if (o.method != "auto")
-    throw Error::usage("error: unknown --method \"" + o.method +
-                       "\" (exact, monte-carlo or auto)");
+    throw Error::usage("error: unknown --method \"" + o.method + "\" (exact, monte-carlo or auto)");
   try {
     RobustnessResult r = analyse_exact(s, schedule, o);
-    r.why = "auto: the chain fits (at most " + std::to_string(r.largest_layer) +
-            " states per step)";
+    r.why =
+        "auto: the chain fits (at most " + std::to_string(r.largest_layer) + " states per step)";
     return r;
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::Limit) throw;

@@ -57,8 +57,8 @@ struct RobotRisk {
 };
 
 struct RobustnessResult {
-  std::string method;   ///< "exact" or "monte-carlo"
-  std::string why;      ///< how auto chose, or ""
+  std::string method;  ///< "exact" or "monte-carlo"
+  std::string why;     ///< how auto chose, or ""
   uint32_t periods = 1;
   uint64_t samples = 0, seed = 0;  ///< Monte Carlo only
   uint64_t largest_layer = 0;      ///< exact: most states at one step

@@ -74,7 +74,7 @@ struct Watch {
   const RiskSubject* who = nullptr;
   bool any = false;
   bool safety_only = false;  ///< with any: only MOVE, BC, CT, UT
-  int tracked_room = -1;  ///< CT runs also follow the room's worst contamination
+  int tracked_room = -1;     ///< CT runs also follow the room's worst contamination
 };
 
 struct RunOutcome {
@@ -92,8 +92,9 @@ class Propagation {
   RunOutcome run(const Watch& w) const {
     const uint32_t T = model_.period();
     const uint64_t horizon = static_cast<uint64_t>(T) * o_.periods;
-    const int64_t thr =
-        w.tracked_room >= 0 ? model_.scenario().rooms[static_cast<size_t>(w.tracked_room)].threshold : 0;
+    const int64_t thr = w.tracked_room >= 0
+                            ? model_.scenario().rooms[static_cast<size_t>(w.tracked_room)].threshold
+                            : 0;
     RunOutcome out;
     auto hit = [&](const DisturbedState& x, const DisturbedState& y, uint64_t g) {
       if (w.any) return model_.any_violated(x, y, g, w.safety_only);
@@ -102,7 +103,8 @@ class Propagation {
     double killed = 0;
     Layer layer;
     DisturbedState x0 = model_.initial();
-    if (w.tracked_room >= 0) x0.tracked_worst = x0.contamination[static_cast<size_t>(w.tracked_room)];
+    if (w.tracked_room >= 0)
+      x0.tracked_worst = x0.contamination[static_cast<size_t>(w.tracked_room)];
     if (hit(x0, x0, 0))
       killed = 1;
     else
@@ -119,7 +121,8 @@ class Propagation {
         successors(model_, x, g, [&](DisturbedState y, double q) {
           const double pq = p * q;
           if (w.tracked_room >= 0)
-            y.tracked_worst = std::max(y.tracked_worst, y.contamination[static_cast<size_t>(w.tracked_room)]);
+            y.tracked_worst =
+                std::max(y.tracked_worst, y.contamination[static_cast<size_t>(w.tracked_room)]);
           if (hit(x, y, g + 1))
             killed += pq;
           else

@@ -156,8 +156,8 @@ bool DisturbedModel::violated(const RiskSubject& who, const DisturbedState& x,
   return false;
 }
 
-bool DisturbedModel::any_violated(const DisturbedState& x, const DisturbedState& y,
-                                  uint64_t g, bool safety_only) const {
+bool DisturbedModel::any_violated(const DisturbedState& x, const DisturbedState& y, uint64_t g,
+                                  bool safety_only) const {
   for (const RiskSubject& who : subjects_)
     if ((!safety_only || who.safety()) && violated(who, x, y, g)) return true;
   return false;

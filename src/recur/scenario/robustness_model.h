@@ -3,8 +3,8 @@
 // every choice, the disturbances of the scenario draw the rest. One step function serves
 // the exact analysis (which enumerates its random choices) and the Monte Carlo one (which
 // samples them), so the two compute the same chain.
-#include <cstdint>
 #include <climits>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>

@@ -29,7 +29,9 @@ std::string shown(const Estimate& e, bool exact) {
   return fixed(e.value) + " [" + fixed(e.lower) + ", " + fixed(e.upper) + "]";
 }
 
-std::string pad(const std::string& s, size_t w) { return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' '); }
+std::string pad(const std::string& s, size_t w) {
+  return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' ');
+}
 
 std::string json_estimate(const Estimate& e) {
   return "{\"value\": " + format_number(e.value) + ", \"lower\": " + format_number(e.lower) +
@@ -42,8 +44,7 @@ std::string robustness_text(const Scenario& s, const RobustnessResult& r) {
   const bool exact = r.method == "exact";
   std::ostringstream o;
   o << "Robustness of the schedule of " << s.name << " under "
-    << (r.disturbed ? "the scenario's disturbances" : "no disturbances (the nominal day)")
-    << "\n";
+    << (r.disturbed ? "the scenario's disturbances" : "no disturbances (the nominal day)") << "\n";
   if (exact)
     o << "Method: exact (the induced Markov chain, at most " << r.largest_layer
       << " states per step; bounds from rounding down and up)\n";
@@ -72,8 +73,8 @@ std::string robustness_text(const Scenario& s, const RobustnessResult& r) {
     if (r.periods > 1) o << "; " << shown(q.expected_worst_all, exact);
     o << "\n";
   }
-  o << "\nRobots\n" << pad("robot", 12) << pad("capacity", 10) << pad("nominal least charge", 22)
-    << "slack\n";
+  o << "\nRobots\n"
+    << pad("robot", 12) << pad("capacity", 10) << pad("nominal least charge", 22) << "slack\n";
   for (const RobotRisk& q : r.robots)
     o << pad(q.name, 12) << pad(std::to_string(q.capacity), 10)
       << pad(std::to_string(q.nominal_least_charge), 22)
@@ -96,24 +97,26 @@ std::string robustness_json(const Scenario& s, const RobustnessResult& r) {
   o << ",\n  \"requirements\": [";
   for (size_t i = 0; i < r.requirements.size(); ++i) {
     const RequirementRisk& q = r.requirements[i];
-    o << (i ? "," : "") << "\n    {\"id\": " << json_string(q.id) << ", \"subject\": "
-      << json_string(q.subject) << ", \"first_period\": " << json_estimate(q.first_period)
+    o << (i ? "," : "") << "\n    {\"id\": " << json_string(q.id)
+      << ", \"subject\": " << json_string(q.subject)
+      << ", \"first_period\": " << json_estimate(q.first_period)
       << ", \"all_periods\": " << json_estimate(q.all_periods) << "}";
   }
   o << "\n  ],\n  \"rooms\": [";
   for (size_t i = 0; i < r.rooms.size(); ++i) {
     const RoomRisk& q = r.rooms[i];
-    o << (i ? "," : "") << "\n    {\"room\": " << json_string(q.name) << ", \"threshold\": "
-      << q.threshold << ", \"nominal_worst\": " << q.nominal_worst << ", \"slack_steps\": "
-      << q.slack_steps << ", \"expected_worst_first_period\": "
-      << json_estimate(q.expected_worst_first)
+    o << (i ? "," : "") << "\n    {\"room\": " << json_string(q.name)
+      << ", \"threshold\": " << q.threshold << ", \"nominal_worst\": " << q.nominal_worst
+      << ", \"slack_steps\": " << q.slack_steps
+      << ", \"expected_worst_first_period\": " << json_estimate(q.expected_worst_first)
       << ", \"expected_worst_all_periods\": " << json_estimate(q.expected_worst_all) << "}";
   }
   o << "\n  ],\n  \"robots\": [";
   for (size_t i = 0; i < r.robots.size(); ++i) {
     const RobotRisk& q = r.robots[i];
-    o << (i ? "," : "") << "\n    {\"robot\": " << json_string(q.name) << ", \"capacity\": "
-      << q.capacity << ", \"nominal_least_charge\": " << q.nominal_least_charge
+    o << (i ? "," : "") << "\n    {\"robot\": " << json_string(q.name)
+      << ", \"capacity\": " << q.capacity
+      << ", \"nominal_least_charge\": " << q.nominal_least_charge
       << ", \"slack_steps\": " << q.slack_steps << "}";
   }
   o << "\n  ]\n}\n";

@@ -2,12 +2,13 @@
 // messages, the nominal day as a degenerate chain (probabilities 0 or 1, equal to the
 // simulator's verdicts), exact against Monte Carlo on the school with a failing robot, and
 // Monte Carlo's independence of the thread count.
+#include "recur/scenario/robustness.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "recur/base/error.h"
-#include "recur/scenario/robustness.h"
 #include "recur/scenario/schedule.h"
 #include "recur/scenario/simulate.h"
 #include "test_util.h"
@@ -18,7 +19,8 @@ namespace {
 using test::errors_of;
 using test::from_text;
 
-const std::string kSchool = test::slurp(std::string(RECUR_SOURCE_DIR) + "/examples/school-two-robots.yaml");
+const std::string kSchool =
+    test::slurp(std::string(RECUR_SOURCE_DIR) + "/examples/school-two-robots.yaml");
 
 Schedule school_schedule(const Scenario& s) {
   const std::string path =
@@ -29,14 +31,15 @@ Schedule school_schedule(const Scenario& s) {
 }
 
 TEST(Disturbances, Read) {
-  const Scenario s = from_text(kSchool +
-                               "disturbances:\n"
-                               "  rooms:\n"
-                               "    R2: {extra: {0: 0.5, 2: 0.5}, when: in-use, overrun: {0: 0.8, 1: 0.2}}\n"
-                               "  moves: {delay: 0.05}\n"
-                               "  robots:\n"
-                               "    B1: {fail: 0.01, down: 3}\n"
-                               "    B2: {fail: 0.02, down: day}\n");
+  const Scenario s =
+      from_text(kSchool +
+                "disturbances:\n"
+                "  rooms:\n"
+                "    R2: {extra: {0: 0.5, 2: 0.5}, when: in-use, overrun: {0: 0.8, 1: 0.2}}\n"
+                "  moves: {delay: 0.05}\n"
+                "  robots:\n"
+                "    B1: {fail: 0.01, down: 3}\n"
+                "    B2: {fail: 0.02, down: day}\n");
   const Disturbances& d = s.disturbances;
   ASSERT_TRUE(d.present);
   ASSERT_EQ(d.rooms.size(), 5u);
@@ -53,14 +56,19 @@ TEST(Disturbances, Read) {
 }
 
 TEST(Disturbances, BadInputIsLocated) {
-  auto err = [](const std::string& section) { return errors_of(kSchool + "disturbances:\n" + section); };
-  EXPECT_NE(err("  rooms:\n    R9: {extra: {0: 1}}\n").find(":42:5: error: unknown room \"R9\" in disturbances"),
+  auto err = [](const std::string& section) {
+    return errors_of(kSchool + "disturbances:\n" + section);
+  };
+  EXPECT_NE(err("  rooms:\n    R9: {extra: {0: 1}}\n")
+                .find(":42:5: error: unknown room \"R9\" in disturbances"),
             std::string::npos)
       << err("  rooms:\n    R9: {extra: {0: 1}}\n");
   EXPECT_NE(err("  rooms:\n    R1: {extra: {0: 0.5, 1: 0.4}}\n").find("must add up to 1, not 0.9"),
             std::string::npos);
-  EXPECT_NE(err("  rooms:\n    R5: {overrun: {1: 1}}\n").find("has no use windows"), std::string::npos);
-  EXPECT_NE(err("  rooms:\n    R1: {extra: {-1: 1}}\n").find("must lie in [0, 12]"), std::string::npos);
+  EXPECT_NE(err("  rooms:\n    R5: {overrun: {1: 1}}\n").find("has no use windows"),
+            std::string::npos);
+  EXPECT_NE(err("  rooms:\n    R1: {extra: {-1: 1}}\n").find("must lie in [0, 12]"),
+            std::string::npos);
   EXPECT_NE(err("  moves: {delay: 1.5}\n").find("\"delay\" of moves must lie in [0, 1], not 1.5"),
             std::string::npos);
   EXPECT_NE(err("  robots:\n    B1: {fail: 0.1}\n").find("need \"down\""), std::string::npos);
@@ -68,8 +76,10 @@ TEST(Disturbances, BadInputIsLocated) {
             std::string::npos);
   EXPECT_NE(err("  robots:\n    B3: {fail: 0.1, down: 2}\n").find("unknown robot \"B3\""),
             std::string::npos);
-  EXPECT_NE(err("  room:\n    R1: {extra: {0: 1}}\n").find("did you mean \"rooms\""), std::string::npos);
-  EXPECT_NE(err("  rooms:\n    R1: {when: in-use}\n").find("needs an \"extra\""), std::string::npos);
+  EXPECT_NE(err("  room:\n    R1: {extra: {0: 1}}\n").find("did you mean \"rooms\""),
+            std::string::npos);
+  EXPECT_NE(err("  rooms:\n    R1: {when: in-use}\n").find("needs an \"extra\""),
+            std::string::npos);
 }
 
 // Without disturbances the chain is deterministic: each probability is 0 or 1, and 1
@@ -90,7 +100,8 @@ TEST(Robustness, NominalDayMatchesTheSimulator) {
       EXPECT_TRUE(q.first_period.value == 0 || q.first_period.value == 1) << q.id << q.subject;
       for (const RequirementResult& n : sim.requirements)
         if (n.id == q.id && n.subject == q.subject && n.id != "MOVE") {
-          EXPECT_EQ(q.first_period.value, n.holds ? 0.0 : 1.0) << omega << " " << q.id << " " << q.subject;
+          EXPECT_EQ(q.first_period.value, n.holds ? 0.0 : 1.0)
+              << omega << " " << q.id << " " << q.subject;
           ++checked;
         }
     }
@@ -127,8 +138,10 @@ TEST(Robustness, ExactAgreesWithMonteCarloOnAFailingRobot) {
     const bool aggregate = a.subject == "all";
     const double z = aggregate ? 2.5758293035489004 : 3.89;
     const uint64_t n = o.samples;
-    for (const auto& [e, mc] : {std::pair{a.first_period, b.first_period}, std::pair{a.all_periods, b.all_periods}}) {
-      const Estimate w = wilson(static_cast<uint64_t>(std::llround(mc.value * static_cast<double>(n))), n, z);
+    for (const auto& [e, mc] :
+         {std::pair{a.first_period, b.first_period}, std::pair{a.all_periods, b.all_periods}}) {
+      const Estimate w =
+          wilson(static_cast<uint64_t>(std::llround(mc.value * static_cast<double>(n))), n, z);
       EXPECT_GE(e.value, w.lower) << a.id << " " << a.subject;
       EXPECT_LE(e.value, w.upper) << a.id << " " << a.subject;
     }
