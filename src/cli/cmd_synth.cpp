@@ -98,16 +98,18 @@ std::string robustness_of(const scenario::Scenario& s, const CliOptions& o,
                   safety.lower, safety.upper);
     summary.notes.push_back(std::string("under the scenario's disturbances, the probability "
                                         "within one period of a safety violation (MOVE, BC, "
-                                        "CT, UT) is ") + buf + ", of any violation " + any_text +
+                                        "CT, UT) is ") +
+                            buf + ", of any violation " + any_text +
                             " (recur robustness gives each requirement)");
     auto estimate = [](const scenario::Estimate& e) {
       char b[160];
-      std::snprintf(b, sizeof b, "{\"value\": %.17g, \"lower\": %.17g, \"upper\": %.17g}",
-                    e.value, e.lower, e.upper);
+      std::snprintf(b, sizeof b, "{\"value\": %.17g, \"lower\": %.17g, \"upper\": %.17g}", e.value,
+                    e.lower, e.upper);
       return std::string(b);
     };
-    json += ", \"method\": \"" + d.method + "\", \"safety_violation_first_period\": " +
-            estimate(safety) + ", \"violation_first_period\": " + estimate(any);
+    json += ", \"method\": \"" + d.method +
+            "\", \"safety_violation_first_period\": " + estimate(safety) +
+            ", \"violation_first_period\": " + estimate(any);
   }
   return json + "}";
 }
@@ -135,8 +137,9 @@ int run_synth(const CliOptions& o) {
   if (o.margin < 0 || o.margin > 1000000)
     throw Error::usage("error: --margin must lie in [0, 1000000], not " + std::to_string(o.margin));
   if (method == "grid" && o.margin > 0)
-    throw Error::unsupported("--margin with --method grid (the POMDP M has no margin; use "
-                             "--method auto, exact or large-scale)");
+    throw Error::unsupported(
+        "--margin with --method grid (the POMDP M has no margin; use "
+        "--method auto, exact or large-scale)");
   scenario::Scenario s = load_scenario(o.scenario_file);
   logic::EngineOptions eo = engine_options(o, s);
   Progress progress(o);

@@ -48,12 +48,12 @@ struct CliOptions {
   std::string objective;  // synth --method exact: energy | max-contamination | pareto
   bool min_robots = false;  // synth --method exact: least number of robots first
   bool explain = false;
-  int64_t margin = 0;       // synth: keep every room and battery this many steps from its limit
+  int64_t margin = 0;  // synth: keep every room and battery this many steps from its limit
 
   // Robustness (recur robustness).
-  uint32_t periods = 1;     // --periods n
+  uint32_t periods = 1;       // --periods n
   uint64_t samples = 100000;  // --samples: Monte Carlo runs
-  uint64_t seed = 1;        // --seed
+  uint64_t seed = 1;          // --seed
 
   // Parameter study (sweep).
   std::string a_bit_values;          // --a-bit 1,3,6 or from:to:step

@@ -314,8 +314,8 @@ ReadResult Reader::run() {
                              "robots (and optionally name, timetable, synthesis)");
     return {std::nullopt, diag_};
   }
-  static const std::vector<std::string> kTop = {"format",   "name",      "time",     "building",
-                                                "robots",   "timetable", "synthesis", "disturbances"};
+  static const std::vector<std::string> kTop = {"format", "name",      "time",      "building",
+                                                "robots", "timetable", "synthesis", "disturbances"};
   auto f = fields(root, kTop, "in the scenario");
   if (!f.count("format")) {
     error(SourceRange{0, 0}, "missing \"format: 1\" (the version of the scenario format)");
@@ -344,8 +344,9 @@ ReadResult Reader::run() {
   if (building_ok_) check_reachability();
   // Disturbances name rooms, robots and windows: only once those are read.
   if (f.count("disturbances") && building_ok_ && time_ok_)
-    read_disturbances(f["disturbances"].first, f["disturbances"].second, s_,
-                      [this](const YAML::Node& x) { return at(x); }, diag_);
+    read_disturbances(
+        f["disturbances"].first, f["disturbances"].second, s_,
+        [this](const YAML::Node& x) { return at(x); }, diag_);
   for (auto& r : s_.rooms) {
     if (!r.pr_given) r.pr = static_cast<double>(r.rate) / static_cast<double>(r.threshold);
   }
