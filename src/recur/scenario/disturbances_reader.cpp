@@ -64,7 +64,7 @@ class SectionReader {
         error(k, "keys " + where + " must be plain names");
         continue;
       }
-      const std::string key = k.Scalar();
+      const std::string& key = k.Scalar();
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         error(k, "unknown key " + quote(key) + " " + where +
                      (diag_.full() ? std::string() : did_you_mean(key, allowed)));

@@ -117,7 +117,10 @@ class Propagation {
     for (uint64_t g = 0; g < horizon; ++g) {
       Layer next;
       next.reserve(layer.size() * 2);
-      for (const auto& [x, p] : layer) {
+      // Named references rather than a structured binding: clang before 16 cannot capture one.
+      for (const auto& entry : layer) {
+        const DisturbedState& x = entry.first;
+        const double p = entry.second;
         successors(model_, x, g, [&](DisturbedState y, double q) {
           const double pq = p * q;
           if (w.tracked_room >= 0)
@@ -168,8 +171,11 @@ class Propagation {
     record(0);
     for (uint32_t g = 0; g < T; ++g) {
       Layer next;
-      for (const auto& [x, p] : layer)
-        successors(model_, x, g, [&](DisturbedState y, double q) { next[std::move(y)] += p * q; });
+      for (const auto& entry : layer) {
+        const double p = entry.second;
+        successors(model_, entry.first, g,
+                   [&](DisturbedState y, double q) { next[std::move(y)] += p * q; });
+      }
       largest = std::max<uint64_t>(largest, next.size());
       if (next.size() > o_.max_states)
         throw Error::limit("the disturbed chain has more than " + std::to_string(o_.max_states) +

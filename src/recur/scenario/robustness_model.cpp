@@ -72,6 +72,7 @@ DisturbedState DisturbedModel::step(const DisturbedState& x, uint64_t g,
     } else if (nominal_use_[i][s1 - 1] && !nominal_use_[i][s1] && !rooms_[i].overrun.trivial()) {
       const auto& o = rooms_[i].overrun.outcomes;
       std::vector<double> p;
+      p.reserve(o.size());
       for (const auto& [v, q] : o) p.push_back(q);
       const size_t c = o.size() == 1 ? 0 : choose(p);
       left = std::max(left, o[c].first);
@@ -119,6 +120,7 @@ DisturbedState DisturbedModel::step(const DisturbedState& x, uint64_t g,
     if (!rd.extra.trivial() && (!rd.extra_in_use_only || in_use(y, i, g1))) {
       const auto& o = rd.extra.outcomes;
       std::vector<double> p;
+      p.reserve(o.size());
       for (const auto& [v, q] : o) p.push_back(q);
       extra = o[o.size() == 1 ? 0 : choose(p)].first;
     }
