@@ -485,11 +485,13 @@ Error Checker::undecided_threshold(const Expr& e, const solve::Solution& sol, do
     return Error::unsupported(
         what + "the certified bounds [" + num(sol.lower[at]) + ", " + num(sol.upper[at]) +
         "] of the value in state " + state_text(at) +
-        " contain the bound, also after a more precise solve (recur does not guess)");
+        " contain the bound, also after a more precise solve (recur does not guess; "
+        "recur check --exact decides it in rational arithmetic for DTMCs and MDPs)");
   return Error::unsupported(
       what + "the value " + num(sol.values[at]) + " in state " + state_text(at) +
       " is within the solver's accuracy of the bound, also after a more precise solve, "
-      "and has no certified error bound (recur does not guess)");
+      "and has no certified error bound (recur does not guess; recur check --exact decides it "
+      "in rational arithmetic for DTMCs and MDPs)");
 }
 
 Values Checker::threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,
