@@ -59,9 +59,12 @@ std::string ical_time(const CalendarDate& first, int64_t minute) {
 std::string ical_text(const std::string& v) {
   std::string o;
   for (char c : v) {
-    if (c == '\\' || c == ';' || c == ',') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else if (c != '\r') o += c;
+    if (c == '\\' || c == ';' || c == ',')
+      o += '\\', o += c;
+    else if (c == '\n')
+      o += "\\n";
+    else if (c != '\r')
+      o += c;
   }
   return o;
 }
@@ -91,7 +94,8 @@ std::string rrule(const Scenario& s) {
 std::string json_text(const std::string& v) {
   std::string o = "\"";
   for (char c : v) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
+    if (c == '"' || c == '\\')
+      o += '\\', o += c;
     else if (static_cast<unsigned char>(c) < 0x20) {
       char b[8];
       std::snprintf(b, sizeof b, "\\u%04x", c);
@@ -122,8 +126,8 @@ std::string clock_csv(const Scenario& s, const Schedule& schedule) {
   std::string o = "robot,start_day,start,end_day,end,place,activity,first_step,last_step\n";
   for (const Stay& st : stays(s, schedule)) {
     const int64_t a = minute_of(s, st.first), b = minute_of(s, st.end);
-    o += csv_text(s.robots[st.robot].name) + "," + std::to_string(a / 1440 + 1) + "," +
-         hhmm(a) + "," + std::to_string(b / 1440 + 1) + "," + hhmm(b) + "," +
+    o += csv_text(s.robots[st.robot].name) + "," + std::to_string(a / 1440 + 1) + "," + hhmm(a) +
+         "," + std::to_string(b / 1440 + 1) + "," + hhmm(b) + "," +
          csv_text(s.places[st.place].name) + "," + (s.is_charger(st.place) ? "charger" : "visit") +
          "," + std::to_string(st.first) + "," + std::to_string(st.end - 1) + "\n";
   }
@@ -193,9 +197,9 @@ std::string waypoints_json(const Scenario& s, const Schedule& schedule) {
       if (st.robot != r) continue;
       const int64_t a = minute_of(s, st.first), b = minute_of(s, st.end);
       o += std::string(first ? "" : ", ") + "{\"place\": " + json_text(s.places[st.place].name) +
-           ", \"step\": " + std::to_string(st.first) + ", \"day\": " +
-           std::to_string(a / 1440 + 1) + ", \"arrive\": \"" + hhmm(a) + "\", \"leave\": \"" +
-           hhmm(b) + "\", \"dwell_s\": " + std::to_string((b - a) * 60) + "}";
+           ", \"step\": " + std::to_string(st.first) +
+           ", \"day\": " + std::to_string(a / 1440 + 1) + ", \"arrive\": \"" + hhmm(a) +
+           "\", \"leave\": \"" + hhmm(b) + "\", \"dwell_s\": " + std::to_string((b - a) * 60) + "}";
       first = false;
     }
     o += "]";
