@@ -44,12 +44,45 @@ std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> 
   throw Error::input(prog.source ? render(*prog.source, d) : prog.file_name + ": error: " + msg);
 }
 
-struct Branch {
-  std::vector<int32_t> vars;
-  double prob;
+// An append-only array in blocks of 2^20 elements: growing never copies what is stored (no
+// reallocation peak, no overshoot beyond one block), which matters for the transitions.
+template <class T>
+class Blocks {
+ public:
+  static constexpr size_t kShift = 20, kSize = size_t{1} << kShift;
+  void push_back(T x) {
+    if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);
+    blocks_.back().push_back(x);
+    ++size_;
+  }
+  T& operator[](size_t i) { return blocks_[i >> kShift][i & (kSize - 1)]; }
+  T operator[](size_t i) const { return blocks_[i >> kShift][i & (kSize - 1)]; }
+  size_t size() const { return size_; }
+  void clear() {
+    blocks_.clear();
+    blocks_.shrink_to_fit();
+    size_ = 0;
+  }
+
+ private:
+  std::vector<std::vector<T>> blocks_;
+  size_t size_ = 0;
 };
-// Exact mode: the rational probability of each Branch of a distribution (same order).
-using ExactDist = std::vector<Rational>;
+
+// The branches of the choices of one state under construction: valuations side by side in
+// one flat array (nvars values each) and their probabilities; in exact mode also their
+// rational probabilities (q, parallel to prob; empty otherwise).
+struct Branches {
+  std::vector<int32_t> vars;
+  std::vector<double> prob;
+  std::vector<Rational> q;
+  size_t size() const { return prob.size(); }
+  void clear() {
+    vars.clear();
+    prob.clear();
+    q.clear();
+  }
+};
 
 class Explorer {
  public:
@@ -97,45 +130,30 @@ class Explorer {
  private:
   uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
   void explore_state(uint32_t s, std::span<const int32_t> vars);
-  void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
-                            std::vector<Branch>& dist, ExactDist& qdist);
+  void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src);
+  void begin_choice(uint32_t action, std::span<const int32_t> src);
+  void end_choice();
+  double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
   Rational eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars,
                            SourceRange r);
-  // Guards, assignments, labels: exact evaluation in exact mode (a double comparison may be
-  // decided differently), compiled double code otherwise.
-  lang::Value value_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
-    return exact_ ? e.eval_exact(vars).to_value() : e.eval(vars);
-  }
+  // Guards, labels, init: exact evaluation in exact mode (a double comparison may be decided
+  // differently), compiled double code otherwise.
   bool bool_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
     return exact_ ? e.eval_exact(vars).i != 0 : e.eval_bool(vars);
   }
-  Rational exact_reward(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
+  int64_t int_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
+    return exact_ ? e.eval_exact(vars).to_value().i : e.eval_int(vars);
+  }
+  lang::Value value_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
+    return exact_ ? e.eval_exact(vars).to_value() : e.eval(vars);
+  }
+  static Rational exact_reward(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
     return item.value.eval_exact(vars).as_rational();
   }
-  double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
+  struct Choice;
+  void add_row(const Choice& ch);
+  void add_exact_row(const Choice& ch);
   void check_limits();
-  // Exact mode: one row from successors and rational probabilities (duplicates summed).
-  void add_exact_row(const std::vector<uint32_t>& succ, const ExactDist& q, uint32_t action) {
-    std::vector<std::pair<uint32_t, Rational>> r;
-    r.reserve(succ.size());
-    for (size_t b = 0; b < succ.size(); ++b) r.emplace_back(succ[b], q[b]);
-    std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    size_t w = 0;
-    for (size_t k = 0; k < r.size(); ++k) {
-      if (w > 0 && r[w - 1].first == r[k].first)
-        r[w - 1].second += r[k].second;
-      else
-        r[w++] = r[k];
-    }
-    r.resize(w);
-    for (auto& [c, p] : r) {
-      cols_.push_back(c);
-      vals_.push_back(p.to_double());
-      qvals_.push_back(std::move(p));
-    }
-    row_start_.push_back(cols_.size());
-    actions_.push_back(action);
-  }
   std::vector<uint32_t> initial_states();
   // A reward must be a finite number; PRISM rejects infinite and NaN rewards at build time.
   double reward_value(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
@@ -167,18 +185,37 @@ class Explorer {
   std::vector<std::vector<uint32_t>> enabled_;  // per (action, module): enabled commands
   std::vector<uint32_t> stamp_;                 // per action: state id + 1 when touched
   std::vector<uint32_t> touched_, unlabelled_, follow_;
+  std::vector<const std::vector<uint32_t>*> enabled_lists_;
+  std::vector<size_t> pick_;
   std::vector<bool> covered_;                          // per module: see explore_state
   std::vector<std::vector<uint32_t>> module_action_cmds_;  // per (action, module)
   Timer timer_;
 
+  // The choices of the state being explored: action, branches [first, end) in arena_, and
+  // (per reward structure) the transition reward.
+  struct Choice {
+    uint32_t action;
+    size_t first, end;
+  };
+  std::vector<Choice> choices_;
+  std::vector<double> choice_rewards_;  // choices_.size() x number of reward structures
+  std::vector<Rational> choice_qrewards_;  // exact mode: parallel to choice_rewards_
+  Branches arena_, cur_, next_;
+  std::vector<std::pair<uint32_t, int32_t>> writes_;
+  std::vector<uint32_t> succ_;
+  std::vector<uint64_t> succ_keys_;
+  std::vector<size_t> choice_order_;
+  std::vector<std::pair<uint32_t, double>> row_;
+  std::vector<std::pair<uint32_t, Rational>> qrow_;  // exact mode
+
   // Rows as built, in state-id order (BFS explores states in id order).
   std::vector<uint32_t> group_start_{0};
   std::vector<uint64_t> row_start_{0};
-  std::vector<uint32_t> cols_;
-  std::vector<double> vals_;
+  Blocks<uint32_t> cols_;
+  Blocks<double> vals_;
   std::vector<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
-  std::vector<Rational> qvals_;                     // exact mode: parallel to vals_
+  std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
   std::vector<std::vector<Rational>> qtrans_rewards_;  // exact mode: parallel to trans_rewards_
   std::vector<uint32_t> deadlocks_;
   std::vector<uint64_t> key_;
@@ -250,10 +287,26 @@ Rational Explorer::eval_prob_exact(const lang::CompiledExpr& e, std::span<const 
   return p;
 }
 
-void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src,
-                                    std::vector<Branch>& dist, ExactDist& qdist) {
-  std::vector<Branch> out;
-  ExactDist qout;
+void Explorer::begin_choice(uint32_t action, std::span<const int32_t> src) {
+  choices_.push_back({action, 0, 0});
+  cur_.clear();
+  cur_.vars.insert(cur_.vars.end(), src.begin(), src.end());
+  cur_.prob.push_back(1.0);
+  if (exact_) cur_.q.emplace_back(1);
+}
+
+void Explorer::end_choice() {
+  Choice& ch = choices_.back();
+  ch.first = arena_.size();
+  arena_.vars.insert(arena_.vars.end(), cur_.vars.begin(), cur_.vars.end());
+  arena_.prob.insert(arena_.prob.end(), cur_.prob.begin(), cur_.prob.end());
+  arena_.q.insert(arena_.q.end(), cur_.q.begin(), cur_.q.end());
+  ch.end = arena_.size();
+}
+
+// Multiplies the branches in cur_ by the updates of c.
+void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src) {
+  next_.clear();
   double sum = 0;
   Rational qsum;
   for (const auto& u : c.updates) {
@@ -270,11 +323,11 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
       if (p == 0) continue;
     }
     // Assignments read the source state; modules write disjoint variables.
-    std::vector<std::pair<uint32_t, int32_t>> writes;
+    writes_.clear();
     for (const auto& a : u.assignments) {
       int64_t v;
       try {
-        v = value_of(a.value, src).i;
+        v = int_of(a.value, src);
       } catch (const lang::EvalError& err) {
         located(prog_, a.range, err.message + " in state " + valuation_text(prog_, src));
       }
@@ -284,14 +337,15 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
                 "variable '" + var.name + "' would take value " + std::to_string(v) +
                     ", outside its range [" + std::to_string(var.low) + ".." +
                     std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
-      writes.emplace_back(a.var, static_cast<int32_t>(v));
+      writes_.emplace_back(a.var, static_cast<int32_t>(v));
     }
-    for (size_t k = 0; k < dist.size(); ++k) {
-      const auto& b = dist[k];
-      Branch nb{b.vars, b.prob * p};
-      for (auto [var, v] : writes) nb.vars[var] = v;
-      out.push_back(std::move(nb));
-      if (exact_) qout.push_back(qdist[k] * qp);
+    for (size_t b = 0; b < cur_.size(); ++b) {
+      const size_t at = next_.vars.size();
+      next_.vars.insert(next_.vars.end(), cur_.vars.begin() + static_cast<ptrdiff_t>(b * nvars_),
+                        cur_.vars.begin() + static_cast<ptrdiff_t>((b + 1) * nvars_));
+      for (auto [var, v] : writes_) next_.vars[at + var] = v;
+      next_.prob.push_back(cur_.prob[b] * p);
+      if (exact_) next_.q.push_back(cur_.q[b] * qp);
     }
   }
   if (exact_) {
@@ -300,14 +354,12 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
       located(prog_, c.range,
               "update probabilities sum to " + qsum.to_string() + ", not 1, in state " +
                   valuation_text(prog_, src) + " (exact arithmetic)");
-    qdist = std::move(qout);
-  } else {
-    if (std::fabs(sum - 1.0) > 1e-6)
-      located(prog_, c.range,
-              "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
-                  valuation_text(prog_, src));
+  } else if (std::fabs(sum - 1.0) > 1e-6) {
+    located(prog_, c.range,
+            "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
+                valuation_text(prog_, src));
   }
-  dist = std::move(out);
+  std::swap(cur_, next_);
 }
 
 uint32_t Explorer::intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue) {
@@ -338,14 +390,6 @@ void Explorer::check_limits() {
 }
 
 void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
-  struct Choice {
-    uint32_t action;
-    std::vector<Branch> dist;
-    std::vector<double> rewards;
-    ExactDist qdist = {};                 // exact mode
-    std::vector<Rational> qrewards = {};  // exact mode
-  };
-  std::vector<Choice> choices;
   auto guard = [&](const CompiledCommand& c) {
     try {
       return bool_of(c.guard, vars);
@@ -353,8 +397,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       located(prog_, c.guard.range(), err.message + " in state " + valuation_text(prog_, vars));
     }
   };
-  auto start = [&]() { return std::vector<Branch>{{std::vector<int32_t>(vars.begin(), vars.end()), 1.0}}; };
-  auto qstart = [&]() { return exact_ ? ExactDist{Rational(1)} : ExactDist{}; };
+  choices_.clear();
+  arena_.clear();
   // Enabled commands, found through each module's index on one variable's value.
   unlabelled_.clear();
   touched_.clear();
@@ -389,13 +433,14 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
   }
   for (uint32_t ci : unlabelled_) {
-    Choice ch{0, start(), {}, qstart()};
-    add_command_branches(prog_.commands[ci], vars, ch.dist, ch.qdist);
-    choices.push_back(std::move(ch));
+    begin_choice(0, vars);
+    add_command_branches(prog_.commands[ci], vars);
+    end_choice();
   }
   std::sort(touched_.begin(), touched_.end());
+  std::vector<const std::vector<uint32_t>*>& enabled = enabled_lists_;
   for (uint32_t a : touched_) {
-    std::vector<const std::vector<uint32_t>*> enabled;
+    enabled.clear();
     bool ok = !sync_modules_[a].empty();
     for (uint32_t m : sync_modules_[a]) {
       const auto& list = enabled_[size_t{a} * nmod + m];
@@ -406,32 +451,46 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       enabled.push_back(&list);
     }
     if (ok) {
-      std::vector<size_t> pick(enabled.size(), 0);
+      pick_.assign(enabled.size(), 0);
       while (true) {
-        Choice ch{a, start(), {}, qstart()};
+        begin_choice(a, vars);
         for (size_t k = 0; k < enabled.size(); ++k)
-          add_command_branches(prog_.commands[(*enabled[k])[pick[k]]], vars, ch.dist, ch.qdist);
-        choices.push_back(std::move(ch));
+          add_command_branches(prog_.commands[(*enabled[k])[pick_[k]]], vars);
+        end_choice();
         size_t k = 0;
-        while (k < pick.size() && ++pick[k] == enabled[k]->size()) pick[k++] = 0;
-        if (k == pick.size()) break;
+        while (k < pick_.size() && ++pick_[k] == enabled[k]->size()) pick_[k++] = 0;
+        if (k == pick_.size()) break;
       }
     }
     for (uint32_t m : sync_modules_[a]) enabled_[size_t{a} * nmod + m].clear();
   }
+  const bool dead = choices_.empty();
+  if (dead) {
+    deadlocks_.push_back(s);
+    if (!opts_.fix_deadlocks)
+      throw Error::input(prog_.file_name + ": error: deadlock in state " +
+                         valuation_text(prog_, vars) +
+                         " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
+    begin_choice(0, vars);
+    end_choice();
+  }
   // Transition rewards of each choice, from the source state and the choice's action.
-  for (auto& ch : choices) {
-    ch.rewards.assign(prog_.rewards.size(), 0.0);
-    if (exact_) ch.qrewards.assign(prog_.rewards.size(), Rational());
-    for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+  const size_t nrew = prog_.rewards.size();
+  choice_rewards_.assign(choices_.size() * nrew, 0.0);
+  if (exact_) choice_qrewards_.assign(choices_.size() * nrew, Rational());
+  for (size_t r = 0; r < nrew && !dead; ++r) {
+    if (!prog_.rewards[r].has_transition_items) continue;
+    for (size_t k = 0; k < choices_.size(); ++k) {
       for (const auto& item : prog_.rewards[r].items) {
-        if (!item.transition || item.action != ch.action) continue;
+        if (!item.transition || item.action != choices_[k].action) continue;
         try {
           if (exact_) {
-            if (bool_of(item.guard, vars)) ch.qrewards[r] += exact_reward(item, vars);
-            ch.rewards[r] = ch.qrewards[r].to_double();
+            if (bool_of(item.guard, vars)) {
+              choice_qrewards_[k * nrew + r] += exact_reward(item, vars);
+              choice_rewards_[k * nrew + r] = choice_qrewards_[k * nrew + r].to_double();
+            }
           } else if (item.guard.eval_bool(vars)) {
-            ch.rewards[r] += reward_value(item, vars);
+            choice_rewards_[k * nrew + r] += reward_value(item, vars);
           }
         } catch (const lang::EvalError& err) {
           located(prog_, item.range, err.message + " in state " + valuation_text(prog_, vars));
@@ -439,78 +498,111 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       }
     }
   }
-  if (choices.empty()) {
-    deadlocks_.push_back(s);
-    if (!opts_.fix_deadlocks)
-      throw Error::input(prog_.file_name + ": error: deadlock in state " +
-                         valuation_text(prog_, vars) +
-                         " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
-    Choice ch{0, start(), std::vector<double>(prog_.rewards.size(), 0.0), qstart()};
-    if (exact_) ch.qrewards.assign(prog_.rewards.size(), Rational());
-    choices.push_back(std::move(ch));
-  }
-  if (prog_.type == lang::ast::ModelType::Dtmc && choices.size() > 1) {
-    // PRISM resolves a DTMC's overlapping commands uniformly at random.
-    Choice merged{0, {}, std::vector<double>(prog_.rewards.size(), 0.0)};
-    double w = 1.0 / static_cast<double>(choices.size());
-    Rational qw(1, static_cast<int64_t>(choices.size()));
-    if (exact_) merged.qrewards.assign(prog_.rewards.size(), Rational());
-    for (auto& ch : choices) {
-      for (auto& b : ch.dist) merged.dist.push_back({std::move(b.vars), b.prob * w});
-      for (size_t r = 0; r < ch.rewards.size(); ++r) merged.rewards[r] += ch.rewards[r] * w;
-      if (exact_) {
-        for (const auto& q : ch.qdist) merged.qdist.push_back(q * qw);
-        for (size_t r = 0; r < ch.qrewards.size(); ++r) merged.qrewards[r] += ch.qrewards[r] * qw;
-      }
+  if (prog_.type == lang::ast::ModelType::Dtmc && choices_.size() > 1) {
+    // PRISM resolves a DTMC's overlapping commands uniformly at random. The branches of all
+    // choices lie side by side in the arena: one choice over all of them.
+    double w = 1.0 / static_cast<double>(choices_.size());
+    for (double& p : arena_.prob) p *= w;
+    for (size_t r = 0; r < nrew; ++r) {
+      double sum = 0;
+      for (size_t k = 0; k < choices_.size(); ++k) sum += choice_rewards_[k * nrew + r] * w;
+      choice_rewards_[r] = sum;
     }
-    if (exact_)
-      for (size_t k = 0; k < merged.dist.size(); ++k)
-        merged.dist[k].prob = merged.qdist[k].to_double();
-    choices.clear();
-    choices.push_back(std::move(merged));
+    choice_rewards_.resize(nrew);
+    if (exact_) {
+      // The doubles are the rounded rationals, as everywhere in exact mode.
+      const Rational qw(1, static_cast<int64_t>(choices_.size()));
+      for (size_t b = 0; b < arena_.size(); ++b) {
+        arena_.q[b] *= qw;
+        arena_.prob[b] = arena_.q[b].to_double();
+      }
+      for (size_t r = 0; r < nrew; ++r) {
+        Rational sum;
+        for (size_t k = 0; k < choices_.size(); ++k) sum += choice_qrewards_[k * nrew + r] * qw;
+        choice_qrewards_[r] = sum;
+        choice_rewards_[r] = sum.to_double();
+      }
+      choice_qrewards_.resize(nrew);
+    }
+    choices_.assign(1, {0, 0, arena_.size()});
   }
   // Successors are numbered in generation order (PRISM's discovery order), before any
   // reordering of the choices.
-  std::vector<std::vector<uint32_t>> succ_ids(choices.size());
-  for (size_t k = 0; k < choices.size(); ++k)
-    for (const auto& b : choices[k].dist) succ_ids[k].push_back(intern(b.vars, nullptr));
-  std::vector<size_t> choice_order(choices.size());
-  std::iota(choice_order.begin(), choice_order.end(), 0);
+  // Pack all successors, prefetch their table slots, then look them up: the lookups' cache
+  // misses overlap instead of following one another.
+  const size_t words = enc_.words();
+  succ_.resize(arena_.size());
+  succ_keys_.resize(arena_.size() * words);
+  for (size_t b = 0; b < arena_.size(); ++b) {
+    enc_.pack(std::span<const int32_t>(arena_.vars.data() + b * nvars_, nvars_), succ_keys_.data() + b * words);
+    store_->prefetch(succ_keys_.data() + b * words);
+  }
+  for (size_t b = 0; b < arena_.size(); ++b) {
+    bool inserted = false;
+    succ_[b] = store_->intern(succ_keys_.data() + b * words, inserted);
+    if (inserted) check_limits();
+  }
+  choice_order_.resize(choices_.size());
+  std::iota(choice_order_.begin(), choice_order_.end(), 0);
   if (prog_.type == lang::ast::ModelType::Pomdp)
-    std::stable_sort(choice_order.begin(), choice_order.end(), [&](size_t x, size_t y) {
-      return choices[x].action < choices[y].action;
+    std::stable_sort(choice_order_.begin(), choice_order_.end(), [&](size_t x, size_t y) {
+      return choices_[x].action < choices_[y].action;
     });
-  std::vector<std::pair<uint32_t, double>> row;
-  for (size_t ci : choice_order) {
-    auto& ch = choices[ci];
-    if (exact_) {
-      add_exact_row(succ_ids[ci], ch.qdist, ch.action);
-      for (size_t r = 0; r < trans_rewards_.size(); ++r) {
-        trans_rewards_[r].push_back(ch.qrewards[r].to_double());
-        qtrans_rewards_[r].push_back(ch.qrewards[r]);
-      }
-      continue;
-    }
-    row.clear();
-    for (size_t b = 0; b < ch.dist.size(); ++b) row.emplace_back(succ_ids[ci][b], ch.dist[b].prob);
-    std::sort(row.begin(), row.end());
-    size_t w = 0;
-    for (size_t k = 0; k < row.size(); ++k) {
-      if (w > 0 && row[w - 1].first == row[k].first)
-        row[w - 1].second += row[k].second;
-      else
-        row[w++] = row[k];
-    }
-    row.resize(w);
-    for (auto [c, p] : row) {
-      cols_.push_back(c);
-      vals_.push_back(p);
-    }
+  for (size_t ci : choice_order_) {
+    const Choice& ch = choices_[ci];
+    if (exact_)
+      add_exact_row(ch);
+    else
+      add_row(ch);
     row_start_.push_back(cols_.size());
     actions_.push_back(ch.action);
-    for (size_t r = 0; r < trans_rewards_.size(); ++r) trans_rewards_[r].push_back(ch.rewards[r]);
+    for (size_t r = 0; r < nrew; ++r) {
+      if (!prog_.rewards[r].has_transition_items) continue;
+      trans_rewards_[r].push_back(choice_rewards_[ci * nrew + r]);
+      if (exact_) qtrans_rewards_[r].push_back(choice_qrewards_[ci * nrew + r]);
+    }
   }
   group_start_.push_back(static_cast<uint32_t>(actions_.size()));
+}
+
+// One row's entries from the choice's branches: sorted by successor, duplicates summed.
+void Explorer::add_row(const Choice& ch) {
+  row_.clear();
+  for (size_t b = ch.first; b < ch.end; ++b) row_.emplace_back(succ_[b], arena_.prob[b]);
+  std::sort(row_.begin(), row_.end());
+  size_t w = 0;
+  for (size_t k = 0; k < row_.size(); ++k) {
+    if (w > 0 && row_[w - 1].first == row_[k].first)
+      row_[w - 1].second += row_[k].second;
+    else
+      row_[w++] = row_[k];
+  }
+  row_.resize(w);
+  for (auto [c, p] : row_) {
+    cols_.push_back(c);
+    vals_.push_back(p);
+  }
+}
+
+// Exact mode: the same from the rational probabilities, summed exactly; the doubles are the
+// rounded sums.
+void Explorer::add_exact_row(const Choice& ch) {
+  qrow_.clear();
+  for (size_t b = ch.first; b < ch.end; ++b) qrow_.emplace_back(succ_[b], arena_.q[b]);
+  std::sort(qrow_.begin(), qrow_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  size_t w = 0;
+  for (size_t k = 0; k < qrow_.size(); ++k) {
+    if (w > 0 && qrow_[w - 1].first == qrow_[k].first)
+      qrow_[w - 1].second += qrow_[k].second;
+    else
+      qrow_[w++] = qrow_[k];
+  }
+  qrow_.resize(w);
+  for (auto& [c, p] : qrow_) {
+    cols_.push_back(c);
+    vals_.push_back(p.to_double());
+    qvals_.push_back(std::move(p));
+  }
 }
 
 std::vector<uint32_t> Explorer::initial_states() {
@@ -557,23 +649,24 @@ BuildResult Explorer::run() {
   BuildResult res;
   std::vector<uint32_t> init = initial_states();
   std::vector<int32_t> vars(nvars_);
-  std::vector<int32_t> valuations;
   for (uint32_t s = 0; s < store_->size(); ++s) {
     enc_.unpack(store_->key(s), vars);
-    valuations.insert(valuations.end(), vars.begin(), vars.end());
     explore_state(s, vars);
   }
   const uint32_t n = store_->size();
+  store_->drop_table();
+  arena_ = {};
+  cur_ = {};
+  next_ = {};
 
-  // PRISM's state order: lexicographic in the variables' values.
-  std::vector<uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
+  // PRISM's state order: lexicographic in the variables' values, which is the order of the
+  // packed keys.
+  std::vector<uint32_t> order;
   if (opts_.sort_states && nvars_ > 0) {
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      const int32_t* va = valuations.data() + size_t{a} * nvars_;
-      const int32_t* vb = valuations.data() + size_t{b} * nvars_;
-      return std::lexicographical_compare(va, va + nvars_, vb, vb + nvars_);
-    });
+    order = store_->sorted_ids(enc_);
+  } else {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
   }
   std::vector<uint32_t> new_id(n);
   for (uint32_t i = 0; i < n; ++i) new_id[order[i]] = i;
@@ -584,72 +677,97 @@ BuildResult Explorer::run() {
                                                        : ModelType::Mdp;
   m.action_names = prog_.action_names;
   auto& mx = m.matrix;
-  mx.group_start.assign(1, 0);
-  mx.row_start.assign(1, 0);
-  mx.cols.reserve(cols_.size());
-  mx.vals.reserve(vals_.size());
-  m.rewards.resize(prog_.rewards.size());
-  for (size_t r = 0; r < prog_.rewards.size(); ++r) {
-    m.rewards[r].name = prog_.rewards[r].name;
-    if (prog_.rewards[r].has_transition_items) m.rewards[r].choice.reserve(actions_.size());
+  const uint32_t nrows = static_cast<uint32_t>(actions_.size());
+  const uint64_t nnz = cols_.size();
+  // Renumber the columns and sort each row by its new columns, in place.
+  for (uint32_t r = 0; r < nrows; ++r) {
+    if (exact_) {
+      qrow_.clear();
+      for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
+        qrow_.emplace_back(new_id[cols_[k]], std::move(qvals_[k]));
+      std::sort(qrow_.begin(), qrow_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      uint64_t k = row_start_[r];
+      for (auto& [c, q] : qrow_) {
+        cols_[k] = c;
+        vals_[k] = q.to_double();
+        qvals_[k++] = std::move(q);
+      }
+      continue;
+    }
+    row_.clear();
+    for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row_.emplace_back(new_id[cols_[k]], vals_[k]);
+    std::sort(row_.begin(), row_.end());
+    uint64_t k = row_start_[r];
+    for (auto [c, p] : row_) {
+      cols_[k] = c;
+      vals_[k++] = p;
+    }
   }
+  // The rows in the new state order: first the structure, then the columns (freeing the old
+  // ones), then the values, so that at most one and a half copies of the transitions exist.
+  mx.group_start.resize(size_t{n} + 1);
+  mx.row_start.resize(size_t{nrows} + 1);
+  m.choice_action.resize(nrows);
+  mx.group_start[0] = 0;
+  mx.row_start[0] = 0;
+  {
+    uint32_t row = 0;
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      uint32_t os = order[ns];
+      for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r, ++row) {
+        mx.row_start[row + 1] = mx.row_start[row] + (row_start_[r + 1] - row_start_[r]);
+        m.choice_action[row] = actions_[r];
+      }
+      mx.group_start[ns + 1] = row;
+    }
+  }
+  auto permute_rows = [&](auto& from, auto& to) {
+    to.resize(nnz);
+    uint32_t row = 0;
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      uint32_t os = order[ns];
+      for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r, ++row) {
+        uint64_t at = mx.row_start[row];
+        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) to[at++] = std::move(from[k]);
+      }
+    }
+    from.clear();
+  };
+  permute_rows(cols_, mx.cols);
+  permute_rows(vals_, mx.vals);
   std::shared_ptr<ExactModel> ex;
   if (exact_) {
     ex = std::make_shared<ExactModel>();
-    ex->probs.reserve(qvals_.size());
+    permute_rows(qvals_, ex->probs);
+    qvals_ = {};
     ex->rewards.resize(prog_.rewards.size());
   }
-  std::vector<std::pair<uint32_t, double>> row;
-  std::vector<std::pair<uint32_t, uint64_t>> qrow;  // exact mode: (column, index into qvals_)
-  for (uint32_t ns = 0; ns < n; ++ns) {
-    uint32_t os = order[ns];
-    for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
-      if (exact_) {
-        qrow.clear();
-        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
-          qrow.emplace_back(new_id[cols_[k]], k);
-        std::sort(qrow.begin(), qrow.end());
-        for (auto [c, k] : qrow) {
-          mx.cols.push_back(c);
-          mx.vals.push_back(vals_[k]);
-          ex->probs.push_back(qvals_[k]);
-        }
-        for (size_t rw = 0; rw < prog_.rewards.size(); ++rw)
-          if (prog_.rewards[rw].has_transition_items)
-            ex->rewards[rw].choice.push_back(qtrans_rewards_[rw][r]);
-      } else {
-        row.clear();
-        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
-          row.emplace_back(new_id[cols_[k]], vals_[k]);
-        std::sort(row.begin(), row.end());
-        for (auto [c, p] : row) {
-          mx.cols.push_back(c);
-          mx.vals.push_back(p);
-        }
-      }
-      mx.row_start.push_back(mx.cols.size());
-      m.choice_action.push_back(actions_[r]);
-      for (size_t rw = 0; rw < prog_.rewards.size(); ++rw)
-        if (prog_.rewards[rw].has_transition_items) m.rewards[rw].choice.push_back(trans_rewards_[rw][r]);
-    }
-    mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
+  // Per-row values (transition rewards) in the new state order.
+  auto permute_choices = [&](auto& from, auto& to) {
+    to.resize(nrows);
+    uint32_t row = 0;
+    for (uint32_t ns = 0; ns < n; ++ns)
+      for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r) to[row++] = std::move(from[r]);
+    from = {};
+  };
+  m.rewards.resize(prog_.rewards.size());
+  for (size_t rw = 0; rw < prog_.rewards.size(); ++rw) {
+    m.rewards[rw].name = prog_.rewards[rw].name;
+    if (!prog_.rewards[rw].has_transition_items) continue;
+    permute_choices(trans_rewards_[rw], m.rewards[rw].choice);
+    if (ex) permute_choices(qtrans_rewards_[rw], ex->rewards[rw].choice);
   }
-  cols_.clear();
-  cols_.shrink_to_fit();
-  vals_.clear();
-  vals_.shrink_to_fit();
-  qvals_.clear();
-  qvals_.shrink_to_fit();
+  row_start_ = {};
+  actions_ = {};
 
   for (const auto& v : prog_.vars) {
     m.variable_names.push_back(v.name);
     m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
   }
-  m.valuations.resize(valuations.size());
+  m.valuations.resize(size_t{n} * nvars_);
   for (uint32_t ns = 0; ns < n; ++ns)
-    std::copy_n(valuations.data() + size_t{order[ns]} * nvars_, nvars_, m.valuations.data() + size_t{ns} * nvars_);
-  valuations.clear();
-  valuations.shrink_to_fit();
+    enc_.unpack(store_->key(order[ns]), std::span<int32_t>(m.valuations.data() + size_t{ns} * nvars_, nvars_));
+  store_.reset();
 
   res.discovery_order.resize(n);
   for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];
