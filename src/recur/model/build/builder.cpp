@@ -147,7 +147,8 @@ class Explorer {
   lang::Value value_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
     return exact_ ? e.eval_exact(vars).to_value() : e.eval(vars);
   }
-  static Rational exact_reward(const lang::CompiledRewardItem& item, std::span<const int32_t> vars) {
+  static Rational exact_reward(const lang::CompiledRewardItem& item,
+                               std::span<const int32_t> vars) {
     return item.value.eval_exact(vars).as_rational();
   }
   struct Choice;
@@ -215,7 +216,7 @@ class Explorer {
   Blocks<double> vals_;
   std::vector<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
-  std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
+  std::vector<Rational> qvals_;                     // exact mode: parallel to vals_
   std::vector<std::vector<Rational>> qtrans_rewards_;  // exact mode: parallel to trans_rewards_
   std::vector<uint32_t> deadlocks_;
   std::vector<uint64_t> key_;
@@ -589,7 +590,8 @@ void Explorer::add_row(const Choice& ch) {
 void Explorer::add_exact_row(const Choice& ch) {
   qrow_.clear();
   for (size_t b = ch.first; b < ch.end; ++b) qrow_.emplace_back(succ_[b], arena_.q[b]);
-  std::sort(qrow_.begin(), qrow_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(qrow_.begin(), qrow_.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
   size_t w = 0;
   for (size_t k = 0; k < qrow_.size(); ++k) {
     if (w > 0 && qrow_[w - 1].first == qrow_[k].first)
@@ -685,7 +687,8 @@ BuildResult Explorer::run() {
       qrow_.clear();
       for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
         qrow_.emplace_back(new_id[cols_[k]], std::move(qvals_[k]));
-      std::sort(qrow_.begin(), qrow_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      std::sort(qrow_.begin(), qrow_.end(),
+                [](const auto& x, const auto& y) { return x.first < y.first; });
       uint64_t k = row_start_[r];
       for (auto& [c, q] : qrow_) {
         cols_[k] = c;
@@ -747,7 +750,8 @@ BuildResult Explorer::run() {
     to.resize(nrows);
     uint32_t row = 0;
     for (uint32_t ns = 0; ns < n; ++ns)
-      for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r) to[row++] = std::move(from[r]);
+      for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r)
+        to[row++] = std::move(from[r]);
     from = {};
   };
   m.rewards.resize(prog_.rewards.size());
