@@ -264,14 +264,17 @@ nlohmann::json constants_json(const Run& run, const std::map<std::string, lang::
   const auto given = logic::parse_constants(run.consts);
   for (const auto& name : run.names) {
     auto t = typed.find(name);
-    if (t == typed.end()) {
-      j[name] = given.at(name);  // not declared anywhere: as written
+    // As written: a constant declared nowhere, or an exact fraction.
+    const bool as_written =
+        t == typed.end() || (exact && t->second.type != lang::ast::Type::Bool &&
+                             t->second.type != lang::ast::Type::Int &&
+                             given.at(name).find('/') != std::string::npos);
+    if (as_written) {
+      j[name] = given.at(name);
     } else if (t->second.type == lang::ast::Type::Bool) {
       j[name] = t->second.as_bool();
     } else if (t->second.type == lang::ast::Type::Int) {
       j[name] = t->second.i;
-    } else if (exact && given.at(name).find('/') != std::string::npos) {
-      j[name] = given.at(name);
     } else {
       j[name] = json_number(t->second.d);
     }

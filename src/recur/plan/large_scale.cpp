@@ -279,8 +279,8 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   // budget when the LP has not converged by then.
   double next_mip = options.time_limit_s > 0 ? 0.3 * options.time_limit_s : 20.0;
   if (!patrol_paths.empty()) {
-    std::vector<int> pick;
-    for (int r = 0; r < k; ++r) pick.push_back(master.add_path(r, patrol_paths[r]).column);
+    std::vector<int> pick(k);
+    for (int r = 0; r < k; ++r) pick[r] = master.add_path(r, patrol_paths[r]).column;
     accept(pick);
   }
   // On large floors the master LP converges too slowly for a bound in time (a re-solve
