@@ -330,6 +330,9 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     // damps the LP duals' oscillation; when that finds nothing, price at the LP's own
     // duals, so that convergence is decided at the LP's duals only.
     const std::vector<double> lp_duals = master.duals();
+    // Rows can also appear outside separation (a new path may bring its own rows); best
+    // duals of another length belong to another LP and are dropped.
+    if (best_duals.size() != lp_duals.size()) best_duals.clear();
     int added = 0;
     for (int pass = best_duals.empty() ? 1 : 0; pass < 2 && added == 0; ++pass) {
       std::vector<double> at = lp_duals;

@@ -71,12 +71,15 @@ LocalMatrix policy_matrix(const Equations& eq, const std::vector<uint32_t>& rows
   return p;
 }
 
-bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
-                      ProfileLU& lu, const DirectLimits& limits, SolveStats& stats) {
+namespace {
+
+// Policy iteration from a proper start policy in `rows`: evaluate the policy exactly (LU
+// of its matrix over the unknowns, `local` mapping states to their index or kNoState),
+// then improve it; both entry points share this loop and differ only in the start.
+bool iterate_policies(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
+                      const std::vector<uint32_t>& local, ProfileLU& lu, const DirectLimits& limits,
+                      SolveStats& stats) {
   const model::SparseMatrix& m = *eq.matrix;
-  std::vector<uint32_t> local(m.num_states(), kNoState);
-  for (uint32_t i = 0; i < eq.unknown.size(); ++i) local[eq.unknown[i]] = i;
-  if (!attractor_policy(eq, local, rows)) return false;
   std::vector<double> b(eq.unknown.size());
   for (uint32_t round = 0; round < limits.max_policies; ++round) {
     ++stats.iterations;
@@ -116,6 +119,17 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
     if (!changed) return true;
   }
   return false;
+}
+
+}  // namespace
+
+bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
+                      ProfileLU& lu, const DirectLimits& limits, SolveStats& stats) {
+  const model::SparseMatrix& m = *eq.matrix;
+  std::vector<uint32_t> local(m.num_states(), kNoState);
+  for (uint32_t i = 0; i < eq.unknown.size(); ++i) local[eq.unknown[i]] = i;
+  if (!attractor_policy(eq, local, rows)) return false;
+  return iterate_policies(eq, x, rows, local, lu, limits, stats);
 }
 
 BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m)
@@ -163,7 +177,6 @@ bool block_attractor(const Equations& eq, const BlockWorkspace& ws, std::vector<
 bool block_policy_iteration(const Equations& eq, std::vector<double>& x,
                             std::vector<uint32_t>& rows, ProfileLU& lu, const DirectLimits& limits,
                             BlockWorkspace& ws, SolveStats& stats) {
-  const model::SparseMatrix& m = *eq.matrix;
   for (uint32_t i = 0; i < eq.unknown.size(); ++i) ws.local[eq.unknown[i]] = i;
   struct Reset {  // leaves ws.local all kNoState again, however we return
     BlockWorkspace& ws;
@@ -173,44 +186,7 @@ bool block_policy_iteration(const Equations& eq, std::vector<double>& x,
     }
   } reset{ws, eq.unknown};
   if (!block_attractor(eq, ws, rows)) return false;
-  std::vector<double> b(eq.unknown.size());
-  for (uint32_t round = 0; round < limits.max_policies; ++round) {
-    ++stats.iterations;
-    if (!lu.factor(policy_matrix(eq, rows, ws.local), limits.max_entries, limits.max_flops))
-      return false;
-    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
-      uint32_t s = eq.unknown[i], r = rows[s];
-      double v = 0;
-      if (eq.state_reward && !eq.state_reward->empty()) v += (*eq.state_reward)[s];
-      if (eq.choice_reward && !eq.choice_reward->empty()) v += (*eq.choice_reward)[r];
-      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
-        if (ws.local[m.cols[e]] == kNoState) v += m.vals[e] * x[m.cols[e]];
-      if (!std::isfinite(v)) return false;
-      b[i] = v;
-    }
-    lu.solve(b);
-    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
-      if (!std::isfinite(b[i])) return false;
-      x[eq.unknown[i]] = b[i];
-    }
-    bool changed = false;
-    for (uint32_t s : eq.unknown) {
-      double cur = row_value(eq, s, rows[s], x);
-      double tol = kImprove * std::max(std::fabs(cur), 1e-300);
-      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
-        if (r == rows[s] || (eq.allowed && !eq.allowed->test(r))) continue;
-        double q = row_value(eq, s, r, x);
-        bool better = eq.dir == Direction::Max ? q > cur + tol : q < cur - tol;
-        if (better) {
-          rows[s] = r;
-          cur = q;
-          changed = true;
-        }
-      }
-    }
-    if (!changed) return true;
-  }
-  return false;
+  return iterate_policies(eq, x, rows, ws.local, lu, limits, stats);
 }
 
 }  // namespace recur::solve
