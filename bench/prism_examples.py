@@ -124,6 +124,8 @@ def recur_row(model, consts, prop, timeout):
     r = d["results"][0]
     value = r.get("value")
     bound = r.get("error_bound")
+    if isinstance(value, bool):
+        value = "true" if value else "false"  # PRISM's spelling, not Python's
     if bound is None:
         text = str(value)
     elif isinstance(bound, (int, float)):
