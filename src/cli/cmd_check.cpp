@@ -400,6 +400,7 @@ int run_check(const CliOptions& o) {
           jr["pareto"] = nlohmann::json::array();
           for (const auto& pt : r.pareto) jr["pareto"].push_back({json_number(pt[0]), json_number(pt[1])});
         }
+        if (r.exact_retry) jr["exact_retry"] = true;
         if (r.exact) {
           jr["exact"] = true;
           jr["approx"] = json_number(std::get<double>(r.value));

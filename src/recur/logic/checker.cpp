@@ -83,7 +83,8 @@ class Checker {
   double const_double(const ExprPtr& e);
   void bounds_of(const Expr& path, uint32_t& lo, uint32_t& hi);
   void check_path_bounds(const Expr& path);
-  Error undecided_threshold(const Expr& e, const solve::Solution& sol, double b) const;
+  UndecidedThreshold undecided_threshold(const Expr& e, const solve::Solution& sol,
+                                         double b) const;
   Values eval_bounded_ctl(const Expr& path, bool exists);
   void check_non_negative(const model::RewardStructure& rew, const Expr& e);
   std::string state_text(uint32_t s) const;
@@ -462,7 +463,8 @@ Values Checker::eval_prob(const Expr& e) {
 
 // Why a bound could not be decided, naming the first state (an initial one if it is among
 // them) whose value stays on both sides of it.
-Error Checker::undecided_threshold(const Expr& e, const solve::Solution& sol, double b) const {
+UndecidedThreshold Checker::undecided_threshold(const Expr& e, const solve::Solution& sol,
+                                               double b) const {
   auto num = [](double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", x);
@@ -479,19 +481,15 @@ Error Checker::undecided_threshold(const Expr& e, const solve::Solution& sol, do
   for (uint32_t s = 0; s < n_ && at == solve::kNoState; ++s)
     if (straddles(s)) at = s;
   std::string what = "deciding " + std::string(lang::ast::op_text(*e.relop)) + " " + num(b) + ": ";
-  if (at == solve::kNoState)
-    return Error::unsupported(what + "the value stays too close to the bound");
+  if (at == solve::kNoState) return UndecidedThreshold(what + "the value stays too close to the bound");
   if (!sol.lower.empty())
-    return Error::unsupported(
-        what + "the certified bounds [" + num(sol.lower[at]) + ", " + num(sol.upper[at]) +
-        "] of the value in state " + state_text(at) +
-        " contain the bound, also after a more precise solve (recur does not guess; "
-        "recur check --exact decides it in rational arithmetic for DTMCs and MDPs)");
-  return Error::unsupported(
-      what + "the value " + num(sol.values[at]) + " in state " + state_text(at) +
-      " is within the solver's accuracy of the bound, also after a more precise solve, "
-      "and has no certified error bound (recur does not guess; recur check --exact decides it "
-      "in rational arithmetic for DTMCs and MDPs)");
+    return UndecidedThreshold(what + "the certified bounds [" + num(sol.lower[at]) + ", " +
+                              num(sol.upper[at]) + "] of the value in state " + state_text(at) +
+                              " contain the bound, also after a more precise solve");
+  return UndecidedThreshold(what + "the value " + num(sol.values[at]) + " in state " +
+                            state_text(at) +
+                            " is within the solver's accuracy of the bound, also after a more "
+                            "precise solve, and has no certified error bound");
 }
 
 Values Checker::threshold(const Expr& e, const std::function<solve::Solution(const solve::SolveOptions&)>& run,

@@ -38,6 +38,9 @@ struct PropertyResult {
   /// Exact mode (check --exact): the exact value as PRISM prints it ("1/3", "Infinity");
   /// `value` is then the double nearest to it.
   std::optional<std::string> exact;
+  /// Double mode: a threshold doubles could not decide made check_one check the property
+  /// again in exact arithmetic (session.h); the value is exact mode's.
+  bool exact_retry = false;
   /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]
   /// with negative values).
   bool unverified = false;

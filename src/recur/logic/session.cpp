@@ -3,6 +3,7 @@
 #include <set>
 
 #include "recur/base/error.h"
+#include "recur/base/timer.h"
 #include "recur/lang/parser.h"
 #include "recur/lang/rename.h"
 #include "recur/logic/exact_checker.h"
@@ -29,6 +30,7 @@ LoadedModel load_model(const SourceFile& src, const std::string& constants,
                        const EngineOptions& opts) {
   LoadedModel lm;
   lm.constants = parse_constants(constants);
+  lm.source = std::make_shared<SourceFile>(src);
   auto parsed = lang::parse_program(src);
   if (!parsed.value) throw Error::input(parsed.diags.render_all(src));
   lm.exact = opts.exact;
@@ -107,18 +109,90 @@ PropertyList parse_property_list(const LoadedModel& lm, const SourceFile& props,
   return list;
 }
 
+namespace {
+
+// The --const values of a loaded model as text again ("a=1,b=2").
+std::string constants_text(const LoadedModel& lm) {
+  std::string consts;
+  for (const auto& [name, value] : lm.constants)
+    consts += (consts.empty() ? "" : ",") + name + "=" + value;
+  return consts;
+}
+
+// The exact twin of `lm` (loaded in double mode), built once.
+std::shared_ptr<const LoadedModel> exact_twin(const LoadedModel& lm, const EngineOptions& opts) {
+  std::lock_guard<std::mutex> lock(lm.exact_twin->mutex);
+  if (!lm.exact_twin->model) {
+    if (!lm.source) throw Error::internal("check_one: the model has no source to rebuild it from");
+    EngineOptions eo = opts;
+    eo.exact = true;
+    lm.exact_twin->model =
+        std::make_shared<const LoadedModel>(load_model(*lm.source, constants_text(lm), eo));
+  }
+  return lm.exact_twin->model;
+}
+
+PropertyResult check_exactly(const LoadedModel& lm, const PropertyList& list, size_t index,
+                             const EngineOptions& opts) {
+  const auto& p = list.properties.at(index);
+  return check_property_exact(lm.model, *lm.exact_model, *lm.program, list.context, p.expr, opts);
+}
+
+// A threshold doubles cannot decide: the same property on the exact twin, against the
+// properties text parsed again in exact mode (its double constants become rationals).
+PropertyResult retry_exactly(const LoadedModel& lm, const PropertyList& list, size_t index,
+                             const EngineOptions& opts, const UndecidedThreshold& undecided) {
+  const bool exact_kind = lm.model.type == model::ModelType::Dtmc ||
+                          lm.model.type == model::ModelType::Mdp;
+  if (!exact_kind || !list.context.source)
+    throw Error::unsupported(undecided.reason() + " (recur does not guess; exact mode, which " +
+                             "would decide it, checks DTMCs and MDPs only)");
+  try {
+    EngineOptions eo = opts;
+    eo.exact = true;
+    eo.want_strategy = false;  // a decided threshold exports no strategy (exact mode has none)
+    std::shared_ptr<const LoadedModel> twin = exact_twin(lm, eo);
+    PropertyList exact_list = parse_property_list(*twin, *list.context.source, constants_text(lm));
+    PropertyResult r = check_exactly(*twin, exact_list, index, eo);
+    r.exact_retry = true;
+    r.warnings.insert(r.warnings.begin(),
+                      "note: " + list.properties.at(index).text + ": " + undecided.reason() +
+                          " in double arithmetic; checked again in exact rational arithmetic "
+                          "(as with --exact)");
+    return r;
+  } catch (const Error& e) {
+    // What exact mode does not take (unsupported, or a model it reads more strictly, such as
+    // probabilities that sum to 1 only approximately) leaves the threshold undecided: exit 3.
+    // Limits and internal errors stay what they are.
+    if (e.kind() != ErrorKind::Unsupported && e.kind() != ErrorKind::Input) throw;
+    std::string why = e.what();
+    why = why.substr(0, why.find('\n'));
+    const std::string prefix = "unsupported: ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    throw Error::unsupported(undecided.reason() +
+                             " in double arithmetic, and exact arithmetic cannot check this "
+                             "property either (" +
+                             why + ")");
+  }
+}
+
+}  // namespace
+
 PropertyResult check_one(const LoadedModel& lm, const PropertyList& list, size_t index,
                          const EngineOptions& opts) {
   const auto& p = list.properties.at(index);
+  Timer timer;
+  PropertyResult r;
   if (lm.exact) {
-    PropertyResult r =
-        check_property_exact(lm.model, *lm.exact_model, *lm.program, list.context, p.expr, opts);
-    r.name = p.name;
-    r.text = p.text;
-    return r;
+    r = check_exactly(lm, list, index, opts);
+  } else {
+    try {
+      r = check_property(lm.model, *lm.program, list.context, p.expr, opts, lm.discovery_order);
+    } catch (const UndecidedThreshold& undecided) {
+      r = retry_exactly(lm, list, index, opts, undecided);
+      r.seconds = timer.seconds();  // both attempts
+    }
   }
-  PropertyResult r = check_property(lm.model, *lm.program, list.context, p.expr, opts,
-                                    lm.discovery_order);
   r.name = p.name;
   r.text = p.text;
   return r;
@@ -128,9 +202,7 @@ std::vector<PropertyResult> check_properties(const LoadedModel& lm, const Source
                                              const EngineOptions& opts,
                                              const std::vector<int>& only) {
   // The --const values given to load_model also define the properties file's constants.
-  std::string consts;
-  for (const auto& [name, value] : lm.constants) consts += (consts.empty() ? "" : ",") + name + "=" + value;
-  PropertyList list = parse_property_list(lm, props, consts);
+  PropertyList list = parse_property_list(lm, props, constants_text(lm));
   std::vector<PropertyResult> out;
   std::vector<size_t> which;
   if (only.empty()) {

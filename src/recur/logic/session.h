@@ -2,6 +2,7 @@
 // The engine's front door: load a PRISM model from text and check a properties text against
 // it. The CLI, the scenario pipeline and tests all go through these two calls.
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,15 @@
 
 namespace recur::logic {
 
+struct LoadedModel;
+
+/// The exact-mode twin of a model loaded in double mode, built on first need (a threshold that
+/// doubles cannot decide, check_one) and shared by the copies of the LoadedModel.
+struct ExactTwin {
+  std::mutex mutex;
+  std::shared_ptr<const LoadedModel> model;  ///< null until built
+};
+
 struct LoadedModel {
   std::shared_ptr<const lang::CheckedProgram> program;
   model::Model model;
@@ -26,6 +36,9 @@ struct LoadedModel {
   /// decimal literal a double cannot hold; the rational probabilities and rewards.
   bool exact = false;
   std::shared_ptr<const model::ExactModel> exact_model;
+  /// The model text, to build the exact twin from.
+  std::shared_ptr<const SourceFile> source;
+  std::shared_ptr<ExactTwin> exact_twin = std::make_shared<ExactTwin>();
   uint32_t states() const { return model.num_states(); }
   uint64_t transitions() const { return model.num_transitions(); }
 };
@@ -53,7 +66,11 @@ std::vector<PropertyResult> check_properties(const LoadedModel& model, const Sou
                                              const EngineOptions& opts,
                                              const std::vector<int>& only = {});
 
-/// Checks one parsed property.
+/// Checks one parsed property. In double mode, a threshold that doubles cannot decide
+/// (UndecidedThreshold) makes it check the property again in exact arithmetic on the model's
+/// exact twin (DTMCs and MDPs, what exact_checker.h supports), with a warning in the result
+/// saying so; when exact mode cannot check it either, the UndecidedThreshold's Error{Unsupported}
+/// is rethrown with the reason.
 PropertyResult check_one(const LoadedModel& model, const PropertyList& list, size_t index,
                          const EngineOptions& opts);
 

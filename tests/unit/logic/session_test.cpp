@@ -178,3 +178,61 @@ TEST(Session, ProbabilityBoundOutsideZeroOneIsAnError) {
 
 }  // namespace
 }  // namespace recur::logic
+
+namespace recur::logic {
+namespace {
+
+// A step event of probability p = 1e-13 costing p per step until it happens: by hand the
+// expected cost is p * (1/p) = 1 exactly (in rationals: p = 1/10^13). Interval iteration in
+// doubles would need ~1/p sweeps, so its certified bounds stay around 1 and straddle 0.99.
+const char* kRare =
+    "dtmc\n"
+    "const double p = 1e-13;\n"
+    "module wait\n  done : bool init false;\n"
+    "  [] !done -> p : (done'=true) + 1-p : true;\n"
+    "  [] done -> true;\nendmodule\n"
+    "rewards \"cost\"\n  !done : p;\nendrewards\n";
+
+TEST(Session, UndecidableThresholdIsCheckedAgainExactly) {
+  auto rs = check(kRare, "R>=0.99 [ F done ]\nR<1 [ F done ]\nR<=1 [ F done ]\nP>=0.5 [ F done ]\n");
+  ASSERT_EQ(rs.size(), 4u);
+  EXPECT_EQ(std::get<bool>(rs[0].value), true);
+  EXPECT_EQ(std::get<bool>(rs[1].value), false);  // exactly 1, not below it
+  EXPECT_EQ(std::get<bool>(rs[2].value), true);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(rs[i].exact_retry) << i;
+    ASSERT_FALSE(rs[i].warnings.empty()) << i;
+    EXPECT_NE(rs[i].warnings.front().find("checked again in exact rational arithmetic"),
+              std::string::npos)
+        << rs[i].warnings.front();
+  }
+  // Decided in doubles (P = 1 by graph analysis): no retry.
+  EXPECT_EQ(std::get<bool>(rs[3].value), true);
+  EXPECT_FALSE(rs[3].exact_retry);
+  EXPECT_TRUE(rs[3].warnings.empty());
+}
+
+TEST(Session, UndecidableThresholdWithoutExactModeStaysUnsupported) {
+  // Co-safe LTL inside R has no exact mode: exit 3, naming both reasons.
+  EngineOptions o;
+  auto lm = load_model(SourceFile{"m.prism", kRare}, "", o);
+  PropertyList list =
+      parse_property_list(lm, SourceFile{"p.props", "R>=0.99 [ F (X done) ]\n"}, "");
+  try {
+    check_one(lm, list, 0, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Unsupported);
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("deciding >= 0.99: the certified bounds"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("exact arithmetic cannot check this property either"), std::string::npos)
+        << msg;
+  }
+  // The checker itself (no retry) throws the UndecidedThreshold that check_one catches.
+  PropertyList plain = parse_property_list(lm, SourceFile{"p.props", "R>=0.99 [ F done ]\n"}, "");
+  EXPECT_THROW(check_property(lm.model, *lm.program, plain.context, plain.properties[0].expr, o),
+               UndecidedThreshold);
+}
+
+}  // namespace
+}  // namespace recur::logic
