@@ -1,10 +1,12 @@
 // `recur check MODEL --props FILE [--prop TEXT] [--const ...]`: PRISM-language model checking.
 // --const ranges (N=1:4, x=0:0.5:2) give one run per combination, as PRISM's experiments do.
+// --out DIR keeps the results for `recur report DIR` (check_folder.h).
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "cli/check_folder.h"
 #include "cli/commands.h"
 #include "cli/engine_options.h"
 #include "cli/progress.h"
@@ -399,6 +401,7 @@ int run_check(const CliOptions& o) {
           jr["value"] = nullptr;
           jr["pareto"] = nlohmann::json::array();
           for (const auto& pt : r.pareto) jr["pareto"].push_back({json_number(pt[0]), json_number(pt[1])});
+          jr["pareto_objectives"] = {r.pareto_axes[0], r.pareto_axes[1]};
         }
         if (r.exact_retry) jr["exact_retry"] = true;
         if (r.exact) {
@@ -442,15 +445,21 @@ int run_check(const CliOptions& o) {
     while (k < pick.size() && ++pick[k] == ranges[k].values.size()) pick[k++] = 0;
     if (k == pick.size()) break;
   }
-  if (o.json) {
-    // With several runs (--const ranges) each has its own model: "runs" lists them, and no
-    // single "model" is claimed for all.
-    nlohmann::json doc = {{"results", results}};
-    if (num_runs > 1)
-      doc["runs"] = runs_json;
-    else
-      doc["model"] = model_json;
-    std::cout << doc.dump(2) << "\n";
+  // With several runs (--const ranges) each has its own model: "runs" lists them, and no
+  // single "model" is claimed for all.
+  nlohmann::json doc = {{"results", results}};
+  if (num_runs > 1)
+    doc["runs"] = runs_json;
+  else
+    doc["model"] = model_json;
+  if (o.json) std::cout << doc.dump(2) << "\n";
+  if (!o.out_dir.empty()) {
+    doc["command"] = "check";
+    doc["model_file"] = o.model_file;
+    if (!o.props_file.empty()) doc["props_file"] = o.props_file;
+    const std::vector<std::string> files = write_check_folder(o.out_dir, doc);
+    if (!o.quiet && !o.json)
+      std::cerr << "results written to " << files.back() << " (" << files.size() << " files)\n";
   }
   return exit;
 }

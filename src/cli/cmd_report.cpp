@@ -1,12 +1,14 @@
 // `recur report DIR [--out OUT]`: the HTML page and the pictures for a synth folder (written
-// by `recur synth --out DIR`; with its Pareto front when synth computed one) or a sweep
-// folder (written by `recur sweep` or `sweep-merge`).
+// by `recur synth --out DIR`; with its Pareto front when synth computed one), a sweep
+// folder (written by `recur sweep` or `sweep-merge`) or a check folder (`recur check --out
+// DIR`: the results and the Pareto curves of multi(...) queries).
 // The pictures go to OUT (default DIR/report), made with gnuplot and Graphviz.
 #include <filesystem>
-#include <system_error>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
+#include "cli/check_folder.h"
 #include "cli/commands.h"
 #include "cli/scenario_common.h"
 #include "cli/sweep_files.h"
@@ -29,13 +31,30 @@ void refuse_results_folder(const std::string& dir, const std::string& out) {
     return std::filesystem::exists(std::filesystem::path(out) / name, ec);
   };
   if (same || has(kScenarioCopy) || has(kManifestFile) || has(kJournalFile) ||
-      has("verdicts.json"))
+      has("verdicts.json") || has(kCheckResultsFile))
     throw Error::usage("error: --out " + out + " is " +
                        (same ? std::string("the folder being reported on")
-                             : std::string("a folder of recur synth or sweep results")) +
+                             : std::string("a folder of recur synth, sweep or check results")) +
                        "; the report's files would overwrite its files (give another folder; "
                        "the default is " +
                        (std::filesystem::path(dir) / "report").string() + ")");
+}
+
+// Writes the report of `input` into --out (default DIR/report) and says where it is.
+int write_and_tell(const CliOptions& o, const std::string& dir, const report::ReportInput& input) {
+  const std::string out =
+      o.out_dir.empty() ? (std::filesystem::path(dir) / "report").string() : o.out_dir;
+  refuse_results_folder(dir, out);
+  report::ReportOutput r = report::write_report(input, out);
+  if (o.json) {
+    nlohmann::json j;
+    j["html"] = r.html_path;
+    j["files"] = r.files;
+    std::cout << j.dump(2) << "\n";
+  } else if (!o.quiet) {
+    std::cout << "report: " << r.html_path << " (" << r.files.size() << " files)\n";
+  }
+  return 0;
 }
 
 }  // namespace
@@ -45,11 +64,20 @@ int run_report(const CliOptions& o) {
   const std::string dir = o.dirs.front();
   const auto in = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
   if (!std::filesystem::is_directory(dir)) throw Error::input("error: " + dir + ": no such folder");
+  report::ReportInput input;
+  if (is_check_folder(dir) && !std::filesystem::exists(in(kScenarioCopy))) {
+    const std::string path = in(kCheckResultsFile);
+    input.check = report::read_check_results(path, read_file(path));
+    input.title = "Model checking results";
+    input.facts = input.check->facts;
+    input.facts.emplace_back("folder", dir);
+    return write_and_tell(o, dir, input);
+  }
   if (!std::filesystem::exists(in(kScenarioCopy)))
     throw Error::input("error: " + dir + " has no " + kScenarioCopy +
-                       " (recur synth --out and recur sweep write one beside their results)");
+                       " (recur synth --out and recur sweep write one beside their results) nor " +
+                       kCheckResultsFile + " (recur check --out writes it)");
   const scenario::Scenario s = load_scenario(in(kScenarioCopy));
-  report::ReportInput input;
   input.facts.emplace_back("scenario", s.name);
   input.facts.emplace_back("folder", dir);
   if (std::filesystem::exists(in(kManifestFile))) {
@@ -83,18 +111,7 @@ int run_report(const CliOptions& o) {
     throw Error::input("error: " + dir +
                        " holds neither a sweep (sweep.json) nor a schedule (schedule.csv)");
   }
-  const std::string out = o.out_dir.empty() ? in("report") : o.out_dir;
-  refuse_results_folder(dir, out);
-  report::ReportOutput r = report::write_report(input, out);
-  if (o.json) {
-    nlohmann::json j;
-    j["html"] = r.html_path;
-    j["files"] = r.files;
-    std::cout << j.dump(2) << "\n";
-  } else if (!o.quiet) {
-    std::cout << "report: " << r.html_path << " (" << r.files.size() << " files)\n";
-  }
-  return 0;
+  return write_and_tell(o, dir, input);
 }
 
 }  // namespace recur::cli

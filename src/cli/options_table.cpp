@@ -111,7 +111,7 @@ const std::vector<OptionRow>& rows() {
       {"--export-model", "write the built model in PRISM's explicit formats (BASE.tra, ...)",
        kModelCommands, value(&CliOptions::export_model)},
       {"--out", "write the outputs into folder DIR (created when missing)",
-       {"model", "synth", "verify", "sweep", "sweep-merge", "report", "robustness"},
+       {"check", "model", "synth", "verify", "sweep", "sweep-merge", "report", "robustness"},
        value(&CliOptions::out_dir)},
       {"--schedule", "the schedule CSV (step,robot,place) to verify or analyse",
        {"verify", "robustness"},

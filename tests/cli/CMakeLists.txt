@@ -44,3 +44,9 @@ add_test(NAME cli/exports
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/exports PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# check --out DIR and report on a check folder: results.json, Pareto curves, pictures (issue 14).
+add_test(NAME cli/check_out
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_out.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check-out-artefacts)
+set_tests_properties(cli/check_out PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)

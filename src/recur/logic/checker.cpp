@@ -88,6 +88,7 @@ class Checker {
   Values eval_bounded_ctl(const Expr& path, bool exists);
   void check_non_negative(const model::RewardStructure& rew, const Expr& e);
   std::string state_text(uint32_t s) const;
+  std::string source_text(const ExprPtr& x) const;
   Values pomdp_query(const Expr& e, bool reward);
   void note_solution(const solve::Solution& s, bool top);
   std::optional<Values> eval_recurrence(const Expr& e, Direction dir, const ExprPtr& path);
@@ -893,12 +894,29 @@ Values Checker::eval(const ExprPtr& ep) {
   }
 }
 
+// An expression as written in the properties file, its white space runs made single spaces.
+std::string Checker::source_text(const ExprPtr& x) const {
+  const SourceRange r = x->range;
+  if (!ctx_.source || r.end <= r.begin || r.end > ctx_.source->text.size()) return "";
+  std::string out;
+  for (char c : ctx_.source->text.substr(r.begin, r.end - r.begin)) {
+    const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!space)
+      out += c;
+    else if (!out.empty() && out.back() != ' ')
+      out += ' ';
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 PropertyResult Checker::check(const ExprPtr& e) {
   Timer timer;
   if (is_multi(e)) {  // multi-objective queries: logic/multi_objective.h
     MultiHooks hooks{[this](const ExprPtr& x) { return eval_set(x); },
                      [this](const ExprPtr& x) { return const_double(x); },
-                     [this](const ExprPtr& x) { return const_int(x, "a time bound"); }, error_fn()};
+                     [this](const ExprPtr& x) { return const_int(x, "a time bound"); }, error_fn(),
+                     [this](const ExprPtr& x) { return source_text(x); }};
     check_multi(m_, *e, hooks, opts_.max_states, result_);
     result_.seconds = timer.seconds();
     return std::move(result_);

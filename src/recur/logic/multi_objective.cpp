@@ -197,6 +197,11 @@ void check_multi(const model::Model& m, const Expr& e, const MultiHooks& hooks, 
     case mo::Outcome::Type::Pareto:
       result.value = std::numeric_limits<double>::quiet_NaN();
       result.pareto = out.pareto;
+      // A Pareto query has exactly two objectives, both =?: x is the first, y the second.
+      for (size_t i = 0; i < 2 && i < e.args.size(); ++i) {
+        std::string axis = hooks.text ? hooks.text(e.args[i]) : "";
+        result.pareto_axes[i] = axis.empty() ? "objective " + std::to_string(i + 1) : axis;
+      }
       break;
   }
 }

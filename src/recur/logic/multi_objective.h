@@ -19,6 +19,8 @@ struct MultiHooks {
   std::function<double(const lang::ast::ExprPtr&)> number;
   std::function<int64_t(const lang::ast::ExprPtr&)> integer;
   ErrorFn error;
+  /// The source text of an objective (to name the axes of a Pareto curve).
+  std::function<std::string(const lang::ast::ExprPtr&)> text;
 };
 
 /// True for a multi(...) call.

@@ -46,6 +46,8 @@ struct PropertyResult {
   bool unverified = false;
   /// multi(...) with two =? objectives: the vertices of the Pareto curve (value is NaN).
   std::vector<std::array<double, 2>> pareto;
+  /// The two =? objectives of a Pareto curve as written ("Pmax=? [ F \"A\" ]"): its axes.
+  std::array<std::string, 2> pareto_axes;
 };
 
 /// The half-width of the enclosure around the value: max(upper - value, value - lower), 0

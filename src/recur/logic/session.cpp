@@ -15,7 +15,8 @@ lang::ConstantOverrides parse_constants(const std::string& text) {
   size_t pos = 0;
   while (pos < text.size()) {
     size_t comma = text.find(',', pos);
-    std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    std::string item =
+        text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     pos = comma == std::string::npos ? text.size() : comma + 1;
     if (item.empty()) continue;
     size_t eq = item.find('=');
@@ -90,9 +91,11 @@ PropertyList parse_property_list(const LoadedModel& lm, const SourceFile& props,
   lang::evaluate_constants(parsed.value->constants, overrides, ctx.constants, &formulas, diags,
                            undefined, lm.exact ? &ctx.exact_constants : nullptr);
   for (const auto& u : prog.undefined_constants)
-    ctx.undefined[u] = "constant '" + u + "' is undefined (give its value with --const " + u + "=...)";
+    ctx.undefined[u] =
+        "constant '" + u + "' is undefined (give its value with --const " + u + "=...)";
   for (const auto& u : undefined)
-    ctx.undefined[u] = "constant '" + u + "' is undefined (give its value with --const " + u + "=...)";
+    ctx.undefined[u] =
+        "constant '" + u + "' is undefined (give its value with --const " + u + "=...)";
   for (const auto& f : parsed.value->formulas) ctx.formulas[f.name] = f.value;
   for (const auto& l : parsed.value->labels) {
     if (ctx.labels.count(l.name) || prog.label_index(l.name) >= 0)
@@ -101,7 +104,8 @@ PropertyList parse_property_list(const LoadedModel& lm, const SourceFile& props,
   }
   for (const auto& p : parsed.value->properties)
     if (!p.name.empty()) {
-      if (ctx.properties.count(p.name)) diags.error(p.range, "duplicate property name \"" + p.name + "\"");
+      if (ctx.properties.count(p.name))
+        diags.error(p.range, "duplicate property name \"" + p.name + "\"");
       ctx.properties[p.name] = p.expr;
     }
   if (diags.has_errors()) throw Error::input(diags.render_all(props));
@@ -142,8 +146,8 @@ PropertyResult check_exactly(const LoadedModel& lm, const PropertyList& list, si
 // properties text parsed again in exact mode (its double constants become rationals).
 PropertyResult retry_exactly(const LoadedModel& lm, const PropertyList& list, size_t index,
                              const EngineOptions& opts, const UndecidedThreshold& undecided) {
-  const bool exact_kind = lm.model.type == model::ModelType::Dtmc ||
-                          lm.model.type == model::ModelType::Mdp;
+  const bool exact_kind =
+      lm.model.type == model::ModelType::Dtmc || lm.model.type == model::ModelType::Mdp;
   if (!exact_kind || !list.context.source)
     throw Error::unsupported(undecided.reason() + " (recur does not guess; exact mode, which " +
                              "would decide it, checks DTMCs and MDPs only)");

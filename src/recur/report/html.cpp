@@ -6,6 +6,7 @@
 #include "recur/base/atomic_file.h"
 #include "recur/base/csv.h"
 #include "recur/base/error.h"
+#include "recur/report/pareto_curve.h"
 #include "recur/report/pictures.h"
 #include "recur/report/report.h"
 #include "recur/report/tools.h"
@@ -153,6 +154,16 @@ ReportOutput write_report(const ReportInput& in, const std::string& dir) {
             "than its worst contamination"
          << (in.pareto->complete ? "" : " (incomplete: a budget cut a solve)") << ".</p>\n";
     add(pareto_plot(*in.pareto, dir));
+  }
+  if (in.check) {
+    body << "<h2>Results</h2>\n" << check_results_html(*in.check);
+    for (const ParetoCurveView& c : in.check->curves) {
+      body << "<h2>Pareto curve of result " << c.index
+           << "</h2>\n<p>The curve's vertices and "
+              "the piecewise-linear front between them: the trade-off between the two "
+              "objectives, where no strategy does better in both.</p>\n";
+      add(pareto_curve_plot(c, dir));
+    }
   }
   if (in.strategy) {
     const scenario::Scenario& s = in.strategy->scenario;

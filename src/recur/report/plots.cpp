@@ -11,6 +11,7 @@
 #include "recur/base/atomic_file.h"
 #include "recur/base/csv.h"
 #include "recur/base/error.h"
+#include "recur/report/gnuplot.h"
 #include "recur/report/pictures.h"
 #include "recur/report/tools.h"
 
@@ -21,6 +22,8 @@ namespace {
 std::string path_in(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
+
+}  // namespace
 
 // The script: datablocks, then the body once per terminal.
 std::string two_terminals(const std::string& data, const std::string& body, int w, int h,
@@ -44,6 +47,8 @@ std::string two_terminals(const std::string& data, const std::string& body, int 
 void run_gnuplot(const std::string& script_path) {
   run_tool_beside(script_path, {"gnuplot", file_name_of(script_path)}, "gnuplot-nox");
 }
+
+namespace {
 
 std::string rgb_int(const std::string& hex) {
   return std::to_string(std::stoul(hex.substr(1), nullptr, 16));

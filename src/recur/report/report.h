@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "recur/report/check_results.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -41,6 +42,7 @@ struct ReportInput {
   std::optional<SweepSummary> sweep;
   std::optional<ParetoView> pareto;
   std::optional<StrategyView> strategy;
+  std::optional<CheckView> check;  ///< a `recur check --out` folder: its results and curves
   std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
 };
 
@@ -49,9 +51,10 @@ struct ReportOutput {
   std::vector<std::string> files;  ///< every file written, index.html last
 };
 
-/// Writes the pictures (the study, the Pareto front, the strategy, the period: those whose
-/// input is given), their data, verdicts.csv and index.html into `dir` (created when
-/// missing). Throws Error{Unsupported} when gnuplot or Graphviz is missing.
+/// Writes the pictures (the study, the Pareto front, the strategy, the period, a check's
+/// results and Pareto curves: those whose input is given), their data, verdicts.csv and index.html
+/// into `dir` (created when missing). Throws Error{Unsupported} when gnuplot or Graphviz is
+/// missing.
 ReportOutput write_report(const ReportInput& in, const std::string& dir);
 
 /// The sweep point to feature in a sweep's report: the least-energy recurrent point (lowest

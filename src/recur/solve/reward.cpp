@@ -235,7 +235,9 @@ Solution total_reward(const Model& m, const RewardStructure& rew, Direction dir,
   uint32_t n = m.num_states();
   bool nondet = m.is_nondeterministic();
   if (nondet && dir == Direction::Min)
-    throw Error::unsupported("minimum total expected reward R[C] on an MDP (as in PRISM)");
+    throw Error::unsupported(
+        "minimum expected total reward R[C] on an MDP (Rmin=? [ C ], and R>=r or R>r [ C ], "
+        "which are decided by it), as in PRISM (\"not yet supported\" in every engine)");
   Bitset all(n, true);
   Solution sol;
   sol.values.assign(n, 0.0);

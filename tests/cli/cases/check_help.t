@@ -28,6 +28,7 @@ Options:
   --json                      print one JSON document on stdout and nothing else
   --quiet                     no progress on stderr
   --export-model TEXT         write the built model in PRISM's explicit formats (BASE.tra, ...)
+  --out TEXT                  write the outputs into folder DIR (created when missing)
   --export-strategy TEXT      write the strategy of the (last) optimising property to FILE
 
 Exit codes: 0 done (synth/verify: every requirement holds), 1 a requirement does not hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal error.

@@ -24,6 +24,10 @@
           0.4
         ]
       ],
+      "pareto_objectives": [
+        "Pmax=? [ F \"A\" ]",
+        "Pmax=? [ F \"B\" ]"
+      ],
       "property": "multi(Pmax=? [ F \"A\" ], Pmax=? [ F \"B\" ])",
       "seconds": <t>,
       "value": null

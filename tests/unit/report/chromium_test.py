@@ -32,10 +32,15 @@ run(["sweep", SCENARIO, "--grid", "2", "--a-bit", "10,316", "--pr", "0.04,0.1", 
 run(["report", sweep, "--quiet"])
 folder = os.path.join(sweep, "report")
 page = os.path.join(folder, "index.html")
-html = open(page).read()
-images = len(re.findall(r"<img ", html))
-if images < 3:
-    sys.exit(f"FAIL: the page has {images} images, expected the study, building and schedule")
+
+# A check folder with a Pareto curve (multi(Pmax=? [..], Pmax=? [..])) and its report.
+check = os.path.join(WORK, "chromium-check")
+shutil.rmtree(check, ignore_errors=True)
+cases = os.path.join(SRC, "tests", "cli", "cases")
+run(["check", os.path.join(cases, "multi.prism"), "--props", os.path.join(cases, "multi.props"),
+     "--out", check, "--quiet"])
+run(["report", check, "--quiet"])
+check_page = os.path.join(check, "report", "index.html")
 
 # A copy of the page with a probe first in <head>: it records errors (script errors, console
 # errors, resources that fail to load) and, after load, how many images decoded.
@@ -55,32 +60,55 @@ window.addEventListener('load', function () {
                              ' errors ' + window.__errors.length + ' ' + window.__errors.join('|'));
 });
 </script>"""
-probe = os.path.join(folder, "probe.html")
-open(probe, "w").write(html.replace("<head>", "<head>\n" + PROBE, 1))
 
 flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
          "--no-first-run", "--hide-scrollbars", "--enable-logging=stderr", "--v=0",
          "--virtual-time-budget=10000"]
-p = subprocess.run([chromium, *flags, "--dump-dom", "file://" + probe], capture_output=True,
-                   text=True, timeout=120)
-m = re.search(r'data-probe="images (\d+)/(\d+) errors (\d+)([^"]*)"', p.stdout)
-if not m:
-    sys.exit(f"FAIL: the probe did not run (exit {p.returncode})\n{p.stderr[-3000:]}")
-ok, total, errors, detail = int(m.group(1)), int(m.group(2)), int(m.group(3)), m.group(4)
-if total != images or ok != total:
-    sys.exit(f"FAIL: {ok} of {total} images decoded ({images} in the page)")
-if errors:
-    sys.exit(f"FAIL: {errors} errors in the page: {detail}")
-console = [l for l in p.stderr.splitlines() if "CONSOLE" in l and "probe" not in l]
-if console:
-    sys.exit("FAIL: console messages:\n" + "\n".join(console))
-os.remove(probe)
 
-shot = os.path.join(WORK, "report-screenshot.png")
-if os.path.exists(shot):
-    os.remove(shot)
-subprocess.run([chromium, *flags, "--window-size=1280,3200", "--screenshot=" + shot,
-                "file://" + page], capture_output=True, text=True, timeout=120)
-if not os.path.exists(shot) or os.path.getsize(shot) < 10000:
-    sys.exit("FAIL: no screenshot")
-print(f"ok: {ok}/{total} images, no errors; screenshot {shot}")
+
+def probe_page(page, at_least, what):
+    """Opens the page in Chromium: every image decoded, no errors; returns the image count."""
+    html = open(page).read()
+    images = len(re.findall(r"<img ", html))
+    if images < at_least:
+        sys.exit(f"FAIL: {page} has {images} images, expected {what}")
+    probe = os.path.join(os.path.dirname(page), "probe.html")
+    open(probe, "w").write(html.replace("<head>", "<head>\n" + PROBE, 1))
+    p = subprocess.run([chromium, *flags, "--dump-dom", "file://" + probe], capture_output=True,
+                       text=True, timeout=120)
+    m = re.search(r'data-probe="images (\d+)/(\d+) errors (\d+)([^"]*)"', p.stdout)
+    if not m:
+        sys.exit(f"FAIL: the probe did not run on {page} (exit {p.returncode})\n{p.stderr[-3000:]}")
+    ok, total, errors, detail = int(m.group(1)), int(m.group(2)), int(m.group(3)), m.group(4)
+    if total != images or ok != total:
+        sys.exit(f"FAIL: {page}: {ok} of {total} images decoded ({images} in the page)")
+    if errors:
+        sys.exit(f"FAIL: {errors} errors in {page}: {detail}")
+    console = [l for l in p.stderr.splitlines() if "CONSOLE" in l and "probe" not in l]
+    if console:
+        sys.exit(f"FAIL: console messages in {page}:\n" + "\n".join(console))
+    os.remove(probe)
+    return ok, total
+
+
+ok, total = probe_page(page, 3, "the study, building and schedule")
+check_ok, _ = probe_page(check_page, 1, "the Pareto curve")
+check_html = open(check_page).read()
+for needed in ("Pareto curve of result 4", "Pmax=? [ F &quot;A&quot; ]"):
+    if needed not in check_html:
+        sys.exit(f"FAIL: the check report does not show {needed!r}")
+
+def screenshot(page, name, height):
+    shot = os.path.join(WORK, name)
+    if os.path.exists(shot):
+        os.remove(shot)
+    subprocess.run([chromium, *flags, f"--window-size=1280,{height}", "--screenshot=" + shot,
+                    "file://" + page], capture_output=True, text=True, timeout=120)
+    if not os.path.exists(shot) or os.path.getsize(shot) < 10000:
+        sys.exit(f"FAIL: no screenshot of {page}")
+    return shot
+
+
+shot = screenshot(page, "report-screenshot.png", 3200)
+screenshot(check_page, "check-report-screenshot.png", 1100)
+print(f"ok: {ok}/{total} images (check report: {check_ok}), no errors; screenshot {shot}")
