@@ -17,7 +17,7 @@ const std::vector<Command>& commands() {
        run_sweep},
       {"sweep-merge", "join the folders of sharded sweeps into one result (--out DIR)",
        run_sweep_merge},
-      {"report", "an HTML page with the pictures of a synth or sweep folder", run_report},
+      {"report", "an HTML page with the pictures of a synth, sweep or check folder", run_report},
   };
   return table;
 }
