@@ -38,11 +38,16 @@ struct PropertyResult {
   /// Exact mode (check --exact): the exact value as PRISM prints it ("1/3", "Infinity");
   /// `value` is then the double nearest to it.
   std::optional<std::string> exact;
+  /// Double mode: a threshold doubles could not decide made check_one check the property
+  /// again in exact arithmetic (session.h); the value is exact mode's.
+  bool exact_retry = false;
   /// Some solve behind the value gave no guaranteed bound (--plain-vi, or S / R[S]
   /// with negative values).
   bool unverified = false;
   /// multi(...) with two =? objectives: the vertices of the Pareto curve (value is NaN).
   std::vector<std::array<double, 2>> pareto;
+  /// The two =? objectives of a Pareto curve as written ("Pmax=? [ F \"A\" ]"): its axes.
+  std::array<std::string, 2> pareto_axes;
 };
 
 /// The half-width of the enclosure around the value: max(upper - value, value - lower), 0
