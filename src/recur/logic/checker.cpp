@@ -508,10 +508,10 @@ Values Checker::threshold(const Expr& e, const std::function<solve::Solution(con
   double b = const_double(e.bound);
   auto ambiguous = [&](const solve::Solution& x) {
     if (!x.lower.empty()) {
-      // Certified bounds decide, unless they straddle the bound (a value equal to the bound
-      // is taken as it is, as below).
+      // Certified bounds decide, unless they straddle the bound; a value equal to the bound
+      // decides nothing when its bounds straddle it (R<4 with bounds 4 +/- 2e-12 may be true).
       for (size_t s = 0; s < x.values.size(); ++s)
-        if (std::isfinite(x.values[s]) && x.values[s] != b &&
+        if (std::isfinite(x.values[s]) &&
             compare(x.lower[s], *e.relop, b) != compare(x.upper[s], *e.relop, b))
           return true;
       return false;
