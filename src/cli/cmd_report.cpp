@@ -79,9 +79,19 @@ int run_report(const CliOptions& o) {
       input.pareto = report::read_pareto(in("verdicts.json"), read_file(in("verdicts.json")));
       if (input.pareto && input.pareto->scenario.empty()) input.pareto->scenario = s.name;
     }
+  } else if (auto blocked =
+                 std::filesystem::exists(in("verdicts.json"))
+                     ? report::read_infeasible(in("verdicts.json"), read_file(in("verdicts.json")))
+                     : std::nullopt) {
+    // synth found that no schedule exists (or none within its budget): draw what blocks.
+    input.title = "No schedule for " + s.name;
+    input.facts.emplace_back("verdict", blocked->status);
+    input.infeasible = std::move(blocked);
+    input.scenario = s;
   } else {
     throw Error::input("error: " + dir +
-                       " holds neither a sweep (sweep.json) nor a schedule (schedule.csv)");
+                       " holds neither a sweep (sweep.json), a schedule (schedule.csv) nor an "
+                       "infeasible result (verdicts.json)");
   }
   const std::string out = o.out_dir.empty() ? in("report") : o.out_dir;
   refuse_results_folder(dir, out);

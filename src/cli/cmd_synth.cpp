@@ -36,16 +36,36 @@ namespace recur::cli {
 
 namespace {
 
-// Removes the files schedule-*.ics in `dir` that are not in `keep`.
-void drop_stale_calendars(const std::string& dir, const std::set<std::string>& keep) {
+// Removes the files PREFIX*SUFFIX in `dir` that are not in `keep` (a previous run's
+// per-robot calendars or Pareto points would contradict this one).
+void drop_stale(const std::string& dir, const std::string& prefix, const std::string& suffix,
+                const std::set<std::string>& keep) {
   namespace fs = std::filesystem;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string n = e.path().filename().string();
-    if (n.size() > 13 && n.rfind("schedule-", 0) == 0 && n.substr(n.size() - 4) == ".ics" &&
-        !keep.count(n))
+    if (n.size() > prefix.size() + suffix.size() && n.rfind(prefix, 0) == 0 &&
+        n.substr(n.size() - suffix.size()) == suffix && !keep.count(n))
       fs::remove(e.path(), ec);
   }
+}
+
+void drop_stale_calendars(const std::string& dir, const std::set<std::string>& keep) {
+  drop_stale(dir, "schedule-", ".ics", keep);
+}
+
+// One schedule per point of the front, in schedule.csv's format.
+void write_pareto_points(const std::string& dir, const scenario::Scenario& s,
+                         const scenario::SynthResult& r) {
+  std::set<std::string> written;
+  const auto& points =
+      r.summary.exact ? r.summary.exact->pareto : std::vector<scenario::ParetoRow>{};
+  for (size_t i = 0; i < points.size() && i < r.pareto_schedules.size(); ++i) {
+    const std::string name = scenario::pareto_file_name(points[i]);
+    write_output(dir, name, scenario::write_schedule_csv(s, r.pareto_schedules[i]));
+    written.insert(name);
+  }
+  drop_stale(dir, "pareto-worst-", ".csv", written);
 }
 
 scenario::CalendarDate calendar_date(const CliOptions& o) {
@@ -106,6 +126,7 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
   } else {
     for (const char* name : {"Msigma.prism", "Msigma.props"}) drop(name);
   }
+  write_pareto_points(dir, s, r);
   write_output(dir, "verdicts.json", scenario::verdicts_json(s, r.summary));
   write_output(dir, "report.md", scenario::report_markdown(s, r.summary));
 }
@@ -185,6 +206,10 @@ int run_synth(const CliOptions& o) {
                        "combined reward)");
   if (o.margin < 0 || o.margin > 1000000)
     throw Error::usage("error: --margin must lie in [0, 1000000], not " + std::to_string(o.margin));
+  if (method == "grid" && !o.max_contamination.empty())
+    throw Error::unsupported(
+        "--max-contamination with --method grid (the POMDP M has no cap; use "
+        "--method auto, exact or large-scale)");
   if (method == "grid" && o.margin > 0)
     throw Error::unsupported(
         "--margin with --method grid (the POMDP M has no margin; use "
@@ -208,6 +233,8 @@ int run_synth(const CliOptions& o) {
     xo.time_limit_s = o.timeout > 0 ? 0.75 * o.timeout : 0;
     xo.max_states = o.max_states;
     xo.margin = static_cast<int>(o.margin);
+    if (!o.max_contamination.empty())
+      xo.cap = scenario::parse_contamination_cap(o.max_contamination);
     r = scenario::synthesise_exact(s, xo, eo);
   }
   const scenario::Scenario& used = r.subset ? *r.subset : s;
@@ -229,7 +256,13 @@ int run_synth(const CliOptions& o) {
     std::cout << scenario::summary_text(used, r.summary);
   if (!r.summary.has_schedule()) {
     const bool unknown = r.summary.exact && r.summary.exact->status == "unknown";
-    if (!o.json)
+    if (!o.json && !o.max_contamination.empty() && !unknown)
+      std::cerr << "recur: no recurrent schedule exists for this scenario at its omega values "
+                   "with every room at most "
+                << o.max_contamination
+                << (o.max_contamination.back() == '%' ? " of its threshold" : "")
+                << " (--max-contamination)\n";
+    else if (!o.json)
       std::cerr << (unknown ? "recur: a limit was reached before any schedule was found\n"
                             : r.summary.exact && r.summary.exact->method == "large-scale"
                                 ? "recur: no recurrent schedule exists for this scenario at its "

@@ -39,6 +39,7 @@ struct CliOptions {
   // Outputs.
   bool json = false;
   bool quiet = false;
+  bool progress = false;  // --progress: progress lines even when stderr is no terminal
   std::string export_model;
   std::string export_strategy;
   std::string out_dir;
@@ -50,7 +51,10 @@ struct CliOptions {
   bool min_robots = false;  // synth --method exact: least number of robots first
   std::string calendar_date;  // synth: first day of schedule.ics (YYYY-MM-DD; "" = today, UTC)
   bool explain = false;
-  int64_t margin = 0;  // synth: keep every room and battery this many steps from its limit
+  int64_t margin = 0;
+  std::string
+      max_contamination;  // synth: "4" or "80%" (of each room's threshold); "" = none  // synth:
+                          // keep every room and battery this many steps from its limit
 
   // Robustness (recur robustness).
   uint32_t periods = 1;       // --periods n

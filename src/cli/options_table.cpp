@@ -108,6 +108,10 @@ const std::vector<OptionRow>& rows() {
        all_of({kSolvingCommands, {"model", "report", "sweep-merge", "robustness"}}), flag(&CliOptions::json)},
       {"--quiet", "no progress on stderr",
        all_of({kSolvingCommands, {"model", "report", "sweep-merge", "robustness"}}), flag(&CliOptions::quiet)},
+      {"--progress",
+       "progress lines on stderr even when it is not a terminal (a log file, a pipe), also "
+       "with --json (whose document stays alone on stdout); --quiet still silences them",
+       kSolvingCommands, flag(&CliOptions::progress)},
       {"--export-model", "write the built model in PRISM's explicit formats (BASE.tra, ...)",
        kModelCommands, value(&CliOptions::export_model)},
       {"--out", "write the outputs into folder DIR (created when missing)",
@@ -127,6 +131,10 @@ const std::vector<OptionRow>& rows() {
        "synth (auto, exact, large-scale): keep every room K steps below its threshold and every "
        "battery K steps above empty, as hard constraints (default 0)",
        {"synth"}, value(&CliOptions::margin)},
+      {"--max-contamination",
+       "synth (auto, exact, large-scale): the least energy with every room at most CAP at every "
+       "step: a number (4) or a share of each room's threshold (80%)",
+       {"synth"}, value(&CliOptions::max_contamination)},
       {"--periods", "robustness: also the probability of a violation within N periods (default 1)",
        {"robustness"}, value(&CliOptions::periods)},
       {"--samples", "robustness: Monte Carlo runs (default 100000)", {"robustness"},

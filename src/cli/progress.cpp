@@ -6,7 +6,8 @@
 
 namespace recur::cli {
 
-Progress::Progress(const CliOptions& o) : enabled_(!o.quiet && !o.json && ::isatty(2)) {}
+Progress::Progress(const CliOptions& o)
+    : enabled_(!o.quiet && (o.progress || (!o.json && ::isatty(2)))), terminal_(::isatty(2) != 0) {}
 
 Progress::~Progress() {
   if (dirty_) std::cerr << "\r\033[K" << std::flush;
@@ -19,8 +20,17 @@ std::function<void(const std::string&)> Progress::sink() {
 
 void Progress::show(const std::string& line) {
   if (!enabled_) return;
-  std::cerr << "\r\033[K" << line << std::flush;
-  dirty_ = true;
+  if (terminal_) {
+    std::cerr << "\r\033[K" << line << std::flush;
+    dirty_ = true;
+    return;
+  }
+  const std::string kind = line.substr(0, line.find_first_of("0123456789"));
+  const auto now = std::chrono::steady_clock::now();
+  if (kind == last_kind_ && now - last_time_ < std::chrono::seconds(1)) return;
+  last_kind_ = kind;
+  last_time_ = now;
+  std::cerr << "recur: " << line << "\n" << std::flush;
 }
 
 }  // namespace recur::cli

@@ -44,3 +44,10 @@ add_test(NAME cli/exports
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/exports PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# Messages people read (issue 15 item 5): Pareto points as files, --max-contamination, the
+# report of an infeasible folder, --progress when stderr is a file.
+add_test(NAME cli/messages
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/messages.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/messages PROPERTIES LABELS cli TIMEOUT 180)

@@ -1,4 +1,5 @@
 // The strategy on the building (the paper's Figure 4a/4b) through Graphviz neato.
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -12,12 +13,15 @@
 namespace recur::report {
 
 Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& schedule,
-                        const std::string& dir) {
+                        const std::string& dir, const std::set<std::string>& blocking) {
   auto in = [&](const std::string& name) { return (std::filesystem::path(dir) / name).string(); };
   Picture pic{"building", "", in("building.svg"), in("building.png"), in("building.csv"),
               in("building.dot")};
-  pic.title = "The strategy on the building (" + s.name +
-              "): doors grey, each robot's moves in its colour, labelled with the steps t";
+  pic.title = schedule.place.empty()
+                  ? "The building (" + s.name + "): doors grey, what blocks every schedule red"
+                  : "The strategy on the building (" + s.name +
+                        "): doors grey, each robot's moves in its colour, labelled with the "
+                        "steps t";
   // Moves per robot and (from, to), with the steps at which they are taken.
   std::map<std::tuple<size_t, scenario::PlaceId, scenario::PlaceId>, std::vector<uint32_t>> moves;
   for (uint32_t t = 0; t + 1 < schedule.place.size(); ++t)
@@ -39,17 +43,26 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
 
   std::ostringstream d;
   d << "digraph building {\n"
-    << "  graph [layout=neato, overlap=false, splines=true, sep=\"+18\", esep=\"+6\", "
-       "fontname=\"DejaVu Sans\", label=" << dot_quote(s.name) << ", labelloc=t, pad=0.3];\n"
+    // overlap=scale spreads the whole layout (keeping its shape) until the nodes, with the
+    // sep margin around each, are apart: the margin leaves the move labels around a hub
+    // their room, where prism's shrinking (overlap=false) packed them onto each other.
+    // xlabel with forcelabels places each label beside its arc, avoiding the other labels.
+    << "  graph [layout=neato, overlap=scale, splines=true, sep=\"+24\", esep=\"+10\", "
+       "forcelabels=true, "
+       "fontname=\"DejaVu Sans\", label="
+    << dot_quote(s.name) << ", labelloc=t, pad=0.3];\n"
     << "  node [fontname=\"DejaVu Sans\", style=filled, penwidth=1.2];\n"
-    << "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n";
+    << "  edge [fontname=\"DejaVu Sans\", fontsize=9];\n";
   for (const auto& p : s.places) {
+    // A place that blocks every schedule (an infeasible result's list): red and bold.
+    const std::string mark =
+        blocking.count(p.name) ? ", color=\"#d62728\", penwidth=3.5, fontcolor=\"#d62728\"" : "";
     if (p.kind == scenario::PlaceKind::Charger)
       d << "  " << dot_quote(p.name) << " [shape=box, fillcolor=\"" << charger_colour(p.index)
-        << "\", label=" << dot_quote(p.name + "\ncharger") << "];\n";
+        << "\", label=" << dot_quote(p.name + "\ncharger") << mark << "];\n";
     else
       d << "  " << dot_quote(p.name) << " [shape=ellipse, fillcolor=\"" << room_colour(p.index)
-        << "\"];\n";
+        << "\"" << mark << "];\n";
   }
   // A door carries up to two labelled arcs per robot that uses it; lengthen it by the number
   // of robots beyond the first, so that neato has room to set their labels apart.
@@ -58,10 +71,20 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
     const auto [b, from, to] = key;
     users[{std::min(from, to), std::max(from, to)}].insert(b);
   }
+  // Around a hub (a corridor with many doors) the labels sit at the middle of its doors, all
+  // close to the hub: a door's length grows with its ends' degree, so that the middles, and
+  // with them the labels, lie on a circle wide enough to hold them side by side.
+  std::map<scenario::PlaceId, size_t> degree;
+  for (const auto& door : s.doors) {
+    ++degree[door.a];
+    ++degree[door.b];
+  }
   for (const auto& door : s.doors) {
     const auto it = users.find({std::min(door.a, door.b), std::max(door.a, door.b)});
     const size_t k = it == users.end() ? 0 : it->second.size();
-    const double len = 1.6 + 0.9 * static_cast<double>(k > 1 ? k - 1 : 0);
+    const size_t hub = std::max(degree[door.a], degree[door.b]);
+    const double len = 1.6 + 0.9 * static_cast<double>(k > 1 ? k - 1 : 0) +
+                       (k > 0 && hub > 3 ? 0.35 * static_cast<double>(hub - 3) : 0.0);
     d << "  " << dot_quote(s.places[door.a].name) << " -> " << dot_quote(s.places[door.b].name)
       << " [dir=none, color=\"#b0b0b0\", penwidth=5, len=" << len << "];\n";
   }
@@ -71,9 +94,8 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
     const std::string colour = robot_colour(std::get<0>(key));
     const std::string who = s.robots.size() > 1 ? s.robots[std::get<0>(key)].name + ": " : "";
     d << "  " << dot_quote(s.places[std::get<1>(key)].name) << " -> "
-      << dot_quote(s.places[std::get<2>(key)].name) << " [color=\"" << colour
-      << "\", fontcolor=\"" << colour << "\", penwidth=1.6, arrowsize=0.8, label="
-      << dot_quote(who + list) << "];\n";
+      << dot_quote(s.places[std::get<2>(key)].name) << " [color=\"" << colour << "\", fontcolor=\""
+      << colour << "\", penwidth=1.6, arrowsize=0.8, xlabel=" << dot_quote(who + list) << "];\n";
   }
   // A legend: one entry per robot.
   if (!s.robots.empty()) {

@@ -44,8 +44,12 @@ std::string verdict_table(const scenario::Scenario& s, const scenario::Simulatio
       << "</td><td>" << html_escape(q.subject) << "</td><td>" << (q.holds ? "yes" : "no")
       << "</td><td>" << step << "</td><td>" << html_escape(q.detail) << "</td></tr>\n";
   }
+  // The class is the JSON word (the colour), the text what it means for the facility.
+  const std::string text = scenario::verdict_text(sim.verdict);
+  const std::string label = scenario::verdict_label(sim.verdict);
   o << "</tbody></table>\n<p>Verdict: <b class=\"" << scenario::verdict_name(sim.verdict) << "\">"
-    << scenario::verdict_name(sim.verdict) << "</b>, energy " << sim.energy << ".</p>\n";
+    << html_escape(label) << "</b>" << html_escape(text.substr(label.size())) << ", energy "
+    << sim.energy << ".</p>\n";
   (void)s;
   return o.str();
 }
@@ -78,8 +82,8 @@ constexpr const char* kStyle =
     "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:3px 8px;"
     "font-size:0.9em;text-align:left}th{background:#f3f3f3}tr.fail td{background:#fde2e2}"
     "tr.ok td{background:#eef8ee}img.picture{max-width:100%;height:auto;border:1px solid #eee}"
-    "figcaption{font-size:0.85em;color:#555}b.recurrent{color:#2ca02c}b.correct{color:#1f77b4}"
-    "b.incorrect{color:#d62728}";
+    "figcaption{font-size:0.85em;color:#555}b.recurrent{color:#2ca02c}b.correct{color:#c55a00}"
+    "b.incorrect{color:#d62728}p.fail{color:#d62728}";
 
 }  // namespace
 
@@ -95,9 +99,19 @@ std::optional<ParetoView> read_pareto(const std::string& path, const std::string
     ParetoView v;
     v.scenario = j.value("scenario", std::string());
     v.complete = front.at("complete").get<bool>();
-    for (const auto& q : front.at("points"))
-      v.points.push_back({q.at("worst_contamination").get<int64_t>(), q.at("energy").get<int64_t>(),
-                          q.at("status").get<std::string>(), q.at("verdict").get<std::string>()});
+    for (const auto& q : front.at("points")) {
+      scenario::ParetoRow row;
+      row.worst_contamination = q.at("worst_contamination").get<int64_t>();
+      row.energy = q.at("energy").get<int64_t>();
+      row.status = q.at("status").get<std::string>();
+      row.verdict = q.at("verdict").get<std::string>();
+      if (q.contains("worst_contamination_share") &&
+          q.at("worst_contamination_share").is_number()) {
+        row.worst_share = q.at("worst_contamination_share").get<double>();
+        row.worst_share_room = q.value("worst_contamination_room", std::string());
+      }
+      v.points.push_back(row);
+    }
     if (v.points.empty()) return std::nullopt;
     if (x.at("energy").is_number_integer() && x.at("worst_contamination").is_number_integer()) {
       const int64_t energy = x.at("energy").get<int64_t>();
@@ -153,6 +167,10 @@ ReportOutput write_report(const ReportInput& in, const std::string& dir) {
             "than its worst contamination"
          << (in.pareto->complete ? "" : " (incomplete: a budget cut a solve)") << ".</p>\n";
     add(pareto_plot(*in.pareto, dir));
+  }
+  if (in.infeasible && in.scenario) {
+    body << infeasible_html(*in.infeasible);
+    add(building_figure(*in.scenario, {}, dir, blocking_places(*in.scenario, *in.infeasible)));
   }
   if (in.strategy) {
     const scenario::Scenario& s = in.strategy->scenario;

@@ -3,6 +3,7 @@
 // file) and the picture as SVG and PNG into a folder, running gnuplot or Graphviz as a
 // subprocess (tools.h): the study's figure, the Pareto front, the strategy on the building,
 // the schedule chart.
+#include <set>
 #include <string>
 
 #include "recur/report/report.h"
@@ -21,8 +22,8 @@ struct Picture {
 
 /// The study's figure (the paper's Figure "runs"): one panel per grid resolution, a_bit on a
 /// log axis against the cumulative contamination probability, points coloured by class
-/// (incorrect red, correct blue, recurrent green), border points ringed, the least-energy
-/// recurrent point marked with its energy. Files study.{csv,gp,svg,png}.
+/// (incorrect red, correct -- not recurrent -- orange, recurrent green), border points ringed, the
+/// least-energy recurrent point marked with its energy. Files study.{csv,gp,svg,png}.
 Picture study_figure(const SweepSummary& s, const std::string& dir);
 
 /// The Pareto front of `recur synth --objective pareto`: worst contamination (the maximum over
@@ -35,9 +36,10 @@ Picture pareto_plot(const ParetoView& p, const std::string& dir);
 /// The strategy on the building (the paper's Figure 4a/4b), laid out by Graphviz neato:
 /// chargers as boxes, rooms as ellipses, doors as undirected grey edges, each robot's moves as
 /// directed arcs in its colour, labelled with the steps t at which they are taken (the move
-/// from its place at t to its place at t+1). Files building.{csv,dot,svg,png}.
+/// from its place at t to its place at t+1). Places named in `blocking` (an infeasible
+/// result's, with an empty schedule) are drawn red. Files building.{csv,dot,svg,png}.
 Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& schedule,
-                        const std::string& dir);
+                        const std::string& dir, const std::set<std::string>& blocking = {});
 
 /// The schedule over one period from the worst state of ω: a row per robot coloured by place
 /// (names written in), a row per room with its use windows shaded; each room's contamination

@@ -56,14 +56,38 @@ std::string data_string(const std::string& s) {
   return out + "\"";
 }
 
-const char* kClassColour[] = {"#d62728", "#1f77b4", "#2ca02c", "#7f7f7f"};
-const char* kClassName[] = {"incorrect", "correct", "recurrent", "stopped (limit or error)"};
+// "correct" (safe for one period, cannot repeat) is a failure for a facility: orange, a
+// warning, never the blue or green of a pass.
+const char* kClassColour[] = {"#d62728", "#ff7f0e", "#2ca02c", "#7f7f7f"};
+const char* kClassName[] = {"incorrect (unsafe)", "correct (not recurrent)", "recurrent",
+                            "stopped (limit or error)"};
 
 int class_index(const std::string& cls) {
   if (cls == "incorrect") return 0;
   if (cls == "correct") return 1;
   if (cls == "recurrent") return 2;
   return 3;
+}
+
+// The name cut to at most `chars` characters ("Kitche.."), "" when not even one fits.
+std::string fit_label(const std::string& name, double chars) {
+  const size_t n = chars < 1 ? 0 : static_cast<size_t>(chars);
+  if (name.size() <= n) return name;
+  if (n < 3) return n ? name.substr(0, n) : "";
+  return name.substr(0, n - 2) + "..";
+}
+
+// "set xtics ("00:00" 0, "01:00" 1, ...)": the clock time of every n-th step, n the least
+// that leaves a label ("23:30", about 32 px at ',8') its room.
+std::string clock_tics(const scenario::Scenario& s, uint32_t T, double step_px) {
+  const uint32_t every = std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(36.0 / step_px)));
+  std::string o = "set xtics (";
+  for (uint32_t t = 0; t <= T; t += every)
+    o += (t ? ", " : "") +
+         gnuplot_quote(scenario::clock_text(s.time.start_minute +
+                                            static_cast<int64_t>(t) * s.time.step_minutes)) +
+         " " + std::to_string(t);
+  return o + ") font ',8'\n";
 }
 
 }  // namespace
@@ -96,15 +120,36 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
   data << "$DUMMY << EOD\n" << amax * 1e6 << " " << cmax * 1e6 << "\nEOD\n";
   const size_t n = s.grids.size();
   const size_t cols = n > 1 ? 2 : 1, rows = (n + cols - 1) / cols;
-  // No figure title: the keys sit above the panels (across, not beside them, which would take
-  // half the width) where a multiplot title would overlap them; each panel's title names the
-  // scenario instead.
-  body << "set multiplot layout " << rows << "," << cols << "\n";
+  const int w = cols == 1 ? 720 : 1240;
+  const int h = static_cast<int>(rows) * 430 + 70;
+  // One legend for every panel, across the top of the figure: the first panel carries every
+  // entry that any panel draws (a class it lacks through an off-range point), the others
+  // none, and the layout's fixed margins keep the panels the same size. No figure title: each
+  // panel's title names the scenario.
+  bool any_class[4] = {false, false, false, false};
+  bool any_border = false, any_best = false;
+  for (const auto& r : s.results) {
+    any_class[class_index(r.cls)] = true;
+    any_border = any_border || r.border;
+  }
+  for (const auto& g : s.grids) any_best = any_best || g.best.has_value();
+  body << "set multiplot layout " << rows << "," << cols << " margins 0.08,0.97," << 50.0 / h << ","
+       << 1.0 - 70.0 / h << " spacing 0.08," << 90.0 / h << "\n";
   body << "set logscale x\nset xrange [" << amin / 1.8 << ":" << amax * 1.8 << "]\n";
   body << "set yrange [" << cmin - cpad << ":" << cmax + cpad << "]\n";
   body << "set xlabel 'a_bit (log scale)'\nset ylabel 'cumulative contamination probability'\n";
-  body << "set grid\nset key outside top center horizontal font ',9' samplen 1\nset format y '%g'\n";
+  body << "set grid\nset format y '%g'\n";
   for (size_t gi = 0; gi < n; ++gi) {
+    const bool keyed = gi == 0;  // the panel whose key is the figure's legend
+    if (keyed)
+      body << "set key at screen 0.5," << 1.0 - 8.0 / h
+           << " center top horizontal font ',9' samplen 1 width 1\n";
+    else
+      body << "unset key\n";
+    // A panel's entry: titled in the keyed panel, else without a title.
+    const auto entry = [&](const std::string& title) {
+      return keyed ? " title " + gnuplot_quote(title) : std::string(" notitle");
+    };
     const GridSummary& g = s.grids[gi];
     std::ostringstream blocks[4], border, best;
     for (const auto& r : s.results) {
@@ -127,30 +172,31 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
     }
     body << "set title " << gnuplot_quote(title) << "\n";
     body << "plot $DUMMY using 1:2 notitle with points pt 7 lc rgb 'white'";
+    // Data of this panel, or the off-range $DUMMY for a legend entry it has no point of.
+    const auto source = [&](const std::string& suffix, const std::string& text, bool wanted) {
+      if (!text.empty()) {
+        const std::string name = "$G" + std::to_string(gi) + suffix;
+        data << name << " << EOD\n" << text << "EOD\n";
+        return name;
+      }
+      return keyed && wanted ? std::string("$DUMMY") : std::string();
+    };
     for (int c = 0; c < 4; ++c) {
-      const std::string text = blocks[c].str();
-      if (text.empty()) continue;
-      const std::string name = "$G" + std::to_string(gi) + "C" + std::to_string(c);
-      data << name << " << EOD\n" << text << "EOD\n";
+      const std::string name = source("C" + std::to_string(c), blocks[c].str(), any_class[c]);
+      if (name.empty()) continue;
       body << ", \\\n  " << name << " using 1:2 with points pt 7 ps 1.5 lc rgb '" << kClassColour[c]
-           << "' title '" << kClassName[c] << "'";
+           << "'" << entry(kClassName[c]);
     }
-    if (!border.str().empty()) {
-      const std::string name = "$G" + std::to_string(gi) + "BORDER";
-      data << name << " << EOD\n" << border.str() << "EOD\n";
-      body << ", \\\n  " << name
-           << " using 1:2 with points pt 6 ps 2.0 lw 1 lc rgb '#444444' title 'border'";
-    }
-    if (!best.str().empty()) {
-      const std::string name = "$G" + std::to_string(gi) + "BEST";
-      data << name << " << EOD\n" << best.str() << "EOD\n";
-      body << ", \\\n  " << name
-           << " using 1:2 with points pt 12 ps 3.2 lw 2.5 lc rgb 'black' title 'least energy'";
-    }
+    const std::string border_name = source("BORDER", border.str(), any_border);
+    if (!border_name.empty())
+      body << ", \\\n  " << border_name
+           << " using 1:2 with points pt 6 ps 2.0 lw 1 lc rgb '#444444'" << entry("border");
+    const std::string best_name = source("BEST", best.str(), any_best);
+    if (!best_name.empty())
+      body << ", \\\n  " << best_name << " using 1:2 with points pt 12 ps 3.2 lw 2.5 lc rgb 'black'"
+           << entry("least energy");
     body << "\n";
   }
-  const int w = cols == 1 ? 720 : 1240;
-  const int h = static_cast<int>(rows) * 430 + 40;
   write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
   run_gnuplot(pic.source);
   return pic;
@@ -228,7 +274,7 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   Picture pic{"schedule", "", path_in(dir, "schedule.svg"), path_in(dir, "schedule.png"),
               path_in(dir, "schedule.csv"), path_in(dir, "schedule.gp")};
   pic.title = "One period from the worst state of omega (" + s.name + ", verdict " +
-              scenario::verdict_name(sim.verdict) + ", energy " + std::to_string(sim.energy) + ")";
+              scenario::verdict_label(sim.verdict) + ", energy " + std::to_string(sim.energy) + ")";
   const scenario::Trace& tr = sim.trace;
   const uint32_t T = s.period();
   const size_t steps = tr.position.size();
@@ -253,17 +299,35 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   write_file_atomic(pic.csv, csv);
 
   const size_t k = s.robots.size(), m = s.rooms.size(), nrows = k + m;
+  const int w = std::max(900, static_cast<int>(T) * 34 + 360);
+  const int h = 720 + static_cast<int>(nrows) * 18;
+  // The left margin holds the row names ("Kitchen in use"): wide enough for the longest.
+  size_t longest = 0;
+  for (const auto& b : s.robots) longest = std::max(longest, b.name.size());
+  for (const auto& r : s.rooms) longest = std::max(longest, r.name.size() + 7);
+  const double lm = std::min(0.3, std::max(0.11, (static_cast<double>(longest) * 6.5 + 40) / w));
+  const double rm = 0.83;
+  // Pixels per step in the plot, and per character of the cells' font (',7': about 5.5 px,
+  // DejaVu Sans being wide).
+  const double step_px = (rm - lm) * w / std::max<uint32_t>(T, 1);
   std::ostringstream data, body;
   // Cells: x y xlow xhigh ylow yhigh colour label. Robots on top, then the rooms' use rows.
+  // A robot's stay in one place is one cell, its name fitted into it (cut with ".." when
+  // longer), so that names never run into the next cell.
   data << "$CELLS << EOD\n";
   for (size_t b = 0; b < k; ++b) {
     const double y = static_cast<double>(nrows - b);
-    for (uint32_t t = 0; t < T && t < steps; ++t) {
-      const scenario::Place& p = s.places[tr.position[t][b]];
+    for (uint32_t t = 0; t < T && t < steps;) {
+      const scenario::PlaceId at = tr.position[t][b];
+      uint32_t end = t + 1;
+      while (end < T && end < steps && tr.position[end][b] == at) ++end;
+      const scenario::Place& p = s.places[at];
       const std::string colour =
           p.kind == scenario::PlaceKind::Charger ? charger_colour(p.index) : room_colour(p.index);
-      data << t + 0.5 << " " << y << " " << t << " " << t + 1 << " " << y - 0.4 << " " << y + 0.4
-           << " " << rgb_int(colour) << " " << data_string(p.name) << "\n";
+      data << (t + end) / 2.0 << " " << y << " " << t << " " << end << " " << y - 0.4 << " "
+           << y + 0.4 << " " << rgb_int(colour) << " "
+           << data_string(fit_label(p.name, static_cast<double>(end - t) * step_px / 5.5)) << "\n";
+      t = end;
     }
   }
   bool any_use = false;
@@ -285,10 +349,11 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   }
   data << "EOD\n";
 
-  const double lm = 0.11, rm = 0.83;
   body << "set multiplot title " << gnuplot_quote(pic.title) << "\n";
   body << "set lmargin at screen " << lm << "\nset rmargin at screen " << rm << "\n";
-  body << "set xrange [0:" << T << "]\nset xtics 0,1 font ',8'\nset grid xtics\n";
+  // Clock time across (the scenario's time.start + t steps), every step while the labels
+  // fit, else every n-th step; step numbers stay in the CSV.
+  body << "set xrange [0:" << T << "]\n" << clock_tics(s, T, step_px) << "set grid xtics\n";
   body << "set key outside right top font ',9'\n";
   // Panel 1: places and room use.
   body << "set tmargin at screen 0.92\nset bmargin at screen 0.64\n";
@@ -344,13 +409,14 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   plot_lines(2, room_names, sim.omega.room_contamination, thresholds);
   body << "\nunset label\n";
   body << "set tmargin at screen 0.265\nset bmargin at screen 0.07\n";
-  body << "set yrange [-0.5:" << qmax + 2 << "]\nset ylabel 'charge'\nset xlabel 'step t'\n";
+  body << "set yrange [-0.5:" << qmax + 2 << "]\nset ylabel 'charge'\nset xlabel "
+       << gnuplot_quote("clock time (start " + scenario::clock_text(s.time.start_minute) +
+                        ", one step = " + std::to_string(s.time.step_minutes) + " min)")
+       << "\n";
   body << "set title 'charge of each battery from its omega (dotted); capacity dashed, empty (BC) red' font ',10'\n";
   levels(capacities, "capacity");
   plot_lines(m + 2, robot_names, sim.omega.robot_charge, capacities);
   body << ", \\\n  0 with lines lw 1.5 lc rgb '#d62728' title 'empty'\nunset label\n";
-  const int w = std::max(900, static_cast<int>(T) * 34 + 360);
-  const int h = 720 + static_cast<int>(nrows) * 18;
   write_file_atomic(pic.source, two_terminals(data.str(), body.str(), w, h, pic.svg, pic.png));
   run_gnuplot(pic.source);
   return pic;

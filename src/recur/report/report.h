@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "recur/report/infeasible.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -41,6 +42,9 @@ struct ReportInput {
   std::optional<SweepSummary> sweep;
   std::optional<ParetoView> pareto;
   std::optional<StrategyView> strategy;
+  /// A synth folder without a schedule: what blocks (drawn on `scenario`'s building).
+  std::optional<InfeasibleView> infeasible;
+  std::optional<scenario::Scenario> scenario;
   std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
 };
 

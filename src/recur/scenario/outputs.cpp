@@ -59,6 +59,12 @@ std::string exact_json(const ExactReport& x) {
   o += ", \"lower_bound\": " + num(x.lower_bound);
   o += ", \"worst_contamination\": " +
        (x.worst_contamination >= 0 ? num(x.worst_contamination) : std::string("null"));
+  o += ", \"worst_contamination_share\": " +
+       (x.worst_share >= 0 ? format_number(x.worst_share) : std::string("null")) +
+       ", \"worst_contamination_room\": " +
+       (x.worst_share >= 0 ? json_string(x.worst_share_room) : std::string("null"));
+  if (!x.max_contamination.empty())
+    o += ", \"max_contamination\": " + json_string(x.max_contamination);
   o += ", \"states_expanded\": " + num(static_cast<int64_t>(x.states_expanded)) +
        ", \"states_kept\": " + num(static_cast<int64_t>(x.states_kept)) +
        ", \"peak_memory_mb\": " + megabytes(x.peak_memory_bytes) +
@@ -89,7 +95,12 @@ std::string exact_json(const ExactReport& x) {
       o += (i ? ", " : "") + std::string("{\"worst_contamination\": ") +
            num(x.pareto[i].worst_contamination) + ", \"energy\": " + num(x.pareto[i].energy) +
            ", \"status\": " + json_string(x.pareto[i].status) +
-           ", \"verdict\": " + json_string(x.pareto[i].verdict) + "}";
+           ", \"verdict\": " + json_string(x.pareto[i].verdict) +
+           ", \"worst_contamination_share\": " +
+           (x.pareto[i].worst_share >= 0 ? format_number(x.pareto[i].worst_share)
+                                         : std::string("null")) +
+           ", \"worst_contamination_room\": " + json_string(x.pareto[i].worst_share_room) +
+           ", \"schedule\": " + json_string(pareto_file_name(x.pareto[i])) + "}";
     o += "]}";
   }
   return o + "}";
@@ -109,7 +120,12 @@ std::string exact_sentence(const ExactReport& x) {
                     energy + ")";
   if (x.status == "infeasible") {
     std::string o = "infeasible: no recurrent schedule exists at these omega values (" +
-                    x.omega_settings + "): " + x.reason;
+                    x.omega_settings + ")" +
+                    (x.max_contamination.empty()
+                         ? std::string()
+                         : " with every room at most " + x.max_contamination +
+                               (x.max_contamination.back() == '%' ? " of its threshold" : "")) +
+                    ": " + x.reason;
     if (ls) {
       for (const std::string& b : x.blocking) o += "; " + b;
     } else {
@@ -139,26 +155,52 @@ std::string exact_sentence(const ExactReport& x) {
   return "unknown: " + x.reason + ", before any schedule was found";
 }
 
+// "80% (R2)": the share of its threshold that the room closest to it reaches; "-" unknown.
+std::string share_text(double share, const std::string& room) {
+  if (share < 0) return "-";
+  return format_number(std::round(share * 1000.0) / 10.0) + "% (" + room + ")";
+}
+
 std::string pareto_markdown(const ExactReport& x) {
-  std::string o = "| worst contamination | energy | status | verdict |\n| --- | --- | --- | --- |\n";
+  std::string o =
+      "| worst contamination | share of threshold | energy | status | verdict | schedule |\n"
+      "| --- | --- | --- | --- | --- | --- |\n";
   for (const auto& p : x.pareto)
-    o += "| " + num(p.worst_contamination) + " | " + num(p.energy) + " | " + p.status + " | " +
-         p.verdict + " |\n";
+    o += "| " + num(p.worst_contamination) + " | " + share_text(p.worst_share, p.worst_share_room) +
+         " | " + num(p.energy) + " | " + p.status + " | " + p.verdict + " | " +
+         pareto_file_name(p) + " |\n";
   return o;
 }
 
 std::string pareto_text(const ExactReport& x) {
   std::string o = "Pareto front (energy against worst contamination)" +
                   std::string(x.pareto_complete ? "" : ", incomplete (budget)") + ":\n";
-  o += "  worst contamination  energy  status    verdict\n";
+  o += "  worst contamination  share of threshold  energy  status    verdict\n";
   for (const auto& p : x.pareto) {
-    std::string a = num(p.worst_contamination), b = num(p.energy), c = p.status;
+    std::string a = num(p.worst_contamination), s = share_text(p.worst_share, p.worst_share_room),
+                b = num(p.energy), c = p.status;
     a.resize(19, ' ');
+    s.resize(std::max<size_t>(18, s.size()), ' ');
     b.resize(6, ' ');
     c.resize(8, ' ');
-    o += "  " + a + "  " + b + "  " + c + "  " + p.verdict + "\n";
+    o += "  " + a + "  " + s + "  " + b + "  " + c + "  " + p.verdict + "\n";
   }
   return o;
+}
+
+// "11; R2 comes closest to its threshold, at 91.7% of it".
+std::string worst_sentence(const ExactReport& x) {
+  return num(x.worst_contamination) + "; " + x.worst_share_room +
+         " comes closest to its threshold, at " +
+         format_number(std::round(x.worst_share * 1000.0) / 10.0) + "% of it";
+}
+
+std::string cap_sentence(const ExactReport& x) {
+  if (x.max_contamination.empty()) return "";
+  return "contamination cap: every room at most " +
+         (x.max_contamination.back() == '%' ? x.max_contamination + " of its threshold"
+                                            : x.max_contamination) +
+         " at every step (--max-contamination)";
 }
 
 std::string method_markdown(const RunSummary& r) {
@@ -196,6 +238,9 @@ std::string method_markdown(const RunSummary& r) {
                                          "infeasible by a complete search)"
                                        : " (incomplete: a budget cut a solve)") +
          ":\n\n" + pareto_markdown(x) + "\n";
+  if (!x.max_contamination.empty()) o += "- " + cap_sentence(x) + "\n";
+  if (x.worst_share >= 0 && (x.objective != "energy" || !x.max_contamination.empty()))
+    o += "- worst contamination: " + worst_sentence(x) + "\n";
   // (The Pareto front's solves report no state counts.)
   o += "- search: " +
        (x.states_expanded ? num(static_cast<int64_t>(x.states_expanded)) + " states expanded, " +
@@ -220,7 +265,26 @@ std::string bound_json(const RunSummary& r) {
   return o + ", \"gap\": " + format_number(gap);
 }
 
+// When a battery empties the collective stops (as in M^sigma): which robot, where, and what
+// the bracketed cells of the schedule table mean. "" when no battery empties.
+std::string stopped_sentence(const Scenario& s, const SimulationResult& sim) {
+  if (!sim.trace.stopped) return "";
+  const uint32_t t = *sim.trace.stopped;
+  std::string who;
+  for (size_t r = 0; r < s.robots.size(); ++r)
+    if (sim.trace.charge[t][r] == 0)
+      who += (who.empty() ? "" : " and ") + s.robots[r].name + "'s battery is empty in " +
+             s.places[sim.trace.position[t][r]].name;
+  return "stopped at step " + num(t) + " (" +
+         clock_text(s.time.start_minute + t * s.time.step_minutes) + "): " + who +
+         "; no robot moves after it (the places in brackets are where they stay)\n";
+}
+
 }  // namespace
+
+std::string pareto_file_name(const ParetoRow& row) {
+  return "pareto-worst-" + num(row.worst_contamination) + "-energy-" + num(row.energy) + ".csv";
+}
 
 std::string run_verdict(const RunSummary& r) {
   if (!r.has_schedule() && r.exact) return r.exact->status;
@@ -276,15 +340,15 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
       o += "no subset of the robots admits a recurrent schedule\n";
     return o + "verdict: " + run_verdict(r) + "\n";
   }
-  std::string o = schedule_table(s, r.schedule);
-  int failing = 0;
-  for (const auto& q : r.simulation.requirements) {
-    if (q.holds) continue;
-    ++failing;
+  std::string o = schedule_table(s, r.schedule, r.simulation.trace.stopped);
+  o += stopped_sentence(s, r.simulation);
+  // In time order, so that the cause (a room entered in use at step 12) comes before its
+  // consequences (not back on the charger at the end).
+  const std::vector<RequirementResult> failures = failures_in_time_order(r.simulation.requirements);
+  for (const auto& q : failures)
     o += q.id + " fails for " + q.subject + " at step " + num(*q.first_step) + ": " + q.detail +
          "\n";
-  }
-  if (!failing) o += "every requirement holds (MOVE, FR, omegaR, omegaC, BC, CT, UT)\n";
+  if (failures.empty()) o += "every requirement holds (MOVE, FR, omegaR, omegaC, BC, CT, UT)\n";
   o += "omega: ";
   for (size_t i = 0; i < s.robots.size(); ++i)
     o += s.robots[i].name + "=" + num(r.simulation.omega.robot_charge[i]) + " ";
@@ -306,9 +370,13 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
                   "another subset's search)") +
            "\n";
     if (!r.exact->pareto.empty()) o += pareto_text(*r.exact);
+    if (!r.exact->max_contamination.empty()) o += cap_sentence(*r.exact) + "\n";
+    if (r.exact->worst_share >= 0 &&
+        (r.exact->objective != "energy" || !r.exact->max_contamination.empty()))
+      o += "worst contamination: " + worst_sentence(*r.exact) + "\n";
     o += r.exact->method + " method: " + exact_sentence(*r.exact) + "\n";
   }
-  o += "verdict: " + verdict_name(r.simulation.verdict) + "\n";
+  o += "verdict: " + verdict_text(r.simulation.verdict) + "\n";
   return o;
 }
 
@@ -320,14 +388,16 @@ std::string report_markdown(const Scenario& s, const RunSummary& r) {
     for (const auto& n : r.notes) o += "- " + n + "\n";
     return o;
   }
-  o += "Verdict: **" + verdict_name(r.simulation.verdict) + "**";
   o += r.simulation.verdict == Verdict::Recurrent
-           ? " (safe, and the schedule can repeat every period).\n\n"
+           ? "Verdict: **recurrent** (safe, and the schedule can repeat every period).\n\n"
        : r.simulation.verdict == Verdict::Correct
-           ? " (safe for one period, but it does not end in omega, so it cannot repeat).\n\n"
-           : " (a safety requirement fails).\n\n";
+           ? "Verdict: **not recurrent** (JSON verdict \"correct\"): safe for one period, but "
+             "it does not end in omega, so it cannot repeat.\n\n"
+           : "Verdict: **unsafe** (JSON verdict \"incorrect\"): a safety requirement fails.\n\n";
   o += method_markdown(r);
-  o += "## Schedule (the paper's Figure 4c)\n\n" + schedule_markdown(s, r.schedule) + "\n";
+  o += "## Schedule (the paper's Figure 4c)\n\n" +
+       schedule_markdown(s, r.schedule, r.simulation.trace.stopped) + "\n" +
+       stopped_sentence(s, r.simulation) + (r.simulation.trace.stopped ? "\n" : "");
   o += "## Requirements (the paper's Table 2), from the worst state of omega\n\n";
   o += "| id | subject | holds | first failing step | detail |\n| --- | --- | --- | --- | --- |\n";
   for (const auto& q : r.simulation.requirements)

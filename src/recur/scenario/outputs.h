@@ -18,7 +18,15 @@ struct ParetoRow {
   int64_t energy = 0;
   std::string status;   ///< "optimal", or "feasible" when a budget cut the solve
   std::string verdict;  ///< the verification's verdict on the point's schedule
+  /// The room closest to its threshold on the point's schedule: peak / threshold (-1 when
+  /// not known, e.g. read back from an older verdicts.json) and the room's name.
+  double worst_share = -1;
+  std::string worst_share_room{};
 };
+
+/// The file `recur synth --objective pareto --out DIR` writes a front point's schedule to:
+/// "pareto-worst-4-energy-120.csv" (schedule.csv's format, for `recur verify --schedule`).
+std::string pareto_file_name(const ParetoRow& row);
 
 /// What the exact method (`recur synth --method exact`) established, as plain data.
 struct ExactReport {
@@ -32,6 +40,10 @@ struct ExactReport {
   int64_t lower_bound = 0;           ///< on the optimal energy (== energy when optimal)
   std::optional<int64_t> energy;     ///< the schedule's energy, when one was found
   int64_t worst_contamination = -1;  ///< of the schedule, -1 when none
+  double worst_share = -1;           ///< its room closest to the threshold: peak / threshold
+  std::string worst_share_room{};
+  /// --max-contamination as given ("4", "80%"; "" = none): every room at most this.
+  std::string max_contamination;
   uint64_t states_expanded = 0, states_kept = 0;
   size_t peak_memory_bytes = 0;
   double time_limit_s = 0;           ///< the search's budget (all solves); 0 = none

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "recur/logic/engine_options.h"
+#include "recur/scenario/exact/contamination_cap.h"
 #include "recur/scenario/generate.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -41,6 +42,9 @@ struct SynthResult {
   GeneratedModel msigma;
   std::string strategy;
   RunSummary summary;
+  /// --objective pareto / max-contamination: each front point's schedule, in the order of
+  /// summary.exact->pareto (written as pareto_file_name(point) by `recur synth --out`).
+  std::vector<Schedule> pareto_schedules;
   /// The scenario the schedule and the models belong to when it is not the input one:
   /// --min-robots keeps only the robots of the least subset.
   std::optional<Scenario> subset;
@@ -69,6 +73,9 @@ struct ExactSynthOptions {
   /// Keep every room this many steps below its threshold and every battery this many steps
   /// above empty, as hard constraints (exact/margin.h); 0 = the scenario's own limits.
   int margin = 0;
+  /// --max-contamination: every room at most this at every step (a hard constraint of the
+  /// planning problem, exact/contamination_cap.h); none by default.
+  std::optional<ContaminationCap> cap;
 };
 
 /// The exact method: the optimal recurrent schedule, or that none exists (both by a complete

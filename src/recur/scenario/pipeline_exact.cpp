@@ -9,6 +9,7 @@
 #include "recur/base/timer.h"
 #include "recur/plan/explain.h"
 #include "recur/plan/large_scale.h"
+#include "recur/scenario/exact/contamination_cap.h"
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
 #include "recur/scenario/exact/margin.h"
@@ -249,6 +250,10 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
   // The margin tightens the planning problem only: verification below is against the
   // scenario's own thresholds and capacities.
   PlanProblem problem = with_margin(plan_problem_from(s), xo.margin);
+  if (xo.cap) {
+    problem = with_contamination_cap(problem, *xo.cap);
+    x.max_contamination = xo.cap->text;
+  }
 
   std::optional<ExactSchedule> best;
   ExactStatus best_status = ExactStatus::Unknown;
@@ -284,8 +289,18 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
     best.reset();
     for (const ParetoPoint& p : f.points) {
       RunSummary v = verify_exact(used, p.schedule, p.status, opts, nullptr);
-      x.pareto.push_back({p.worst_contamination, p.energy, to_string(p.status),
-                          verdict_name(v.simulation.verdict)});
+      ParetoRow row;
+      row.worst_contamination = p.worst_contamination;
+      row.energy = p.energy;
+      row.status = to_string(p.status);
+      row.verdict = verdict_name(v.simulation.verdict);
+      if (!used.rooms.empty()) {
+        const WorstShare w = worst_share(used, v.simulation.trace);
+        row.worst_share = w.share;
+        row.worst_share_room = used.rooms[w.room].name;
+      }
+      x.pareto.push_back(row);
+      out.pareto_schedules.push_back(to_schedule(p.schedule));
     }
     if (!f.points.empty()) {
       const ParetoPoint& p = xo.objective == "pareto" ? f.points.front() : f.points.back();
@@ -340,6 +355,11 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
   say("verifying the schedule on M^sigma");
   out.summary = verify_exact(used, *best, best_status, opts, &out.msigma);
   out.summary.method = x.method;
+  if (!used.rooms.empty()) {
+    const WorstShare w = worst_share(used, out.summary.simulation.trace);
+    x.worst_share = w.share;
+    x.worst_share_room = used.rooms[w.room].name;
+  }
   if (out.m.prism.empty())
     out.summary.notes.push_back(
         pr_distribution_error(used, "M")

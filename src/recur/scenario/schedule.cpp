@@ -189,7 +189,8 @@ std::string schedule_json(const Scenario& s, const Schedule& schedule) {
 
 namespace {
 
-std::vector<std::vector<std::string>> table_cells(const Scenario& s, const Schedule& schedule) {
+std::vector<std::vector<std::string>> table_cells(const Scenario& s, const Schedule& schedule,
+                                                  std::optional<uint32_t> stopped) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> head{"t"};
   for (uint32_t t = 0; t < schedule.place.size(); ++t) head.push_back(std::to_string(t));
@@ -197,7 +198,9 @@ std::vector<std::vector<std::string>> table_cells(const Scenario& s, const Sched
   for (size_t r = 0; r < s.robots.size(); ++r) {
     std::vector<std::string> row{s.robots[r].name};
     for (uint32_t t = 0; t < schedule.place.size(); ++t)
-      row.push_back(s.places[schedule.place[t][r]].name);
+      row.push_back(stopped && t > *stopped && *stopped < schedule.place.size()
+                        ? "(" + s.places[schedule.place[*stopped][r]].name + ")"
+                        : s.places[schedule.place[t][r]].name);
     rows.push_back(row);
   }
   return rows;
@@ -205,8 +208,9 @@ std::vector<std::vector<std::string>> table_cells(const Scenario& s, const Sched
 
 }  // namespace
 
-std::string schedule_table(const Scenario& s, const Schedule& schedule) {
-  auto rows = table_cells(s, schedule);
+std::string schedule_table(const Scenario& s, const Schedule& schedule,
+                           std::optional<uint32_t> stopped) {
+  auto rows = table_cells(s, schedule, stopped);
   std::vector<size_t> width(rows[0].size(), 0);
   for (const auto& row : rows)
     for (size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
@@ -225,8 +229,9 @@ std::string schedule_table(const Scenario& s, const Schedule& schedule) {
   return out;
 }
 
-std::string schedule_markdown(const Scenario& s, const Schedule& schedule) {
-  auto rows = table_cells(s, schedule);
+std::string schedule_markdown(const Scenario& s, const Schedule& schedule,
+                              std::optional<uint32_t> stopped) {
+  auto rows = table_cells(s, schedule, stopped);
   std::string out;
   for (size_t i = 0; i < rows.size(); ++i) {
     out += "|";

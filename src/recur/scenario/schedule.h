@@ -32,11 +32,15 @@ std::string write_schedule_csv(const Scenario& s, const Schedule& schedule);
 std::string schedule_json(const Scenario& s, const Schedule& schedule);
 
 /// The paper's Figure 4c as a text table: a header row "t | 0 1 ... T", then one row per robot
-/// with its place at every step; columns aligned.
-std::string schedule_table(const Scenario& s, const Schedule& schedule);
+/// with its place at every step; columns aligned. `stopped`, the first step with an empty
+/// battery (Trace::stopped), freezes the robots: after it every cell shows in brackets the
+/// place the robot stays in, "(Hall)", instead of the planned one.
+std::string schedule_table(const Scenario& s, const Schedule& schedule,
+                           std::optional<uint32_t> stopped = std::nullopt);
 
 /// The same as a markdown table, for report.md.
-std::string schedule_markdown(const Scenario& s, const Schedule& schedule);
+std::string schedule_markdown(const Scenario& s, const Schedule& schedule,
+                              std::optional<uint32_t> stopped = std::nullopt);
 
 /// A JSON string literal (quotes and escapes).
 std::string json_string(const std::string& text);

@@ -21,6 +21,18 @@ int64_t step_contamination(const Room& r, bool cleaned, int64_t d) {
   return cleaned ? 0 : std::min(d + r.rate, r.threshold);
 }
 
+bool fell_back(const std::vector<bool>& flags, size_t i) { return i < flags.size() && flags[i]; }
+
+// At one step, the failure that causes others first: an illegal move, an empty battery
+// (everything stops), a room entered while in use, a threshold reached; then the
+// end-of-period requirements, which are consequences.
+int causal_rank(const std::string& id) {
+  static const std::vector<std::string> order = {"MOVE", "BC",     "UT",    "CT",
+                                                 "FR",   "omegaR", "omegaC"};
+  const auto it = std::find(order.begin(), order.end(), id);
+  return static_cast<int>(it - order.begin());
+}
+
 void require_shape(const Scenario& s, const Schedule& schedule) {
   RECUR_REQUIRE(schedule.place.size() == s.period() + 1, "a schedule has T+1 rows");
   for (const auto& row : schedule.place) {
@@ -41,6 +53,45 @@ std::string verdict_name(Verdict v) {
       return "recurrent";
   }
   return "incorrect";
+}
+
+std::string verdict_label(Verdict v) {
+  switch (v) {
+    case Verdict::Incorrect:
+      return "unsafe";
+    case Verdict::Correct:
+      return "not recurrent";
+    case Verdict::Recurrent:
+      return "recurrent";
+  }
+  return "unsafe";
+}
+
+std::string verdict_text(Verdict v) {
+  switch (v) {
+    case Verdict::Incorrect:
+      return "unsafe: a safety requirement fails (JSON verdict \"incorrect\")";
+    case Verdict::Correct:
+      return "not recurrent: safe for one period only, the schedule cannot repeat (JSON verdict "
+             "\"correct\")";
+    case Verdict::Recurrent:
+      return "recurrent: safe, and the schedule repeats every period";
+  }
+  return "unsafe";
+}
+
+std::vector<RequirementResult> failures_in_time_order(
+    const std::vector<RequirementResult>& results) {
+  std::vector<RequirementResult> out;
+  for (const auto& q : results)
+    if (!q.holds) out.push_back(q);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const RequirementResult& a, const RequirementResult& b) {
+                     const uint32_t sa = a.first_step.value_or(0), sb = b.first_step.value_or(0);
+                     if (sa != sb) return sa < sb;
+                     return causal_rank(a.id) < causal_rank(b.id);
+                   });
+  return out;
 }
 
 Trace run(const Scenario& s, const Schedule& schedule, const Omega& start) {
@@ -81,10 +132,39 @@ Trace run(const Scenario& s, const Schedule& schedule, const Omega& start) {
   return tr;
 }
 
-Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
+WorstShare worst_share(const Scenario& s, const Trace& trace) {
+  WorstShare w;
+  int64_t best_threshold = 1;
+  for (size_t i = 0; i < s.rooms.size(); ++i) {
+    int64_t peak = 0;
+    for (const auto& row : trace.contamination) peak = std::max(peak, row[i]);
+    const int64_t thr = std::max<int64_t>(1, s.rooms[i].threshold);
+    // peak / thr > w.peak / best_threshold, exactly.
+    if (i == 0 || peak * best_threshold > w.peak * thr) {
+      w.room = i;
+      w.peak = peak;
+      best_threshold = thr;
+    }
+  }
+  w.share = static_cast<double>(w.peak) / static_cast<double>(best_threshold);
+  return w;
+}
+
+namespace {
+
+// resolve_omega, and which auto values fell back to the most favourable start.
+struct Resolved {
+  Omega omega;
+  std::vector<bool> robot_fell_back, room_fell_back;
+};
+
+Resolved resolve(const Scenario& s, const Schedule& schedule) {
   require_shape(s, schedule);
   const uint32_t T = s.period();
-  Omega o;
+  Resolved out;
+  Omega& o = out.omega;
+  out.robot_fell_back.assign(s.robots.size(), false);
+  out.room_fell_back.assign(s.rooms.size(), false);
   for (uint32_t r = 0; r < s.robots.size(); ++r) {
     const Robot& b = s.robots[r];
     if (b.omega) {
@@ -120,6 +200,7 @@ Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
       x = static_cast<uint32_t>(y);
     }
     o.robot_charge.push_back(safe ? c : b.capacity);
+    out.robot_fell_back[r] = !safe;
   }
   for (uint32_t i = 0; i < s.rooms.size(); ++i) {
     const Room& room = s.rooms[i];
@@ -157,8 +238,15 @@ Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
       x = static_cast<uint32_t>(y);
     }
     o.room_contamination.push_back(safe ? d : 0);
+    out.room_fell_back[i] = !safe;
   }
-  return o;
+  return out;
+}
+
+}  // namespace
+
+Omega resolve_omega(const Scenario& s, const Schedule& schedule) {
+  return resolve(s, schedule).omega;
 }
 
 Verdict classify(const std::vector<RequirementResult>& results) {
@@ -173,11 +261,28 @@ Verdict classify(const std::vector<RequirementResult>& results) {
   return !safe ? Verdict::Incorrect : !recurrent ? Verdict::Correct : Verdict::Recurrent;
 }
 
+namespace {
+
+SimulationResult judge(const Scenario& s, const Schedule& schedule, const Omega& omega,
+                       const Resolved* resolved);
+
+}  // namespace
+
 SimulationResult simulate(const Scenario& s, const Schedule& schedule) {
-  return simulate(s, schedule, resolve_omega(s, schedule));
+  const Resolved r = resolve(s, schedule);
+  return judge(s, schedule, r.omega, &r);
 }
 
 SimulationResult simulate(const Scenario& s, const Schedule& schedule, const Omega& omega) {
+  return judge(s, schedule, omega, nullptr);
+}
+
+namespace {
+
+// The simulation and every requirement's verdict; `resolved`, when ω was resolved here,
+// says which auto values fell back, so that the messages can say so.
+SimulationResult judge(const Scenario& s, const Schedule& schedule, const Omega& omega,
+                       const Resolved* resolved) {
   require_shape(s, schedule);
   RECUR_REQUIRE(omega.robot_charge.size() == s.robots.size() &&
                     omega.room_contamination.size() == s.rooms.size(),
@@ -238,9 +343,14 @@ SimulationResult simulate(const Scenario& s, const Schedule& schedule, const Ome
     if (c >= omega.robot_charge[r])
       out.requirements.push_back({"omegaR", b.name, true, std::nullopt, ""});
     else
-      out.requirements.push_back({"omegaR", b.name, false, T,
-                                  b.name + " ends with charge " + num(c) + ", below its omega " +
-                                      num(omega.robot_charge[r])});
+      out.requirements.push_back(
+          {"omegaR", b.name, false, T,
+           b.name + " ends with charge " + num(c) + ", below its omega " +
+               num(omega.robot_charge[r]) +
+               (resolved && fell_back(resolved->robot_fell_back, r)
+                    ? " (omega fell back to the full battery: from every charge that repeats "
+                      "each period, the battery empties)"
+                    : "")});
   }
   for (uint32_t i = 0; i < m; ++i) {
     const Room& room = s.rooms[i];
@@ -248,9 +358,14 @@ SimulationResult simulate(const Scenario& s, const Schedule& schedule, const Ome
     if (d <= omega.room_contamination[i])
       out.requirements.push_back({"omegaC", room.name, true, std::nullopt, ""});
     else
-      out.requirements.push_back({"omegaC", room.name, false, T,
-                                  room.name + " ends with contamination " + num(d) +
-                                      ", above its omega " + num(omega.room_contamination[i])});
+      out.requirements.push_back(
+          {"omegaC", room.name, false, T,
+           room.name + " ends with contamination " + num(d) + ", above its omega " +
+               num(omega.room_contamination[i]) +
+               (resolved && fell_back(resolved->room_fell_back, i)
+                    ? " (omega fell back to 0, a clean room: from every contamination that "
+                      "repeats each period, the room reaches its threshold)"
+                    : "")});
   }
   // BC, CT: the first step at which they fail.
   for (uint32_t r = 0; r < k; ++r) {
@@ -292,5 +407,7 @@ SimulationResult simulate(const Scenario& s, const Schedule& schedule, const Ome
   out.verdict = classify(out.requirements);
   return out;
 }
+
+}  // namespace
 
 }  // namespace recur::scenario

@@ -34,6 +34,19 @@ enum class Verdict { Incorrect, Correct, Recurrent };
 /// "incorrect", "correct" or "recurrent".
 std::string verdict_name(Verdict v);
 
+/// The verdict in a word or two for people: "recurrent", "not recurrent" (the JSON's
+/// "correct") or "unsafe" (the JSON's "incorrect").
+std::string verdict_label(Verdict v);
+
+/// The verdict for people: what it means for the facility, with the JSON word in brackets
+/// where it could read as a pass ("correct" is safe for one period only and exits 1).
+std::string verdict_text(Verdict v);
+
+/// The failing results in the order things go wrong: by first failing step, and at one step
+/// the cause before its consequences (MOVE, BC, UT, CT, then FR, omegaR, omegaC).
+std::vector<RequirementResult> failures_in_time_order(
+    const std::vector<RequirementResult>& results);
+
 /// States along one period: values at steps 0..T.
 struct Trace {
   std::vector<std::vector<PlaceId>> position;      ///< [step][robot]
@@ -41,6 +54,15 @@ struct Trace {
   std::vector<std::vector<int64_t>> contamination; ///< [step][room]
   std::optional<uint32_t> stopped;  ///< the first step with an empty battery, if any
 };
+
+/// The room that comes closest to its threshold along a trace, as a share of the threshold
+/// (rooms have different thresholds, so an absolute worst contamination says little).
+struct WorstShare {
+  double share = 0;  ///< peak / threshold, in [0, 1]
+  size_t room = 0;   ///< its index (the first of equal shares)
+  int64_t peak = 0;  ///< its most contamination over steps 0..T
+};
+WorstShare worst_share(const Scenario& s, const Trace& trace);
 
 /// Runs the dynamics from robots at their schedule's step-0 places with `start` charges and
 /// contaminations. Does not check legality.

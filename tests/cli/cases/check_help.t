@@ -27,6 +27,7 @@ Options:
   --timeout FLOAT             stop (exit 4) after this many seconds; synth (auto, exact, large-scale): planning stops at 3/4 of it with the best verified schedule and a lower bound (exit 4 only when none was found)
   --json                      print one JSON document on stdout and nothing else
   --quiet                     no progress on stderr
+  --progress                  progress lines on stderr even when it is not a terminal (a log file, a pipe), also with --json (whose document stays alone on stdout); --quiet still silences them
   --export-model TEXT         write the built model in PRISM's explicit formats (BASE.tra, ...)
   --export-strategy TEXT      write the strategy of the (last) optimising property to FILE
 

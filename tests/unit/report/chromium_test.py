@@ -51,6 +51,19 @@ console.error = function () { window.__errors.push('console.error ' +
 window.addEventListener('load', function () {
   var imgs = document.images, ok = 0;
   for (var i = 0; i < imgs.length; ++i) if (imgs[i].complete && imgs[i].naturalWidth > 0) ++ok;
+  // The schedule chart's x-axis in clock time: the <text> elements of its SVG, as this
+  // browser parses the picture it shows.
+  var clock = [], fig = document.getElementById('schedule');
+  if (fig) {
+    var src = fig.querySelector('img').getAttribute('src');
+    var svg = new DOMParser().parseFromString(atob(src.split(',')[1]), 'image/svg+xml');
+    var texts = svg.getElementsByTagName('text');
+    for (var j = 0; j < texts.length; ++j) {
+      var s = texts[j].textContent.trim();
+      if (/^[0-2][0-9]:[0-5][0-9]$/.test(s) || /^clock time/.test(s)) clock.push(s);
+    }
+  }
+  document.body.setAttribute('data-clock', clock.join(','));
   document.body.setAttribute('data-probe', 'images ' + ok + '/' + imgs.length +
                              ' errors ' + window.__errors.length + ' ' + window.__errors.join('|'));
 });
@@ -71,6 +84,14 @@ if total != images or ok != total:
     sys.exit(f"FAIL: {ok} of {total} images decoded ({images} in the page)")
 if errors:
     sys.exit(f"FAIL: {errors} errors in the page: {detail}")
+# The reduced building's period starts at 00:00 with 1 h steps: its chart's x-axis must read
+# clock times across the day (every step or every other one), under the label "clock time".
+c = re.search(r'data-clock="([^"]*)"', p.stdout)
+clock = c.group(1).split(",") if c and c.group(1) else []
+times = [x for x in clock if not x.startswith("clock time")]
+if not any(x.startswith("clock time") for x in clock) or \
+        not {"00:00", "08:00", "12:00", "20:00"} <= set(times):
+    sys.exit(f"FAIL: the schedule chart shows no clock time on its x-axis: {clock}")
 console = [l for l in p.stderr.splitlines() if "CONSOLE" in l and "probe" not in l]
 if console:
     sys.exit("FAIL: console messages:\n" + "\n".join(console))
@@ -83,4 +104,5 @@ subprocess.run([chromium, *flags, "--window-size=1280,3200", "--screenshot=" + s
                 "file://" + page], capture_output=True, text=True, timeout=120)
 if not os.path.exists(shot) or os.path.getsize(shot) < 10000:
     sys.exit("FAIL: no screenshot")
-print(f"ok: {ok}/{total} images, no errors; screenshot {shot}")
+print(f"ok: {ok}/{total} images, no errors, {len(times)} clock times on the schedule's axis; "
+      f"screenshot {shot}")
