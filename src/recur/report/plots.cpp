@@ -175,7 +175,7 @@ Picture study_figure(const SweepSummary& s, const std::string& dir) {
     // Data of this panel, or the off-range $DUMMY for a legend entry it has no point of.
     const auto source = [&](const std::string& suffix, const std::string& text, bool wanted) {
       if (!text.empty()) {
-        const std::string name = "$G" + std::to_string(gi) + suffix;
+        std::string name = "$G" + std::to_string(gi) + suffix;
         data << name << " << EOD\n" << text << "EOD\n";
         return name;
       }

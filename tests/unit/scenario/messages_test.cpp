@@ -41,6 +41,7 @@ TEST(Messages, FailuresComeInTimeOrderCauseFirst) {
       simulate(s, one_robot(s, {"C1", "Hall", "Kitchen", "Hall", "Kitchen", "Hall", "C1"}));
   const std::vector<RequirementResult> f = failures_in_time_order(r.requirements);
   std::vector<std::string> ids;
+  ids.reserve(f.size());
   for (const auto& q : f) ids.push_back(q.id + "@" + std::to_string(*q.first_step));
   EXPECT_EQ(ids, (std::vector<std::string>{"UT@2", "BC@3", "FR@6", "omegaR@6"}));
   // The report order (by requirement) is unchanged: FR before UT.
