@@ -176,8 +176,24 @@ TEST(ExactPipeline, ParetoFrontIsVerifiedPointByPoint) {
   const SynthResult c = exact(s, xo);
   EXPECT_EQ(c.summary.simulation.energy, x.pareto.back().energy);
   EXPECT_EQ(c.summary.exact->worst_contamination, x.pareto.back().worst_contamination);
-  EXPECT_NE(report_markdown(s, r.summary).find("| worst contamination | energy |"),
+  EXPECT_NE(report_markdown(s, r.summary)
+                .find("| worst contamination | share of threshold | energy | status | verdict | "
+                      "schedule |"),
             std::string::npos);
+  // One schedule per point, each verifying with the point's energy and contamination; the
+  // share is the worst contamination over the threshold (every room of the corridor has 16).
+  ASSERT_EQ(r.pareto_schedules.size(), x.pareto.size());
+  for (size_t i = 0; i < x.pareto.size(); ++i) {
+    const SimulationResult v = simulate(s, r.pareto_schedules[i]);
+    EXPECT_EQ(v.verdict, Verdict::Recurrent);
+    EXPECT_EQ(v.energy, x.pareto[i].energy);
+    EXPECT_EQ(worst_share(s, v.trace).peak, x.pareto[i].worst_contamination);
+    EXPECT_DOUBLE_EQ(x.pareto[i].worst_share,
+                     static_cast<double>(x.pareto[i].worst_contamination) / 16.0);
+    EXPECT_EQ(pareto_file_name(x.pareto[i]),
+              "pareto-worst-" + std::to_string(x.pareto[i].worst_contamination) + "-energy-" +
+                  std::to_string(x.pareto[i].energy) + ".csv");
+  }
 }
 
 TEST(ExactPipeline, MinRobots) {
