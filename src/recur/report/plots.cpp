@@ -306,7 +306,11 @@ Picture schedule_chart(const scenario::Scenario& s, const scenario::SimulationRe
   for (const auto& b : s.robots) longest = std::max(longest, b.name.size());
   for (const auto& r : s.rooms) longest = std::max(longest, r.name.size() + 7);
   const double lm = std::min(0.3, std::max(0.11, (static_cast<double>(longest) * 6.5 + 40) / w));
-  const double rm = 0.83;
+  // The right margin holds the keys ("Kitchen (omega 12)", the line sample beside it).
+  size_t key = 0;
+  for (const auto& b : s.robots) key = std::max(key, b.name.size() + 12);
+  for (const auto& r : s.rooms) key = std::max(key, r.name.size() + 12);
+  const double rm = std::max(0.6, std::min(0.83, 1.0 - (static_cast<double>(key) * 6.5 + 60) / w));
   // Pixels per step in the plot, and per character of the cells' font (',7': about 5.5 px,
   // DejaVu Sans being wide).
   const double step_px = (rm - lm) * w / std::max<uint32_t>(T, 1);
