@@ -50,3 +50,9 @@ add_test(NAME cli/check_out
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_out.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check-out-artefacts)
 set_tests_properties(cli/check_out PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+# Messages people read (issue 15 item 5): Pareto points as files, --max-contamination, the
+# report of an infeasible folder, --progress when stderr is a file.
+add_test(NAME cli/messages
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/messages.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/messages PROPERTIES LABELS cli TIMEOUT 180)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "recur/report/check_results.h"
+#include "recur/report/infeasible.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -43,6 +44,9 @@ struct ReportInput {
   std::optional<ParetoView> pareto;
   std::optional<StrategyView> strategy;
   std::optional<CheckView> check;  ///< a `recur check --out` folder: its results and curves
+  /// A synth folder without a schedule: what blocks (drawn on `scenario`'s building).
+  std::optional<InfeasibleView> infeasible;
+  std::optional<scenario::Scenario> scenario;
   std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
 };
 

@@ -56,6 +56,19 @@ console.error = function () { window.__errors.push('console.error ' +
 window.addEventListener('load', function () {
   var imgs = document.images, ok = 0;
   for (var i = 0; i < imgs.length; ++i) if (imgs[i].complete && imgs[i].naturalWidth > 0) ++ok;
+  // The schedule chart's x-axis in clock time: the <text> elements of its SVG, as this
+  // browser parses the picture it shows.
+  var clock = [], fig = document.getElementById('schedule');
+  if (fig) {
+    var src = fig.querySelector('img').getAttribute('src');
+    var svg = new DOMParser().parseFromString(atob(src.split(',')[1]), 'image/svg+xml');
+    var texts = svg.getElementsByTagName('text');
+    for (var j = 0; j < texts.length; ++j) {
+      var s = texts[j].textContent.trim();
+      if (/^[0-2][0-9]:[0-5][0-9]$/.test(s) || /^clock time/.test(s)) clock.push(s);
+    }
+  }
+  document.body.setAttribute('data-clock', clock.join(','));
   document.body.setAttribute('data-probe', 'images ' + ok + '/' + imgs.length +
                              ' errors ' + window.__errors.length + ' ' + window.__errors.join('|'));
 });
@@ -88,11 +101,19 @@ def probe_page(page, at_least, what):
     if console:
         sys.exit(f"FAIL: console messages in {page}:\n" + "\n".join(console))
     os.remove(probe)
-    return ok, total
+    return ok, total, p.stdout
 
 
-ok, total = probe_page(page, 3, "the study, building and schedule")
-check_ok, _ = probe_page(check_page, 1, "the Pareto curve")
+ok, total, dom = probe_page(page, 3, "the study, building and schedule")
+# The reduced building's period starts at 00:00 with 1 h steps: its chart's x-axis must read
+# clock times across the day (every step or every other one), under the label "clock time".
+c = re.search(r'data-clock="([^"]*)"', dom)
+clock = c.group(1).split(",") if c and c.group(1) else []
+times = [x for x in clock if not x.startswith("clock time")]
+if not any(x.startswith("clock time") for x in clock) or \
+        not {"00:00", "08:00", "12:00", "20:00"} <= set(times):
+    sys.exit(f"FAIL: the schedule chart shows no clock time on its x-axis: {clock}")
+check_ok, _, _ = probe_page(check_page, 1, "the Pareto curve")
 check_html = open(check_page).read()
 for needed in ("Pareto curve of result 4", "Pmax=? [ F &quot;A&quot; ]"):
     if needed not in check_html:
@@ -111,4 +132,5 @@ def screenshot(page, name, height):
 
 shot = screenshot(page, "report-screenshot.png", 3200)
 screenshot(check_page, "check-report-screenshot.png", 1100)
-print(f"ok: {ok}/{total} images (check report: {check_ok}), no errors; screenshot {shot}")
+print(f"ok: {ok}/{total} images (check report: {check_ok}), no errors, {len(times)} clock times "
+      f"on the schedule's axis; screenshot {shot}")
