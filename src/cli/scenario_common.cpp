@@ -1,10 +1,10 @@
 #include "cli/scenario_common.h"
 
-#include "cli/engine_options.h"
-
 #include <filesystem>
+#include <iostream>
 #include <system_error>
 
+#include "cli/engine_options.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
 #include "recur/scenario/generate.h"
@@ -17,6 +17,8 @@ scenario::Scenario load_scenario(const std::string& path) {
   SourceFile f{path, read_file(path)};
   auto r = scenario::read_scenario(f);
   if (!r.scenario) throw Error::input(r.diagnostics.render_all(f));
+  // Warnings (a use window off the step grid) go to stderr, whatever the output mode.
+  if (!r.diagnostics.all().empty()) std::cerr << r.diagnostics.render_all(f);
   // The file's stem stands in for a missing name, made a valid name first: a file name may
   // hold a line break, which would end the generated models' header comment.
   if (r.scenario->name.empty()) r.scenario->name = scenario::default_name(path);

@@ -92,7 +92,11 @@ std::string explain_values(const SourceFile& file, const Scenario& s) {
         "time.period");
   field("time.start", {"time", "start"}, "\"" + clock_text(s.time.start_minute) + "\"",
         "time.start");
+  if (s.time.speed || given({"time", "speed"}))
+    field("time.speed", {"time", "speed"},
+          s.time.speed ? format_number(*s.time.speed) + " m/s" : "none", "time.speed");
   for (const Room& r : s.rooms) {
+    if (r.transit) continue;  // shown with its door below
     const std::string k = "building.rooms." + r.name;
     const std::vector<std::string> p = {"building", "rooms", r.name};
     auto sub = [&](const char* name) {
@@ -123,9 +127,24 @@ std::string explain_values(const SourceFile& file, const Scenario& s) {
           "robots.<robot>.discharge");
     field(k + ".omega", sub("omega"), r.omega ? std::to_string(*r.omega) : "auto",
           "robots.<robot>.omega");
+    if (r.speed) field(k + ".speed", sub("speed"), format_number(*r.speed) + " m/s", "");
   }
-  field("building.doors", {"building", "doors"}, std::to_string(s.doors.size()) + " doors",
+  // The file's doors: a door of N > 1 steps became a chain of N one-step doors.
+  size_t file_doors = s.doors.size();
+  for (const Travel& t : s.travels)
+    if (t.steps > 1) file_doors -= t.steps - 1;
+  field("building.doors", {"building", "doors"}, std::to_string(file_doors) + " doors",
         "building.doors");
+  // Each door with a travel time: its steps, its transit places and how the steps were found.
+  for (const Travel& t : s.travels) {
+    std::string v = std::to_string(t.steps) + (t.steps == 1 ? " step" : " steps");
+    for (size_t i = 0; i < t.transit.size(); ++i)
+      v += (i ? ", " : " (through ") + s.places[t.transit[i]].name;
+    if (!t.transit.empty()) v += ")";
+    lines.push_back({"door " + t.from + "-" + t.to, v,
+                     file.name + ":" + std::to_string(line_col(file.text, t.where.begin).line) +
+                         (t.basis == "given" ? "" : " (" + t.basis + ")")});
+  }
   field("synthesis.a_lot", {"synthesis", "a_lot"}, format_number(s.synthesis.a_lot),
         "synthesis.a_lot");
   field("synthesis.a_bit", {"synthesis", "a_bit"}, format_number(s.synthesis.a_bit),

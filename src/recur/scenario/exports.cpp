@@ -122,14 +122,23 @@ std::vector<Stay> stays(const Scenario& s, const Schedule& schedule) {
   return out;
 }
 
+namespace {
+
+const char* activity(const Scenario& s, PlaceId p) {
+  if (s.is_charger(p)) return "charger";
+  return s.is_transit(p) ? "move" : "visit";
+}
+
+}  // namespace
+
 std::string clock_csv(const Scenario& s, const Schedule& schedule) {
   std::string o = "robot,start_day,start,end_day,end,place,activity,first_step,last_step\n";
   for (const Stay& st : stays(s, schedule)) {
     const int64_t a = minute_of(s, st.first), b = minute_of(s, st.end);
     o += csv_text(s.robots[st.robot].name) + "," + std::to_string(a / 1440 + 1) + "," + hhmm(a) +
          "," + std::to_string(b / 1440 + 1) + "," + hhmm(b) + "," +
-         csv_text(s.places[st.place].name) + "," + (s.is_charger(st.place) ? "charger" : "visit") +
-         "," + std::to_string(st.first) + "," + std::to_string(st.end - 1) + "\n";
+         csv_text(s.places[st.place].name) + "," + activity(s, st.place) + "," +
+         std::to_string(st.first) + "," + std::to_string(st.end - 1) + "\n";
   }
   return o;
 }
@@ -162,7 +171,8 @@ std::string icalendar(const Scenario& s, const Schedule& schedule, const Calenda
   const std::string stamp = ical_time(first_day, 0) + "Z";
   const std::string rule = "RRULE:" + rrule(s);
   for (const Stay& st : stays(s, schedule)) {
-    if (!wanted[st.robot]) continue;
+    // A step inside a door of several steps is travel, not an appointment at a place.
+    if (!wanted[st.robot] || s.is_transit(st.place)) continue;
     const std::string& robot = s.robots[st.robot].name;
     const std::string& place = s.places[st.place].name;
     const bool charger = s.is_charger(st.place);
@@ -194,7 +204,8 @@ std::string waypoints_json(const Scenario& s, const Schedule& schedule) {
     o += std::string(r ? ", " : "") + json_text(s.robots[r].name) + ": [";
     bool first = true;
     for (const Stay& st : all) {
-      if (st.robot != r) continue;
+      // The navigation stack drives through a transit place: it has no pose of its own.
+      if (st.robot != r || s.is_transit(st.place)) continue;
       const int64_t a = minute_of(s, st.first), b = minute_of(s, st.end);
       o += std::string(first ? "" : ", ") + "{\"place\": " + json_text(s.places[st.place].name) +
            ", \"step\": " + std::to_string(st.first) +

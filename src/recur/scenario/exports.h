@@ -23,7 +23,8 @@ struct Stay {
 std::vector<Stay> stays(const Scenario& s, const Schedule& schedule);
 
 /// robot,start_day,start,end_day,end,place,activity,first_step,last_step: days count from 1
-/// (the period's first day), times are HH:MM, activity is "visit" (a room) or "charger".
+/// (the period's first day), times are HH:MM, activity is "visit" (a room), "charger" or
+/// "move" (a transit place inside a door of several steps).
 std::string clock_csv(const Scenario& s, const Schedule& schedule);
 
 /// A calendar date, for the first period's events.
@@ -37,14 +38,16 @@ bool parse_calendar_date(const std::string& text, CalendarDate& out);
 /// An iCalendar document (RFC 5545: CRLF line ends, lines folded at 75 octets, escaped
 /// text) with one event per stay of the given robots, in floating local time (the clock of
 /// the building, whatever the reader's time zone), starting on `first_day` and repeating
-/// every period (RRULE). `robots` empty means every robot.
+/// every period (RRULE). `robots` empty means every robot. Stays in transit places (moves
+/// through a door of several steps) have no event.
 std::string icalendar(const Scenario& s, const Schedule& schedule, const CalendarDate& first_day,
                       const std::vector<uint32_t>& robots = {});
 
 /// {"format": "recur-waypoints-1", "robots": {"B1": [{"place": "R1", "step": 8, "day": 1,
 /// "arrive": "08:00", "leave": "09:00", "dwell_s": 3600}, ...]}}: where each robot goes, in
 /// order, and how long it stays (a navigation stack's waypoint follower reads one list per
-/// robot; places are names, to be mapped to poses by the fleet's map).
+/// robot; places are names, to be mapped to poses by the fleet's map). Transit places are
+/// left out: the robot drives through them from one waypoint to the next.
 std::string waypoints_json(const Scenario& s, const Schedule& schedule);
 
 /// A file-name form of a robot name: letters, digits, '-', '_' and '.' kept, anything else

@@ -192,7 +192,10 @@ void nominal_slack(const Scenario& s, const Schedule& schedule, RobustnessResult
     r.threshold = s.rooms[i].threshold;
     for (const auto& row : tr.contamination) r.nominal_worst = std::max(r.nominal_worst, row[i]);
     r.slack_steps =
-        r.nominal_worst >= r.threshold ? -1 : (r.threshold - 1 - r.nominal_worst) / s.rooms[i].rate;
+        r.nominal_worst >= r.threshold ? -1
+        // A rate-0 room (a corridor, a transit place) never gets dirtier: a whole period.
+        : s.rooms[i].rate == 0 ? static_cast<int64_t>(s.period())
+                               : (r.threshold - 1 - r.nominal_worst) / s.rooms[i].rate;
     out.rooms.push_back(r);
   }
   for (size_t k = 0; k < s.robots.size(); ++k) {

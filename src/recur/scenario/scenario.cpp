@@ -60,13 +60,20 @@ void index_places(Scenario& s) {
   for (uint32_t c = 1; c < s.chargers.size(); ++c) add_charger(c);
 }
 
+bool windows_overlap(const Window& x, const Window& y, int64_t period_minutes) {
+  for (int64_t shift : {-period_minutes, int64_t{0}, period_minutes})
+    if (x.begin_minute < y.end_minute + shift && y.begin_minute + shift < x.end_minute) return true;
+  return false;
+}
+
 std::vector<uint32_t> blocked_steps(const Time& time, const std::vector<Window>& windows) {
   std::vector<uint32_t> out;
+  const int64_t length = static_cast<int64_t>(time.period) * time.step_minutes;
   for (uint32_t t = 0; t < time.period; ++t) {
-    int64_t a = time.start_minute + static_cast<int64_t>(t) * time.step_minutes;
-    int64_t b = a + time.step_minutes;
+    const Window step{time.start_minute + static_cast<int64_t>(t) * time.step_minutes,
+                      time.start_minute + static_cast<int64_t>(t + 1) * time.step_minutes, ""};
     for (const Window& w : windows) {
-      if (a < w.end_minute && w.begin_minute < b) {
+      if (windows_overlap(step, w, length)) {
         out.push_back(t);
         break;
       }

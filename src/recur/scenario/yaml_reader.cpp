@@ -22,6 +22,8 @@
 #include "recur/base/edit_distance.h"
 #include "recur/scenario/disturbances_reader.h"
 #include "recur/scenario/format_number.h"
+#include "recur/scenario/travel.h"
+#include "recur/scenario/units.h"
 
 namespace recur::scenario {
 
@@ -113,7 +115,8 @@ class Reader {
       }
       const std::string key = k.Scalar();
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        error(k, "unknown key " + quote(key) + " " + where + (diag_.full() ? std::string() : did_you_mean(key, allowed)));
+        error(k, "unknown key " + quote(key) + " " + where +
+                     (diag_.full() ? std::string() : did_you_mean(key, allowed)));
         continue;
       }
       if (out.count(key)) {
@@ -235,7 +238,45 @@ class Reader {
   void read_robots(const YAML::Node& n);
   void read_timetable(const YAML::Node& n);
   void read_synthesis(const YAML::Node& n);
+  void resolve_travel();
+  void scale_batteries();
   void check_reachability();
+
+  // An amount: an integer (a negative one too, for the caller's message), a decimal, and
+  // when `per` a rate per hour ("0.5/h") or per step ("2/step"), as units.h.
+  std::optional<Quantity> amount(const YAML::Node& n, const std::string& what, bool per) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      int64_t v = 0;
+      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (ec == std::errc() && p == s.data() + s.size() && !s.empty()) return Quantity{{v, 1}};
+      if (auto q = parse_quantity(s, per)) return q;
+    }
+    error(n, what + " must be " +
+                 (per ? "a number per step, as 2 or 0.5, or per hour, as 0.5/h"
+                      : "a number, as 8 or 2.5") +
+                 ", not " + shown(n));
+    return std::nullopt;
+  }
+
+  // An amount per step: a rate per hour times the step; nullopt with an error otherwise.
+  std::optional<Fraction> amount_per_step(const YAML::Node& n, const std::string& what) {
+    auto q = amount(n, what, true);
+    if (!q) return std::nullopt;
+    auto f = per_step(*q, s_.time.step_minutes);
+    if (!f) error(n, what + " is too large");
+    return f;
+  }
+
+  // A positive number ("speed", a door's "length"); nullopt with an error otherwise.
+  std::optional<double> positive_number(const YAML::Node& n, const std::string& what) {
+    auto d = number(n, what);
+    if (d && *d <= 0) {
+      error(n, what + " must be positive, not " + n.Scalar());
+      return std::nullopt;
+    }
+    return d;
+  }
 
   // Registers a place name; false (with an error) when it is taken.
   bool claim_place(const std::string& nm, const YAML::Node& where) {
@@ -275,6 +316,23 @@ class Reader {
   bool time_ok_ = true;
   YAML::Node rooms_key_;
   YAML::Node robots_key_;
+  // Doors given by a length: their steps need the robots' speeds, read later.
+  struct LengthDoor {
+    PlaceId a = 0, b = 0;  // as written
+    double length = 0;
+    YAML::Node node;
+  };
+  std::vector<LengthDoor> length_doors_;
+  // A robot's battery values as the file gave them (per step), until scale_batteries().
+  struct BatteryValues {
+    Fraction capacity{1, 1}, charge{1, 1}, discharge{1, 1};
+    std::optional<std::optional<int64_t>> omega;
+    YAML::Node omega_node;
+  };
+  std::vector<BatteryValues> batteries_;  // by robot, in s_.robots order
+  // Doors given a number of steps (index into s_.travels) and the nodes to locate them.
+  std::vector<YAML::Node> travel_nodes_;
+  static constexpr uint64_t kMaxTravelSteps = 1000;
 };
 
 ReadResult Reader::run() {
@@ -310,8 +368,9 @@ ReadResult Reader::run() {
     return {std::nullopt, diag_};
   }
   if (!root.IsMap()) {
-    error(SourceRange{0, 0}, "a scenario must be a map with the keys format, time, building, "
-                             "robots (and optionally name, timetable, synthesis)");
+    error(SourceRange{0, 0},
+          "a scenario must be a map with the keys format, time, building, "
+          "robots (and optionally name, timetable, synthesis)");
     return {std::nullopt, diag_};
   }
   static const std::vector<std::string> kTop = {"format", "name",      "time",      "building",
@@ -339,6 +398,7 @@ ReadResult Reader::run() {
     robots_key_ = f["robots"].first;
     read_robots(f["robots"].second);
   }
+  if (building_ok_) resolve_travel();
   if (f.count("timetable") && building_ok_ && time_ok_) read_timetable(f["timetable"].second);
   if (f.count("synthesis")) read_synthesis(f["synthesis"].second);
   if (building_ok_) check_reachability();
@@ -361,7 +421,10 @@ void Reader::read_time(const YAML::Node& n) {
     time_ok_ = false;
     return;
   }
-  auto f = fields(n, {"step", "period", "start"}, "in time");
+  auto f = fields(n, {"step", "period", "start", "speed"}, "in time");
+  if (f.count("speed")) {
+    if (auto v = positive_number(f["speed"].second, "\"speed\" (m/s) in time")) s_.time.speed = *v;
+  }
   if (f.count("step")) {
     if (auto d = duration(f["step"].second))
       s_.time.step_minutes = *d;
@@ -463,24 +526,60 @@ void Reader::read_rooms(const YAML::Node& n) {
       continue;
     }
     auto f = fields(v, kRoom, "in room " + quote(r.name));
+    // Rate and threshold as exact fractions; then one factor per room makes both integers.
+    Fraction rate{1, 1}, threshold{1, 1};
+    bool values_ok = true;
+    const YAML::Node* rate_node = nullptr;
     if (f.count("rate")) {
       const YAML::Node& x = f["rate"].second;
-      if (auto i = integer(x, "\"rate\" " + ctx)) {
-        if (*i <= 0)
-          error(x, "\"rate\" " + ctx + " must be positive, not " + std::to_string(*i));
-        else if (small_enough(x, "\"rate\" " + ctx, *i))
-          r.rate = *i;
+      rate_node = &x;
+      if (auto q = amount_per_step(x, "\"rate\" " + ctx)) {
+        if (q->num < 0) {
+          error(x, "\"rate\" " + ctx + " must not be negative, not " + x.Scalar());
+          values_ok = false;
+        } else {
+          rate = *q;
+        }
+      } else {
+        values_ok = false;
       }
     }
     if (!f.count("threshold")) {
       error(k, "room " + quote(r.name) + " needs a \"threshold\"");
     } else {
       const YAML::Node& x = f["threshold"].second;
-      if (auto i = integer(x, "\"threshold\" " + ctx)) {
-        if (*i < 1)
-          error(x, "\"threshold\" " + ctx + " must be at least 1, not " + std::to_string(*i));
-        else if (small_enough(x, "\"threshold\" " + ctx, *i))
-          r.threshold = *i;
+      if (auto q = amount(x, "\"threshold\" " + ctx, false)) {
+        if (q->value.den == 1 && q->value.num < 1) {
+          error(x, "\"threshold\" " + ctx + " must be at least 1, not " + x.Scalar());
+          values_ok = false;
+        } else if (q->value.num <= 0) {
+          error(x, "\"threshold\" " + ctx + " must be positive, not " + x.Scalar());
+          values_ok = false;
+        } else {
+          threshold = q->value;
+        }
+      } else {
+        values_ok = false;
+      }
+      if (values_ok && rate.den == 1 && threshold.den == 1) {  // the house format
+        if (rate_node && small_enough(*rate_node, "\"rate\" " + ctx, rate.num)) r.rate = rate.num;
+        if (!rate_node) r.rate = rate.num;
+        if (small_enough(x, "\"threshold\" " + ctx, threshold.num)) r.threshold = threshold.num;
+      } else if (values_ok) {
+        const std::optional<int64_t> unit = lcm_within(rate.den, threshold.den, kMaxValue);
+        const std::optional<int64_t> rt = unit ? scaled(rate, *unit, kMaxValue) : std::nullopt;
+        const std::optional<int64_t> th = unit ? scaled(threshold, *unit, kMaxValue) : std::nullopt;
+        if (!rt || !th) {
+          error(rate_node && rate.den > 1 ? *rate_node : x,
+                "room " + quote(r.name) + ": rate " + fraction_text(rate) +
+                    " per step and threshold " + fraction_text(threshold) +
+                    " have no common unit that keeps both within " + std::to_string(kMaxValue) +
+                    " (the models use PRISM's 32-bit integers)");
+        } else {
+          r.unit = *unit;
+          r.rate = *rt;
+          r.threshold = *th;
+        }
       }
     }
     if (f.count("pr")) {
@@ -497,11 +596,13 @@ void Reader::read_rooms(const YAML::Node& n) {
     if (f.count("omega")) {
       const YAML::Node& x = f["omega"].second;
       if (auto o = omega(x, "\"omega\" " + ctx)) {
-        if (*o && (**o < 0 || **o >= r.threshold))
-          error(x, "\"omega\" " + ctx + " must lie in [0, " + std::to_string(r.threshold - 1) +
+        // In the file's units; the room's unit scales it with the threshold.
+        if (*o && (**o < 0 || **o > (r.threshold - 1) / r.unit))
+          error(x, "\"omega\" " + ctx + " must lie in [0, " +
+                       std::to_string((r.threshold - 1) / r.unit) +
                        "] (below the threshold), not " + std::to_string(**o));
         else
-          r.omega = *o;
+          r.omega = *o ? std::optional<int64_t>(**o * r.unit) : std::nullopt;
       }
     }
     s_.rooms.push_back(r);
@@ -515,8 +616,10 @@ void Reader::read_doors(const YAML::Node& n) {
   }
   std::set<std::pair<PlaceId, PlaceId>> seen;
   for (const YAML::Node& d : n) {
-    if (!d.IsSequence() || d.size() != 2) {
-      error(d, "a door must name the two places it joins, as [R1, R2]");
+    if (!d.IsSequence() || d.size() < 2 || d.size() > 3) {
+      error(d,
+            "a door must name the two places it joins, as [R1, R2], and may give its "
+            "travel time, as [R1, R2, 3] (steps) or [R1, R2, {length: 12.5}] (metres)");
       continue;
     }
     std::optional<PlaceId> ends[2];
@@ -527,6 +630,29 @@ void Reader::read_doors(const YAML::Node& n) {
       if (!ends[i])
         error(d[i], "door to nowhere: unknown place " + quote(*nm) +
                         (diag_.full() ? std::string() : did_you_mean(*nm, place_names())));
+    }
+    // The travel time: a whole number of steps, or a length for the robots' speed.
+    uint64_t steps = 1;
+    std::optional<double> length;
+    if (d.size() == 3) {
+      const YAML::Node& x = d[2];
+      if (x.IsMap()) {
+        auto f = fields(x, {"length"}, "in a door");
+        if (!f.count("length"))
+          error(x, "a door's travel map needs a \"length\" in metres, as {length: 12.5}");
+        else
+          length = positive_number(f["length"].second, "a door's \"length\" (metres)");
+        if (!length) continue;
+      } else {
+        auto i = integer(x, "a door's travel time (steps)");
+        if (!i) continue;
+        if (*i < 1 || static_cast<uint64_t>(*i) > kMaxTravelSteps) {
+          error(x, "a door's travel time must lie in [1, " + std::to_string(kMaxTravelSteps) +
+                       "] steps, not " + std::to_string(*i));
+          continue;
+        }
+        steps = static_cast<uint64_t>(*i);
+      }
     }
     if (!ends[0] || !ends[1]) continue;
     if (*ends[0] == *ends[1]) {
@@ -540,18 +666,32 @@ void Reader::read_doors(const YAML::Node& n) {
                    quote(s_.places[*ends[1]].name));
       continue;
     }
-    s_.doors.push_back({a, b});
+    if (length) {
+      length_doors_.push_back({*ends[0], *ends[1], *length, d});
+      continue;
+    }
+    if (d.size() == 3) {
+      s_.travels.push_back({s_.places[*ends[0]].name,
+                            s_.places[*ends[1]].name,
+                            static_cast<uint32_t>(steps),
+                            "given",
+                            {},
+                            at(d)});
+      travel_nodes_.push_back(d);
+    }
+    if (steps == 1) s_.doors.push_back({a, b});
   }
 }
 
 void Reader::read_robots(const YAML::Node& n) {
   if (!n.IsMap() || n.size() == 0) {
-    error(n, "\"robots\" must be a map of robot names to their settings, as "
-             "B1: {start: C1, capacity: 8, charge: 2}");
+    error(n,
+          "\"robots\" must be a map of robot names to their settings, as "
+          "B1: {start: C1, capacity: 8, charge: 2}");
     return;
   }
-  static const std::vector<std::string> kRobot = {"start", "capacity", "charge", "discharge",
-                                                  "omega"};
+  static const std::vector<std::string> kRobot = {"start",     "capacity", "charge",
+                                                  "discharge", "omega",    "speed"};
   // The cause first: with more robots than chargers, some robot's start must clash.
   if (n.size() > s_.chargers.size())
     error(robots_key_, std::to_string(n.size()) + " robots but only " +
@@ -585,7 +725,8 @@ void Reader::read_robots(const YAML::Node& n) {
       if (auto pn = name(x, "\"start\" " + ctx)) {
         auto p = s_.find_place(*pn);
         if (!p) {
-          error(x, "unknown charger " + quote(*pn) + (diag_.full() ? std::string() : did_you_mean(*pn, charger_names())));
+          error(x, "unknown charger " + quote(*pn) +
+                       (diag_.full() ? std::string() : did_you_mean(*pn, charger_names())));
         } else if (!s_.is_charger(*p)) {
           error(x, "robot " + quote(r.name) + " must start on a charger, and " + quote(*pn) +
                        " is a room");
@@ -600,42 +741,153 @@ void Reader::read_robots(const YAML::Node& n) {
     }
     // clang before 16 cannot capture a structured binding in a lambda (the fuzz build).
     const YAML::Node& robot_key = k;
-    auto positive = [&](const char* key, int64_t& out, bool required) {
+    // Capacity, charge and discharge as exact fractions per step; scale_batteries() makes
+    // them integers with one factor for all robots.
+    BatteryValues bv;
+    auto positive = [&](const char* key, Fraction& out, bool required, bool per) {
       if (!f.count(key)) {
         if (required) error(robot_key, "robot " + quote(r.name) + " needs a \"" + key + "\"");
         return;
       }
       const YAML::Node& x = f[key].second;
-      if (auto i = integer(x, std::string("\"") + key + "\" " + ctx)) {
-        if (*i <= 0)
-          error(x, std::string("\"") + key + "\" " + ctx + " must be positive, not " +
-                       std::to_string(*i));
-        else if (small_enough(x, std::string("\"") + key + "\" " + ctx, *i))
-          out = *i;
+      const std::string what = std::string("\"") + key + "\" " + ctx;
+      std::optional<Fraction> q;
+      if (per) {
+        q = amount_per_step(x, what);
+      } else if (auto a = amount(x, what, false)) {
+        q = a->value;
       }
+      if (!q) return;
+      if (q->num <= 0)
+        error(x, what + " must be positive, not " + x.Scalar());
+      else if (q->den > 1 || small_enough(x, what, q->num))
+        out = *q;
     };
-    positive("capacity", r.capacity, true);
-    positive("charge", r.charge, true);
-    positive("discharge", r.discharge, false);
+    positive("capacity", bv.capacity, true, false);
+    positive("charge", bv.charge, true, true);
+    positive("discharge", bv.discharge, false, true);
     if (f.count("omega")) {
       const YAML::Node& x = f["omega"].second;
       if (auto o = omega(x, "\"omega\" " + ctx)) {
-        if (*o && (**o < 1 || **o > r.capacity))
-          error(x, "\"omega\" " + ctx + " must lie in [1, " + std::to_string(r.capacity) +
-                       "] (up to the capacity), not " + std::to_string(**o));
-        else
-          r.omega = *o;
+        bv.omega = *o;
+        bv.omega_node = x;
       }
     }
+    batteries_.push_back(bv);
+    if (f.count("speed")) r.speed = positive_number(f["speed"].second, "\"speed\" (m/s) " + ctx);
     s_.robots.push_back(r);
   }
+  scale_batteries();
+}
+
+// One factor K for every robot turns the fractions into integers (energies of different
+// robots stay comparable); then each omega, given in the file's units, is checked and scaled.
+void Reader::scale_batteries() {
+  int64_t k = 1;
+  for (const BatteryValues& b : batteries_)
+    for (const Fraction* f : {&b.capacity, &b.charge, &b.discharge}) {
+      auto l = lcm_within(k, f->den, kMaxValue);
+      if (!l) {
+        error(robots_key_,
+              "the robots' capacities, charges and discharges per step have no "
+              "common unit within " +
+                  std::to_string(kMaxValue) + " (the models use PRISM's 32-bit integers)");
+        return;
+      }
+      k = *l;
+    }
+  s_.battery_unit = k;
+  for (size_t i = 0; i < batteries_.size(); ++i) {
+    const BatteryValues& b = batteries_[i];
+    Robot& r = s_.robots[i];
+    const auto cap = scaled(b.capacity, k, kMaxValue), ch = scaled(b.charge, k, kMaxValue),
+               dis = scaled(b.discharge, k, kMaxValue);
+    if (!cap || !ch || !dis) {
+      error(r.where, "robot " + quote(r.name) +
+                         ": its capacity, charge and discharge in units of "
+                         "1/" +
+                         std::to_string(k) + " (the robots' common unit) exceed " +
+                         std::to_string(kMaxValue) + " (the models use PRISM's 32-bit integers)");
+      continue;
+    }
+    r.capacity = *cap;
+    r.charge = *ch;
+    r.discharge = *dis;
+    if (b.omega && *b.omega) {
+      const int64_t o = **b.omega;
+      if (o < 1 || o * k > r.capacity)
+        error(b.omega_node, "\"omega\" of robot " + quote(r.name) + " must lie in [1, " +
+                                std::to_string(r.capacity / k) + "] (up to the capacity), not " +
+                                std::to_string(o));
+      else
+        r.omega = o * k;
+    }
+  }
+}
+
+// Doors by length take the steps of the slowest robot: a faster robot may always go slower,
+// so the plan stays one every robot can follow. Then every door of more than one step gets
+// its transit places.
+void Reader::resolve_travel() {
+  for (const LengthDoor& ld : length_doors_) {
+    const std::string from = s_.places[ld.a].name, to = s_.places[ld.b].name;
+    std::optional<double> slowest;
+    std::string who;
+    for (const Robot& r : s_.robots) {
+      const std::optional<double> v = r.speed ? r.speed : s_.time.speed;
+      if (!v) {
+        error(ld.node, "door " + quote(from) + "-" + quote(to) + " has a length, but robot " +
+                           quote(r.name) + " has no speed: give robots." + r.name +
+                           ".speed or time.speed (m/s)");
+        slowest.reset();
+        break;
+      }
+      if (!slowest || *v < *slowest) {
+        slowest = v;
+        who = r.speed ? "robot " + r.name + "'s speed" : "time.speed";
+      }
+    }
+    if (!slowest) continue;
+    const uint64_t steps = travel_steps(ld.length, *slowest, s_.time.step_minutes);
+    if (steps > kMaxTravelSteps) {
+      error(ld.node, "door " + quote(from) + "-" + quote(to) + " would take " +
+                         std::to_string(steps) + " steps (at most " +
+                         std::to_string(kMaxTravelSteps) + "): use longer steps");
+      continue;
+    }
+    s_.travels.push_back({from,
+                          to,
+                          static_cast<uint32_t>(steps),
+                          format_number(ld.length) + " m at " + format_number(*slowest) + " m/s (" +
+                              who + (s_.robots.size() > 1 ? ", the slowest" : "") +
+                              ") in steps of " + std::to_string(s_.time.step_minutes) + " min",
+                          {},
+                          at(ld.node)});
+    travel_nodes_.push_back(ld.node);
+    if (steps == 1) s_.doors.push_back({std::min(ld.a, ld.b), std::max(ld.a, ld.b)});
+  }
+  bool names_free = true;
+  for (size_t i = 0; i < s_.travels.size(); ++i)
+    for (uint32_t k = 1; k < s_.travels[i].steps; ++k) {
+      const std::string nm = transit_name(s_.travels[i].from, s_.travels[i].to, k);
+      if (auto it = place_seen_.find(nm); it != place_seen_.end()) {
+        error(travel_nodes_[i], "this door's transit place " + quote(nm) +
+                                    " has the name of a place defined at line " +
+                                    std::to_string(line_col(file_.text, it->second.begin).line));
+        names_free = false;
+        continue;
+      }
+      place_seen_.emplace(nm, at(travel_nodes_[i]));
+    }
+  if (names_free) add_transit_places(s_);
 }
 
 void Reader::read_timetable(const YAML::Node& n) {
   if (n.IsNull()) return;
   if (!n.IsMap()) {
-    error(n, "\"timetable\" must be a map of room names to lists of windows, as "
-             "R1: [\"08:00-10:00\"]");
+    error(n,
+          "\"timetable\" must be a map of room names to lists of windows, as "
+          "R1: [\"08:00-10:00\"]");
     return;
   }
   const int64_t begin = s_.time.start_minute;
@@ -646,7 +898,8 @@ void Reader::read_timetable(const YAML::Node& n) {
     if (!nm) continue;
     auto p = s_.find_place(*nm);
     if (!p) {
-      error(k, "unknown room " + quote(*nm) + (diag_.full() ? std::string() : did_you_mean(*nm, room_names())));
+      error(k, "unknown room " + quote(*nm) +
+                   (diag_.full() ? std::string() : did_you_mean(*nm, room_names())));
       continue;
     }
     if (s_.is_charger(*p)) {
@@ -683,20 +936,37 @@ void Reader::read_timetable(const YAML::Node& n) {
       int64_t wa = *a, wb = *b;
       if (wa < begin) wa += 1440;
       while (wb <= wa) wb += 1440;
-      if (wb > end) {
+      // A window past the period's end wraps to its beginning (the schedule repeats), which
+      // keeps its clock times only when the period is a whole number of days.
+      const int64_t length = end - begin;
+      if (wb > end && (length % 1440 != 0 || wa >= end)) {
         error(w, "window " + quote(text) + " lies outside the period " + clock_text(begin) + "-" +
                      clock_text(end) + " (" + std::to_string(s_.time.period) + " steps of " +
-                     std::to_string(s_.time.step_minutes) + " min)");
+                     std::to_string(s_.time.step_minutes) + " min)" +
+                     (wa < end ? ": a window may cross the period's end only when the period "
+                                 "is a whole number of days"
+                               : ""));
         continue;
       }
       bool clash = false;
       for (const Window& o : room.windows) {
-        if (wa < o.end_minute && o.begin_minute < wb) {
+        if (windows_overlap(o, {wa, wb, text}, length)) {
           error(w, "window " + quote(text) + " overlaps window " + quote(o.text) + " of room " +
                        quote(*nm));
           clash = true;
           break;
         }
+      }
+      // Off the step grid: the window blocks every step it overlaps (the robot stays out for
+      // the whole step), which is safe but longer than written, so say so.
+      const int64_t step = s_.time.step_minutes;
+      if (!clash && ((wa - begin) % step != 0 || (wb - begin) % step != 0)) {
+        const int64_t ga = begin + (wa - begin) / step * step;
+        const int64_t gb = begin + (wb - begin + step - 1) / step * step;
+        diag_.warning(at(w), "window " + quote(text) + " is not on the grid of " +
+                                 std::to_string(step) + " min steps from " + clock_text(begin) +
+                                 ": it blocks every step it overlaps, " + clock_text(ga) + "-" +
+                                 clock_text(gb));
       }
       if (!clash) room.windows.push_back({wa, wb, text});
     }
@@ -804,6 +1074,7 @@ std::vector<DefaultValue> scenario_defaults() {
       {"time.step", "1h", "length of one step"},
       {"time.period", "24", "T, the number of steps after which the schedule repeats"},
       {"time.start", "\"00:00\"", "clock time of step 0"},
+      {"time.speed", "none", "speed in m/s of a robot without its own, for doors given a length"},
       {"building.doors", "[]", "no doors: robots stay on their chargers"},
       {"building.rooms.<room>.rate", "1", "contamination added per step without a robot"},
       {"building.rooms.<room>.pr", "rate/threshold",
@@ -816,8 +1087,9 @@ std::vector<DefaultValue> scenario_defaults() {
        "the tightest charge the schedule repeats from (greatest fixed point of the period "
        "map); in M the robot starts full and must end full"},
       {"timetable", "{}", "no room is ever in use"},
-      {"synthesis.a_lot", "1e7", "penalty for an empty battery, for not being home with enough "
-                                 "charge at T, and for entering a room in use"},
+      {"synthesis.a_lot", "1e7",
+       "penalty for an empty battery, for not being home with enough "
+       "charge at T, and for entering a room in use"},
       {"synthesis.a_bit", "316", "penalty per step for each set contamination flag"},
       {"synthesis.grid", "2", "fixed-grid resolution g of the POMDP synthesis"},
   };

@@ -25,4 +25,6 @@ Values of explain.yaml as recur resolves them (format: docs/scenario-format.md):
   synthesis.a_bit = 316                                          default: penalty per step for each set contamination flag
   synthesis.grid = 2                                             default: fixed-grid resolution g of the POMDP synthesis
 --- stderr
-
+explain.yaml:16:8: warning: window "03:30-05:00" is not on the grid of 60 min steps from 00:00: it blocks every step it overlaps, 03:00-05:00
+  R2: ["03:30-05:00"]
+       ^
