@@ -5,9 +5,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <numeric>
 #include <vector>
 
 #include "recur/scenario/format_number.h"
+#include "recur/scenario/units.h"
 #include "recur/scenario/yaml_reader.h"
 
 namespace recur::scenario {
@@ -57,6 +59,12 @@ std::string steps_text(const std::vector<uint32_t>& steps) {
   return (steps.size() == 1 ? "step " : "steps ") + o;
 }
 
+// v/unit as the file would write it ("0.5", "1/3").
+std::string fraction_of(int64_t v, int64_t unit) {
+  const int64_t g = std::gcd(v, unit);
+  return fraction_text({v / g, unit / g});
+}
+
 std::string duration_text(int64_t minutes) {
   if (minutes % 60 == 0) return std::to_string(minutes / 60) + "h";
   return std::to_string(minutes) + "m";
@@ -92,6 +100,10 @@ std::string explain_values(const SourceFile& file, const Scenario& s) {
         "time.period");
   field("time.start", {"time", "start"}, "\"" + clock_text(s.time.start_minute) + "\"",
         "time.start");
+  if (s.time.start_day) {
+    static const char* kDays[] = {"mon", "tue", "wed", "thu", "fri", "sat", "sun"};
+    field("time.start_day", {"time", "start_day"}, kDays[*s.time.start_day], "");
+  }
   if (s.time.speed || given({"time", "speed"}))
     field("time.speed", {"time", "speed"},
           s.time.speed ? format_number(*s.time.speed) + " m/s" : "none", "time.speed");
@@ -104,11 +116,22 @@ std::string explain_values(const SourceFile& file, const Scenario& s) {
       q.push_back(name);
       return q;
     };
-    field(k + ".rate", sub("rate"), std::to_string(r.rate), "building.rooms.<room>.rate");
-    field(k + ".threshold", sub("threshold"), std::to_string(r.threshold), "");
+    // Scaled values say their unit and the file's value per step they stand for.
+    const std::string unit = r.unit > 1 ? " (in 1/" + std::to_string(r.unit) + " units: " : "";
+    field(k + ".rate", sub("rate"),
+          std::to_string(r.rate) + " per step" +
+              (r.unit > 1 ? unit + fraction_of(r.rate, r.unit) + " per step)" : ""),
+          "building.rooms.<room>.rate");
+    field(k + ".threshold", sub("threshold"),
+          std::to_string(r.threshold) +
+              (r.unit > 1 ? unit + fraction_of(r.threshold, r.unit) + ")" : ""),
+          "");
     field(k + ".pr", sub("pr"), format_number(r.pr) + (r.pr_given ? "" : " (= rate/threshold)"),
           "building.rooms.<room>.pr");
-    field(k + ".omega", sub("omega"), r.omega ? std::to_string(*r.omega) : "auto",
+    field(k + ".omega", sub("omega"),
+          r.omega ? std::to_string(*r.omega) +
+                        (r.unit > 1 ? unit + fraction_of(*r.omega, r.unit) + ")" : "")
+                  : "auto",
           "building.rooms.<room>.omega");
     if (!r.windows.empty()) {
       std::string w;
@@ -121,11 +144,18 @@ std::string explain_values(const SourceFile& file, const Scenario& s) {
     const std::string k = "robots." + r.name;
     auto sub = [&](const char* name) { return std::vector<std::string>{"robots", r.name, name}; };
     field(k + ".start", sub("start"), s.places[r.start].name, "");
-    field(k + ".capacity", sub("capacity"), std::to_string(r.capacity), "");
-    field(k + ".charge", sub("charge"), std::to_string(r.charge), "");
-    field(k + ".discharge", sub("discharge"), std::to_string(r.discharge),
+    // All robots share one battery unit (energies add up across robots).
+    const int64_t bu = s.battery_unit;
+    auto battery = [&](int64_t v, const char* per) {
+      return std::to_string(v) + per +
+             (bu > 1 ? " (in 1/" + std::to_string(bu) + " units: " + fraction_of(v, bu) + per + ")"
+                     : "");
+    };
+    field(k + ".capacity", sub("capacity"), battery(r.capacity, ""), "");
+    field(k + ".charge", sub("charge"), battery(r.charge, " per step"), "");
+    field(k + ".discharge", sub("discharge"), battery(r.discharge, " per step"),
           "robots.<robot>.discharge");
-    field(k + ".omega", sub("omega"), r.omega ? std::to_string(*r.omega) : "auto",
+    field(k + ".omega", sub("omega"), r.omega ? battery(*r.omega, "") : "auto",
           "robots.<robot>.omega");
     if (r.speed) field(k + ".speed", sub("speed"), format_number(*r.speed) + " m/s", "");
   }

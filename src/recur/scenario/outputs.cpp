@@ -52,8 +52,9 @@ std::string str_list(const std::vector<std::string>& v) {
 }
 
 std::string exact_json(const ExactReport& x) {
-  std::string o = "{\"status\": " + json_string(x.status) + ", \"objective\": " +
-                  json_string(x.objective) + ", \"reason\": " + json_string(x.reason) +
+  std::string o = "{\"status\": " + json_string(x.status) +
+                  ", \"objective\": " + json_string(x.objective) +
+                  ", \"reason\": " + json_string(x.reason) +
                   ", \"omega_settings\": " + json_string(x.omega_settings);
   o += ", \"energy\": " + (x.energy ? num(*x.energy) : std::string("null"));
   o += ", \"lower_bound\": " + num(x.lower_bound);
@@ -61,8 +62,7 @@ std::string exact_json(const ExactReport& x) {
        (x.worst_contamination >= 0 ? num(x.worst_contamination) : std::string("null"));
   o += ", \"states_expanded\": " + num(static_cast<int64_t>(x.states_expanded)) +
        ", \"states_kept\": " + num(static_cast<int64_t>(x.states_kept)) +
-       ", \"peak_memory_mb\": " + megabytes(x.peak_memory_bytes) +
-       ", \"solves\": " + num(x.solves);
+       ", \"peak_memory_mb\": " + megabytes(x.peak_memory_bytes) + ", \"solves\": " + num(x.solves);
   if (x.time_limit_s > 0) o += ", \"time_limit_s\": " + format_number(x.time_limit_s);
   o += ", \"method\": " + json_string(x.method);
   if (x.large_scale_ran)
@@ -71,9 +71,10 @@ std::string exact_json(const ExactReport& x) {
          ", \"converged\": " + (x.large_scale_converged ? "true" : "false") +
          ", \"first_schedule_s\": " +
          (x.first_schedule_s >= 0 ? format_number(x.first_schedule_s) : std::string("null")) +
-         ", \"mip_solves\": " + num(x.mip_solves) + ", \"time_s\": {\"lp\": " +
-         format_number(x.lp_s) + ", \"pricing\": " + format_number(x.pricing_s) +
-         ", \"mip\": " + format_number(x.mip_s) + "}}";
+         ", \"mip_solves\": " + num(x.mip_solves) +
+         ", \"time_s\": {\"lp\": " + format_number(x.lp_s) +
+         ", \"pricing\": " + format_number(x.pricing_s) + ", \"mip\": " + format_number(x.mip_s) +
+         "}}";
   if (!x.blocking.empty()) o += ", \"blocking\": " + str_list(x.blocking);
   if (x.status == "infeasible") o += ", \"changes\": " + str_list(x.changes);
   if (x.min_robots)
@@ -129,10 +130,11 @@ std::string exact_sentence(const ExactReport& x) {
     return "best found within the budget (" + x.reason + "): energy " + energy +
            ", and no recurrent schedule uses less than " + num(x.lower_bound) + " (lower bound" +
            (x.energy && *x.energy > 0
-                ? ", gap " + format_number(std::round(1000.0 * static_cast<double>(
-                                                          *x.energy - x.lower_bound) /
-                                                      static_cast<double>(*x.energy)) /
-                                           10.0) +
+                ? ", gap " +
+                      format_number(
+                          std::round(1000.0 * static_cast<double>(*x.energy - x.lower_bound) /
+                                     static_cast<double>(*x.energy)) /
+                          10.0) +
                       "%"
                 : std::string()) +
            ")";
@@ -140,7 +142,8 @@ std::string exact_sentence(const ExactReport& x) {
 }
 
 std::string pareto_markdown(const ExactReport& x) {
-  std::string o = "| worst contamination | energy | status | verdict |\n| --- | --- | --- | --- |\n";
+  std::string o =
+      "| worst contamination | energy | status | verdict |\n| --- | --- | --- | --- |\n";
   for (const auto& p : x.pareto)
     o += "| " + num(p.worst_contamination) + " | " + num(p.energy) + " | " + p.status + " | " +
          p.verdict + " |\n";
@@ -170,18 +173,16 @@ std::string method_markdown(const RunSummary& r) {
     return o;
   }
   const ExactReport& x = *r.exact;
-  o += (x.method == "large-scale"
-            ? "Large-scale method (docs/large-scale-method.md), objective "
-            : "Exact search (docs/exact-method.md), objective ") +
+  o += (x.method == "large-scale" ? "Large-scale method (docs/large-scale-method.md), objective "
+                                  : "Exact search (docs/exact-method.md), objective ") +
        x.objective + ": **" + exact_sentence(x) + "**.\n\n";
   if (x.min_robots && x.robot_count) {
     std::string names;
     for (size_t i = 0; i < x.robots_used.size(); ++i) names += (i ? ", " : "") + x.robots_used[i];
     o += "Least number of robots with a recurrent schedule: **" + num(x.robot_count) + "** (" +
          names + ")" +
-         (x.min_robots_complete
-              ? ", every smaller subset infeasible (complete searches)"
-              : ", but a budget left a smaller subset undecided") +
+         (x.min_robots_complete ? ", every smaller subset infeasible (complete searches)"
+                                : ", but a budget left a smaller subset undecided") +
          (x.min_robots_cheapest
               ? "; no other subset of this size has a recurrent schedule with less energy"
               : "; a budget cut the search of another subset of this size, which may have a "
@@ -206,17 +207,35 @@ std::string method_markdown(const RunSummary& r) {
   return o + "\n";
 }
 
+// Batteries given in decimals or per hour are counted in 1/battery_unit (yaml_reader): the
+// energy then also in the file's units, beside the models' integer.
+std::string energy_json(const Scenario& s, const RunSummary& r) {
+  std::string o =
+      ", \"energy\": " + (r.has_schedule() ? num(r.simulation.energy) : std::string("null"));
+  if (s.battery_unit > 1 && r.has_schedule())
+    o += ", \"battery_unit\": " + num(s.battery_unit) + ", \"energy_file_units\": " +
+         format_number(static_cast<double>(r.simulation.energy) /
+                       static_cast<double>(s.battery_unit));
+  return o;
+}
+
+std::string energy_text(const Scenario& s, int64_t e) {
+  if (s.battery_unit <= 1) return num(e);
+  return num(e) + " (" +
+         format_number(static_cast<double>(e) / static_cast<double>(s.battery_unit)) +
+         " in the file's units: the models count charge in 1/" + num(s.battery_unit) + ")";
+}
+
 // Top-level "lower_bound" and "gap" ((energy - lower_bound) / energy): null where no
 // planning method bounded the optimum (the grid method, verify) or no schedule exists.
 std::string bound_json(const RunSummary& r) {
-  if (!r.exact || r.exact->status == "infeasible")
-    return ", \"lower_bound\": null, \"gap\": null";
+  if (!r.exact || r.exact->status == "infeasible") return ", \"lower_bound\": null, \"gap\": null";
   std::string o = ", \"lower_bound\": " + num(r.exact->lower_bound);
   if (!r.has_schedule()) return o + ", \"gap\": null";
   const int64_t e = r.simulation.energy;
-  const double gap = e > 0 ? static_cast<double>(e - std::min(e, r.exact->lower_bound)) /
-                                 static_cast<double>(e)
-                           : 0.0;
+  const double gap =
+      e > 0 ? static_cast<double>(e - std::min(e, r.exact->lower_bound)) / static_cast<double>(e)
+            : 0.0;
   return o + ", \"gap\": " + format_number(gap);
 }
 
@@ -231,7 +250,7 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   const bool sched = r.has_schedule();
   std::string o = "{\"verdict\": " + json_string(run_verdict(r));
   if (!r.method.empty()) o += ", \"method\": " + json_string(r.method);
-  o += ", \"energy\": " + (sched ? num(r.simulation.energy) : std::string("null"));
+  o += energy_json(s, r);
   o += bound_json(r);
   o += ", \"requirements\": " + requirements_json(r);
   o += ", \"schedule\": " + (sched ? schedule_json(s, r.schedule) : std::string("null"));
@@ -255,7 +274,7 @@ std::string verdicts_json(const Scenario& s, const RunSummary& r) {
   std::string o = "{\"scenario\": " + json_string(s.name);
   o += ", \"verdict\": " + json_string(run_verdict(r));
   if (!r.method.empty()) o += ", \"method\": " + json_string(r.method);
-  o += ", \"energy\": " + (sched ? num(r.simulation.energy) : std::string("null"));
+  o += energy_json(s, r);
   o += ", \"omega\": " + (sched ? omega_json(s, r.simulation.omega) : std::string("null"));
   if (r.exact) o += ", \"exact\": " + exact_json(*r.exact);
   o += ", \"requirements\": " + requirements_json(r);
@@ -291,7 +310,7 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
   for (size_t i = 0; i < s.rooms.size(); ++i)
     o += s.rooms[i].name + "=" + num(r.simulation.omega.room_contamination[i]) +
          (i + 1 < s.rooms.size() ? " " : "");
-  o += "\nenergy: " + num(r.simulation.energy) + "\n";
+  o += "\nenergy: " + energy_text(s, r.simulation.energy) + "\n";
   o += std::string("model checker: ") +
        (r.model_checked ? "agrees with the simulator on every requirement"
                         : "not run (simulator only)") +
@@ -342,7 +361,7 @@ std::string report_markdown(const Scenario& s, const RunSummary& r) {
          num(r.simulation.omega.room_contamination[i]) + (s.rooms[i].omega ? "" : " (auto)") +
          " |\n";
   o += "\n## Numbers\n\n";
-  o += "- energy: " + num(r.simulation.energy) + "\n";
+  o += "- energy: " + energy_text(s, r.simulation.energy) + "\n";
   if (r.model_states)
     o += "- M: " + num(static_cast<int64_t>(r.model_states)) + " states, " +
          num(static_cast<int64_t>(r.model_transitions)) + " transitions\n";
@@ -352,13 +371,13 @@ std::string report_markdown(const Scenario& s, const RunSummary& r) {
   if (r.msigma_states)
     o += "- M^sigma: " + num(static_cast<int64_t>(r.msigma_states)) + " states, " +
          num(static_cast<int64_t>(r.msigma_transitions)) + " transitions\n";
-  o += "- model checker: " +
-       std::string(r.model_checked ? "agrees with the simulator" : "not run") + "\n";
+  o +=
+      "- model checker: " + std::string(r.model_checked ? "agrees with the simulator" : "not run") +
+      "\n";
   o += "- time: synthesis " + format_number(r.synthesis_seconds) + " s, verification " +
        format_number(r.verification_seconds) + " s\n";
   for (const auto& n : r.notes) o += "- " + n + "\n";
   return o;
 }
-
 
 }  // namespace recur::scenario

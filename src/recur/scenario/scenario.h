@@ -94,10 +94,11 @@ struct Robot {
 };
 
 struct Time {
-  int64_t step_minutes = 60;    ///< length of one step
-  uint32_t period = 24;         ///< T, in steps
-  int64_t start_minute = 0;     ///< clock time of step 0, minutes since 00:00
-  std::optional<double> speed;  ///< m/s of a robot without its own speed (doors by length)
+  int64_t step_minutes = 60;     ///< length of one step
+  uint32_t period = 24;          ///< T, in steps
+  int64_t start_minute = 0;      ///< clock time of step 0, minutes since 00:00
+  std::optional<double> speed;   ///< m/s of a robot without its own speed (doors by length)
+  std::optional<int> start_day;  ///< weekday of step 0, 0 = Monday (weekday timetables)
 };
 
 /// The paper's soft encoding of the requirements in M.

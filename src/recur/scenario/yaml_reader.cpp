@@ -31,6 +31,15 @@ namespace {
 
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
+constexpr const char* kWeekdays[] = {"mon", "tue", "wed", "thu", "fri", "sat", "sun"};
+
+// "mon" -> 0 ... "sun" -> 6.
+std::optional<int> weekday(const std::string& s) {
+  for (int d = 0; d < 7; ++d)
+    if (s == kWeekdays[d]) return d;
+  return std::nullopt;
+}
+
 // The offset of the "---" that starts a second document, or npos. YAML::Load reads the first
 // document and silently drops the rest, and YAML::LoadAll, which would count them, loops
 // forever on some inputs with NUL bytes (yaml-cpp 0.7, found by tests/fuzz). A "---" at the
@@ -237,6 +246,11 @@ class Reader {
   void read_doors(const YAML::Node& n);
   void read_robots(const YAML::Node& n);
   void read_timetable(const YAML::Node& n);
+  std::optional<std::pair<int64_t, int64_t>> window_clock(const YAML::Node& w);
+  void place_window(Room& room, const YAML::Node& w, const std::string& text, int64_t wa,
+                    int64_t wb);
+  void read_windows(Room& room, const YAML::Node& v);
+  void read_weekdays(Room& room, const YAML::Node& v);
   void read_synthesis(const YAML::Node& n);
   void resolve_travel();
   void scale_batteries();
@@ -323,6 +337,7 @@ class Reader {
     YAML::Node node;
   };
   std::vector<LengthDoor> length_doors_;
+  std::optional<int> start_day_;  // time.start_day: 0 = Monday
   // A robot's battery values as the file gave them (per step), until scale_batteries().
   struct BatteryValues {
     Fraction capacity{1, 1}, charge{1, 1}, discharge{1, 1};
@@ -421,7 +436,14 @@ void Reader::read_time(const YAML::Node& n) {
     time_ok_ = false;
     return;
   }
-  auto f = fields(n, {"step", "period", "start", "speed"}, "in time");
+  auto f = fields(n, {"step", "period", "start", "speed", "start_day"}, "in time");
+  if (f.count("start_day")) {
+    const YAML::Node& v = f["start_day"].second;
+    start_day_ = v.IsScalar() ? weekday(v.Scalar()) : std::nullopt;
+    if (!start_day_)
+      error(v, "unknown weekday " + shown(v) + ": expected mon, tue, wed, thu, fri, sat or sun");
+    s_.time.start_day = start_day_;
+  }
   if (f.count("speed")) {
     if (auto v = positive_number(f["speed"].second, "\"speed\" (m/s) in time")) s_.time.speed = *v;
   }
@@ -882,6 +904,128 @@ void Reader::resolve_travel() {
   if (names_free) add_transit_places(s_);
 }
 
+// "HH:MM-HH:MM" as (begin, end) clock minutes; nullopt (with an error) when malformed or
+// empty.
+std::optional<std::pair<int64_t, int64_t>> Reader::window_clock(const YAML::Node& w) {
+  const std::string text = w.IsScalar() ? w.Scalar() : "";
+  std::optional<int64_t> a, b;
+  if (text.size() == 11 && text[5] == '-') {
+    a = clock(text.substr(0, 5));
+    b = clock(text.substr(6, 5));
+  }
+  if (!a || !b) {
+    error(w, "malformed window " + shown(w) + ": expected \"HH:MM-HH:MM\", as \"08:00-10:00\"");
+    return std::nullopt;
+  }
+  if (*a == *b) {
+    error(w, "window " + quote(text) + " is empty");
+    return std::nullopt;
+  }
+  return std::make_pair(*a, *b);
+}
+
+// Adds the window [wa, wb) (minutes since 00:00 of the first day, wa inside the period) to
+// the room, after the period, overlap and step-grid checks.
+void Reader::place_window(Room& room, const YAML::Node& w, const std::string& text, int64_t wa,
+                          int64_t wb) {
+  const int64_t begin = s_.time.start_minute;
+  const int64_t end = begin + static_cast<int64_t>(s_.time.period) * s_.time.step_minutes;
+  // A window past the period's end wraps to its beginning (the schedule repeats), which
+  // keeps its clock times only when the period is a whole number of days.
+  const int64_t length = end - begin;
+  if (wb > end && (length % 1440 != 0 || wa >= end)) {
+    error(w, "window " + quote(text) + " lies outside the period " + clock_text(begin) + "-" +
+                 clock_text(end) + " (" + std::to_string(s_.time.period) + " steps of " +
+                 std::to_string(s_.time.step_minutes) + " min)" +
+                 (wa < end ? ": a window may cross the period's end only when the period "
+                             "is a whole number of days"
+                           : ""));
+    return;
+  }
+  for (const Window& o : room.windows) {
+    if (windows_overlap(o, {wa, wb, text}, length)) {
+      error(w, "window " + quote(text) + " overlaps window " + quote(o.text) + " of room " +
+                   quote(room.name));
+      return;
+    }
+  }
+  // Off the step grid: the window blocks every step it overlaps (the robot stays out for
+  // the whole step), which is safe but longer than written, so say so.
+  const int64_t step = s_.time.step_minutes;
+  if ((wa - begin) % step != 0 || (wb - begin) % step != 0) {
+    const int64_t ga = begin + (wa - begin) / step * step;
+    const int64_t gb = begin + (wb - begin + step - 1) / step * step;
+    diag_.warning(at(w), "window " + quote(text) + " is not on the grid of " +
+                             std::to_string(step) + " min steps from " + clock_text(begin) +
+                             ": it blocks every step it overlaps, " + clock_text(ga) + "-" +
+                             clock_text(gb));
+  }
+  room.windows.push_back({wa, wb, text});
+}
+
+// A list of windows: each placed once in the period, a clock time before the start on the
+// next day, an end at or before the beginning across midnight.
+void Reader::read_windows(Room& room, const YAML::Node& v) {
+  const int64_t begin = s_.time.start_minute;
+  for (const YAML::Node& w : v) {
+    auto c = window_clock(w);
+    if (!c) continue;
+    int64_t wa = c->first, wb = c->second;
+    if (wa < begin) wa += 1440;
+    while (wb <= wa) wb += 1440;
+    place_window(room, w, w.Scalar(), wa, wb);
+  }
+}
+
+// A timetable by weekday, {mon-fri: [...], sat: [...]}: in a period of whole weeks that
+// starts on time.start_day, each window on each of its days of every week.
+void Reader::read_weekdays(Room& room, const YAML::Node& v) {
+  const int64_t begin = s_.time.start_minute;
+  const int64_t length = static_cast<int64_t>(s_.time.period) * s_.time.step_minutes;
+  if (!start_day_) {
+    error(v, "a timetable by weekday needs time.start_day, the weekday of step 0 (as mon)");
+    return;
+  }
+  if (length % (7 * 1440) != 0) {
+    error(v, "a timetable by weekday needs a period of whole weeks (" +
+                 std::to_string(7 * 1440 / s_.time.step_minutes) + " steps of " +
+                 std::to_string(s_.time.step_minutes) + " min a week), not " +
+                 std::to_string(s_.time.period) + " steps");
+    return;
+  }
+  for (auto& [k, list] : entries(v)) {
+    const std::string spec = k.IsScalar() ? k.Scalar() : "";
+    const size_t dash = spec.find('-');
+    const std::optional<int> from = weekday(spec.substr(0, dash));
+    const std::optional<int> to = dash == std::string::npos ? from : weekday(spec.substr(dash + 1));
+    if (!from || !to) {
+      error(k, "unknown weekday " + shown(k) +
+                   ": expected mon, tue, wed, thu, fri, sat or sun, or a range as mon-fri");
+      continue;
+    }
+    if (!list.IsSequence()) {
+      error(list, "the windows of " + quote(spec) + " must be a list, as [\"08:00-10:00\"]");
+      continue;
+    }
+    for (const YAML::Node& w : list) {
+      auto c = window_clock(w);
+      if (!c) continue;
+      const int64_t span =
+          c->second > c->first ? c->second - c->first : c->second + 1440 - c->first;
+      for (int d = *from;; d = (d + 1) % 7) {
+        // Day d is (d - start_day) days after the first day; before the start clock time
+        // it lies at the period's end (the schedule repeats).
+        for (int64_t week = 0; week < length / (7 * 1440); ++week) {
+          int64_t wa = week * 7 * 1440 + ((d - *start_day_ + 7) % 7) * 1440 + c->first;
+          if (wa < begin) wa += length;
+          place_window(room, w, std::string(kWeekdays[d]) + " " + w.Scalar(), wa, wa + span);
+        }
+        if (d == *to) break;
+      }
+    }
+  }
+}
+
 void Reader::read_timetable(const YAML::Node& n) {
   if (n.IsNull()) return;
   if (!n.IsMap()) {
@@ -890,8 +1034,6 @@ void Reader::read_timetable(const YAML::Node& n) {
           "R1: [\"08:00-10:00\"]");
     return;
   }
-  const int64_t begin = s_.time.start_minute;
-  const int64_t end = begin + static_cast<int64_t>(s_.time.period) * s_.time.step_minutes;
   std::set<std::string> seen;
   for (auto& [k, v] : entries(n)) {
     auto nm = name(k, "a room");
@@ -906,69 +1048,26 @@ void Reader::read_timetable(const YAML::Node& n) {
       error(k, quote(*nm) + " is a charger, not a room: only rooms have a timetable");
       continue;
     }
+    if (s_.is_transit(*p)) {
+      error(k, quote(*nm) +
+                   " is a transit place of a door, not a room: only rooms have a "
+                   "timetable");
+      continue;
+    }
     if (!seen.insert(*nm).second) {
       error(k, "duplicate timetable entry for room " + quote(*nm));
       continue;
     }
     Room& room = s_.rooms[s_.places[*p].index];
-    if (!v.IsSequence()) {
+    if (v.IsSequence()) {
+      read_windows(room, v);
+    } else if (v.IsMap()) {
+      read_weekdays(room, v);
+    } else {
       error(v, "the timetable of room " + quote(*nm) +
-                   " must be a list of windows, as [\"08:00-10:00\"]");
+                   " must be a list of windows, as [\"08:00-10:00\"], or a map of weekdays to "
+                   "lists, as {mon-fri: [\"08:00-10:00\"]}");
       continue;
-    }
-    for (const YAML::Node& w : v) {
-      const std::string text = w.IsScalar() ? w.Scalar() : "";
-      std::optional<int64_t> a, b;
-      if (text.size() == 11 && text[5] == '-') {
-        a = clock(text.substr(0, 5));
-        b = clock(text.substr(6, 5));
-      }
-      if (!a || !b) {
-        error(w, "malformed window " + shown(w) + ": expected \"HH:MM-HH:MM\", as \"08:00-10:00\"");
-        continue;
-      }
-      if (*a == *b) {
-        error(w, "window " + quote(text) + " is empty");
-        continue;
-      }
-      // Place the window in the period: a clock time before the start is on the next day,
-      // and an end at or before the beginning crosses midnight.
-      int64_t wa = *a, wb = *b;
-      if (wa < begin) wa += 1440;
-      while (wb <= wa) wb += 1440;
-      // A window past the period's end wraps to its beginning (the schedule repeats), which
-      // keeps its clock times only when the period is a whole number of days.
-      const int64_t length = end - begin;
-      if (wb > end && (length % 1440 != 0 || wa >= end)) {
-        error(w, "window " + quote(text) + " lies outside the period " + clock_text(begin) + "-" +
-                     clock_text(end) + " (" + std::to_string(s_.time.period) + " steps of " +
-                     std::to_string(s_.time.step_minutes) + " min)" +
-                     (wa < end ? ": a window may cross the period's end only when the period "
-                                 "is a whole number of days"
-                               : ""));
-        continue;
-      }
-      bool clash = false;
-      for (const Window& o : room.windows) {
-        if (windows_overlap(o, {wa, wb, text}, length)) {
-          error(w, "window " + quote(text) + " overlaps window " + quote(o.text) + " of room " +
-                       quote(*nm));
-          clash = true;
-          break;
-        }
-      }
-      // Off the step grid: the window blocks every step it overlaps (the robot stays out for
-      // the whole step), which is safe but longer than written, so say so.
-      const int64_t step = s_.time.step_minutes;
-      if (!clash && ((wa - begin) % step != 0 || (wb - begin) % step != 0)) {
-        const int64_t ga = begin + (wa - begin) / step * step;
-        const int64_t gb = begin + (wb - begin + step - 1) / step * step;
-        diag_.warning(at(w), "window " + quote(text) + " is not on the grid of " +
-                                 std::to_string(step) + " min steps from " + clock_text(begin) +
-                                 ": it blocks every step it overlaps, " + clock_text(ga) + "-" +
-                                 clock_text(gb));
-      }
-      if (!clash) room.windows.push_back({wa, wb, text});
     }
     room.blocked_steps = blocked_steps(s_.time, room.windows);
   }
