@@ -44,3 +44,9 @@ add_test(NAME cli/exports
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/exports PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# Real units (issue 15 item 2): travel time, rate 0, per-hour units, windows across midnight
+# and weekday timetables through the exact, large-scale and grid methods, each verified.
+add_test(NAME cli/real_units
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/real_units.py $<TARGET_FILE:recur>)
+set_tests_properties(cli/real_units PROPERTIES LABELS cli TIMEOUT 180)

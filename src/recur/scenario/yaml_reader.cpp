@@ -31,6 +31,7 @@ namespace {
 
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
+constexpr int64_t kWeekMinutes = int64_t{7} * 24 * 60;
 constexpr const char* kWeekdays[] = {"mon", "tue", "wed", "thu", "fri", "sat", "sun"};
 
 // "mon" -> 0 ... "sun" -> 6.
@@ -986,9 +987,9 @@ void Reader::read_weekdays(Room& room, const YAML::Node& v) {
     error(v, "a timetable by weekday needs time.start_day, the weekday of step 0 (as mon)");
     return;
   }
-  if (length % (7 * 1440) != 0) {
+  if (length % kWeekMinutes != 0) {
     error(v, "a timetable by weekday needs a period of whole weeks (" +
-                 std::to_string(7 * 1440 / s_.time.step_minutes) + " steps of " +
+                 std::to_string(kWeekMinutes / s_.time.step_minutes) + " steps of " +
                  std::to_string(s_.time.step_minutes) + " min a week), not " +
                  std::to_string(s_.time.period) + " steps");
     return;
@@ -1015,8 +1016,8 @@ void Reader::read_weekdays(Room& room, const YAML::Node& v) {
       for (int d = *from;; d = (d + 1) % 7) {
         // Day d is (d - start_day) days after the first day; before the start clock time
         // it lies at the period's end (the schedule repeats).
-        for (int64_t week = 0; week < length / (7 * 1440); ++week) {
-          int64_t wa = week * 7 * 1440 + ((d - *start_day_ + 7) % 7) * 1440 + c->first;
+        for (int64_t week = 0; week < length / kWeekMinutes; ++week) {
+          int64_t wa = week * kWeekMinutes + int64_t{(d - *start_day_ + 7) % 7} * 1440 + c->first;
           if (wa < begin) wa += length;
           place_window(room, w, std::string(kWeekdays[d]) + " " + w.Scalar(), wa, wa + span);
         }
