@@ -4,7 +4,7 @@ time: {step: 1h, period: 6}
 building:
   chargers: [C1, C2]
   rooms:
-    R1: {rate: 0, threshold: 12}
+    R1: {rate: -1, threshold: 12}
     R2: {rate: 1, threshold: 12, pr: 0.1}
   doors:
     - [C1, R1]
