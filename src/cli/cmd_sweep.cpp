@@ -112,7 +112,7 @@ report::PointResult run_point(const CliOptions& o, const scenario::Scenario& bas
 int run_sweep(const CliOptions& o) {
   const scenario::Scenario base = load_scenario(o.scenario_file);
   const std::string scenario_text = read_file(o.scenario_file);
-  const report::SweepSpec spec = spec_from(o, base.rooms.size());
+  const report::SweepSpec spec = spec_from(o, report::swept_rooms(base));
   const report::Shard shard = o.shard.empty() ? report::Shard{} : report::parse_shard(o.shard);
   const std::string dir = o.out_dir.empty()
                               ? std::filesystem::path(o.scenario_file).stem().string() + "-sweep"
@@ -127,7 +127,7 @@ int run_sweep(const CliOptions& o) {
   }
   report::Journal journal((std::filesystem::path(dir) / kJournalFile).string());
   write_output(dir, kManifestFile,
-               report::manifest_json(base.name, scenario_text, base.rooms.size(), spec));
+               report::manifest_json(base.name, scenario_text, report::swept_rooms(base), spec));
   write_output(dir, kScenarioCopy, scenario_text);
 
   size_t invalid = 0;
@@ -202,7 +202,7 @@ int run_sweep(const CliOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report::SweepSummary sum =
-      write_sweep_documents(dir, base.name, base.rooms.size(), spec, all);
+      write_sweep_documents(dir, base.name, report::swept_rooms(base), spec, all);
   if (o.json) {
     std::cout << report::summary_json(sum);
   } else if (!o.quiet) {

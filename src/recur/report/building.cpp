@@ -43,8 +43,12 @@ Picture building_figure(const scenario::Scenario& s, const scenario::Schedule& s
        "fontname=\"DejaVu Sans\", label=" << dot_quote(s.name) << ", labelloc=t, pad=0.3];\n"
     << "  node [fontname=\"DejaVu Sans\", style=filled, penwidth=1.2];\n"
     << "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n";
-  for (const auto& p : s.places) {
-    if (p.kind == scenario::PlaceKind::Charger)
+  for (scenario::PlaceId q = 0; q < s.places.size(); ++q) {
+    const auto& p = s.places[q];
+    if (s.is_transit(q))  // a step inside a door of several steps: a dot on the door's way
+      d << "  " << dot_quote(p.name) << " [shape=point, width=0.14, color=\"#909090\", "
+        << "fillcolor=\"#909090\", tooltip=" << dot_quote(p.name) << "];\n";
+    else if (p.kind == scenario::PlaceKind::Charger)
       d << "  " << dot_quote(p.name) << " [shape=box, fillcolor=\"" << charger_colour(p.index)
         << "\", label=" << dot_quote(p.name + "\ncharger") << "];\n";
     else

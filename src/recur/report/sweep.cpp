@@ -180,12 +180,20 @@ bool in_shard(const SweepPoint& p, const Shard& shard) {
   return p.index % shard.count == shard.index - 1;
 }
 
+size_t swept_rooms(const scenario::Scenario& s) {
+  size_t n = 0;
+  for (const auto& room : s.rooms) n += room.transit ? 0 : 1;
+  return n;
+}
+
 scenario::Scenario scenario_at(const scenario::Scenario& base, const SweepPoint& p) {
   scenario::Scenario s = base;
-  if (p.pr < 0 || scenario::pr_sum_exceeds_one(std::vector<double>(s.rooms.size(), p.pr)))
-    throw Error::usage("error: pr " + number_text(p.pr) + " on " + std::to_string(s.rooms.size()) +
+  const size_t rooms = swept_rooms(s);
+  if (p.pr < 0 || scenario::pr_sum_exceeds_one(std::vector<double>(rooms, p.pr)))
+    throw Error::usage("error: pr " + number_text(p.pr) + " on " + std::to_string(rooms) +
                        " rooms gives a cumulative probability above 1");
   for (auto& room : s.rooms) {
+    if (room.transit) continue;  // inside a door: never dirty, pr stays 0
     room.pr = p.pr;
     room.pr_given = true;
   }
@@ -201,7 +209,7 @@ PointResult base_result(const scenario::Scenario& s, const SweepPoint& p) {
   r.grid = p.grid;
   r.a_bit = p.a_bit;
   r.pr = p.pr;
-  r.cumulative_pr = round12(static_cast<double>(s.rooms.size()) * p.pr);
+  r.cumulative_pr = round12(static_cast<double>(swept_rooms(s)) * p.pr);
   return r;
 }
 

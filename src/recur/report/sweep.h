@@ -64,6 +64,10 @@ Shard parse_shard(const std::string& text);
 
 bool in_shard(const SweepPoint& p, const Shard& shard);
 
+/// The rooms whose pr a sweep sets: every room but the transit places inside doors of
+/// several steps (they never get dirty, their pr stays 0).
+size_t swept_rooms(const scenario::Scenario& s);
+
 /// The scenario of one point: a_bit, the grid resolution and every room's pr set. Throws
 /// Error{Usage} when |rooms| * pr exceeds 1 (the flag model needs a distribution).
 scenario::Scenario scenario_at(const scenario::Scenario& base, const SweepPoint& p);
