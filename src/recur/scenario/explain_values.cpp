@@ -81,7 +81,11 @@ std::string explain_values(const SourceFile& file, const Scenario& s) {
     const YAML::Node n = at(root, path);
     std::string origin;
     if (n.IsDefined() && !n.IsNull())
-      origin = file.name + ":" + std::to_string(n.Mark().line + 1);
+      origin = file.name + ":" + std::to_string(n.Mark().line + 1) +
+               // A value per hour: what the file wrote, before the step and the unit.
+               (n.IsScalar() && n.Scalar().find("/h") != std::string::npos
+                    ? " (" + n.Scalar() + " x " + duration_text(s.time.step_minutes) + ")"
+                    : "");
     else
       origin = default_meaning(generic_key);
     lines.push_back({key, value, origin});

@@ -107,6 +107,7 @@ TEST(Units, BatteriesShareOneUnit) {
             std::string::npos)
       << ex;
   EXPECT_NE(ex.find("robots.B2.capacity = 13 (in 1/2 units: 6.5)"), std::string::npos) << ex;
+  EXPECT_NE(ex.find("s.yaml:9 (3/h x 30m)"), std::string::npos) << ex;
 }
 
 TEST(Units, Errors) {
