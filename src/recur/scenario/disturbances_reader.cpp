@@ -189,9 +189,12 @@ class SectionReader {
       }
       auto f = fields(v, {"extra", "when", "overrun"}, "in the disturbances of room " + quote(nm));
       if (f.count("extra")) {
-        if (auto d = distribution(f["extra"], "\"extra\" of room " + quote(nm), room.threshold,
-                                  "up to the room's threshold"))
+        // Extra contamination is in the file's units; the room counts in 1/unit of them.
+        if (auto d = distribution(f["extra"], "\"extra\" of room " + quote(nm),
+                                  room.threshold / room.unit, "up to the room's threshold")) {
           rd.extra = *d;
+          for (auto& o : rd.extra.outcomes) o.first *= room.unit;
+        }
       }
       if (f.count("when")) {
         const YAML::Node& w = f["when"];

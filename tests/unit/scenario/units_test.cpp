@@ -87,6 +87,17 @@ TEST(Units, RatePerHourScalesTheRoom) {
   EXPECT_EQ(d.rooms[0].threshold, 25);
 }
 
+TEST(Units, DisturbancesCountInTheRoomsUnit) {
+  // Rate 0.5 per step: the room counts in halves, so an extra 1 of the file is 2.
+  const Scenario s = from_text(scenario("1h", "    R1: {rate: 0.5, threshold: 6}\n", kRobots) +
+                               "disturbances:\n  rooms:\n    R1: {extra: {0: 0.5, 1: 0.5}}\n");
+  ASSERT_EQ(s.disturbances.rooms.size(), 1u);
+  EXPECT_EQ(s.disturbances.rooms[0].extra.max_value(), 2);
+  EXPECT_NE(errors_of(scenario("1h", "    R1: {rate: 0.5, threshold: 6}\n", kRobots) +
+                      "disturbances:\n  rooms:\n    R1: {extra: {0: 0.5, 7: 0.5}}\n"),
+            "");
+}
+
 TEST(Units, BatteriesShareOneUnit) {
   // B1 charges 3/h in 30 min steps (1.5 per step): every robot's values are doubled.
   const std::string text =
