@@ -307,9 +307,12 @@ std::string summary_text(const Scenario& s, const RunSummary& r) {
   o += "omega: ";
   for (size_t i = 0; i < s.robots.size(); ++i)
     o += s.robots[i].name + "=" + num(r.simulation.omega.robot_charge[i]) + " ";
+  std::string rooms;  // transit places inside doors are always 0: left out
   for (size_t i = 0; i < s.rooms.size(); ++i)
-    o += s.rooms[i].name + "=" + num(r.simulation.omega.room_contamination[i]) +
-         (i + 1 < s.rooms.size() ? " " : "");
+    if (!s.rooms[i].transit)
+      rooms += (rooms.empty() ? "" : " ") + s.rooms[i].name + "=" +
+               num(r.simulation.omega.room_contamination[i]);
+  o += rooms;
   o += "\nenergy: " + energy_text(s, r.simulation.energy) + "\n";
   o += std::string("model checker: ") +
        (r.model_checked ? "agrees with the simulator on every requirement"
