@@ -56,3 +56,8 @@ add_test(NAME cli/messages
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/messages.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/messages PROPERTIES LABELS cli TIMEOUT 180)
+# Real units (issue 15 item 2): travel time, rate 0, per-hour units, windows across midnight
+# and weekday timetables through the exact, large-scale and grid methods, each verified.
+add_test(NAME cli/real_units
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/real_units.py $<TARGET_FILE:recur>)
+set_tests_properties(cli/real_units PROPERTIES LABELS cli TIMEOUT 180)
