@@ -13,6 +13,10 @@ const std::vector<Command>& commands() {
        "the probability that a schedule (--schedule FILE) violates each requirement under the "
        "scenario's disturbances",
        run_robustness},
+      {"replan",
+       "a new schedule from a step of the period (--at), e.g. with a robot down (--down), that "
+       "rejoins the recurrent cycle by the end of the period",
+       run_replan},
       {"sweep", "the parameter study: synthesise and verify over a_bit x pr x grid (RQ2)",
        run_sweep},
       {"sweep-merge", "join the folders of sharded sweeps into one result (--out DIR)",

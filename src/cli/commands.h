@@ -22,6 +22,7 @@ int run_check(const CliOptions&);
 int run_model(const CliOptions&);
 int run_verify(const CliOptions&);
 int run_robustness(const CliOptions&);
+int run_replan(const CliOptions&);
 int run_synth(const CliOptions&);
 int run_sweep(const CliOptions&);
 int run_sweep_merge(const CliOptions&);

@@ -57,6 +57,11 @@ struct CliOptions {
   uint64_t samples = 100000;  // --samples: Monte Carlo runs
   uint64_t seed = 1;          // --seed
 
+  // Replanning (recur replan).
+  std::string replan_at;          // --at HH:MM or step:N
+  std::string state_file;         // --state: the observed state (JSON)
+  std::vector<std::string> down;  // --down ROBOT, may repeat
+
   // Parameter study (sweep).
   std::string a_bit_values;          // --a-bit 1,3,6 or from:to:step
   std::string pr_values;             // --pr: per-room probabilities

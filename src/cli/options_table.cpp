@@ -96,26 +96,33 @@ const std::vector<OptionRow>& rows() {
       {"--no-fix-deadlocks", "treat deadlock states as an error instead of adding self-loops",
        kSolvingCommands, flag(&CliOptions::no_fix_deadlocks)},
       {"--max-states", "stop (exit 4) when a model or belief space exceeds N states",
-       all_of({kSolvingCommands, {"model", "robustness"}}), value(&CliOptions::max_states), check_count},
+       all_of({kSolvingCommands, {"model", "robustness", "replan"}}), value(&CliOptions::max_states), check_count},
       {"--memory-limit", "stop (exit 4) before exceeding this much memory, e.g. 8g (default: 80% of RAM)",
        all_of({kSolvingCommands, {"model"}}), value(&CliOptions::memory_limit)},
       {"--timeout",
        "stop (exit 4) after this many seconds; synth (auto, exact, large-scale): planning stops "
        "at 3/4 of it with the best verified schedule and a lower bound (exit 4 only when none "
        "was found)",
-       all_of({kSolvingCommands, {"model", "robustness"}}), value(&CliOptions::timeout), check_seconds},
+       all_of({kSolvingCommands, {"model", "robustness", "replan"}}), value(&CliOptions::timeout), check_seconds},
       {"--json", "print one JSON document on stdout and nothing else",
-       all_of({kSolvingCommands, {"model", "report", "sweep-merge", "robustness"}}), flag(&CliOptions::json)},
+       all_of({kSolvingCommands, {"model", "report", "sweep-merge", "robustness", "replan"}}), flag(&CliOptions::json)},
       {"--quiet", "no progress on stderr",
-       all_of({kSolvingCommands, {"model", "report", "sweep-merge", "robustness"}}), flag(&CliOptions::quiet)},
+       all_of({kSolvingCommands, {"model", "report", "sweep-merge", "robustness", "replan"}}), flag(&CliOptions::quiet)},
       {"--export-model", "write the built model in PRISM's explicit formats (BASE.tra, ...)",
        kModelCommands, value(&CliOptions::export_model)},
       {"--out", "write the outputs into folder DIR (created when missing)",
-       {"model", "synth", "verify", "sweep", "sweep-merge", "report", "robustness"},
+       {"model", "synth", "verify", "sweep", "sweep-merge", "report", "robustness", "replan"},
        value(&CliOptions::out_dir)},
       {"--schedule", "the schedule CSV (step,robot,place) to verify or analyse",
-       {"verify", "robustness"},
+       {"verify", "robustness", "replan"},
        value(&CliOptions::schedule_file)},
+      {"--at", "replan: the replanning time, a step's clock time HH:MM or step:N", {"replan"},
+       value(&CliOptions::replan_at)},
+      {"--state", "replan: the state at that time (JSON: robots' places and charges, rooms' "
+       "contamination; default: the state the schedule reaches)", {"replan"},
+       value(&CliOptions::state_file)},
+      {"--down", "replan: a robot out of service from then on (stays put, blocks its place); "
+       "may repeat", {"replan"}, value(&CliOptions::down)},
       {"--method",
        "synthesis method: auto (default; the exact search, then the large-scale method where "
        "the search does not finish), exact (the complete search: the optimal schedule, or "
@@ -161,7 +168,7 @@ const std::vector<OptionRow>& rows() {
       {"--grid", "sweep: grid resolutions, e.g. 1:4 (the default)", {"sweep"},
        value(&CliOptions::grid_values)},
       {"--jobs", "sweep: worker threads (default: every core); robustness: Monte Carlo threads "
-       "(default 2)", {"sweep", "robustness"},
+       "(default 2); replan: search threads (default: every core)", {"sweep", "robustness", "replan"},
        value(&CliOptions::jobs)},
       {"--shard", "sweep: run slice i of n (i/n, 1 <= i <= n); join with sweep-merge",
        {"sweep"}, value(&CliOptions::shard)},

@@ -28,8 +28,15 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
     out.failure = why;
     return out;
   };
-  if (static_cast<int>(place.size()) != T + 1 || robot_omega.size() != k || room_omega.size() != m)
+  // Replanning: rows are steps t0..T, from the observed state instead of the worst of ω.
+  const PlanStart* start = problem.initial ? &*problem.initial : nullptr;
+  const int t0 = start ? start->step : 0;
+  if (static_cast<int>(place.size()) != T - t0 + 1 || robot_omega.size() != k ||
+      room_omega.size() != m)
     return fail("schedule has the wrong shape");
+  auto closed = [&](int p) {
+    return start && std::find(start->closed.begin(), start->closed.end(), p) != start->closed.end();
+  };
   std::vector<int> room_at(problem.places.size(), -1);
   for (size_t j = 0; j < m; ++j) room_at[problem.rooms[j].place] = static_cast<int>(j);
   auto blocked = [&](int p, int t) {
@@ -40,25 +47,29 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
   };
   auto name = [&](int p) { return problem.places[p].name; };
   std::vector<int> charge(k), cont(m);
-  for (size_t r = 0; r < k; ++r) charge[r] = robot_omega[r];
-  for (size_t j = 0; j < m; ++j) cont[j] = room_omega[j];
-  for (int t = 0; t <= T; ++t) {
-    if (place[t].size() != k) return fail("schedule has the wrong shape at step " + std::to_string(t));
+  for (size_t r = 0; r < k; ++r) charge[r] = start ? start->charge[r] : robot_omega[r];
+  for (size_t j = 0; j < m; ++j) cont[j] = start ? start->contamination[j] : room_omega[j];
+  for (int t = t0; t <= T; ++t) {
+    const int i = t - t0;  // row of step t
+    if (place[i].size() != k) return fail("schedule has the wrong shape at step " + std::to_string(t));
     for (size_t r = 0; r < k; ++r) {
-      const int p = place[t][r];
+      const int p = place[i][r];
       if (p < 0 || p >= static_cast<int>(problem.places.size())) return fail("bad place index");
       for (size_t o = 0; o < r; ++o)
-        if (place[t][o] == p) return fail("two robots in " + name(p) + " at step " + std::to_string(t));
-      if (t == 0 && p != problem.robots[r].start)
+        if (place[i][o] == p) return fail("two robots in " + name(p) + " at step " + std::to_string(t));
+      if (t == t0 && p != (start ? start->place[r] : problem.robots[r].start))
         return fail(problem.robots[r].name + " does not start at its start place");
-      if (t > 0) {
-        const int q = place[t - 1][r];
+      if (t > t0 && closed(p))
+        return fail(problem.robots[r].name + " enters the closed place " + name(p) + " at step " +
+                    std::to_string(t));
+      if (t > t0) {
+        const int q = place[i - 1][r];
         const auto& doors = problem.doors[q];
         if (p != q && std::find(doors.begin(), doors.end(), p) == doors.end())
           return fail(problem.robots[r].name + " jumps from " + name(q) + " to " + name(p) +
                       " at step " + std::to_string(t));
         for (size_t o = 0; o < k; ++o)
-          if (o != r && p != q && place[t - 1][o] == p && place[t][o] == q)
+          if (o != r && p != q && place[i - 1][o] == p && place[i][o] == q)
             return fail("robots swap through a door at step " + std::to_string(t));
         const PlanRobot& robot = problem.robots[r];
         charge[r] = problem.places[p].is_charger ? std::min(charge[r] + robot.charge, robot.capacity)
@@ -67,10 +78,10 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
       if (charge[r] <= 0) return fail("BC " + problem.robots[r].name + " at step " + std::to_string(t));
       if (blocked(p, t)) return fail("UT " + name(p) + " at step " + std::to_string(t));
     }
-    if (t > 0)
+    if (t > t0)
       for (size_t j = 0; j < m; ++j) {
         const bool occupied =
-            std::find(place[t].begin(), place[t].end(), problem.rooms[j].place) != place[t].end();
+            std::find(place[i].begin(), place[i].end(), problem.rooms[j].place) != place[i].end();
         cont[j] = occupied ? 0 : cont[j] + problem.rooms[j].rate;
       }
     for (size_t j = 0; j < m; ++j) {
@@ -86,7 +97,7 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
   // The ω belongs to the home: the robot ending on a home needs the charge the home's robot
   // started with (with interchangeable robots, a robot of the same class may take its place).
   for (size_t r = 0; r < k; ++r) {
-    const int end = place[T][r];
+    const int end = place[T - t0][r];
     size_t owner = r;
     if (end != problem.robots[r].start) {
       owner = k;

@@ -31,6 +31,7 @@
 #include <cstring>
 #include <numeric>
 #include <set>
+#include <string>
 #include <thread>
 
 #include "recur/base/error.h"
@@ -88,8 +89,9 @@ enum class PassKind { Beam, Feasibility, Exact };
 
 class Search {
  public:
-  Search(const Prepared& pre, const ExactOptions& opt, const Timer& timer)
-      : pre_(pre), opt_(opt), timer_(timer) {
+  Search(const Prepared& pre, const ExactOptions& opt, const Timer& timer,
+         const std::optional<PlanStart>& start)
+      : pre_(pre), opt_(opt), timer_(timer), start_(start) {
     k_ = pre.k;
     m_ = pre.m;
     auto_robot_.assign(k_, -1);
@@ -172,6 +174,7 @@ class Search {
   template <class F>
   void successors(const uint8_t* s, int t, F&& emit) const;
   bool initial_layer(Layer& layer) const;
+  void start_layer(Layer& layer) const;
   bool expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t upper_bound);
   void filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_src,
                         std::vector<uint32_t>& out_idx);
@@ -183,6 +186,7 @@ class Search {
   const Prepared& pre_;
   const ExactOptions& opt_;
   const Timer& timer_;
+  const std::optional<PlanStart>& start_;
   int k_ = 0, m_ = 0, ka_ = 0, ma_ = 0;
   int off_def_ = 0, off_c0_ = 0, off_cont_ = 0, off_code_ = 0, S_ = 0;
   std::vector<int> auto_robot_, auto_room_, class_of_;
@@ -358,13 +362,34 @@ void Search::successors(const uint8_t* s, int t, F&& emit) const {
   }
 }
 
+// Replanning: the one observed state (every ω is fixed, so there is no choice to make).
+void Search::start_layer(Layer& layer) const {
+  std::vector<uint8_t> s(S_);
+  for (int r = 0; r < k_; ++r) {
+    s[r] = static_cast<uint8_t>(start_->place[r]);
+    s[off_def_ + r] = static_cast<uint8_t>(pre_.cap[r] - start_->charge[r]);
+  }
+  for (int j = 0; j < m_; ++j) s[off_cont_ + j] = static_cast<uint8_t>(start_->contamination[j]);
+  const int32_t f = bound(s.data(), pre_.t0);
+  if (f < kInf) {
+    layer.bytes = s;
+    layer.g.push_back(0);
+    layer.f.push_back(f);
+    layer.parent.push_back(0);
+  }
+}
+
 // The start states (one per choice of the auto robots' start charges); false when the budget
 // ran out first (auto ω on many robots gives up to capacity^robots of them).
 bool Search::initial_layer(Layer& layer) const {
+  if (start_) {
+    start_layer(layer);
+    return true;
+  }
   std::vector<int> c0(k_, 1);
   std::vector<uint8_t> s(S_);
   uint8_t perm[8];
-  std::set<std::vector<uint8_t>> seen;
+  std::set<std::string> seen;  // start states already in the layer (as byte strings)
   for (uint64_t n = 1;; ++n) {
     if (n % 1024 == 0 && over_budget()) return false;
     for (int r = 0; r < k_; ++r) {
@@ -382,7 +407,7 @@ bool Search::initial_layer(Layer& layer) const {
       if (pre_.room_omega[j] >= pre_.thr[j]) ok = false;  // CT at step 0 (Pareto limits)
     canonicalize(s.data(), perm);
     const int32_t f = ok ? bound(s.data(), 0) : kInf;
-    if (f < kInf && seen.insert(s).second) {
+    if (f < kInf && seen.insert(std::string(s.begin(), s.end())).second) {
       layer.bytes.insert(layer.bytes.end(), s.begin(), s.end());
       layer.g.push_back(0);
       layer.f.push_back(f);
@@ -396,15 +421,16 @@ bool Search::initial_layer(Layer& layer) const {
 }
 
 bool Search::run(PassKind kind, int64_t upper_bound) {
+  // Layers are indexed by step; a replanning problem leaves those before its start empty.
   layers_.clear();
-  layers_.emplace_back();
+  layers_.resize(pre_.t0 + 1);
   best_goal_ = -1;
   best_goal_energy_ = -1;
   stopped_bound_ = 0;
   stop_ = false;
-  if (!initial_layer(layers_[0])) return false;
+  if (!initial_layer(layers_[pre_.t0])) return false;
   buckets_.assign(threads_, std::vector<Bucket>(threads_));
-  for (int t = 0; t < pre_.T; ++t) {
+  for (int t = pre_.t0; t < pre_.T; ++t) {
     Layer& cur = layers_[t];
     if (cur.size() == 0) return true;
     int32_t least = kInf;
@@ -618,29 +644,32 @@ void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_s
 namespace {
 
 ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) const {
-  const int T = pre_.T;
+  const int T = pre_.T, t0 = pre_.t0;
   std::vector<const uint8_t*> chain(T + 1);
   size_t at = static_cast<size_t>(goal);
-  for (int t = T; t >= 0; --t) {
+  for (int t = T; t >= t0; --t) {
     chain[t] = &layers_[t].bytes[at * S_];
     at = layers_[t].parent[at];
   }
   std::vector<int> label(k_);  // label[slot] = robot index
   std::vector<int> robot_omega(k_);
   for (int slot = 0; slot < k_; ++slot) {
-    for (int r = 0; r < k_; ++r)
-      if (pre_.home[r] == chain[0][slot]) label[slot] = r;
-    robot_omega[label[slot]] = home_w(chain[0], label[slot]);
+    label[slot] = slot;  // a start state is never permuted (no interchangeable robots)
+    if (!start_)
+      for (int r = 0; r < k_; ++r)
+        if (pre_.home[r] == chain[0][slot]) label[slot] = r;
+    robot_omega[label[slot]] = home_w(chain[t0], label[slot]);
   }
-  std::vector<std::vector<int>> place(T + 1, std::vector<int>(k_));
-  for (int slot = 0; slot < k_; ++slot) place[0][label[slot]] = chain[0][slot];
-  for (int t = 0; t < T; ++t) {
+  // place[i] is step t0 + i (t0 = 0 without a start state)
+  std::vector<std::vector<int>> place(T - t0 + 1, std::vector<int>(k_));
+  for (int slot = 0; slot < k_; ++slot) place[0][label[slot]] = chain[t0][slot];
+  for (int t = t0; t < T; ++t) {
     bool found = false;
     std::vector<int> next_label(k_);
     successors(chain[t], t, [&](const uint8_t* child, int32_t, const int* places, const uint8_t* perm) {
       if (found || std::memcmp(child, chain[t + 1], S_) != 0) return;
       found = true;
-      for (int o = 0; o < k_; ++o) place[t + 1][label[o]] = places[o];
+      for (int o = 0; o < k_; ++o) place[t + 1 - t0][label[o]] = places[o];
       for (int n = 0; n < k_; ++n) next_label[n] = label[perm[n]];
     });
     if (!found) throw Error::internal("exact search: cannot reconstruct step " + std::to_string(t));
@@ -662,9 +691,11 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
 ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options) {
   check_exact_limits(problem);
   Timer timer;
+  if (problem.initial && options.interchangeable)
+    throw Error::unsupported("interchangeable robots in a problem with a start state");
   const Prepared pre = prepare(problem, options.max_contamination, options.room_recurrence);
   ExactResult result;
-  Search search(pre, options, timer);
+  Search search(pre, options, timer, problem.initial);
   result.stats.threads = search.threads();
   int64_t upper = kInf;
   auto take = [&] {

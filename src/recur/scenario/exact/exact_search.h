@@ -50,7 +50,8 @@ struct ExactOptions {
   bool interchangeable = false;
 };
 
-/// A schedule with its trajectory, started from the worst state of its ω.
+/// A schedule with its trajectory, started from the worst state of its ω, or with a start
+/// state (PlanProblem::initial) from that state: row i is then step initial->step + i.
 struct ExactSchedule {
   std::vector<std::vector<int>> place;          ///< [t][robot], t = 0..T (place indices)
   std::vector<std::vector<int>> charge;         ///< [t][robot]
@@ -93,7 +94,9 @@ struct ScheduleCheck {
 };
 
 /// Simulates `place[t][robot]` (t = 0..T) from the worst state of the given ω (one value
-/// per robot and per room) and checks moves, BC, CT, UT, FR, ωR and ωC. With
+/// per robot and per room) and checks moves, BC, CT, UT, FR, ωR and ωC; with a start state
+/// (PlanProblem::initial), rows are steps initial->step..T from that state, and no robot may be
+/// in a closed place after it. With
 /// `interchangeable`, FR accepts robots of one class ending at each other's starts, each
 /// with at least the ω of the start it ends on;
 /// without `room_recurrence`, ωC is not checked.

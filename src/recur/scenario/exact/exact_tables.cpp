@@ -52,6 +52,11 @@ Prepared prepare(const PlanProblem& problem, int max_contamination, bool room_re
       if (t == 0) pre.blocked[room.place * (pre.T + 1) + pre.T] = 1;
     }
   }
+  if (problem.initial) {
+    pre.t0 = problem.initial->step;
+    for (int p : problem.initial->closed)
+      for (int t = pre.t0 + 1; t <= pre.T; ++t) pre.blocked[p * (pre.T + 1) + t] = 1;
+  }
   for (const PlanRobot& robot : problem.robots) {
     pre.home.push_back(robot.start);
     pre.cap.push_back(robot.capacity);

@@ -17,6 +17,7 @@ struct Prepared {
   int P = 0;  ///< places
   int k = 0;  ///< robots
   int m = 0;  ///< rooms
+  int t0 = 0; ///< first step (PlanStart::step; 0 without a start state)
   std::vector<uint8_t> is_charger;          ///< [place]
   std::vector<std::vector<int>> moves;      ///< [place]: the place itself, then its doors
   std::vector<int> room_of_place;           ///< [place]: room index or -1
@@ -36,7 +37,8 @@ struct Prepared {
 
 /// Builds the index form; `max_contamination` >= 0 lowers every threshold to at most
 /// max_contamination + 1 (a Pareto sweep). Auto ω of a room with rate 0, or of any room
-/// without room_recurrence, becomes 0.
+/// without room_recurrence, becomes 0. A start state's closed places are blocked at steps
+/// after its step, so that no completion (and no bound) uses them.
 Prepared prepare(const PlanProblem& problem, int max_contamination, bool room_recurrence);
 
 /// Single-robot relaxations for one robot, for every end-charge requirement w it may have

@@ -10,6 +10,8 @@ PlanProblem with_margin(const PlanProblem& problem, int k) {
   if (k < 0) throw Error::usage("error: --margin must not be negative, not " + std::to_string(k));
   PlanProblem out = problem;
   if (k == 0) return out;
+  // A start state's charges would need the same shift; replanning does not take a margin.
+  if (problem.initial) throw Error::unsupported("a margin on a problem with a start state");
   const std::string m = "--margin " + std::to_string(k);
   for (PlanRoom& r : out.rooms) {
     const std::string& name = problem.places[static_cast<size_t>(r.place)].name;

@@ -59,6 +59,43 @@ PlanRobot& PlanProblem::add_robot(const std::string& robot_name, const std::stri
   return robots.back();
 }
 
+namespace {
+
+// The start state of a replanning problem: one place and charge per robot, one contamination
+// per room, all within range, no two robots in one place or in a closed one, every ω fixed.
+template <class Fail>
+void validate_start(const PlanProblem& problem, Fail&& fail) {
+  const PlanStart& s = *problem.initial;
+  const int n = static_cast<int>(problem.places.size());
+  if (s.step < 0 || s.step >= problem.period) fail("start step must be in 0..T-1");
+  if (s.place.size() != problem.robots.size() || s.charge.size() != problem.robots.size())
+    fail("start state needs one place and one charge per robot");
+  if (s.contamination.size() != problem.rooms.size())
+    fail("start state needs one contamination per room");
+  for (int p : s.closed)
+    if (p < 0 || p >= n) fail("closed place with a bad index");
+  for (size_t r = 0; r < problem.robots.size(); ++r) {
+    const PlanRobot& robot = problem.robots[r];
+    if (s.place[r] < 0 || s.place[r] >= n) fail("robot " + robot.name + ": bad start-state place");
+    for (size_t o = 0; o < r; ++o)
+      if (s.place[o] == s.place[r]) fail("robot " + robot.name + " shares its place with another");
+    if (std::find(s.closed.begin(), s.closed.end(), s.place[r]) != s.closed.end())
+      fail("robot " + robot.name + " stands in a closed place");
+    if (s.charge[r] < 1 || s.charge[r] > robot.capacity)
+      fail("robot " + robot.name + ": start-state charge must be in 1..capacity");
+    if (!robot.omega) fail("robot " + robot.name + ": a start state needs a fixed omega");
+  }
+  for (size_t j = 0; j < problem.rooms.size(); ++j) {
+    const PlanRoom& room = problem.rooms[j];
+    const std::string& name = problem.places[room.place].name;
+    if (s.contamination[j] < 0 || s.contamination[j] >= room.threshold)
+      fail("room " + name + ": start-state contamination must be in 0..threshold-1");
+    if (!room.omega) fail("room " + name + ": a start state needs a fixed omega");
+  }
+}
+
+}  // namespace
+
 void validate(const PlanProblem& problem) {
   const int n = static_cast<int>(problem.places.size());
   auto fail = [&](const std::string& what) {
@@ -105,6 +142,7 @@ void validate(const PlanProblem& problem) {
     if (robot.omega && (*robot.omega < 1 || *robot.omega > robot.capacity))
       fail("robot " + robot.name + ": omega must be in 1..capacity");
   }
+  if (problem.initial) validate_start(problem, fail);
 }
 
 void check_exact_limits(const PlanProblem& problem) {
@@ -157,6 +195,14 @@ PlanProblem with_robots(const PlanProblem& problem, const std::vector<int>& robo
   for (int i : robot_indices) {
     RECUR_REQUIRE(i >= 0 && i < static_cast<int>(problem.robots.size()), "robot index");
     sub.robots.push_back(problem.robots[i]);
+  }
+  if (problem.initial) {
+    sub.initial->place.clear();
+    sub.initial->charge.clear();
+    for (int i : robot_indices) {
+      sub.initial->place.push_back(problem.initial->place[i]);
+      sub.initial->charge.push_back(problem.initial->charge[i]);
+    }
   }
   return sub;
 }

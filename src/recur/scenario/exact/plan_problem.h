@@ -41,6 +41,19 @@ struct PlanRobot {
   std::optional<int> omega;
 };
 
+/// A problem that starts mid-period (replanning, docs/replan.md): the state observed at step
+/// `step` instead of the worst state of ω at step 0. Schedules of such a problem cover steps
+/// step..T (row i is step step + i), energy counts steps step..T-1, and every ω must be fixed
+/// (it is the state the schedule must rejoin at T, not a choice).
+struct PlanStart {
+  int step = 0;                    ///< in [0, T)
+  std::vector<int> place;          ///< [robot]: its place at `step`
+  std::vector<int> charge;         ///< [robot]: its charge at `step`, 1..capacity
+  std::vector<int> contamination;  ///< [room] (rooms order): 0..threshold-1
+  /// Places no robot may be in at steps step+1..T (robots out of service stand there).
+  std::vector<int> closed;
+};
+
 /// The whole problem. Places are numbered by their position in `places`.
 struct PlanProblem {
   std::string name;
@@ -49,6 +62,8 @@ struct PlanProblem {
   std::vector<std::vector<int>> doors;    ///< adjacency lists (undirected, no self loops)
   std::vector<PlanRoom> rooms;            ///< exactly the non-charger places, any order
   std::vector<PlanRobot> robots;
+  /// Set: the problem starts from this state (replanning); unset: from the worst state of ω.
+  std::optional<PlanStart> initial;
 
   /// Index of the place called `name`, or -1.
   int place_index(const std::string& place_name) const;
@@ -75,7 +90,8 @@ void validate(const PlanProblem& problem);
 void check_exact_limits(const PlanProblem& problem);
 bool within_exact_limits(const PlanProblem& problem);
 
-/// The subproblem keeping only the robots whose indices are listed (in that order).
+/// The subproblem keeping only the robots whose indices are listed (in that order); a start
+/// state keeps those robots' places and charges.
 PlanProblem with_robots(const PlanProblem& problem, const std::vector<int>& robot_indices);
 
 }  // namespace recur::scenario
