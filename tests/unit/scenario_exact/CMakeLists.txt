@@ -4,5 +4,5 @@ if(NOT TARGET recur_scenario_exact)
                    ${PROJECT_BINARY_DIR}/src/recur/scenario/exact)
 endif()
 recur_test(NAME recur_scenario_exact_tests
-  SOURCES exact_search_test.cpp scenario_bridge_test.cpp
+  SOURCES exact_search_test.cpp scenario_bridge_test.cpp start_state_test.cpp
   DEPS recur_scenario_exact)

@@ -207,7 +207,13 @@ bool Search::room_window(const uint8_t* s, int j, int t, int& d1, int& l2) const
   const int rate = pre_.rate[j], thr = pre_.thr[j], T = pre_.T;
   d1 = 0;
   l2 = 0;
-  if (rate == 0) return true;
+  if (rate == 0) {
+    // Contamination never grows; only a start state can put it above ω, and then one visit
+    // by T is needed (a rate-0 room always has a fixed ω, prepare() makes auto 0).
+    if (pre_.room_end_free || s[off_cont_ + j] <= pre_.room_omega[j]) return true;
+    d1 = T;
+    return t < T;
+  }
   const int a = auto_room_[j];
   if (a >= 0 && s[off_code_ + a] == thr) {  // auto room not visited yet
     const int rem = thr - 1 - rate * t;
