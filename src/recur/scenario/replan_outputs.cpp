@@ -196,8 +196,13 @@ std::string replan_json(const Scenario& s, const ReplanResult& r) {
   o += "], \"robots\": [";
   for (size_t i = 0; i < r.robots.size(); ++i) o += (i ? ", " : "") + json_string(r.robots[i]);
   o += "]";
-  if (r.next && r.next_scenario)
-    o += ", \"next\": " + summary_json(*r.next_scenario, r.next->summary);
+  if (r.next && r.next_scenario) {  // the schedule of the next periods, as verified
+    const RunSummary& n = r.next->summary;
+    o += ", \"next\": {\"verdict\": " + json_string(run_verdict(n)) +
+         ", \"energy\": " + num(n.simulation.energy) +
+         ", \"model_checked\": " + (n.model_checked ? "true" : "false") +
+         ", \"schedule\": " + schedule_json(*r.next_scenario, n.schedule) + "}";
+  }
   o += ", \"seconds\": " + std::to_string(r.seconds) + "}\n";
   return o;
 }
