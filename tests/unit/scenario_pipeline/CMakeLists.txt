@@ -3,6 +3,6 @@
 # through the pipeline's verification and outputs; the recurrence penalty of M counted under
 # R[F t=T] by the engine (issue 3).
 recur_test(NAME recur_scenario_method_tests
-  SOURCES ../scenario/test_util.cpp method_test.cpp penalty_test.cpp
+  SOURCES ../scenario/test_util.cpp method_test.cpp penalty_test.cpp replan_test.cpp
   DEPS recur_scenario_pipeline)
 target_include_directories(recur_scenario_method_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../scenario)
