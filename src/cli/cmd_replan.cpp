@@ -21,13 +21,15 @@ namespace recur::cli {
 
 namespace {
 
-std::vector<uint32_t> down_robots(const scenario::Scenario& s, const std::vector<std::string>& names) {
+std::vector<uint32_t> down_robots(const scenario::Scenario& s,
+                                  const std::vector<std::string>& names) {
   std::vector<std::string> all;
   for (const scenario::Robot& r : s.robots) all.push_back(r.name);
   std::vector<uint32_t> out;
   for (const std::string& name : names) {
     const auto r = s.find_robot(name);
-    if (!r) throw Error::usage("error: --down " + name + ": no such robot" + did_you_mean(name, all));
+    if (!r)
+      throw Error::usage("error: --down " + name + ": no such robot" + did_you_mean(name, all));
     if (std::find(out.begin(), out.end(), *r) == out.end()) out.push_back(*r);
   }
   return out;
@@ -39,7 +41,8 @@ int run_replan(const CliOptions& o) {
   scenario::Scenario s = load_scenario(o.scenario_file);
   if (o.schedule_file.empty())
     throw Error::usage("error: recur replan needs --schedule FILE (the schedule in force)");
-  if (o.replan_at.empty()) throw Error::usage("error: recur replan needs --at HH:MM or --at step:N");
+  if (o.replan_at.empty())
+    throw Error::usage("error: recur replan needs --at HH:MM or --at step:N");
   const scenario::Schedule plan = load_schedule(s, o.schedule_file);
   const uint32_t step = scenario::replan_step(s, o.replan_at);
   scenario::ReplanState state;

@@ -29,7 +29,8 @@ bool is_down(const ReplanOptions& o, uint32_t r) {
 }
 
 // What the state already breaks at the replanning step (nothing a schedule can change).
-void broken_now(const Scenario& s, const ReplanState& st, const ReplanOptions& o, ReplanResult& out) {
+void broken_now(const Scenario& s, const ReplanState& st, const ReplanOptions& o,
+                ReplanResult& out) {
   const uint32_t t = st.step;
   for (uint32_t r = 0; r < s.robots.size(); ++r)
     if (!is_down(o, r) && st.charge[r] <= 0)
@@ -252,7 +253,8 @@ ReplanResult replan(const Scenario& s, const Schedule& plan, const ReplanState& 
     }
     out.target.robot_charge.assign(s.robots.size(), 0);
     for (uint32_t r = 0, i = 0; r < s.robots.size(); ++r)
-      if (!is_down(o, r)) out.target.robot_charge[r] = syn.summary.simulation.omega.robot_charge[i++];
+      if (!is_down(o, r))
+        out.target.robot_charge[r] = syn.summary.simulation.omega.robot_charge[i++];
     out.target.room_contamination = syn.summary.simulation.omega.room_contamination;
     out.next_scenario = std::move(next);
     out.next = std::move(syn);

@@ -68,9 +68,9 @@ struct ReplanResult {
   std::optional<SynthResult> next;
 
   // CannotKeep:
-  std::string reason;                 ///< one sentence
-  std::vector<LostRoom> rooms;        ///< the rooms that cannot be kept (with the others)
-  std::vector<std::string> robots;    ///< robots that cannot keep BC, FR and ωR at all
+  std::string reason;               ///< one sentence
+  std::vector<LostRoom> rooms;      ///< the rooms that cannot be kept (with the others)
+  std::vector<std::string> robots;  ///< robots that cannot keep BC, FR and ωR at all
   double seconds = 0;
 };
 

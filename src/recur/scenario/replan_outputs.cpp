@@ -108,8 +108,8 @@ std::string replan_text(const Scenario& s, const ReplanResult& r) {
   if (r.status == ReplanStatus::CannotKeep) {
     out += "cannot keep every requirement: " + r.reason + "\n";
     for (const LostRoom& lost : r.rooms)
-      out += "  " + lost.room + ": " + lost.requirement + " from step " +
-             num(lost.step) + " (" + clock_of(s, lost.step) + "): " + lost.detail + "\n";
+      out += "  " + lost.room + ": " + lost.requirement + " from step " + num(lost.step) + " (" +
+             clock_of(s, lost.step) + "): " + lost.detail + "\n";
     for (const std::string& why : r.robots) out += "  " + why + "\n";
     out += "verdict: cannot-keep\n";
     return out;
@@ -124,9 +124,9 @@ std::string replan_text(const Scenario& s, const ReplanResult& r) {
                          : failing;
   out += "energy: " + num(r.energy) + " (steps " + num(t0) + ".." + num(T - 1) +
          ", robots in service)\n";
-  out += r.optimal ? "optimal: the search was complete, so no such schedule uses less energy\n"
-                   : "best found: a budget stopped the search; lower bound " +
-                         num(r.lower_bound) + "\n";
+  out += r.optimal
+             ? "optimal: the search was complete, so no such schedule uses less energy\n"
+             : "best found: a budget stopped the search; lower bound " + num(r.lower_bound) + "\n";
   if (r.model_checked)
     out += "model checker: agrees with the simulator (M^sigma of the rest of the period, " +
            num(static_cast<int64_t>(r.msigma_states)) + " states)\n";
@@ -142,8 +142,8 @@ std::string replan_text(const Scenario& s, const ReplanResult& r) {
 std::string replan_json(const Scenario& s, const ReplanResult& r) {
   const bool ok = r.status == ReplanStatus::Replanned;
   std::string o = "{\"verdict\": " + json_string(status_name(r));
-  o += ", \"at\": {\"step\": " + num(r.state.step) + ", \"time\": " +
-       json_string(clock_of(s, r.state.step)) + "}";
+  o += ", \"at\": {\"step\": " + num(r.state.step) +
+       ", \"time\": " + json_string(clock_of(s, r.state.step)) + "}";
   o += ", \"down\": [";
   for (size_t i = 0; i < r.down.size(); ++i)
     o += (i ? ", " : "") + std::string("{\"robot\": ") + json_string(s.robots[r.down[i]].name) +
@@ -151,8 +151,9 @@ std::string replan_json(const Scenario& s, const ReplanResult& r) {
   o += "]";
   o += ", \"state\": {\"robots\": {";
   for (uint32_t b = 0; b < s.robots.size(); ++b)
-    o += (b ? ", " : "") + json_string(s.robots[b].name) + ": {\"place\": " +
-         json_string(s.places[r.state.place[b]].name) + ", \"charge\": " + num(r.state.charge[b]) + "}";
+    o += (b ? ", " : "") + json_string(s.robots[b].name) +
+         ": {\"place\": " + json_string(s.places[r.state.place[b]].name) +
+         ", \"charge\": " + num(r.state.charge[b]) + "}";
   o += "}, \"rooms\": {";
   for (uint32_t j = 0; j < s.rooms.size(); ++j)
     o += (j ? ", " : "") + json_string(s.rooms[j].name) + ": " + num(r.state.contamination[j]);
@@ -163,12 +164,14 @@ std::string replan_json(const Scenario& s, const ReplanResult& r) {
     bool first = true;
     for (uint32_t b = 0; b < s.robots.size(); ++b) {
       if (is_down(r, b)) continue;
-      o += (first ? "" : ", ") + json_string(s.robots[b].name) + ": " + num(r.target.robot_charge[b]);
+      o += (first ? "" : ", ") + json_string(s.robots[b].name) + ": " +
+           num(r.target.robot_charge[b]);
       first = false;
     }
     o += "}, \"rooms\": {";
     for (uint32_t j = 0; j < s.rooms.size(); ++j)
-      o += (j ? ", " : "") + json_string(s.rooms[j].name) + ": " + num(r.target.room_contamination[j]);
+      o += (j ? ", " : "") + json_string(s.rooms[j].name) + ": " +
+           num(r.target.room_contamination[j]);
     o += "}";
   }
   o += "}";
@@ -180,7 +183,8 @@ std::string replan_json(const Scenario& s, const ReplanResult& r) {
   for (size_t i = 0; i < r.checks.size(); ++i) {
     const RequirementResult& q = r.checks[i];
     o += (i ? ", " : "") + std::string("{\"id\": ") + json_string(q.id) +
-         ", \"subject\": " + json_string(q.subject) + ", \"holds\": " + (q.holds ? "true" : "false") +
+         ", \"subject\": " + json_string(q.subject) +
+         ", \"holds\": " + (q.holds ? "true" : "false") +
          ", \"first_step\": " + (q.first_step ? num(*q.first_step) : std::string("null")) + "}";
   }
   o += "], \"model_checked\": " + std::string(r.model_checked ? "true" : "false");
@@ -190,8 +194,9 @@ std::string replan_json(const Scenario& s, const ReplanResult& r) {
     const LostRoom& l = r.rooms[i];
     o += (i ? ", " : "") + std::string("{\"room\": ") + json_string(l.room) +
          ", \"requirement\": " + json_string(l.requirement) + ", \"step\": " + num(l.step) +
-         ", \"time\": " + json_string(clock_of(s, l.step)) + ", \"alone\": " +
-         (l.alone ? "true" : "false") + ", \"detail\": " + json_string(l.detail) + "}";
+         ", \"time\": " + json_string(clock_of(s, l.step)) +
+         ", \"alone\": " + (l.alone ? "true" : "false") + ", \"detail\": " + json_string(l.detail) +
+         "}";
   }
   o += "], \"robots\": [";
   for (size_t i = 0; i < r.robots.size(); ++i) o += (i ? ", " : "") + json_string(r.robots[i]);

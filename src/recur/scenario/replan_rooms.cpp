@@ -32,7 +32,8 @@ std::optional<ExactSchedule> solve(const PlanProblem& p, ExactOptions eo, bool f
   eo.feasibility_only = feasibility;
   ExactResult r = solve_exact(p, eo);
   if (r.status == ExactStatus::Unknown)
-    throw Error::limit("replan: a budget stopped a search before it decided which rooms can be kept");
+    throw Error::limit(
+        "replan: a budget stopped a search before it decided which rooms can be kept");
   return r.schedule;
 }
 
@@ -50,13 +51,15 @@ RoomAnalysis rooms_not_kept(const PlanProblem& p, const Scenario& s, const Exact
   if (!solve(keeping(p, kept), eo, true)) {
     for (size_t r = 0; r < p.robots.size(); ++r)
       if (!solve(keeping(with_robots(p, {static_cast<int>(r)}), kept), eo, true))
-        out.robots.push_back(p.robots[r].name +
-                             " cannot keep its battery and be home with its omega " +
-                             std::to_string(p.robots[r].omega.value_or(p.robots[r].capacity)) +
-                             " at the end of the period");
+        out.robots.push_back(
+            p.robots[r].name + " cannot reach " + p.places[p.robots[r].start].name +
+            " with charge >= " + std::to_string(p.robots[r].omega.value_or(p.robots[r].capacity)) +
+            " by the end of the period without an empty battery (a robot that "
+            "is down may block its way)");
     if (out.robots.empty())
-      out.robots.push_back("the robots in service get in each other's way: no joint schedule keeps "
-                           "their batteries and brings them home with their omega");
+      out.robots.push_back(
+          "the robots in service get in each other's way: no joint schedule keeps "
+          "their batteries and brings them home with their omega");
     return out;
   }
   for (size_t j = 0; j < m; ++j) {

@@ -87,7 +87,8 @@ class StateReader {
   void error(const YAML::Node& n, const std::string& msg) { diag_.error(at_mark(n.Mark()), msg); }
 
   // The entries of `map` whose keys are in `allowed`, each once; errors for the others.
-  std::map<std::string, Entry> fields(const YAML::Node& map, const std::vector<std::string>& allowed,
+  std::map<std::string, Entry> fields(const YAML::Node& map,
+                                      const std::vector<std::string>& allowed,
                                       const std::string& where) {
     std::map<std::string, Entry> out;
     for (auto it = map.begin(); it != map.end(); ++it) {
@@ -150,7 +151,8 @@ class StateReader {
       }
     }
     for (size_t r = 0; r < seen.size(); ++r)
-      if (!seen[r]) error(e.first, "the state gives no place and charge for robot " + quote(names[r]));
+      if (!seen[r])
+        error(e.first, "the state gives no place and charge for robot " + quote(names[r]));
   }
 
   void read_place(const YAML::Node& p, uint32_t robot, std::map<PlaceId, std::string>& taken,
@@ -188,7 +190,7 @@ class StateReader {
       const auto p = s_.find_place(name);
       if (!p || s_.is_charger(*p)) {
         error(k, (p ? quote(name) + " is a charger, not a room" : "unknown room " + quote(name)) +
-                             (p ? std::string() : did_you_mean(name, names)));
+                     (p ? std::string() : did_you_mean(name, names)));
         continue;
       }
       const uint32_t j = s_.places[*p].index;
@@ -199,8 +201,7 @@ class StateReader {
       seen[j] = true;
       const int64_t d = v.IsScalar() ? whole(v.Scalar()) : -1;
       if (d < 0)
-        error(v, "the contamination of room " + quote(name) +
-                              " must be a whole number >= 0");
+        error(v, "the contamination of room " + quote(name) + " must be a whole number >= 0");
       else
         st.contamination[j] = std::min(d, s_.rooms[j].threshold);  // counted up to it, as M^sigma
     }
@@ -222,9 +223,11 @@ uint32_t replan_step(const Scenario& s, const std::string& text) {
                            clock_text(s.time.start_minute) + ", " + std::to_string(T) + " of them";
   if (text.rfind("step:", 0) == 0) {
     const int64_t t = whole(text.substr(5));
-    if (t < 0) throw Error::usage("error: --at " + text + ": expected step:N with a whole number N");
+    if (t < 0)
+      throw Error::usage("error: --at " + text + ": expected step:N with a whole number N");
     if (t >= static_cast<int64_t>(T))
-      throw Error::usage("error: --at " + text + ": the period has steps 0.." + std::to_string(T - 1));
+      throw Error::usage("error: --at " + text + ": the period has steps 0.." +
+                         std::to_string(T - 1));
     return static_cast<uint32_t>(t);
   }
   int64_t m = clock_minute(text);

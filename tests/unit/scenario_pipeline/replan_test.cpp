@@ -1,12 +1,13 @@
 // recur replan's library: the --at rule, the state file reader's located errors, and replan()
 // on the school: the state the schedule reaches, a down robot, a state that already breaks CT.
+#include "recur/scenario/replan.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "recur/base/error.h"
 #include "recur/scenario/pipeline.h"
-#include "recur/scenario/replan.h"
 #include "recur/scenario/replan_state.h"
 #include "recur/scenario/simulate.h"
 #include "test_util.h"
@@ -42,8 +43,9 @@ TEST(ReplanStep, ClockTimesOnTheGridAndSteps) {
 
 TEST(ReplanState, ReadsAValidFile) {
   const Scenario s = test::example("school-two-robots");
-  const SourceFile f{"now.json",
-                     R"({"robots": {"B1": {"place": "R1", "charge": 3}, "B2": {"place": "C2", "charge": 4}},
+  const SourceFile f{
+      "now.json",
+      R"({"robots": {"B1": {"place": "R1", "charge": 3}, "B2": {"place": "C2", "charge": 4}},
  "rooms": {"R1": 0, "R2": 5, "R3": 1, "R4": 2, "R5": 30}})"};
   const ReplanStateReadResult r = read_replan_state(s, f, 10);
   ASSERT_TRUE(r.state) << r.diagnostics.render_all(f);
@@ -68,8 +70,9 @@ TEST(ReplanState, ErrorsAreLocated) {
   EXPECT_NE(text.find("no contamination for room \"R2\""), std::string::npos) << text;
   const SourceFile broken{"bad.json", "{\"robots\": [1, 2}"};
   EXPECT_FALSE(read_replan_state(s, broken, 1).state);
-  const SourceFile same{"same.json",
-                        R"({"robots": {"B1": {"place": "C1", "charge": 3}, "B2": {"place": "C1", "charge": 4}},
+  const SourceFile same{
+      "same.json",
+      R"({"robots": {"B1": {"place": "C1", "charge": 3}, "B2": {"place": "C1", "charge": 4}},
  "rooms": {"R1": 0, "R2": 0, "R3": 0, "R4": 0, "R5": 0}})"};
   const std::string both = read_replan_state(s, same, 1).diagnostics.render_all(same);
   EXPECT_NE(both.find("cannot both be in \"C1\""), std::string::npos) << both;

@@ -51,12 +51,14 @@ ScheduleCheck check_schedule(const PlanProblem& problem,
   for (size_t j = 0; j < m; ++j) cont[j] = start ? start->contamination[j] : room_omega[j];
   for (int t = t0; t <= T; ++t) {
     const int i = t - t0;  // row of step t
-    if (place[i].size() != k) return fail("schedule has the wrong shape at step " + std::to_string(t));
+    if (place[i].size() != k)
+      return fail("schedule has the wrong shape at step " + std::to_string(t));
     for (size_t r = 0; r < k; ++r) {
       const int p = place[i][r];
       if (p < 0 || p >= static_cast<int>(problem.places.size())) return fail("bad place index");
       for (size_t o = 0; o < r; ++o)
-        if (place[i][o] == p) return fail("two robots in " + name(p) + " at step " + std::to_string(t));
+        if (place[i][o] == p)
+          return fail("two robots in " + name(p) + " at step " + std::to_string(t));
       if (t == t0 && p != (start ? start->place[r] : problem.robots[r].start))
         return fail(problem.robots[r].name + " does not start at its start place");
       if (t > t0 && closed(p))

@@ -17,7 +17,7 @@ struct Prepared {
   int P = 0;  ///< places
   int k = 0;  ///< robots
   int m = 0;  ///< rooms
-  int t0 = 0; ///< first step (PlanStart::step; 0 without a start state)
+  int t0 = 0;  ///< first step (PlanStart::step; 0 without a start state)
   std::vector<uint8_t> is_charger;          ///< [place]
   std::vector<std::vector<int>> moves;      ///< [place]: the place itself, then its doors
   std::vector<int> room_of_place;           ///< [place]: room index or -1
