@@ -168,7 +168,7 @@ const std::vector<OptionRow>& rows() {
       {"--grid", "sweep: grid resolutions, e.g. 1:4 (the default)", {"sweep"},
        value(&CliOptions::grid_values)},
       {"--jobs", "sweep: worker threads (default: every core); robustness: Monte Carlo threads "
-       "(default 2); replan: search threads (default: every core)", {"sweep", "robustness", "replan"},
+       "(default 2); replan: search threads (default 1, the same schedule every run)", {"sweep", "robustness", "replan"},
        value(&CliOptions::jobs)},
       {"--shard", "sweep: run slice i of n (i/n, 1 <= i <= n); join with sweep-merge",
        {"sweep"}, value(&CliOptions::shard)},

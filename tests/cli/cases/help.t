@@ -14,6 +14,7 @@ Subcommands:
   synth                       synthesise a schedule for a scenario and verify it (the paper's pipeline)
   verify                      check a schedule (--schedule FILE) against a scenario
   robustness                  the probability that a schedule (--schedule FILE) violates each requirement under the scenario's disturbances
+  replan                      a new schedule from a step of the period (--at), e.g. with a robot down (--down), that rejoins the recurrent cycle by the end of the period
   sweep                       the parameter study: synthesise and verify over a_bit x pr x grid (RQ2)
   sweep-merge                 join the folders of sharded sweeps into one result (--out DIR)
   report                      an HTML page with the pictures of a synth or sweep folder
