@@ -1,5 +1,6 @@
 // `recur report DIR [--out OUT]`: the HTML page and the pictures for a synth folder (written
-// by `recur synth --out DIR`; with its Pareto front when synth computed one) or a sweep
+// by `recur synth --out DIR`; with its Pareto front when synth computed one), a robustness
+// folder (`recur robustness --out DIR`: the schedule with its robustness pictures) or a sweep
 // folder (written by `recur sweep` or `sweep-merge`).
 // The pictures go to OUT (default DIR/report), made with gnuplot and Graphviz.
 #include <filesystem>
@@ -75,6 +76,17 @@ int run_report(const CliOptions& o) {
     input.title = "Schedule for " + s.name;
     input.strategy = report::StrategyView{s, load_schedule(s, in("schedule.csv")),
                                           "The schedule of " + in("schedule.csv") + "."};
+    if (std::filesystem::exists(in("robustness.json"))) {  // recur robustness --out
+      input.robustness =
+          report::read_robustness(in("robustness.json"), read_file(in("robustness.json")));
+      const auto& rooms = input.robustness->result.rooms;
+      bool same = rooms.size() == s.rooms.size();
+      for (size_t i = 0; same && i < rooms.size(); ++i) same = rooms[i].name == s.rooms[i].name;
+      if (!same)
+        throw Error::input("error: " + in("robustness.json") + " is about other rooms than " +
+                           in(kScenarioCopy) + " (rerun recur robustness --out " + dir + ")");
+      input.title = "Robustness of the schedule for " + s.name;
+    }
     if (std::filesystem::exists(in("verdicts.json"))) {
       input.pareto = report::read_pareto(in("verdicts.json"), read_file(in("verdicts.json")));
       if (input.pareto && input.pareto->scenario.empty()) input.pareto->scenario = s.name;

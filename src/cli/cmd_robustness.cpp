@@ -7,6 +7,8 @@
 
 #include "cli/commands.h"
 #include "cli/scenario_common.h"
+#include "cli/sweep_files.h"
+#include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
 #include "recur/scenario/robustness.h"
 
@@ -28,10 +30,15 @@ int run_robustness(const CliOptions& o) {
   const scenario::RobustnessResult r = scenario::analyse_robustness(s, sc, ro);
   if (!o.out_dir.empty()) {
     make_dir(o.out_dir);
-    write_output(o.out_dir, "robustness.json", scenario::robustness_json(s, r));
+    // The scenario and the schedule beside the result, so that `recur report DIR` can draw
+    // the schedule with the robustness pictures.
+    write_output(o.out_dir, kScenarioCopy, read_file(o.scenario_file));
+    write_output(o.out_dir, "schedule.csv", read_file(o.schedule_file));
     write_output(o.out_dir, "robustness.csv", scenario::robustness_csv(r));
     write_output(o.out_dir, "fan.csv", scenario::fan_csv(s, r));
     write_output(o.out_dir, "robustness.txt", scenario::robustness_text(s, r));
+    // Last: `recur report` knows a robustness folder by this file.
+    write_output(o.out_dir, "robustness.json", scenario::robustness_json(s, r));
   }
   if (o.json)
     std::cout << scenario::robustness_json(s, r);

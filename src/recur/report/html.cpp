@@ -8,6 +8,7 @@
 #include "recur/base/error.h"
 #include "recur/report/pictures.h"
 #include "recur/report/report.h"
+#include "recur/report/robustness_pictures.h"
 #include "recur/report/tools.h"
 #include "recur/scenario/simulate.h"
 
@@ -153,6 +154,11 @@ ReportOutput write_report(const ReportInput& in, const std::string& dir) {
             "than its worst contamination"
          << (in.pareto->complete ? "" : " (incomplete: a budget cut a solve)") << ".</p>\n";
     add(pareto_plot(*in.pareto, dir));
+  }
+  if (in.robustness) {
+    body << "<h2>Robustness under disturbances</h2>\n" << robustness_table_html(*in.robustness);
+    add(violation_chart(*in.robustness, dir));
+    add(fan_chart(*in.robustness, dir));
   }
   if (in.strategy) {
     const scenario::Scenario& s = in.strategy->scenario;

@@ -19,6 +19,13 @@ struct Picture {
   std::string svg, png, csv, source;
 };
 
+/// A gnuplot script that draws `body` twice, as `svg` and as `png` (w x h pixels), after
+/// the datablocks `data`; the outputs are named relative to the script's folder.
+std::string two_terminals(const std::string& data, const std::string& body, int w, int h,
+                          const std::string& svg, const std::string& png);
+/// Runs gnuplot on the script in its own folder (the script names its outputs without one).
+void run_gnuplot(const std::string& script_path);
+
 /// The study's figure (the paper's Figure "runs"): one panel per grid resolution, a_bit on a
 /// log axis against the cumulative contamination probability, points coloured by class
 /// (incorrect red, correct blue, recurrent green), border points ringed, the least-energy

@@ -22,7 +22,8 @@ std::string path_in(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
 
-// The script: datablocks, then the body once per terminal.
+}  // namespace
+
 std::string two_terminals(const std::string& data, const std::string& body, int w, int h,
                           const std::string& svg, const std::string& png) {
   std::ostringstream o;
@@ -40,10 +41,11 @@ std::string two_terminals(const std::string& data, const std::string& body, int 
   return o.str();
 }
 
-// In the script's folder: the script names its outputs without a folder.
 void run_gnuplot(const std::string& script_path) {
   run_tool_beside(script_path, {"gnuplot", file_name_of(script_path)}, "gnuplot-nox");
 }
+
+namespace {
 
 std::string rgb_int(const std::string& hex) {
   return std::to_string(std::stoul(hex.substr(1), nullptr, 16));

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "recur/report/robustness_view.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -41,6 +42,7 @@ struct ReportInput {
   std::optional<SweepSummary> sweep;
   std::optional<ParetoView> pareto;
   std::optional<StrategyView> strategy;
+  std::optional<RobustnessView> robustness;  ///< a `recur robustness --out` folder
   std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
 };
 

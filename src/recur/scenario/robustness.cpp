@@ -5,8 +5,11 @@
 #include "recur/scenario/robustness.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <thread>
+#include <tuple>
+#include <utility>
 
 #include "recur/base/error.h"
 #include "recur/scenario/robustness_model.h"
@@ -30,9 +33,11 @@ struct SplitMix {
 };
 
 struct Tally {
-  std::vector<uint64_t> hits_first, hits_all;           // by subject, then "any"
-  std::vector<int64_t> worst_first, worst_all;          // sums by room
-  std::vector<double> worst_first_sq, worst_all_sq;     // sums of squares (for intervals)
+  std::vector<uint64_t> hits_first, hits_all;        // by subject, then "any"
+  std::vector<int64_t> worst_first, worst_all;       // sums by room
+  std::vector<double> worst_first_sq, worst_all_sq;  // sums of squares (for intervals)
+  // [room][w]: runs whose worst contamination was w (the slack's distribution)
+  std::vector<std::vector<uint64_t>> worst_first_runs, worst_all_runs;
   std::vector<std::vector<std::vector<uint64_t>>> fan;  // [step][room][value]
 };
 
@@ -50,6 +55,12 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
   t.worst_all.assign(m, 0);
   t.worst_first_sq.assign(m, 0);
   t.worst_all_sq.assign(m, 0);
+  t.worst_first_runs.resize(m);
+  t.worst_all_runs.resize(m);
+  for (size_t i = 0; i < m; ++i) {
+    t.worst_first_runs[i].assign(static_cast<size_t>(s.rooms[i].threshold) + 1, 0);
+    t.worst_all_runs[i].assign(static_cast<size_t>(s.rooms[i].threshold) + 1, 0);
+  }
   t.fan.assign(T + 1, {});
   for (auto& step : t.fan) {
     step.resize(m);
@@ -105,6 +116,7 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
         for (size_t i = 0; i < m; ++i) {
           t.worst_first[i] += worst[i];
           t.worst_first_sq[i] += static_cast<double>(worst[i]) * static_cast<double>(worst[i]);
+          ++t.worst_first_runs[i][static_cast<size_t>(worst[i])];
         }
       }
     }
@@ -112,6 +124,7 @@ Tally simulate_runs(const DisturbedModel& model, const RobustnessOptions& o, uin
     for (size_t i = 0; i < m; ++i) {
       t.worst_all[i] += worst[i];
       t.worst_all_sq[i] += static_cast<double>(worst[i]) * static_cast<double>(worst[i]);
+      ++t.worst_all_runs[i][static_cast<size_t>(worst[i])];
     }
   }
   return t;
@@ -127,19 +140,41 @@ void add(Tally& a, const Tally& b) {
     a.worst_all[i] += b.worst_all[i];
     a.worst_first_sq[i] += b.worst_first_sq[i];
     a.worst_all_sq[i] += b.worst_all_sq[i];
+    for (size_t w = 0; w < a.worst_first_runs[i].size(); ++w) {
+      a.worst_first_runs[i][w] += b.worst_first_runs[i][w];
+      a.worst_all_runs[i][w] += b.worst_all_runs[i][w];
+    }
   }
   for (size_t t = 0; t < a.fan.size(); ++t)
     for (size_t i = 0; i < a.fan[t].size(); ++i)
       for (size_t v = 0; v < a.fan[t][i].size(); ++v) a.fan[t][i][v] += b.fan[t][i][v];
 }
 
-// The mean of n values with this sum and sum of squares, and its normal 99 % interval.
-Estimate mean_interval(int64_t sum, double sum_sq, uint64_t n, double cap) {
+// The mean of n values in [floor, cap] with this sum and sum of squares, and its normal 99 %
+// interval (clipped to [floor, cap]).
+Estimate mean_interval(int64_t sum, double sum_sq, uint64_t n, double cap, double floor = 0) {
   const double nn = static_cast<double>(n);
   const double mean = static_cast<double>(sum) / nn;
   const double var = n > 1 ? std::max(0.0, (sum_sq - nn * mean * mean) / (nn - 1)) : 0;
   const double half = 2.5758293035489004 * std::sqrt(var / nn);
-  return {mean, std::max(0.0, mean - half), std::min(cap, mean + half)};
+  return {mean, std::max(floor, mean - half), std::min(cap, mean + half)};
+}
+
+// The expected slack of a room (with its interval) and the least slack seen, from the number
+// of runs per worst contamination.
+std::pair<Estimate, int64_t> slack_of_runs(const std::vector<uint64_t>& runs, uint64_t n,
+                                           const Room& room) {
+  int64_t sum = 0, least = INT64_MAX;
+  double sum_sq = 0;
+  for (size_t w = 0; w < runs.size(); ++w) {
+    if (runs[w] == 0) continue;
+    const int64_t k = room_slack(room.threshold, room.rate, static_cast<int64_t>(w));
+    sum += k * static_cast<int64_t>(runs[w]);
+    sum_sq += static_cast<double>(k) * static_cast<double>(k) * static_cast<double>(runs[w]);
+    least = std::min(least, k);
+  }
+  const double cap = static_cast<double>(room_slack(room.threshold, room.rate, 0));
+  return {mean_interval(sum, sum_sq, n, cap, -1), least};
 }
 
 double quantile(const std::vector<uint64_t>& counts, uint64_t n, double q) {
@@ -169,6 +204,10 @@ void check_schedule(const Scenario& s, const Schedule& schedule, uint32_t period
 
 }  // namespace
 
+int64_t room_slack(int64_t threshold, int64_t rate, int64_t worst) {
+  return worst >= threshold ? -1 : (threshold - 1 - worst) / rate;
+}
+
 Estimate wilson(uint64_t hits, uint64_t n, double z) {
   if (n == 0) return {0, 0, 1};
   const double nn = static_cast<double>(n), p = static_cast<double>(hits) / nn;
@@ -191,8 +230,7 @@ void nominal_slack(const Scenario& s, const Schedule& schedule, RobustnessResult
     r.name = s.rooms[i].name;
     r.threshold = s.rooms[i].threshold;
     for (const auto& row : tr.contamination) r.nominal_worst = std::max(r.nominal_worst, row[i]);
-    r.slack_steps =
-        r.nominal_worst >= r.threshold ? -1 : (r.threshold - 1 - r.nominal_worst) / s.rooms[i].rate;
+    r.slack_steps = room_slack(r.threshold, s.rooms[i].rate, r.nominal_worst);
     out.rooms.push_back(r);
   }
   for (size_t k = 0; k < s.robots.size(); ++k) {
@@ -242,6 +280,10 @@ RobustnessResult analyse_monte_carlo(const Scenario& s, const Schedule& schedule
     const double thr = static_cast<double>(r.threshold);
     r.expected_worst_first = mean_interval(t.worst_first[i], t.worst_first_sq[i], o.samples, thr);
     r.expected_worst_all = mean_interval(t.worst_all[i], t.worst_all_sq[i], o.samples, thr);
+    std::tie(r.expected_slack_first, r.least_slack_first) =
+        slack_of_runs(t.worst_first_runs[i], o.samples, s.rooms[i]);
+    std::tie(r.expected_slack_all, r.least_slack_all) =
+        slack_of_runs(t.worst_all_runs[i], o.samples, s.rooms[i]);
     for (const auto& step : t.fan) {
       const auto& c = step[i];
       double mean = 0;

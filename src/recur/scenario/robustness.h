@@ -40,11 +40,16 @@ struct RequirementRisk {
 /// Per room: the nominal worst contamination and its slack (how many more steps the room
 /// could go uncleaned at its tightest point without reaching its threshold: -1 when it does
 /// reach it), the expected worst contamination under the disturbances (counted up to the
-/// threshold, as M^sigma does), and the fan of its contamination over period 1.
+/// threshold, as M^sigma does), the slack of the disturbed day (the same formula applied to
+/// each run's worst contamination: its expectation, and the least value with positive
+/// probability -- exact -- or the least seen in a run -- Monte Carlo), and the fan of its
+/// contamination over period 1.
 struct RoomRisk {
   std::string name;
   int64_t threshold = 0, nominal_worst = 0, slack_steps = 0;
   Estimate expected_worst_first, expected_worst_all;
+  Estimate expected_slack_first, expected_slack_all;
+  int64_t least_slack_first = 0, least_slack_all = 0;
   /// [step 0..T]: the 5, 25, 50, 75 and 95 % quantiles and the mean of the contamination.
   std::vector<std::array<double, 6>> fan;
 };
@@ -85,6 +90,10 @@ RobustnessResult analyse_exact(const Scenario& s, const Schedule& schedule,
 /// The Monte Carlo analysis alone; deterministic for a given seed whatever o.threads.
 RobustnessResult analyse_monte_carlo(const Scenario& s, const Schedule& schedule,
                                      const RobustnessOptions& o);
+
+/// The slack of a room whose worst contamination is `worst` (at most its threshold):
+/// floor((threshold - 1 - worst) / rate), so -1 exactly when the threshold is reached.
+int64_t room_slack(int64_t threshold, int64_t rate, int64_t worst);
 
 /// The Wilson score interval of `hits` successes in `n` trials at z (2.5758: 99 %).
 Estimate wilson(uint64_t hits, uint64_t n, double z = 2.5758293035489004);

@@ -10,6 +10,7 @@
 // so that the compiler keeps the rounding mode's effect.
 #include <cfenv>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <unordered_map>
 
@@ -80,6 +81,10 @@ struct Watch {
 struct RunOutcome {
   double killed_first = 0, killed_all = 0;
   double worst_first = 0, worst_all = 0;  ///< expected tracked worst contamination
+  /// The tracked room's expected slack plus one (a sum of non-negative terms, so that the
+  /// rounding bounds hold; a violated run counts 0) and its least slack with positive mass.
+  double slack1_first = 0, slack1_all = 0;
+  int64_t least_first = INT64_MAX, least_all = INT64_MAX;
   uint64_t largest = 0;
 };
 
@@ -114,6 +119,17 @@ class Propagation {
       for (const auto& [x, p] : l) e += p * static_cast<double>(x.tracked_worst);
       return e;
     };
+    const int64_t rate =
+        w.tracked_room >= 0 ? model_.scenario().rooms[static_cast<size_t>(w.tracked_room)].rate : 1;
+    auto slack = [&](const Layer& l, double& slack1, int64_t& least) {
+      slack1 = 0;
+      least = killed > 0 ? -1 : INT64_MAX;
+      for (const auto& [x, p] : l) {
+        const int64_t k = room_slack(thr, rate, x.tracked_worst);
+        slack1 += p * static_cast<double>(k + 1);
+        least = std::min(least, k);
+      }
+    };
     for (uint64_t g = 0; g < horizon; ++g) {
       Layer next;
       next.reserve(layer.size() * 2);
@@ -146,10 +162,12 @@ class Propagation {
       if (g + 1 == T) {
         out.killed_first = killed;
         out.worst_first = expected_worst(layer);
+        slack(layer, out.slack1_first, out.least_first);
       }
     }
     out.killed_all = killed;
     out.worst_all = expected_worst(layer);
+    slack(layer, out.slack1_all, out.least_all);
     return out;
   }
 
@@ -207,10 +225,16 @@ std::pair<RunOutcome, RunOutcome> bounded(F f) {
   return {lo, hi};
 }
 
-Estimate between(double lo, double hi, double cap) {
-  lo = std::max(0.0, std::min(lo, cap));
+Estimate between(double lo, double hi, double cap, double floor = 0) {
+  lo = std::max(floor, std::min(lo, cap));
   hi = std::max(lo, std::min(hi, cap));
   return {lo + (hi - lo) / 2, lo, hi};
+}
+
+// The expected slack from its bounds plus one: subtracting 1 rounds (to nearest), so each
+// bound is widened by one ulp to stay a bound.
+Estimate slack_between(double lo1, double hi1, double cap) {
+  return between(std::nextafter(lo1 - 1, -HUGE_VAL), std::nextafter(hi1 - 1, HUGE_VAL), cap, -1);
 }
 
 // The q-quantile of a distribution over 0..n-1 (the least v with P(X <= v) >= q).
@@ -249,6 +273,13 @@ RobustnessResult analyse_exact(const Scenario& s, const Schedule& schedule,
       const double thr = static_cast<double>(room.threshold);
       room.expected_worst_first = between(lo.worst_first, hi.worst_first, thr);
       room.expected_worst_all = between(lo.worst_all, hi.worst_all, thr);
+      const double cap =
+          static_cast<double>(room_slack(room.threshold, s.rooms[who.index].rate, 0));
+      room.expected_slack_first = slack_between(lo.slack1_first, hi.slack1_first, cap);
+      room.expected_slack_all = slack_between(lo.slack1_all, hi.slack1_all, cap);
+      // The pass rounding up keeps every state of positive probability (none underflows).
+      room.least_slack_first = hi.least_first;
+      room.least_slack_all = hi.least_all;
     }
   }
   for (const bool safety : {true, false}) {

@@ -73,6 +73,21 @@ std::string robustness_text(const Scenario& s, const RobustnessResult& r) {
     if (r.periods > 1) o << "; " << shown(q.expected_worst_all, exact);
     o << "\n";
   }
+  o << "\nRooms' slack under the disturbances (steps before the threshold at the tightest "
+       "point of a day; -1: reached)\n";
+  const std::string least = exact ? "least (probability > 0)" : "least seen";
+  o << pad("room", 12) << pad("expected (1 period)", 40) << pad(least, 24);
+  if (r.periods > 1) o << pad("expected (" + n + " periods)", 40) << least;
+  o << "\n";
+  for (const RoomRisk& q : r.rooms) {
+    o << pad(q.name, 12) << pad(shown(q.expected_slack_first, exact), 40);
+    if (r.periods > 1)
+      o << pad(std::to_string(q.least_slack_first), 24)
+        << pad(shown(q.expected_slack_all, exact), 40) << q.least_slack_all;
+    else
+      o << q.least_slack_first;
+    o << "\n";
+  }
   o << "\nRobots\n"
     << pad("robot", 12) << pad("capacity", 10) << pad("nominal least charge", 22) << "slack\n";
   for (const RobotRisk& q : r.robots)
@@ -109,7 +124,18 @@ std::string robustness_json(const Scenario& s, const RobustnessResult& r) {
       << ", \"threshold\": " << q.threshold << ", \"nominal_worst\": " << q.nominal_worst
       << ", \"slack_steps\": " << q.slack_steps
       << ", \"expected_worst_first_period\": " << json_estimate(q.expected_worst_first)
-      << ", \"expected_worst_all_periods\": " << json_estimate(q.expected_worst_all) << "}";
+      << ", \"expected_worst_all_periods\": " << json_estimate(q.expected_worst_all)
+      << ", \"expected_slack_first_period\": " << json_estimate(q.expected_slack_first)
+      << ", \"expected_slack_all_periods\": " << json_estimate(q.expected_slack_all)
+      << ", \"least_slack_first_period\": " << q.least_slack_first
+      << ", \"least_slack_all_periods\": " << q.least_slack_all << ",\n     \"fan\": [";
+    for (size_t t = 0; t < q.fan.size(); ++t) {
+      o << (t ? ", [" : "[");
+      for (size_t c = 0; c < q.fan[t].size(); ++c)
+        o << (c ? ", " : "") << format_number(q.fan[t][c]);
+      o << "]";
+    }
+    o << "]}";
   }
   o << "\n  ],\n  \"robots\": [";
   for (size_t i = 0; i < r.robots.size(); ++i) {

@@ -40,6 +40,14 @@ R3          12        11            0      11.115626409 (+/- 4.8e-14); 11.217766
 R4          12        11            0      11.000000000 (+/- 1.1e-13); 11.000000000 (+/- 1.1e-13)
 R5          24        11            12     11.000000000 (+/- 7.5e-14); 11.000000000 (+/- 1.2e-13)
 
+Rooms' slack under the disturbances (steps before the threshold at the tightest point of a day; -1: reached)
+room        expected (1 period)                     least (probability > 0) expected (2 periods)                    least (probability > 0)
+R1          5.813918984 (+/- 5.2e-14)               -1                      5.514511644 (+/- 3.4e-13)               -1
+R2          -0.114157619 (+/- 5.2e-15)              -1                      -0.213449744 (+/- 8.7e-15)              -1
+R3          -0.115626409 (+/- 3.6e-15)              -1                      -0.217766906 (+/- 6.5e-15)              -1
+R4          0.000000000 (+/- 7.5e-15)               0                       0.000000000 (+/- 1.0e-14)               0
+R5          12.000000000 (+/- 8.2e-14)              12                      12.000000000 (+/- 1.4e-13)              12
+
 Robots
 robot       capacity  nominal least charge  slack
 B1          4         1                     0

@@ -1,5 +1,5 @@
 recur_test(NAME recur_report_tests
-  SOURCES sweep_test.cpp
+  SOURCES sweep_test.cpp robustness_view_test.cpp
   DEPS recur_report recur_scenario)
 
 # End-to-end tests through the recur executable (build the `recur` target first), on a reduced

@@ -106,6 +106,14 @@ TEST(Robustness, NominalDayMatchesTheSimulator) {
         }
     }
     EXPECT_EQ(checked, 3u * 2 + 3u * 5);
+    // The disturbed slack of a deterministic day is the nominal slack, as expectation and
+    // as least value; so is the expected worst contamination the nominal worst.
+    for (const RoomRisk& q : r.rooms) {
+      EXPECT_DOUBLE_EQ(q.expected_slack_first.value, static_cast<double>(q.slack_steps)) << q.name;
+      EXPECT_EQ(q.least_slack_first, q.slack_steps) << q.name;
+      EXPECT_DOUBLE_EQ(q.expected_worst_first.value, static_cast<double>(q.nominal_worst))
+          << q.name;
+    }
   }
 }
 
@@ -151,6 +159,22 @@ TEST(Robustness, ExactAgreesWithMonteCarloOnAFailingRobot) {
     EXPECT_NEAR(x.rooms[i].expected_worst_first.value, m.rooms[i].expected_worst_first.value, 0.05)
         << x.rooms[i].name;
     EXPECT_EQ(x.rooms[i].slack_steps, m.rooms[i].slack_steps);
+    // Slack under the disturbances: every rate is 1, so slack = threshold - 1 - worst (-1
+    // when reached, where worst counts as the threshold); the exact expectation therefore
+    // mirrors the expected worst, and Monte Carlo agrees with it. A slack seen in a run has
+    // positive probability, so the exact least slack is at most the least seen.
+    const RoomRisk& a = x.rooms[i];
+    const RoomRisk& b = m.rooms[i];
+    for (const auto& [slack, worst] : {std::pair{a.expected_slack_first, a.expected_worst_first},
+                                       std::pair{a.expected_slack_all, a.expected_worst_all}})
+      EXPECT_NEAR(slack.value, static_cast<double>(a.threshold) - 1 - worst.value, 1e-9) << a.name;
+    EXPECT_LE(a.expected_slack_first.upper - a.expected_slack_first.lower, 1e-9);
+    EXPECT_NEAR(a.expected_slack_first.value, b.expected_slack_first.value, 0.05) << a.name;
+    EXPECT_NEAR(a.expected_slack_all.value, b.expected_slack_all.value, 0.05) << a.name;
+    EXPECT_LE(b.expected_slack_all.lower, b.expected_slack_all.value);
+    EXPECT_LE(a.least_slack_first, b.least_slack_first) << a.name;
+    EXPECT_LE(a.least_slack_all, b.least_slack_all) << a.name;
+    EXPECT_LE(a.least_slack_first, a.slack_steps) << a.name;
   }
 }
 
