@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <ctime>
 #include <set>
 #include <system_error>
@@ -23,6 +24,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/scenario_common.h"
+#include "cli/synth_robust.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
 #include "recur/scenario/explain_values.h"
@@ -113,18 +115,18 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
 // The robustness of the synthesised schedule (docs/robustness.md, "Robust synthesis"): its
 // nominal slack, and under the scenario's disturbances, when it has any, the probability
 // of a violation within one period. Notes for the text and report.md, and a JSON object.
-std::string robustness_of(const scenario::Scenario& s, const CliOptions& o,
+std::string robustness_of(const scenario::Scenario& s, int64_t margin,
                           scenario::RunSummary& summary) {
   scenario::RobustnessResult r;
   scenario::nominal_slack(s, summary.schedule, r);
   int64_t room_slack = INT64_MAX, robot_slack = INT64_MAX;
   for (const auto& q : r.rooms) room_slack = std::min(room_slack, q.slack_steps);
   for (const auto& q : r.robots) robot_slack = std::min(robot_slack, q.slack_steps);
-  summary.notes.push_back("margin " + std::to_string(o.margin) + ": every room keeps at least " +
+  summary.notes.push_back("margin " + std::to_string(margin) + ": every room keeps at least " +
                           std::to_string(room_slack) +
                           " steps below its threshold and every battery at least " +
                           std::to_string(robot_slack) + " steps above empty on the nominal day");
-  std::string json = "{\"margin\": " + std::to_string(o.margin) +
+  std::string json = "{\"margin\": " + std::to_string(margin) +
                      ", \"room_slack\": " + std::to_string(room_slack) +
                      ", \"battery_slack\": " + std::to_string(robot_slack);
   if (s.disturbances.present && !s.disturbances.none() &&
@@ -175,9 +177,15 @@ int run_synth(const CliOptions& o) {
     throw Error::usage("error: --method " + method +
                        ": unknown method (auto, exact, large-scale or grid)");
   const std::string objective = o.objective.empty() ? "energy" : o.objective;
-  if (objective != "energy" && objective != "max-contamination" && objective != "pareto")
+  if (objective != "energy" && objective != "max-contamination" && objective != "pareto" &&
+      objective != "robust")
     throw Error::usage("error: --objective " + objective +
-                       ": unknown objective (energy, max-contamination or pareto)");
+                       ": unknown objective (energy, max-contamination, pareto or robust)");
+  if (objective == "robust" && (o.margin != 0 || o.min_robots))
+    throw Error::usage(std::string("error: --objective robust chooses the margin itself, ") +
+                       (o.margin != 0 ? "without --margin" : "without --min-robots"));
+  if (objective != "robust" && !o.max_extra_energy.empty())
+    throw Error::usage("error: --max-extra-energy needs --objective robust");
   if (method == "grid" && (objective != "energy" || o.min_robots))
     throw Error::usage(std::string("error: ") +
                        (o.min_robots ? "--min-robots" : "--objective " + objective) +
@@ -194,7 +202,14 @@ int run_synth(const CliOptions& o) {
   Progress progress(o);
   eo.progress = progress.sink();
   scenario::SynthResult r;
-  if (method == "grid") {
+  std::optional<RobustSearch> robust;
+  int64_t margin = o.margin;
+  if (objective == "robust") {
+    robust = robust_search(s, o, eo, method);
+    r = std::move(robust->chosen);
+    margin = robust->margin;
+    for (std::string& n : robust_notes(*robust)) r.summary.notes.push_back(std::move(n));
+  } else if (method == "grid") {
     require_pr_distribution(s, o.scenario_file, "the grid method");
     r = scenario::synthesise(s, eo);
     r.summary.method = "grid";
@@ -212,8 +227,12 @@ int run_synth(const CliOptions& o) {
   }
   const scenario::Scenario& used = r.subset ? *r.subset : s;
   std::string robustness;
-  if (r.summary.has_schedule() && (o.margin > 0 || used.disturbances.present))
-    robustness = robustness_of(used, o, r.summary);
+  if (r.summary.has_schedule() && (margin > 0 || robust || used.disturbances.present))
+    robustness = robustness_of(used, margin, r.summary);
+  if (robust && !robustness.empty()) {  // the search's table beside the schedule's robustness
+    robustness.erase(robustness.find_last_of('}'));
+    robustness += ", \"robust\": " + robust_json(*robust) + "}";
+  }
   if (!o.out_dir.empty()) {
     write_outputs(o.out_dir, used, r, calendar_date(o));
     // The scenario beside its results, for `recur report DIR`.
@@ -225,8 +244,11 @@ int run_synth(const CliOptions& o) {
     std::cout << j << ", \"robustness\": " << robustness << "}\n";
   } else if (o.json)
     std::cout << scenario::summary_json(used, r.summary);
-  else if (!o.quiet)
+  else if (!o.quiet) {
     std::cout << scenario::summary_text(used, r.summary);
+    if (robust)  // the margins tried, which report.md lists too
+      for (const std::string& n : robust_notes(*robust)) std::cout << n << "\n";
+  }
   if (!r.summary.has_schedule()) {
     const bool unknown = r.summary.exact && r.summary.exact->status == "unknown";
     if (!o.json)

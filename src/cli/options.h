@@ -51,6 +51,7 @@ struct CliOptions {
   std::string calendar_date;  // synth: first day of schedule.ics (YYYY-MM-DD; "" = today, UTC)
   bool explain = false;
   int64_t margin = 0;  // synth: keep every room and battery this many steps from its limit
+  std::string max_extra_energy;  // synth --objective robust: "10%" or an energy ("" = 10%)
 
   // Robustness (recur robustness).
   uint32_t periods = 1;       // --periods n

@@ -135,8 +135,13 @@ const std::vector<OptionRow>& rows() {
        {"robustness"}, value(&CliOptions::seed)},
       {"--objective",
        "exact method: energy (default), max-contamination (least worst contamination, then "
-       "least energy) or pareto (the front of both)",
+       "least energy), pareto (the front of both) or robust (the largest margin within "
+       "--max-extra-energy)",
        {"synth"}, value(&CliOptions::objective)},
+      {"--max-extra-energy",
+       "synth --objective robust: the energy the margin may cost on top of the margin-0 "
+       "optimum, as a percentage (10%, the default) or in energy units (12)",
+       {"synth"}, value(&CliOptions::max_extra_energy)},
       {"--min-robots",
        "exact method: the least number of the scenario's robots with a recurrent schedule, "
        "and its energy",

@@ -44,3 +44,9 @@ add_test(NAME cli/exports
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/exports PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# synth --objective robust on the school (issue 16, item 3): the margins tried and the claim.
+add_test(NAME cli/synth_robust
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/synth_robust.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/synth_robust PROPERTIES LABELS cli TIMEOUT 180)
