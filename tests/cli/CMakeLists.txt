@@ -61,3 +61,8 @@ set_tests_properties(cli/messages PROPERTIES LABELS cli TIMEOUT 180)
 add_test(NAME cli/real_units
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/real_units.py $<TARGET_FILE:recur>)
 set_tests_properties(cli/real_units PROPERTIES LABELS cli TIMEOUT 180)
+# synth --objective robust on the school (issue 16, item 3): the margins tried and the claim.
+add_test(NAME cli/synth_robust
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/synth_robust.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/synth_robust PROPERTIES LABELS cli TIMEOUT 180)

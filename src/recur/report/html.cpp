@@ -9,6 +9,7 @@
 #include "recur/report/pareto_curve.h"
 #include "recur/report/pictures.h"
 #include "recur/report/report.h"
+#include "recur/report/robustness_pictures.h"
 #include "recur/report/tools.h"
 #include "recur/scenario/simulate.h"
 
@@ -182,6 +183,11 @@ ReportOutput write_report(const ReportInput& in, const std::string& dir) {
   if (in.infeasible && in.scenario) {
     body << infeasible_html(*in.infeasible);
     add(building_figure(*in.scenario, {}, dir, blocking_places(*in.scenario, *in.infeasible)));
+  }
+  if (in.robustness) {
+    body << "<h2>Robustness under disturbances</h2>\n" << robustness_table_html(*in.robustness);
+    add(violation_chart(*in.robustness, dir));
+    add(fan_chart(*in.robustness, dir));
   }
   if (in.strategy) {
     const scenario::Scenario& s = in.strategy->scenario;

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "recur/report/gnuplot.h"  // two_terminals, run_gnuplot: shared by every picture
 #include "recur/report/report.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/scenario.h"

@@ -43,7 +43,6 @@ std::string two_terminals(const std::string& data, const std::string& body, int 
   return o.str();
 }
 
-// In the script's folder: the script names its outputs without a folder.
 void run_gnuplot(const std::string& script_path) {
   run_tool_beside(script_path, {"gnuplot", file_name_of(script_path)}, "gnuplot-nox");
 }

@@ -10,6 +10,7 @@
 
 #include "recur/report/check_results.h"
 #include "recur/report/infeasible.h"
+#include "recur/report/robustness_view.h"
 #include "recur/report/sweep.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -47,6 +48,7 @@ struct ReportInput {
   /// A synth folder without a schedule: what blocks (drawn on `scenario`'s building).
   std::optional<InfeasibleView> infeasible;
   std::optional<scenario::Scenario> scenario;
+  std::optional<RobustnessView> robustness;  ///< a `recur robustness --out` folder
   std::vector<std::pair<std::string, std::string>> facts;  ///< name/value rows for the page
 };
 

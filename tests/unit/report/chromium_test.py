@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Opens recur report's HTML page in headless Chromium (Debian's chromium): no console or load
-errors, every image decoded, and a screenshot saved as a test artefact. Exits 77 (ctest: skipped)
+"""Opens recur report's HTML pages in headless Chromium (Debian's chromium) -- a sweep's, and a
+robustness folder's with its two pictures (violation probability per room, fan chart): no
+console or load errors, every image decoded, and screenshots saved as test artefacts. Exits 77 (ctest: skipped)
 when chromium is not installed.
 
 usage: chromium_test.py RECUR SOURCE_DIR WORK_DIR"""
@@ -118,6 +119,26 @@ check_html = open(check_page).read()
 for needed in ("Pareto curve of result 4", "Pmax=? [ F &quot;A&quot; ]"):
     if needed not in check_html:
         sys.exit(f"FAIL: the check report does not show {needed!r}")
+# A robustness folder (issue 16): the school with a failing robot, Monte Carlo so that the
+# bars carry intervals; the page must hold both robustness pictures, decoded.
+rob = os.path.join(WORK, "chromium-robustness")
+shutil.rmtree(rob, ignore_errors=True)
+run(["robustness", os.path.join(cases, "robustness_school.yaml"), "--schedule",
+     os.path.join(cases, "robustness_school.csv"), "--method", "monte-carlo", "--samples", "2000",
+     "--out", rob, "--quiet"])
+run(["report", rob, "--quiet"])
+rpage = os.path.join(rob, "report", "index.html")
+rhtml = open(rpage).read()
+for pid in ("robustness-violation", "robustness-fan"):
+    if not re.search(r'<figure id="%s">\n<img class="picture"[^>]*src="data:image/svg\+xml;base64,'
+                     % pid, rhtml):
+        sys.exit(f"FAIL: the robustness page has no picture {pid}")
+rimages, _, _ = probe_page(rpage, 2, "the two robustness pictures")
+for pid in ("robustness-violation", "robustness-fan"):
+    svg = open(os.path.join(rob, "report", pid + ".svg")).read()
+    if "<path" not in svg and "<rect" not in svg:
+        sys.exit(f"FAIL: {pid}.svg draws nothing")
+
 
 def screenshot(page, name, height):
     shot = os.path.join(WORK, name)
@@ -132,5 +153,6 @@ def screenshot(page, name, height):
 
 shot = screenshot(page, "report-screenshot.png", 3200)
 screenshot(check_page, "check-report-screenshot.png", 1100)
-print(f"ok: {ok}/{total} images (check report: {check_ok}), no errors, {len(times)} clock times "
-      f"on the schedule's axis; screenshot {shot}")
+screenshot(rpage, "report-robustness-screenshot.png", 3600)
+print(f"ok: {ok}/{total} images (check report: {check_ok}, robustness: {rimages}), no errors, "
+      f"{len(times)} clock times on the schedule's axis; screenshot {shot}")
