@@ -6,7 +6,7 @@ target_compile_definitions(recur_test_support PUBLIC
   RECUR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
 # Unit tests mirror src/recur/<layer>; a folder joins once it has a CMakeLists.txt.
-foreach(layer base lp lang model model_build solve pomdp strategy logic logic_ltl scenario scenario_exact scenario_pipeline plan report cli)
+foreach(layer base lp lang model model_build solve pomdp strategy logic logic_ltl scenario scenario_exact scenario_pipeline plan formats report cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/CMakeLists.txt)
     add_subdirectory(unit/${layer})
   endif()

@@ -22,6 +22,8 @@ ALLOWED = {
     # plan reads the scenario's plain planning data (scenario/exact/plan_problem.h) and its
     # independent check_schedule; only the pipeline files of scenario/ may use plan (below).
     "plan": {"base", "lp", "scenario"},
+    # building maps in and schedules out (Open-RMF): plain scenario data only.
+    "formats": {"base", "scenario"},
     "report": {"base", "lang", "model", "model/build", "logic", "strategy", "scenario", "solve", "solve/pomdp"},
 }
 

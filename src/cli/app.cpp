@@ -83,7 +83,10 @@ int run(int argc, char** argv) {
     sub->footer(kExitCodes);
     if (std::string(cmd.name) == "check")
       sub->add_option("model", opts.model_file, "PRISM model file")->required();
-    else if (std::string(cmd.name) == "report" || std::string(cmd.name) == "sweep-merge")
+    else if (std::string(cmd.name) == "import") {
+      sub->add_option("format", opts.import_kind, "the map's format: rmf (Open-RMF)")->required();
+      sub->add_option("map", opts.map_file, "the building map (.building.yaml)")->required();
+    } else if (std::string(cmd.name) == "report" || std::string(cmd.name) == "sweep-merge")
       sub->add_option("dirs", opts.dirs, "output folders")->required();
     else
       sub->add_option("scenario", opts.scenario_file, "scenario YAML file")->required();

@@ -25,6 +25,7 @@
 #include "cli/scenario_common.h"
 #include "recur/base/atomic_file.h"
 #include "recur/base/error.h"
+#include "recur/formats/rmf_tasks.h"
 #include "recur/scenario/explain_values.h"
 #include "recur/scenario/exports.h"
 #include "recur/scenario/outputs.h"
@@ -61,8 +62,11 @@ scenario::CalendarDate calendar_date(const CliOptions& o) {
 // calendar for the collective and one per robot, waypoints. Per-robot calendars of an
 // earlier run with other robots are removed.
 void write_exports(const std::string& dir, const scenario::Scenario& s,
-                   const scenario::Schedule& schedule, const scenario::CalendarDate& day) {
+                   const scenario::Schedule& schedule, const formats::TaskOptions& tasks) {
+  const scenario::CalendarDate& day = tasks.day;
   write_output(dir, "schedule-clock.csv", scenario::clock_csv(s, schedule));
+  write_output(dir, "rmf-clean-tasks.json", formats::rmf_clean_tasks(s, schedule, tasks));
+  write_output(dir, "rmf-patrol-tasks.json", formats::rmf_patrol_tasks(s, schedule, tasks));
   write_output(dir, "schedule.ics", scenario::icalendar(s, schedule, day));
   write_output(dir, "waypoints.json", scenario::waypoints_json(s, schedule));
   std::set<std::string> written;
@@ -76,7 +80,7 @@ void write_exports(const std::string& dir, const scenario::Scenario& s,
 }
 
 void write_outputs(const std::string& dir, const scenario::Scenario& s,
-                   const scenario::SynthResult& r, const scenario::CalendarDate& day) {
+                   const scenario::SynthResult& r, const formats::TaskOptions& tasks) {
   make_dir(dir);
   // Files of a previous run that this one does not produce would contradict its verdict.
   auto drop = [&](const char* name) {
@@ -93,10 +97,11 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
     write_output(dir, "strategy", r.strategy);
     write_output(dir, "schedule.csv", scenario::write_schedule_csv(s, r.summary.schedule));
     write_output(dir, "schedule.json", scenario::schedule_json(s, r.summary.schedule) + "\n");
-    write_exports(dir, s, r.summary.schedule, day);
+    write_exports(dir, s, r.summary.schedule, tasks);
   } else {
     for (const char* name : {"strategy", "schedule.csv", "schedule.json", "schedule-clock.csv",
-                             "schedule.ics", "waypoints.json"})
+                             "schedule.ics", "waypoints.json", "rmf-clean-tasks.json",
+                             "rmf-patrol-tasks.json"})
       drop(name);
     drop_stale_calendars(dir, {});
   }
@@ -215,7 +220,8 @@ int run_synth(const CliOptions& o) {
   if (r.summary.has_schedule() && (o.margin > 0 || used.disturbances.present))
     robustness = robustness_of(used, o, r.summary);
   if (!o.out_dir.empty()) {
-    write_outputs(o.out_dir, used, r, calendar_date(o));
+    write_outputs(o.out_dir, used, r,
+                  {o.rmf_fleet.empty() ? used.name : o.rmf_fleet, calendar_date(o)});
     // The scenario beside its results, for `recur report DIR`.
     write_output(o.out_dir, "scenario.yaml", read_file(o.scenario_file));
   }

@@ -18,6 +18,8 @@ const std::vector<Command>& commands() {
       {"sweep-merge", "join the folders of sharded sweeps into one result (--out DIR)",
        run_sweep_merge},
       {"report", "an HTML page with the pictures of a synth or sweep folder", run_report},
+      {"import", "write a scenario from a building map: `recur import rmf MAP.building.yaml`",
+       run_import},
   };
   return table;
 }

@@ -26,5 +26,6 @@ int run_synth(const CliOptions&);
 int run_sweep(const CliOptions&);
 int run_sweep_merge(const CliOptions&);
 int run_report(const CliOptions&);
+int run_import(const CliOptions&);
 
 }  // namespace recur::cli

@@ -52,6 +52,15 @@ struct CliOptions {
   bool explain = false;
   int64_t margin = 0;  // synth: keep every room and battery this many steps from its limit
 
+  // Import (`recur import rmf MAP`): the flags as given; cmd_import.cpp checks them.
+  std::string import_kind;  // "rmf"
+  std::string map_file;
+  std::string level, graph, robots, speed, step, period;
+  std::string rate, threshold, capacity, charge, discharge;
+
+  // Exports: the fleet named in rmf-*-tasks.json ("" = the scenario's name).
+  std::string rmf_fleet;
+
   // Robustness (recur robustness).
   uint32_t periods = 1;       // --periods n
   uint64_t samples = 100000;  // --samples: Monte Carlo runs

@@ -44,3 +44,12 @@ add_test(NAME cli/exports
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/exports.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/exports PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# Open-RMF in and out (issue 15 items 3-4): each demo map imports and synthesises to a
+# verified schedule; the task requests have rmf_api_msgs' shape. One test per map.
+foreach(map office clinic hotel airport_terminal)
+  add_test(NAME cli/rmf_${map}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/rmf.py $<TARGET_FILE:recur>
+                   ${PROJECT_SOURCE_DIR} ${map})
+  set_tests_properties(cli/rmf_${map} PROPERTIES LABELS "cli;slow" TIMEOUT 900)
+endforeach()

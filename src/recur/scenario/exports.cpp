@@ -134,6 +134,10 @@ std::string clock_csv(const Scenario& s, const Schedule& schedule) {
   return o;
 }
 
+int64_t days_since_epoch(const CalendarDate& date) {
+  return days_from_civil(date.year, date.month, date.day);
+}
+
 bool parse_calendar_date(const std::string& text, CalendarDate& out) {
   int y = 0, m = 0, d = 0;
   char tail = 0;

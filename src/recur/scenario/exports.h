@@ -34,6 +34,9 @@ struct CalendarDate {
 /// Parses YYYY-MM-DD (a valid Gregorian date); false otherwise.
 bool parse_calendar_date(const std::string& text, CalendarDate& out);
 
+/// Days from 1970-01-01 to `date` (negative before it).
+int64_t days_since_epoch(const CalendarDate& date);
+
 /// An iCalendar document (RFC 5545: CRLF line ends, lines folded at 75 octets, escaped
 /// text) with one event per stay of the given robots, in floating local time (the clock of
 /// the building, whatever the reader's time zone), starting on `first_day` and repeating

@@ -17,6 +17,7 @@ Subcommands:
   sweep                       the parameter study: synthesise and verify over a_bit x pr x grid (RQ2)
   sweep-merge                 join the folders of sharded sweeps into one result (--out DIR)
   report                      an HTML page with the pictures of a synth or sweep folder
+  import                      write a scenario from a building map: `recur import rmf MAP.building.yaml`
 
 Exit codes: 0 done (synth/verify: every requirement holds), 1 a requirement does not hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal error.
 --- stderr
