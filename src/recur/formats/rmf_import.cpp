@@ -126,7 +126,7 @@ void Importer::check_options() const {
   at_least(o_.threshold, 1, "--threshold");
   at_least(o_.capacity, 1, "--capacity");
   at_least(o_.charge, 1, "--charge");
-  at_least(o_.discharge, 0, "--discharge");
+  at_least(o_.discharge, 1, "--discharge");
   if (!(o_.speed_mps > 0) || !std::isfinite(o_.speed_mps))
     throw Error::usage("error: --speed must be a positive number of metres per second");
   if (o_.step_minutes < 1) throw Error::usage("error: --step must be at least 1m");
@@ -471,8 +471,8 @@ ImportResult Importer::run() {
 ImportOptions import_defaults(ImportOptions o) {
   const int64_t step = std::max<int64_t>(o.step_minutes, 1);
   if (!o.rate) o.rate = 1;
-  if (!o.threshold) o.threshold = std::max<int64_t>(steps_of_minutes(12 * 60, step), 2);
-  if (!o.capacity) o.capacity = std::max<int64_t>(steps_of_minutes(4 * 60, step), 2);
+  if (!o.threshold) o.threshold = std::max<int64_t>(steps_of_minutes(12 * int64_t{60}, step), 2);
+  if (!o.capacity) o.capacity = std::max<int64_t>(steps_of_minutes(4 * int64_t{60}, step), 2);
   if (!o.charge) o.charge = std::max<int64_t>(*o.capacity / 4, 1);
   if (!o.discharge) o.discharge = 1;
   if (!o.period && 1440 % step == 0) o.period = static_cast<uint32_t>(1440 / step);

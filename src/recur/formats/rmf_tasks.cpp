@@ -25,8 +25,11 @@ std::string hhmm(int64_t minute) {
   return b;
 }
 
-// A place where a robot does its work: a room (not a charger).
-bool is_visit(const scenario::Scenario& s, scenario::PlaceId p) { return !s.is_charger(p); }
+// A place where a robot does its work: a room, not a charger nor a transit place inside a
+// door of several steps (there the robot is driving).
+bool is_visit(const scenario::Scenario& s, scenario::PlaceId p) {
+  return !s.is_charger(p) && !s.is_transit(p);
+}
 
 json robot_request(const scenario::Scenario& s, const TaskOptions& o, uint32_t robot,
                    const char* category, json description, uint32_t first, uint32_t end) {

@@ -160,10 +160,10 @@ TEST(RmfImport, GivenValuesReplaceTheDefaults) {
   o.threshold = 9;
   o.capacity = 7;
   o.charge = 3;
-  o.discharge = 0;
+  o.discharge = 2;
   const std::string y = import(kMap, o).result.scenario;
   EXPECT_NE(y.find("hall: {rate: 2, threshold: 9}"), std::string::npos) << y;
-  EXPECT_NE(y.find("capacity: 7, charge: 3, discharge: 0"), std::string::npos) << y;
+  EXPECT_NE(y.find("capacity: 7, charge: 3, discharge: 2"), std::string::npos) << y;
 }
 
 TEST(RmfImport, SpeedLimitOfALaneSlowsItsRobots) {
