@@ -213,9 +213,12 @@ void Importer::find_places(const RmfLevel& level) {
       say("dropped: vertex " + v.name + " (" + line_of(file_, v.where) + "): not on " + lanes);
       continue;
     }
-    if (const std::string p = scenario::name_problem(v.name); !p.empty()) {
+    std::string problem = scenario::name_problem(v.name);
+    if (problem.empty() && v.name.find('~') != std::string::npos)
+      problem = "must not contain '~' (the names of doors' transit places)";
+    if (!problem.empty()) {
       say("dropped: vertex \"" + v.name + "\" (" + line_of(file_, v.where) + "): a place's name " +
-          p + " (it is a point of lanes only)");
+          problem + " (it is a point of lanes only)");
       ++unnamed_;
       continue;
     }

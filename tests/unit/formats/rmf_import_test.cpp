@@ -191,6 +191,17 @@ TEST(RmfImport, GraphFlagKeepsOneNavGraph) {
   EXPECT_NE(im.report.find("1 lanes of other graphs"), std::string::npos) << im.report;
 }
 
+TEST(RmfImport, NamesOfTransitPlacesAreRefused) {
+  std::string map = kMap;
+  map.replace(map.find("oneway]"), 7, "one~way]");
+  const Imported im = import(map, slow());
+  EXPECT_NE(im.report.find("dropped: vertex \"one~way\" (line 13): a place's name must not "
+                           "contain '~'"),
+            std::string::npos)
+      << im.report;
+  read_back(im.result.scenario);
+}
+
 TEST(RmfImport, NoSpawnPointGivesOneRobot) {
   std::string map = kMap;
   const std::string spawn = ", spawn_robot_name: [1, bot], spawn_robot_type: [1, Kind]";
