@@ -21,7 +21,10 @@ const std::vector<Command>& commands() {
        run_sweep},
       {"sweep-merge", "join the folders of sharded sweeps into one result (--out DIR)",
        run_sweep_merge},
-      {"report", "an HTML page with the pictures of a synth, sweep or check folder", run_report},
+      {"report", "an HTML page with the pictures of a synth, robustness, sweep or check folder",
+       run_report},
+      {"import", "write a scenario from a building map: `recur import rmf MAP.building.yaml`",
+       run_import},
   };
   return table;
 }

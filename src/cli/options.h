@@ -55,6 +55,15 @@ struct CliOptions {
   std::string max_contamination;  // synth: "4" or "80%" (of each room's threshold); "" = none
   std::string max_extra_energy;   // synth --objective robust: "10%" or an energy ("" = 10%)
 
+  // Import (`recur import rmf MAP`): the flags as given; cmd_import.cpp checks them.
+  std::string import_kind;  // "rmf"
+  std::string map_file;
+  std::string level, graph, robots, speed, step, period;
+  std::string rate, threshold, capacity, charge, discharge;
+
+  // Exports: the fleet named in rmf-*-tasks.json ("" = the scenario's name).
+  std::string rmf_fleet;
+
   // Robustness (recur robustness).
   uint32_t periods = 1;       // --periods n
   uint64_t samples = 100000;  // --samples: Monte Carlo runs

@@ -56,6 +56,15 @@ add_test(NAME cli/messages
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/messages.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/messages PROPERTIES LABELS cli TIMEOUT 180)
+# Open-RMF in and out (issue 15 items 3-4): each demo map imports and synthesises to a
+# verified schedule; the task requests have rmf_api_msgs' shape. One test per map.
+foreach(map office clinic hotel airport_terminal)
+  add_test(NAME cli/rmf_${map}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/rmf.py $<TARGET_FILE:recur>
+                   ${PROJECT_SOURCE_DIR} ${map})
+  set_tests_properties(cli/rmf_${map} PROPERTIES LABELS "cli;slow" TIMEOUT 900)
+endforeach()
+
 # Real units (issue 15 item 2): travel time, rate 0, per-hour units, windows across midnight
 # and weekday timetables through the exact, large-scale and grid methods, each verified.
 add_test(NAME cli/real_units
