@@ -29,7 +29,7 @@ Options:
   --quiet                     no progress on stderr
   --progress                  progress lines on stderr even when it is not a terminal (a log file, a pipe), also with --json (whose document stays alone on stdout); --quiet still silences them
   --export-model TEXT         write the built model in PRISM's explicit formats (BASE.tra, ...)
-  --out TEXT                  write the outputs into folder DIR (created when missing)
+  --out TEXT                  write the outputs into folder DIR (created when missing); import: the scenario into FILE
   --export-strategy TEXT      write the strategy of the (last) optimising property to FILE
 
 Exit codes: 0 done (synth/verify: every requirement holds), 1 a requirement does not hold, 2 bad input or usage, 3 unsupported feature, 4 a limit was reached, 70 internal error.
