@@ -1,5 +1,6 @@
 #include "recur/logic/session.h"
 
+#include <algorithm>
 #include <set>
 
 #include "recur/base/error.h"
@@ -170,7 +171,7 @@ PropertyResult retry_exactly(const LoadedModel& lm, const PropertyList& list, si
     // Limits and internal errors stay what they are.
     if (e.kind() != ErrorKind::Unsupported && e.kind() != ErrorKind::Input) throw;
     std::string why = e.what();
-    why = why.substr(0, why.find('\n'));
+    why.resize(std::min(why.size(), why.find('\n')));
     const std::string prefix = "unsupported: ";
     if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
     throw Error::unsupported(undecided.reason() +
