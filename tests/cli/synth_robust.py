@@ -43,9 +43,11 @@ accepted = [t["margin"] for t in tried if t["within_budget"]]
 check(r["margin"] == max(accepted), "the result is the largest accepted margin")
 check(rob["margin"] == r["margin"] and min(rob["room_slack"], rob["battery_slack"]) >= r["margin"],
       "the schedule's least slack is at least its margin")
-# Under the failing robot the schedule's violation probabilities are reported per margin.
+# Under the failing robot the schedule's violation probabilities are reported per margin. The
+# margin-0 optimum is one of several schedules of energy 36 (the search's threads may return
+# any of them), and some of them the failing robot cannot break: a probability, not its value.
 for key in ("safety_violation_first_period", "violation_first_period"):
     e = tried[0][key]
-    check(0 < e["lower"] <= e["value"] <= e["upper"] <= 1, key + " is a probability with bounds")
+    check(0 <= e["lower"] <= e["value"] <= e["upper"] <= 1, key + " is a probability with bounds")
 check(tried[0]["method"] == "exact", "the school's chain fits: exact probabilities")
 print("ok: margin", r["margin"], "maximal; budget", r["budget"], ";", r["stop"])
