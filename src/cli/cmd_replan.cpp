@@ -1,8 +1,9 @@
 // `recur replan SCENARIO --schedule FILE --at HH:MM|step:N [--state NOW.json] [--down ROBOT ...]
-// [--out DIR] [--json]`: the least-energy schedule from the replanning step to the end of the
-// period that keeps every requirement and rejoins a recurrent cycle, verified like every
-// schedule, or which rooms cannot be kept and from when (docs/replan.md). Exit 0 with a
-// schedule, 1 when none exists, 2 for bad input, 4 when a budget stopped a search.
+// [--method auto|exact|large-scale] [--out DIR] [--json]`: the least-energy schedule from the
+// replanning step to the end of the period that keeps every requirement and rejoins a recurrent
+// cycle, verified like every schedule, or which rooms cannot be kept and from when
+// (docs/replan.md). Exit 0 with a schedule, 1 when none exists, 2 for bad input, 4 when a budget
+// stopped a method undecided.
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -60,6 +61,10 @@ int run_replan(const CliOptions& o) {
   // come out in a different order from run to run, and a replanned schedule should repeat.
   ro.threads = o.jobs > 0 ? static_cast<int>(o.jobs) : 1;
   ro.max_states = o.max_states;
+  ro.method = o.method.empty() ? "auto" : o.method;
+  if (ro.method != "auto" && ro.method != "exact" && ro.method != "large-scale")
+    throw Error::usage("error: --method " + ro.method +
+                       ": unknown method for replan (auto, exact or large-scale)");
   if (o.timeout > 0) ro.time_limit_s = 0.75 * o.timeout;  // the rest verifies and writes
   logic::EngineOptions eo = engine_options(o, s);
   Progress progress(o);

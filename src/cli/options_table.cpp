@@ -131,9 +131,10 @@ const std::vector<OptionRow>& rows() {
        "synthesis method: auto (default; the exact search, then the large-scale method where "
        "the search does not finish), exact (the complete search: the optimal schedule, or "
        "that none exists), large-scale (column generation on CLP/CBC: a schedule with a lower "
-       "bound, for big buildings) or grid (the paper's POMDP fixed-grid method); robustness: "
+       "bound, for big buildings) or grid (the paper's POMDP fixed-grid method); replan: auto, "
+       "exact or large-scale, the same choice; robustness: "
        "exact (the induced Markov chain), monte-carlo or auto (exact when it fits, the default)",
-       {"synth", "robustness"}, value(&CliOptions::method)},
+       {"synth", "robustness", "replan"}, value(&CliOptions::method)},
       {"--margin",
        "synth (auto, exact, large-scale): keep every room K steps below its threshold and every "
        "battery K steps above empty, as hard constraints (default 0)",

@@ -7,6 +7,9 @@
 // - fixed ω: a visit in 1..F+1 with F = (threshold - 1 - ω) / rate, every run of K+1 steps
 //   within 1..T, and (with ωC) a visit in T - ω/rate .. T.
 // Step 0 is the period's start (its contamination is ω), so visits count at steps 1..T.
+// With a start state (PlanProblem::initial, replanning) visits count at steps t0+1..T, the
+// first visit is due by the time the room's contamination at t0 reaches its threshold, and a
+// room in a closed place (a robot down in it) that would need a visit is impossible.
 #include <string>
 #include <vector>
 
@@ -23,10 +26,19 @@ struct CoverWindow {
   std::string why;  ///< "CT", "omegaC" or "CT before the first visit"
 };
 
+/// Where and when a room breaks a requirement whatever the robots do.
+struct RoomBreak {
+  int room = -1;            ///< index into PlanProblem::rooms
+  int step = -1;            ///< the step by which it breaks
+  std::string requirement;  ///< "CT" or "omegaC"
+  bool alone = false;       ///< it breaks even with every robot free to keep it
+};
+
 struct RoomCover {
   std::vector<CoverWindow> windows;
   /// Rooms that no schedule can keep (e.g. a fixed ω at or above the threshold), with why.
   std::vector<std::string> impossible;
+  std::vector<RoomBreak> impossible_at;  ///< the same rooms, one entry per sentence
 };
 
 /// The windows of every room. `max_contamination` >= 0 caps every room's contamination at

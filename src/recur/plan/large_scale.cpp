@@ -16,8 +16,8 @@
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/master_problem.h"
 #include "recur/plan/patrol.h"
-#include "recur/plan/subgradient.h"
 #include "recur/plan/robot_pricing.h"
+#include "recur/plan/subgradient.h"
 
 namespace recur::plan {
 
@@ -34,9 +34,8 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 // Prices every robot, robots spread over `threads` threads (each robot's DP is independent).
-std::vector<std::vector<RobotPath>> price_all(const PlanProblem& problem,
-                                              const StepPrices& prices, double energy_weight,
-                                              int threads) {
+std::vector<std::vector<RobotPath>> price_all(const PlanProblem& problem, const StepPrices& prices,
+                                              double energy_weight, int threads) {
   const int k = static_cast<int>(problem.robots.size());
   std::vector<std::vector<RobotPath>> out(k);
   const int n = std::max(1, std::min(threads, k));
@@ -71,15 +70,17 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   scenario::validate(problem);
   // The master has a row per room and step and the pricing a table per step, place and
   // charge: beyond these sizes memory, not time, would end the run.
-  const double step_places = static_cast<double>(problem.period + 1) *
-                             static_cast<double>(problem.places.size());
+  const double step_places =
+      static_cast<double>(problem.period + 1) * static_cast<double>(problem.places.size());
   if (step_places > 2e6)
     throw Error::unsupported("the large-scale method handles up to 2,000,000 steps x places, not " +
                              std::to_string(static_cast<int64_t>(step_places)));
   for (const auto& r : problem.robots)
     if (static_cast<double>(r.capacity + 1) * step_places > 4e8)
-      throw Error::unsupported("the large-scale method handles up to 400,000,000 steps x places "
-                               "x charge levels per robot (" + r.name + ")");
+      throw Error::unsupported(
+          "the large-scale method handles up to 400,000,000 steps x places "
+          "x charge levels per robot (" +
+          r.name + ")");
   LargeScaleResult out;
   auto elapsed = [&] { return seconds(t0, Clock::now()); };
   auto remaining = [&] {
@@ -101,6 +102,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     out.status = ExactStatus::Infeasible;
     out.reason = "a room's omega leaves it no schedule";
     out.blocking = cover.impossible;
+    out.blocking_at = cover.impossible_at;
     return out;
   }
   // The price of leaving a window uncovered in the LP: one robot's whole energy for the
@@ -124,6 +126,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
       out.blocking.push_back(problem.robots[r].name +
                              ": no way to keep its battery above 0, stay out of rooms in use "
                              "and be home at the end of the period");
+      out.blocking_at.push_back({});
       return out;
     }
     bound += paths[r].front().energy;
@@ -136,33 +139,41 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   std::vector<RobotPath> patrol_paths;
   {
     PatrolPlan patrol = patrol_schedule(problem, master.cover());
-    if (patrol.paths) patrol_paths = *patrol.paths;
-    else say("large-scale: no patrol schedule (" + patrol.why + ")");
+    if (patrol.paths)
+      patrol_paths = *patrol.paths;
+    else
+      say("large-scale: no patrol schedule (" + patrol.why + ")");
   }
   auto gap_reached = [&] {
     if (!best) return false;
     if (best->energy <= bound) return true;
-    return options.target_gap > 0 &&
-           static_cast<double>(best->energy - bound) <=
-               options.target_gap * static_cast<double>(best->energy);
+    return options.target_gap > 0 && static_cast<double>(best->energy - bound) <=
+                                         options.target_gap * static_cast<double>(best->energy);
   };
   // An integer solution of the master: a schedule when it covers every window and has no
   // conflict; conflicts become rows (the caller re-solves the LP before the next MILP).
   // The best schedule as master column values, the MILP's starting point.
   std::vector<double> best_values;
   // One path column per robot: the schedule they make, checked and kept if it is the best.
-  auto accept = [&](const std::vector<int>& pick) -> bool {
+  // With a start state (replanning from step t0) a schedule's rows are steps t0..T.
+  const int first_row = problem.initial ? problem.initial->step : 0;
+  auto check_pick = [&](const std::vector<int>& pick) {
     std::vector<std::vector<int>> place(T + 1, std::vector<int>(k));
     std::vector<int> robot_omega(k);
     for (int r = 0; r < k; ++r) {
-      if (pick[r] < 0) return false;
       const RobotPath& p = master.path(pick[r]);
       for (int t = 0; t <= T; ++t) place[t][r] = p.place[t];
       robot_omega[r] = p.start_charge;
     }
     const auto room_omega = room_omega_of(problem, place, options.room_recurrence);
-    scenario::ScheduleCheck check = scenario::check_schedule(
-        problem, place, robot_omega, room_omega, false, options.room_recurrence);
+    place.erase(place.begin(), place.begin() + first_row);
+    return scenario::check_schedule(problem, place, robot_omega, room_omega, false,
+                                    options.room_recurrence);
+  };
+  auto accept = [&](const std::vector<int>& pick) -> bool {
+    for (int r = 0; r < k; ++r)
+      if (pick[r] < 0) return false;
+    scenario::ScheduleCheck check = check_pick(pick);
     if (!check.ok)
       throw Error::internal("the large-scale method's schedule fails its own check: " +
                             check.failure);
@@ -173,9 +184,8 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
       // The link columns at their best: each visit the schedule makes counts.
       master.complete_links(best_values);
       if (out.stats.first_schedule_s < 0) out.stats.first_schedule_s = elapsed();
-      say("large-scale: schedule with energy " + std::to_string(best->energy) +
-          " (lower bound " + std::to_string(bound) + ", gap " + gap_text(best->energy, bound) +
-          ")");
+      say("large-scale: schedule with energy " + std::to_string(best->energy) + " (lower bound " +
+          std::to_string(bound) + ", gap " + gap_text(best->energy, bound) + ")");
     }
     return true;
   };
@@ -227,7 +237,8 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
         }
         if (!added) break;
       }
-      if (lp.status != lp::Status::Optimal || master.columns() != static_cast<int>(lp.primal.size())) {
+      if (lp.status != lp::Status::Optimal ||
+          master.columns() != static_cast<int>(lp.primal.size())) {
         auto tl = Clock::now();
         lp = master.solve_lp(lp_limit());
         out.stats.lp_s += seconds(tl, Clock::now());
@@ -281,7 +292,39 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   if (!patrol_paths.empty()) {
     std::vector<int> pick(k);
     for (int r = 0; r < k; ++r) pick[r] = master.add_path(r, patrol_paths[r]).column;
-    accept(pick);
+    // Replanning patrols walk home through other parts first and may meet there.
+    if (problem.initial && !master.conflict_free(pick))
+      say("large-scale: the patrols' ways home cross");
+    else
+      accept(pick);
+  }
+  // The caller's schedule (replanning: the plan in force from t0 on), when it passes the
+  // check; only then do its paths join the master (a column must be a real schedule).
+  if (options.candidate && problem.initial) {
+    const std::vector<std::vector<int>>& rows = *options.candidate;
+    std::vector<int> robot_omega(k), room_omega;
+    for (int r = 0; r < k; ++r) robot_omega[r] = problem.robots[r].omega.value_or(1);
+    for (const auto& room : problem.rooms) room_omega.push_back(room.omega.value_or(0));
+    const scenario::ScheduleCheck check = scenario::check_schedule(
+        problem, rows, robot_omega, room_omega, false, options.room_recurrence);
+    if (check.ok) {
+      std::vector<int> pick(k);
+      for (int r = 0; r < k; ++r) {
+        RobotPath p;
+        p.place.assign(T + 1, rows.front()[r]);
+        for (int t = first_row; t <= T; ++t) p.place[t] = rows[t - first_row][r];
+        p.start_charge = robot_omega[r];
+        const scenario::PlanRobot& robot = problem.robots[r];
+        for (int t = first_row; t < T; ++t)
+          p.energy += robot.capacity - check.trajectory.charge[t - first_row][r];
+        p.cost = static_cast<double>(p.energy);
+        pick[r] = master.add_path(r, p).column;
+      }
+      accept(pick);
+    } else {
+      say("large-scale: the given schedule does not keep the requirements from this state (" +
+          check.failure + ")");
+    }
   }
   // On large floors the master LP converges too slowly for a bound in time (a re-solve
   // takes seconds); subgradient steps on the covering Lagrangian give one in milliseconds
@@ -377,7 +420,8 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
       if (master.separate(lp.primal, 1e-6) > 0) continue;
       if (!dive(elapsed() + std::min(10.0, 0.3 * remaining())) && small_master())
         try_mip(std::min(5.0, 0.2 * remaining()));
-      next_mip = elapsed() + std::max(2.0, options.time_limit_s > 0 ? 0.15 * options.time_limit_s : 5.0);
+      next_mip =
+          elapsed() + std::max(2.0, options.time_limit_s > 0 ? 0.15 * options.time_limit_s : 5.0);
     }
   }
   out.stats.lp_converged = converged;
@@ -393,8 +437,10 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
       out.reason = "the relaxation of the covering constraints has no solution";
       for (int w : master.uncovered_windows(last_primal)) {
         const CoverWindow& win = master.cover().windows[w];
-        out.blocking.push_back(problem.places[problem.rooms[win.room].place].name + ": " +
-                               win.why + " needs a robot in " + steps_text(win.steps));
+        out.blocking.push_back(problem.places[problem.rooms[win.room].place].name + ": " + win.why +
+                               " needs a robot in " + steps_text(win.steps));
+        out.blocking_at.push_back({win.room, win.why == "omegaC" ? T : win.steps.back(),
+                                   win.why == "omegaC" ? "omegaC" : "CT"});
         if (out.blocking.size() >= 10) break;
       }
       out.stats.columns = master.columns();

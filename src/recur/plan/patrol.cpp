@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
+#include <optional>
 
 namespace recur::plan {
 
@@ -11,11 +12,21 @@ using scenario::PlanRobot;
 
 namespace {
 
+// Places closed by robots that are down (replanning): nobody's part, nobody's way.
+std::vector<char> closed_places(const PlanProblem& problem) {
+  std::vector<char> closed(problem.places.size(), 0);
+  if (problem.initial)
+    for (int p : problem.initial->closed) closed[p] = 1;
+  return closed;
+}
+
 std::vector<int> nearest_start_owner(const PlanProblem& problem) {
   const int P = static_cast<int>(problem.places.size());
+  const std::vector<char> closed = closed_places(problem);
   std::vector<int> owner(P, -1);
   std::deque<int> queue;
   for (size_t r = 0; r < problem.robots.size(); ++r) {
+    if (closed[problem.robots[r].start]) continue;
     owner[problem.robots[r].start] = static_cast<int>(r);
     queue.push_back(problem.robots[r].start);
   }
@@ -23,7 +34,7 @@ std::vector<int> nearest_start_owner(const PlanProblem& problem) {
     const int p = queue.front();
     queue.pop_front();
     for (int q : problem.doors[p])
-      if (owner[q] < 0) {
+      if (owner[q] < 0 && !closed[q]) {
         owner[q] = owner[p];
         queue.push_back(q);
       }
@@ -99,6 +110,21 @@ std::vector<int> patrol_walk(const PlanProblem& problem, const std::vector<int>&
   return walk;
 }
 
+// Replanning: the shortest way from the robot's observed place to its home outside the
+// closed places (through any part), excluding the place itself; empty when it is home.
+// nullopt when no way exists.
+std::optional<std::vector<int>> way_home(const PlanProblem& problem, int r) {
+  const int from = problem.initial->place[r], home = problem.robots[r].start;
+  if (from == home) return std::vector<int>{};
+  const std::vector<char> closed = closed_places(problem);
+  std::vector<int> everyone(problem.places.size(), 0);
+  for (size_t p = 0; p < closed.size(); ++p)
+    if (closed[p]) everyone[p] = -1;
+  std::vector<int> way = path_within(problem, everyone, 0, from, home);
+  if (way.empty()) return std::nullopt;
+  return way;
+}
+
 struct Trial {
   bool ok = false;
   int64_t energy = 0;
@@ -106,15 +132,17 @@ struct Trial {
 };
 
 // The robot alone on `place`: BC, UT, home at T, its part's windows; the greatest start
-// charge it repeats from (auto ω) or its ω.
+// charge it repeats from (auto ω) or its ω. With a start state it runs from the observed
+// charge at t0, stays out of closed places after t0 and ends with at least its ω.
 Trial judge(const PlanProblem& problem, int r, const std::vector<int>& place,
             const std::vector<const CoverWindow*>& windows,
-            const std::vector<std::vector<char>>& blocked) {
+            const std::vector<std::vector<char>>& blocked, const std::vector<char>& closed) {
   const PlanRobot& robot = problem.robots[r];
   const int T = problem.period;
+  const int t0 = problem.initial ? problem.initial->step : 0;
   Trial out;
-  for (int t = 0; t <= T; ++t)
-    if (blocked[place[t]][t % T]) return out;
+  for (int t = t0; t <= T; ++t)
+    if (blocked[place[t]][t % T] || (t > t0 && closed[place[t]])) return out;
   for (const CoverWindow* w : windows) {
     const int pj = problem.rooms[w->room].place;
     bool hit = false;
@@ -124,7 +152,7 @@ Trial judge(const PlanProblem& problem, int r, const std::vector<int>& place,
   auto run = [&](int c0, int64_t& energy) {
     int c = c0;
     energy = robot.capacity - c0;
-    for (int t = 1; t <= T; ++t) {
+    for (int t = t0 + 1; t <= T; ++t) {
       c = problem.places[place[t]].is_charger ? std::min(c + robot.charge, robot.capacity)
                                               : c - robot.discharge;
       if (c < 1) return -1;
@@ -132,6 +160,11 @@ Trial judge(const PlanProblem& problem, int r, const std::vector<int>& place,
     }
     return c;
   };
+  if (problem.initial) {
+    int64_t energy = 0;
+    if (run(problem.initial->charge[r], energy) >= *robot.omega) out = {true, energy, *robot.omega};
+    return out;
+  }
   const int hi = robot.omega ? *robot.omega : robot.capacity;
   const int lo = robot.omega ? *robot.omega : 1;
   for (int c0 = hi; c0 >= lo; --c0) {
@@ -153,6 +186,9 @@ PatrolPlan patrol_schedule(const PlanProblem& problem, const RoomCover& cover) {
   const int P = static_cast<int>(problem.places.size());
   const int k = static_cast<int>(problem.robots.size());
   out.owner = nearest_start_owner(problem);
+  const std::vector<char> closed = closed_places(problem);
+  // Replanning: each robot first walks home from where it is, then patrols from there.
+  const int t0 = problem.initial ? problem.initial->step : 0;
   std::vector<std::vector<char>> blocked(P, std::vector<char>(T, 0));
   for (const auto& room : problem.rooms)
     for (int t : room.blocked_steps)
@@ -169,11 +205,27 @@ PatrolPlan patrol_schedule(const PlanProblem& problem, const RoomCover& cover) {
     }
     for (const CoverWindow& w : cover.windows)
       if (out.owner[problem.rooms[w.room].place] < 0) {
-        out.why = problem.places[problem.rooms[w.room].place].name + " is not reachable from "
+        out.why = problem.places[problem.rooms[w.room].place].name +
+                  " is not reachable from "
                   "any robot's start";
         return out;
       }
     const int home = problem.robots[r].start;
+    std::vector<int> prefix;
+    if (problem.initial) {
+      const auto way = way_home(problem, r);
+      if (!way) {
+        out.why = problem.robots[r].name + " has no way home around the robots that are down";
+        return out;
+      }
+      prefix = *way;
+    }
+    const int begin = t0 + static_cast<int>(prefix.size());  // home from this step on
+    if (begin > T) {
+      out.why = problem.robots[r].name + " cannot walk home by the end of the period";
+      return out;
+    }
+    const int span = T - begin;  // steps left for patrols
     Trial best;
     std::vector<int> best_place;
     int longest = 0;
@@ -189,18 +241,20 @@ PatrolPlan patrol_schedule(const PlanProblem& problem, const RoomCover& cover) {
       const int L = static_cast<int>(walk.size()) - 1;  // steps of one patrol
       longest = std::max(longest, L);
       bool found = false;
-      for (int n = rooms.empty() ? 0 : 1; n * L <= T && !found; ++n) {
-        const int spacing = n ? T / n : T;
+      for (int n = rooms.empty() ? 0 : 1; n * L <= span && !found; ++n) {
+        const int spacing = n ? span / n : span;
         for (int shift = 0; shift < std::max(1, spacing); ++shift) {
           std::vector<int> place(T + 1, home);
+          for (int t = 0; t <= t0 && problem.initial; ++t) place[t] = problem.initial->place[r];
+          for (size_t i = 0; i < prefix.size(); ++i) place[t0 + 1 + i] = prefix[i];
           bool fits = true;
           for (int i = 0; i < n && fits; ++i) {
-            const int s = shift + static_cast<int>(static_cast<int64_t>(i) * T / n);
+            const int s = begin + shift + static_cast<int>(static_cast<int64_t>(i) * span / n);
             if (s + L > T) fits = false;
             for (int j = 0; j <= L && fits; ++j) place[s + j] = walk[j];
           }
           if (!fits) continue;
-          Trial trial = judge(problem, r, place, windows, blocked);
+          Trial trial = judge(problem, r, place, windows, blocked, closed);
           if (trial.ok) found = true;
           if (trial.ok && (!best.ok || trial.energy < best.energy)) {
             best = trial;

@@ -5,8 +5,12 @@
 // walk from its charger through every room, nearest room first), and run the patrol n
 // times a period, evenly spaced, waiting on the charger in between. The least n and shift
 // whose schedule keeps the robot's own rooms, its battery and the use windows is taken.
-// Parts are disjoint, so the robots' schedules never conflict. A heuristic: it proves
-// nothing when it fails, and its schedule is re-checked like every other.
+// With a start state (replanning) each robot first walks home from where it is, around the
+// places closed by robots that are down (which belong to nobody), and patrols the rest of the
+// period; those walks cross other parts, so the robots' schedules may conflict there (the
+// caller checks the schedule as a whole).
+// Parts are disjoint, so the robots' schedules never conflict (without a start state). A heuristic:
+// it proves nothing when it fails, and its schedule is re-checked like every other.
 #include <optional>
 #include <string>
 #include <vector>

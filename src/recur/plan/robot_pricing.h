@@ -17,18 +17,20 @@ namespace recur::plan {
 /// PlanProblem::doors) as t * D + slot. A price is a cost: a dual reward is negative.
 struct StepPrices {
   int places = 0;
-  int door_slots = 0;                 ///< D: total size of the doors lists
-  std::vector<int> door_offset;       ///< first slot of each place's doors (size P + 1)
-  std::vector<double> at;             ///< being at p at step t (any way)
-  std::vector<double> arrive;         ///< arriving at p at step t from another place
-  std::vector<double> stay;           ///< having been at p at step t - 1 already
-  std::vector<double> move;           ///< taking door slot s from step t to t + 1
+  int door_slots = 0;            ///< D: total size of the doors lists
+  std::vector<int> door_offset;  ///< first slot of each place's doors (size P + 1)
+  std::vector<double> at;        ///< being at p at step t (any way)
+  std::vector<double> arrive;    ///< arriving at p at step t from another place
+  std::vector<double> stay;      ///< having been at p at step t - 1 already
+  std::vector<double> move;      ///< taking door slot s from step t to t + 1
 
   explicit StepPrices(const scenario::PlanProblem& problem);
   void clear();
 };
 
-/// A single robot's schedule: its place at steps 0..T and its start charge (ω).
+/// A single robot's schedule: its place at steps 0..T and its start charge (ω). With a start
+/// state (replanning from step t0) the steps before t0 repeat the observed place, start_charge
+/// is the robot's fixed ω (the least charge at T) and energy counts steps t0..T-1.
 struct RobotPath {
   std::vector<int> place;
   int start_charge = 0;
@@ -38,7 +40,9 @@ struct RobotPath {
 
 /// The cheapest path of robot `robot` for each admissible start charge (the fixed ω, or
 /// every charge 1..capacity for auto ω), cheapest first; empty when the robot cannot keep
-/// BC, UT and FR on its own. `energy_weight` 0 prices feasibility only.
+/// BC, UT and FR on its own. With a start state: the one cheapest path from the observed place
+/// and charge at t0, outside the closed places after t0, home at T with at least its ω.
+/// `energy_weight` 0 prices feasibility only.
 std::vector<RobotPath> price_robot(const scenario::PlanProblem& problem, int robot,
                                    const StepPrices& prices, double energy_weight = 1.0);
 

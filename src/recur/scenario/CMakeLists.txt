@@ -13,5 +13,5 @@ set_source_files_properties(robustness_exact.cpp PROPERTIES COMPILE_OPTIONS -fro
 # The exact search (issue 6) needs only the scenario's data; the pipeline runs both methods.
 add_subdirectory(exact)
 recur_layer(NAME recur_scenario_pipeline
-  SOURCES pipeline.cpp pipeline_exact.cpp replan.cpp replan_rooms.cpp replan_outputs.cpp
+  SOURCES pipeline.cpp pipeline_exact.cpp pipeline_replan.cpp replan.cpp replan_rooms.cpp replan_outputs.cpp
   DEPS recur_scenario recur_scenario_exact recur_plan recur_logic)

@@ -10,6 +10,7 @@
 
 #include "recur/logic/engine_options.h"
 #include "recur/scenario/exact/contamination_cap.h"
+#include "recur/scenario/exact/plan_problem.h"
 #include "recur/scenario/generate.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/scenario.h"
@@ -77,6 +78,10 @@ struct ExactSynthOptions {
   /// planning problem, exact/contamination_cap.h); none by default.
   std::optional<ContaminationCap> cap;
 };
+
+/// Whether --method auto tries the exact search on this problem (it finishes on small ones)
+/// before the large-scale method; on large ones auto runs the large-scale method alone.
+bool auto_tries_exact(const PlanProblem& problem);
 
 /// The exact method: the optimal recurrent schedule, or that none exists (both by a complete
 /// search; no certificate is produced), or under a

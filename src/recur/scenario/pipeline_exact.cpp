@@ -58,11 +58,10 @@ RunSummary verify_exact(const Scenario& s, const ExactSchedule& x, ExactStatus s
   if (r.simulation.energy > x.energy ||
       (status == ExactStatus::Optimal && r.simulation.energy != x.energy))
     throw Error::internal("the exact method's energy " + std::to_string(x.energy) +
-                          " differs from the simulator's " +
-                          std::to_string(r.simulation.energy));
+                          " differs from the simulator's " + std::to_string(r.simulation.energy));
   if (r.simulation.energy != x.energy)
-    r.notes.push_back("the search's energy " + std::to_string(x.energy) +
-                      " drops to " + std::to_string(r.simulation.energy) +
+    r.notes.push_back("the search's energy " + std::to_string(x.energy) + " drops to " +
+                      std::to_string(r.simulation.energy) +
                       " with the tightest omega of its schedule");
   return r;
 }
@@ -88,14 +87,6 @@ std::string omega_settings(const Scenario& s) {
 double exact_share(double time_limit_s) {
   if (time_limit_s <= 0) return 10.0;
   return std::min(0.25 * time_limit_s, 10.0);
-}
-
-// Whether --method auto tries the exact search first. Its layers grow like places^robots,
-// so beyond about 45 robot-places (the eleven-room example has 3 x 14 = 42, solved in
-// seconds; a 40-room floor with 4 robots has 4 x 48 and filled gigabytes in seconds) its
-// share of the budget is better spent on the large-scale method.
-bool exact_first(const PlanProblem& problem) {
-  return problem.robots.size() * problem.places.size() <= 45 && within_exact_limits(problem);
 }
 
 struct EnergySolve {
@@ -130,8 +121,7 @@ plan::LargeScaleResult run_large_scale(const PlanProblem& problem, double limit_
 // on the rest; on a large problem the large-scale method alone. The best schedule of all
 // runs is kept, with the best lower bound of all.
 EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo,
-                         const ExactOptions& eo, const logic::EngineOptions& opts,
-                         ExactReport& x) {
+                         const ExactOptions& eo, const logic::EngineOptions& opts, ExactReport& x) {
   auto say = [&](const std::string& line) {
     if (opts.progress) opts.progress(line);
   };
@@ -162,7 +152,7 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
     out.status = ExactStatus::Infeasible;
     return out;
   };
-  const bool small = exact_first(problem);
+  const bool small = auto_tries_exact(problem);
   if (xo.method == "auto" && small) {
     const double quick = xo.time_limit_s > 0 ? std::min(0.5, 0.1 * xo.time_limit_s) : 0.5;
     say("auto: the large-scale method for at most " + std::to_string(quick) + " s");
@@ -179,7 +169,8 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
   }
   if (xo.method == "exact" || (xo.method == "auto" && small)) {
     ExactOptions first = eo;
-    if (xo.method == "auto") first.time_limit_s = std::min(exact_share(xo.time_limit_s), left() > 0 ? left() : 1e18);
+    if (xo.method == "auto")
+      first.time_limit_s = std::min(exact_share(xo.time_limit_s), left() > 0 ? left() : 1e18);
     say(xo.method == "auto" ? "auto: the exact search, for at most " +
                                   std::to_string(static_cast<int>(first.time_limit_s)) + " s"
                             : "exact: searching for the least-energy recurrent schedule");
@@ -222,6 +213,14 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
 }
 
 }  // namespace
+
+// Its layers grow like places^robots, so beyond about 45 robot-places (the eleven-room example
+// has 3 x 14 = 42, solved in seconds; a 40-room floor with 4 robots has 4 x 48 and filled
+// gigabytes in seconds) the exact search's share of a budget is better spent on the
+// large-scale method.
+bool auto_tries_exact(const PlanProblem& problem) {
+  return problem.robots.size() * problem.places.size() <= 45 && within_exact_limits(problem);
+}
 
 SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
                              const logic::EngineOptions& opts) {

@@ -12,6 +12,7 @@
 #include "recur/base/error.h"
 #include "recur/scenario/exact/exact_search.h"
 #include "recur/scenario/exact/plan_from_scenario.h"
+#include "recur/scenario/pipeline_replan.h"
 #include "recur/scenario/replan_rooms.h"
 
 namespace recur::scenario {
@@ -230,10 +231,34 @@ ReplanResult replan(const Scenario& s, const Schedule& plan, const ReplanState& 
     }
     out.target = sim.omega;
   } else {
+    // On a large building a room a robot that is down stands in may break before T whatever
+    // the next periods' cycle is (CT does not depend on the rejoin target): a proof that
+    // needs no cycle, which the large-scale method may not find within its budget.
+    ReplanResult now;
+    broken_now(s, state, o, now);
+    if (now.rooms.empty() && now.robots.empty()) {
+      Omega loose;
+      loose.robot_charge.assign(s.robots.size(), 1);
+      for (const Room& room : s.rooms) loose.room_contamination.push_back(room.threshold - 1);
+      const PlanProblem any_cycle = replan_problem(s, state, o, loose);
+      if (!auto_tries_exact(any_cycle) && o.method != "exact")
+        out.rooms = rooms_breaking_anyway(s, any_cycle);
+      if (!out.rooms.empty()) {
+        out.rejoin = "any cycle";
+        out.reason = "from " + step_text(s, state.step) +
+                     " a room reaches its threshold before the end of the period whatever "
+                     "the robots in service do";
+        return done();
+      }
+    }
     Scenario next = without_robots(s, o.down);
+    // The next periods' cycle by the same method choice as `recur synth`'s.
+    const PlanProblem next_problem = plan_problem_from(next);
+    const bool next_small = o.method == "exact" || auto_tries_exact(next_problem);
     ExactSynthOptions xo;
-    xo.method = "exact";
-    xo.time_limit_s = o.time_limit_s;
+    xo.method = o.method;
+    xo.time_limit_s =
+        o.time_limit_s > 0 ? o.time_limit_s : (next_small ? 0 : kReplanLargeScaleBudget);
     xo.max_states = o.max_states;
     xo.threads = o.threads;
     SynthResult syn = synthesise_exact(next, xo, opts);
@@ -242,12 +267,24 @@ ReplanResult replan(const Scenario& s, const Schedule& plan, const ReplanState& 
     out.rejoin = "the recurrent schedule of the robots in service (" + names + ")";
     if (!syn.summary.has_schedule()) {
       if (syn.summary.exact && syn.summary.exact->status == "unknown")
-        throw Error::limit("replan: a budget stopped the search for the next periods' schedule");
+        throw Error::limit(
+            "replan: a budget stopped the " +
+            std::string(syn.summary.exact->method == "large-scale" ? "large-scale method"
+                                                                   : "search") +
+            " before it found the next periods' schedule (the recurrent schedule without the "
+            "robots that are down) or proved that none exists (lower bound " +
+            num(syn.summary.exact->lower_bound) + "); give it more --timeout");
+      const bool by_search = !syn.summary.exact || syn.summary.exact->method != "large-scale";
       out.reason = "without the robots that are down, no recurrent schedule exists for " + names +
-                   " (the complete search found none)";
-      const RoomAnalysis a = rooms_not_kept(plan_problem_from(next), next, search_options(o));
-      out.rooms = a.rooms;
-      out.robots = a.robots;
+                   (by_search ? " (the complete search found none)"
+                              : " (the large-scale method's relaxation has no solution)");
+      if (next_small) {
+        const RoomAnalysis a = rooms_not_kept(next_problem, next, search_options(o));
+        out.rooms = a.rooms;
+        out.robots = a.robots;
+      } else if (syn.summary.exact) {
+        out.robots = syn.summary.exact->blocking;  // what the proof names
+      }
       out.next_scenario = std::move(next);
       return done();
     }
@@ -267,22 +304,39 @@ ReplanResult replan(const Scenario& s, const Schedule& plan, const ReplanState& 
   }
 
   const PlanProblem p = replan_problem(s, state, o, out.target);
-  const ExactResult res = solve_exact(p, search_options(o));
+  // Without robots down the plan in force, from t0 on, is a schedule to start from (it keeps
+  // every requirement from the state it reaches itself; the large-scale method checks it).
+  std::optional<std::vector<std::vector<int>>> candidate;
+  if (o.down.empty()) {
+    candidate.emplace();
+    for (uint32_t t = state.step; t < plan.place.size(); ++t)
+      candidate->emplace_back(plan.place[t].begin(), plan.place[t].end());
+  }
+  const ReplanSolve res = solve_replan(p, o, candidate, opts);
+  out.method = res.method;
   if (res.status == ExactStatus::Unknown)
-    throw Error::limit("replan: a budget stopped the search before it found a schedule (" +
-                       res.reason + ")");
+    throw Error::limit("replan: a budget stopped the " +
+                       std::string(res.method == "exact" ? "search" : "large-scale method") +
+                       " before it found a schedule or proved that none exists (" + res.reason +
+                       "; lower bound " + num(res.lower_bound) + "); give it more --timeout");
   if (!res.schedule) {
-    const RoomAnalysis a = rooms_not_kept(p, s, search_options(o));
+    RoomAnalysis a;
+    if (res.method == "exact" || auto_tries_exact(p))
+      a = rooms_not_kept(p, s, search_options(o));
+    else
+      a = {res.proof_rooms, res.proof_robots};
     out.rooms = a.rooms;
     for (LostRoom& lost : out.rooms)  // the plain cause, where there is one
       for (uint32_t r : o.down)
         if (s.places[state.place[r]].name == lost.room)
           lost.detail += "; " + s.robots[r].name + " is down in it, so nobody can clean it";
     out.robots = a.robots;
+    const std::string proof = res.method == "exact" ? " (the search was complete)"
+                                                    : " (the large-scale method's relaxation "
+                                                      "has no solution)";
     out.reason = a.robots.empty()
                      ? "no schedule from " + step_text(s, state.step) +
-                           " keeps every room and rejoins " + out.rejoin +
-                           " (the search was complete)"
+                           " keeps every room and rejoins " + out.rejoin + proof
                      : "no schedule from " + step_text(s, state.step) +
                            " keeps the batteries and brings the robots home with their omega, "
                            "even with no room kept";

@@ -3,8 +3,9 @@
 // schedule to the end of the period that keeps BC, CT and UT from now on and rejoins a
 // recurrent cycle at step T, or which rooms cannot be kept and from when. Robots out of
 // service (`--down`) stay where they are, block their place and do not clean. The planning is
-// the exact search with a start state (PlanProblem::initial); every schedule is verified by
-// the simulator and M^sigma before it is returned.
+// the exact search or the large-scale method with a start state (PlanProblem::initial), chosen
+// as `recur synth --method auto` chooses; every schedule is verified by the simulator and
+// M^sigma before it is returned.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,6 +25,10 @@ struct ReplanOptions {
   uint64_t max_states = 0;     ///< per search; 0 = none
   int threads = 0;             ///< 0 = every core
   bool model_check = true;     ///< check M^sigma (else the simulator alone verifies)
+  /// "exact" (the complete search), "large-scale" (column generation, a schedule with a lower
+  /// bound) or "auto" (as `recur synth --method auto`: the exact search where it finishes,
+  /// the large-scale method otherwise); for the replanned rest and the next periods' cycle.
+  std::string method = "auto";
 };
 
 /// A room the replanning cannot keep.
@@ -52,10 +57,13 @@ struct ReplanResult {
   Omega target;
 
   // Replanned:
-  Schedule rest;            ///< rows state.step..T, every robot (down robots stay put)
-  int64_t energy = 0;       ///< robots in service, steps state.step..T-1
-  bool optimal = false;     ///< the search was complete: no such schedule uses less energy
+  Schedule rest;       ///< rows state.step..T, every robot (down robots stay put)
+  int64_t energy = 0;  ///< robots in service, steps state.step..T-1
+  /// No such schedule uses less energy: the search was complete, or the large-scale
+  /// method's lower bound meets the energy.
+  bool optimal = false;
   int64_t lower_bound = 0;  ///< on the least energy (== energy when optimal)
+  std::string method;       ///< whose schedule or proof: "exact" or "large-scale"
   /// The verification of `rest`: MOVE, BC, CT, UT per robot and room from the simulator
   /// (confirmed by M^sigma when model-checked), then FR, omegaR, omegaC of the rejoin.
   std::vector<RequirementResult> checks;
@@ -76,8 +84,8 @@ struct ReplanResult {
 
 /// Replans from `state` (its step in [0, T)); `plan` is the schedule in force, which the end
 /// state rejoins when no robot is down. Throws Error{Usage} when every robot is down,
-/// Error{Limit} when a budget stops a search before it decides, Error{Unsupported} beyond the
-/// exact search's limits, Error{Internal} when verification rejects the search's schedule.
+/// Error{Limit} when a budget stops a method before it decides, Error{Unsupported} beyond the
+/// chosen method's limits, Error{Internal} when verification rejects a method's schedule.
 ReplanResult replan(const Scenario& s, const Schedule& plan, const ReplanState& state,
                     const ReplanOptions& o, const logic::EngineOptions& opts);
 

@@ -1,10 +1,12 @@
 // The documents of `recur replan` (replan.h): terminal text, --json and the schedule CSV.
 // Pure functions from a ReplanResult to text.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "recur/base/csv.h"
+#include "recur/scenario/format_number.h"
 #include "recur/scenario/outputs.h"
 #include "recur/scenario/replan.h"
 #include "recur/scenario/schedule.h"
@@ -14,6 +16,17 @@ namespace recur::scenario {
 namespace {
 
 std::string num(int64_t v) { return std::to_string(v); }
+
+// (energy - lower bound) / energy, as synth reports it (0 when the energy is 0).
+double gap_share(int64_t energy, int64_t bound) {
+  return energy > 0
+             ? static_cast<double>(energy - std::min(energy, bound)) / static_cast<double>(energy)
+             : 0.0;
+}
+
+std::string gap_text(int64_t energy, int64_t bound) {
+  return format_number(std::round(1000.0 * gap_share(energy, bound)) / 10.0) + "%";
+}
 
 std::string clock_of(const Scenario& s, uint32_t t) {
   return clock_text(s.time.start_minute + t * s.time.step_minutes);
@@ -124,9 +137,16 @@ std::string replan_text(const Scenario& s, const ReplanResult& r) {
                          : failing;
   out += "energy: " + num(r.energy) + " (steps " + num(t0) + ".." + num(T - 1) +
          ", robots in service)\n";
-  out += r.optimal
-             ? "optimal: the search was complete, so no such schedule uses less energy\n"
-             : "best found: a budget stopped the search; lower bound " + num(r.lower_bound) + "\n";
+  const bool search = r.method != "large-scale";
+  if (r.optimal)
+    out += search ? "optimal: the search was complete, so no such schedule uses less energy\n"
+                  : "optimal: the large-scale method's lower bound meets the energy, so no "
+                    "such schedule uses less\n";
+  else
+    out += std::string(search ? "best found: a budget stopped the search"
+                              : "best found by the large-scale method within its budget") +
+           "; lower bound " + num(r.lower_bound) + " (gap " + gap_text(r.energy, r.lower_bound) +
+           ")\n";
   if (r.model_checked)
     out += "model checker: agrees with the simulator (M^sigma of the rest of the period, " +
            num(static_cast<int64_t>(r.msigma_states)) + " states)\n";
@@ -178,6 +198,9 @@ std::string replan_json(const Scenario& s, const ReplanResult& r) {
   o += ", \"energy\": " + (ok ? num(r.energy) : std::string("null"));
   o += ", \"optimal\": " + std::string(ok && r.optimal ? "true" : "false");
   o += ", \"lower_bound\": " + (ok ? num(r.lower_bound) : std::string("null"));
+  o += ", \"gap\": " +
+       (ok ? format_number(gap_share(r.energy, r.lower_bound)) : std::string("null"));
+  o += ", \"method\": " + (r.method.empty() ? std::string("null") : json_string(r.method));
   o += ", \"schedule\": " + (ok ? schedule_rows_json(s, r) : std::string("null"));
   o += ", \"requirements\": [";
   for (size_t i = 0; i < r.checks.size(); ++i) {
