@@ -26,6 +26,13 @@ add_test(NAME cli/large_scale
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/large_scale PROPERTIES LABELS "cli;slow" TIMEOUT 180)
 
+# `recur replan` on a generated 60-room building: the large-scale method from a start state
+# (issue 16).
+add_test(NAME cli/replan_large
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/replan_large.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/replan_large PROPERTIES LABELS "cli;slow" TIMEOUT 240)
+
 # Issue 11 (part 2): crashes, lost data, exit codes and limits on untrusted inputs, one test per
 # part (exit 77 = the part cannot run on this machine, e.g. no private tmpfs for the full disk).
 foreach(part pr report merge sweep70 disk exact_range flood formulas model_limits grid_memory)
