@@ -5,13 +5,9 @@
 // does not fit is an error.
 #include "recur/formats/rmf_map.h"
 
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
+#include "recur/scenario/yaml_location.h"
 
 namespace recur::formats {
 
@@ -19,42 +15,21 @@ namespace {
 
 class MapReader {
  public:
-  explicit MapReader(const SourceFile& file) : file_(file) {
-    line_starts_.push_back(0);
-    for (uint32_t i = 0; i < file.text.size(); ++i)
-      if (file.text[i] == '\n') line_starts_.push_back(i + 1);
-  }
+  explicit MapReader(const SourceFile& file) : file_(file), locator_(file.text) {}
 
   RmfReadResult run();
 
  private:
-  SourceRange at_mark(const YAML::Mark& m) const {
-    if (m.is_null() || m.line < 0) return {0, 0};
-    const size_t line = std::min<size_t>(static_cast<size_t>(m.line), line_starts_.size() - 1);
-    uint32_t off = line_starts_[line] + static_cast<uint32_t>(std::max(m.column, 0));
-    off = std::min<uint32_t>(off, static_cast<uint32_t>(file_.text.size()));
-    return {off, off + 1};
-  }
-  SourceRange at(const YAML::Node& n) const { return at_mark(n.Mark()); }
+  SourceRange at(const YAML::Node& n) const { return locator_.at(n); }
   void error(const YAML::Node& n, std::string msg) { diag_.error(at(n), std::move(msg)); }
 
   std::optional<double> number(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (!s.empty() && end == s.c_str() + s.size() && std::isfinite(v)) return v;
-    }
+    if (auto v = scenario::scalar_number(n)) return v;
     error(n, what + " must be a number");
     return std::nullopt;
   }
   std::optional<int64_t> integer(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      int64_t v = 0;
-      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec == std::errc() && p == s.data() + s.size() && !s.empty()) return v;
-    }
+    if (auto v = scenario::scalar_integer(n)) return v;
     error(n, what + " must be a whole number");
     return std::nullopt;
   }
@@ -98,7 +73,7 @@ class MapReader {
   std::optional<RmfMeasurement> read_measurement(const YAML::Node& n, size_t vertices);
 
   const SourceFile& file_;
-  std::vector<uint32_t> line_starts_;
+  scenario::YamlLocator locator_;
   Diagnostics diag_;
 };
 
@@ -219,19 +194,9 @@ void MapReader::read_level(const YAML::Node& key, const YAML::Node& node, RmfLev
 }
 
 RmfReadResult MapReader::run() {
-  YAML::Node root;
-  try {
-    root = YAML::Load(file_.text);
-  } catch (const YAML::DeepRecursion& e) {
-    diag_.error(at_mark(e.mark), "YAML syntax: lists and maps nested too deeply");
-    return {std::nullopt, diag_};
-  } catch (const YAML::ParserException& e) {
-    diag_.error(at_mark(e.mark), "YAML syntax: " + e.msg);
-    return {std::nullopt, diag_};
-  } catch (const YAML::Exception& e) {
-    diag_.error(at_mark(e.mark), "YAML: " + e.msg);
-    return {std::nullopt, diag_};
-  }
+  const std::optional<YAML::Node> loaded = scenario::load_yaml(file_.text, locator_, diag_);
+  if (!loaded) return {std::nullopt, diag_};
+  const YAML::Node& root = *loaded;
   if (!root.IsMap() || !root["levels"]) {
     diag_.error({0, 0},
                 "a building map must be a map with the key levels "

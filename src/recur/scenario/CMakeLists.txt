@@ -1,5 +1,5 @@
 recur_layer(NAME recur_scenario
-  SOURCES scenario.cpp format_number.cpp travel.cpp units.cpp yaml_reader.cpp explain_values.cpp exports.cpp generate.cpp simulate.cpp schedule.cpp
+  SOURCES scenario.cpp format_number.cpp travel.cpp units.cpp yaml_location.cpp yaml_reader.cpp explain_values.cpp exports.cpp generate.cpp simulate.cpp schedule.cpp
           outputs.cpp disturbances_reader.cpp robustness_model.cpp
           robustness.cpp robustness_exact.cpp robustness_outputs.cpp replan_state.cpp
   DEPS recur_base

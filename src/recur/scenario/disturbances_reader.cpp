@@ -4,7 +4,6 @@
 #include "recur/scenario/disturbances_reader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,19 +12,11 @@
 #include <string>
 
 #include "recur/base/edit_distance.h"
+#include "recur/scenario/yaml_location.h"
 
 namespace recur::scenario {
 
 namespace {
-
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
-
-std::string shown(const YAML::Node& n) {
-  if (n.IsScalar()) return quote(n.Scalar());
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a map";
-  return "nothing";
-}
 
 class SectionReader {
  public:
@@ -46,61 +37,31 @@ class SectionReader {
       return;
     }
     auto f = fields(n, {"rooms", "moves", "robots"}, "in disturbances");
-    if (f.count("rooms")) read_rooms(f["rooms"]);
-    if (f.count("moves")) read_moves(f["moves"]);
-    if (f.count("robots")) read_robots(f["robots"]);
+    if (f.count("rooms")) read_rooms(f["rooms"].second);
+    if (f.count("moves")) read_moves(f["moves"].second);
+    if (f.count("robots")) read_robots(f["robots"].second);
   }
 
  private:
   void error(const YAML::Node& n, const std::string& msg) { diag_.error(at_(n), msg); }
 
-  std::map<std::string, YAML::Node> fields(const YAML::Node& map,
-                                           const std::vector<std::string>& allowed,
-                                           const std::string& where) {
-    std::map<std::string, YAML::Node> out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const YAML::Node k = it->first;
-      if (!k.IsScalar()) {
-        error(k, "keys " + where + " must be plain names");
-        continue;
-      }
-      const std::string& key = k.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        error(k, "unknown key " + quote(key) + " " + where +
-                     (diag_.full() ? std::string() : did_you_mean(key, allowed)));
-        continue;
-      }
-      if (out.count(key)) {
-        error(k, "duplicate key " + quote(key) + " " + where);
-        continue;
-      }
-      out.emplace(key, it->second);
-    }
-    return out;
+  YamlFields fields(const YAML::Node& map, const std::vector<std::string>& allowed,
+                    const std::string& where) {
+    return known_fields(map, allowed, where, at_, diag_);
   }
 
   std::optional<double> probability(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar() && !n.Scalar().empty()) {
-      const std::string& s = n.Scalar();
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() + s.size() && std::isfinite(v)) {
-        if (v >= 0 && v <= 1) return v;
-        error(n, what + " must lie in [0, 1], not " + s);
-        return std::nullopt;
-      }
+    if (auto v = scalar_number(n)) {
+      if (*v >= 0 && *v <= 1) return v;
+      error(n, what + " must lie in [0, 1], not " + n.Scalar());
+      return std::nullopt;
     }
     error(n, what + " must be a probability, not " + shown(n));
     return std::nullopt;
   }
 
   std::optional<int64_t> integer(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      int64_t v = 0;
-      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec == std::errc() && p == s.data() + s.size() && !s.empty()) return v;
-    }
+    if (auto v = scalar_integer(n)) return v;
     error(n, what + " must be an integer, not " + shown(n));
     return std::nullopt;
   }
@@ -148,17 +109,6 @@ class SectionReader {
     return out;
   }
 
-  std::vector<std::string> room_names() const {
-    std::vector<std::string> out;
-    for (const auto& r : s_.rooms) out.push_back(r.name);
-    return out;
-  }
-  std::vector<std::string> robot_names() const {
-    std::vector<std::string> out;
-    for (const auto& r : s_.robots) out.push_back(r.name);
-    return out;
-  }
-
   void read_rooms(const YAML::Node& n) {
     if (!n.IsMap()) {
       error(n,
@@ -172,8 +122,9 @@ class SectionReader {
       const std::string nm = k.IsScalar() ? k.Scalar() : "";
       auto p = nm.empty() ? std::nullopt : s_.find_place(nm);
       if (!p || s_.is_charger(*p)) {
-        error(k, "unknown room " + shown(k) + " in disturbances" +
-                     (nm.empty() || diag_.full() ? std::string() : did_you_mean(nm, room_names())));
+        error(k,
+              "unknown room " + shown(k) + " in disturbances" +
+                  (nm.empty() || diag_.full() ? std::string() : did_you_mean(nm, s_.room_names())));
         continue;
       }
       if (!seen.insert(nm).second) {
@@ -190,14 +141,14 @@ class SectionReader {
       auto f = fields(v, {"extra", "when", "overrun"}, "in the disturbances of room " + quote(nm));
       if (f.count("extra")) {
         // Extra contamination is in the file's units; the room counts in 1/unit of them.
-        if (auto d = distribution(f["extra"], "\"extra\" of room " + quote(nm),
+        if (auto d = distribution(f["extra"].second, "\"extra\" of room " + quote(nm),
                                   room.threshold / room.unit, "up to the room's threshold")) {
           rd.extra = *d;
           for (auto& o : rd.extra.outcomes) o.first *= room.unit;
         }
       }
       if (f.count("when")) {
-        const YAML::Node& w = f["when"];
+        const YAML::Node& w = f["when"].second;
         if (w.IsScalar() && w.Scalar() == "always")
           rd.extra_in_use_only = false;
         else if (w.IsScalar() && w.Scalar() == "in-use")
@@ -209,9 +160,9 @@ class SectionReader {
       }
       if (f.count("overrun")) {
         if (room.windows.empty())
-          error(f["overrun"],
+          error(f["overrun"].second,
                 "room " + quote(nm) + " has no use windows in the timetable, so none can overrun");
-        else if (auto d = distribution(f["overrun"], "\"overrun\" of room " + quote(nm),
+        else if (auto d = distribution(f["overrun"].second, "\"overrun\" of room " + quote(nm),
                                        s_.time.period, "up to the period"))
           rd.overrun = *d;
       }
@@ -225,7 +176,8 @@ class SectionReader {
     }
     auto f = fields(n, {"delay"}, "in the disturbances of moves");
     if (f.count("delay")) {
-      if (auto p = probability(f["delay"], "\"delay\" of moves")) s_.disturbances.move_delay = *p;
+      if (auto p = probability(f["delay"].second, "\"delay\" of moves"))
+        s_.disturbances.move_delay = *p;
     }
   }
 
@@ -242,9 +194,9 @@ class SectionReader {
       const std::string nm = k.IsScalar() ? k.Scalar() : "";
       auto r = nm.empty() ? std::nullopt : s_.find_robot(nm);
       if (!r) {
-        error(k,
-              "unknown robot " + shown(k) + " in disturbances" +
-                  (nm.empty() || diag_.full() ? std::string() : did_you_mean(nm, robot_names())));
+        error(k, "unknown robot " + shown(k) + " in disturbances" +
+                     (nm.empty() || diag_.full() ? std::string()
+                                                 : did_you_mean(nm, s_.robot_names())));
         continue;
       }
       if (!seen.insert(nm).second) {
@@ -259,7 +211,7 @@ class SectionReader {
       auto f = fields(v, {"fail", "down"}, "in the failures of robot " + quote(nm));
       if (!f.count("fail")) {
         error(k, "the failures of robot " + quote(nm) + " need \"fail\" (a probability per step)");
-      } else if (auto p = probability(f["fail"], "\"fail\" of robot " + quote(nm))) {
+      } else if (auto p = probability(f["fail"].second, "\"fail\" of robot " + quote(nm))) {
         rf.probability = *p;
       }
       if (!f.count("down")) {
@@ -267,24 +219,18 @@ class SectionReader {
                      " need \"down\" (steps it stays down, or day)");
         continue;
       }
-      const YAML::Node& d = f["down"];
+      const YAML::Node& d = f["down"].second;
       if (d.IsScalar() && d.Scalar() == "day") {
         rf.down_steps.reset();
-      } else if (d.IsScalar()) {
-        const std::string& s = d.Scalar();
-        int64_t x = 0;
-        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-        if (ec != std::errc() || p != s.data() + s.size() || s.empty())
-          error(d, "\"down\" of robot " + quote(nm) + " must be a number of steps or day, not " +
-                       shown(d));
-        else if (x < 1 || x > s_.time.period)
-          error(d, "\"down\" of robot " + quote(nm) + " must lie in [1, " +
-                       std::to_string(s_.time.period) + "] (up to the period; or day), not " + s);
-        else
-          rf.down_steps = static_cast<uint32_t>(x);
-      } else {
+      } else if (const auto x = scalar_integer(d); !x) {
         error(d, "\"down\" of robot " + quote(nm) + " must be a number of steps or day, not " +
                      shown(d));
+      } else if (*x < 1 || *x > s_.time.period) {
+        error(d, "\"down\" of robot " + quote(nm) + " must lie in [1, " +
+                     std::to_string(s_.time.period) + "] (up to the period; or day), not " +
+                     d.Scalar());
+      } else {
+        rf.down_steps = static_cast<uint32_t>(*x);
       }
     }
   }

@@ -4,15 +4,11 @@
 // diagnostic like the rest of the reader's.
 #include <yaml-cpp/yaml.h>
 
-#include <functional>
-
 #include "recur/base/source.h"
 #include "recur/scenario/scenario.h"
+#include "recur/scenario/yaml_location.h"
 
 namespace recur::scenario {
-
-/// Where a node is in the file (the reader's locator, which also places empty values).
-using NodeLocator = std::function<SourceRange(const YAML::Node&)>;
 
 /// Reads the section's value `n` (the key at `key`) into s.disturbances, sized to s's rooms
 /// and robots; problems go to `diag`.

@@ -13,12 +13,11 @@
 #include "recur/base/edit_distance.h"
 #include "recur/base/error.h"
 #include "recur/scenario/simulate.h"
+#include "recur/scenario/yaml_location.h"
 
 namespace recur::scenario {
 
 namespace {
-
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
 // "HH:MM" (00:00 to 23:59) as minutes, or -1.
 int64_t clock_minute(const std::string& s) {
@@ -40,18 +39,15 @@ int64_t whole(const std::string& s) {
 
 class StateReader {
  public:
-  StateReader(const Scenario& s, const SourceFile& file) : s_(s), file_(file) {
-    line_starts_.push_back(0);
-    for (uint32_t i = 0; i < file.text.size(); ++i)
-      if (file.text[i] == '\n') line_starts_.push_back(i + 1);
-  }
+  StateReader(const Scenario& s, const SourceFile& file)
+      : s_(s), file_(file), locator_(file.text) {}
 
   ReplanStateReadResult run(uint32_t step) {
     YAML::Node root;
     try {
       root = YAML::Load(file_.text);
     } catch (const YAML::Exception& e) {
-      diag_.error(at_mark(e.mark), "JSON syntax: " + e.msg);
+      diag_.error(locator_.at_mark(e.mark), "JSON syntax: " + e.msg);
       return {std::nullopt, diag_};
     }
     if (!root.IsMap()) {
@@ -77,14 +73,7 @@ class StateReader {
  private:
   using Entry = std::pair<YAML::Node, YAML::Node>;
 
-  SourceRange at_mark(const YAML::Mark& m) const {
-    if (m.is_null() || m.line < 0) return {0, 0};
-    const size_t line = std::min<size_t>(static_cast<size_t>(m.line), line_starts_.size() - 1);
-    uint32_t off = line_starts_[line] + static_cast<uint32_t>(std::max(m.column, 0));
-    off = std::min<uint32_t>(off, static_cast<uint32_t>(file_.text.size()));
-    return {off, off + 1};
-  }
-  void error(const YAML::Node& n, const std::string& msg) { diag_.error(at_mark(n.Mark()), msg); }
+  void error(const YAML::Node& n, const std::string& msg) { diag_.error(locator_.at(n), msg); }
 
   // The entries of `map` whose keys are in `allowed`, each once; errors for the others.
   std::map<std::string, Entry> fields(const YAML::Node& map,
@@ -113,8 +102,7 @@ class StateReader {
       error(n, "\"robots\" must be a map of robot names to {\"place\": ..., \"charge\": ...}");
       return;
     }
-    std::vector<std::string> names;
-    for (const Robot& r : s_.robots) names.push_back(r.name);
+    const std::vector<std::string> names = s_.robot_names();
     std::vector<bool> seen(s_.robots.size(), false);
     std::map<PlaceId, std::string> taken;
     for (auto it = n.begin(); it != n.end(); ++it) {
@@ -160,9 +148,7 @@ class StateReader {
     const std::string name = p.IsScalar() ? p.Scalar() : "";
     const auto place = s_.find_place(name);
     if (!place) {
-      std::vector<std::string> places;
-      for (const Place& q : s_.places) places.push_back(q.name);
-      error(p, "unknown place " + quote(name) + did_you_mean(name, places));
+      error(p, "unknown place " + quote(name) + did_you_mean(name, s_.place_names()));
       return;
     }
     if (auto it = taken.find(*place); it != taken.end()) {
@@ -180,8 +166,7 @@ class StateReader {
       error(n, "\"rooms\" must be a map of room names to contaminations, as {\"R1\": 0}");
       return;
     }
-    std::vector<std::string> names;
-    for (const Room& r : s_.rooms) names.push_back(r.name);
+    const std::vector<std::string> names = s_.room_names();
     std::vector<bool> seen(s_.rooms.size(), false);
     for (auto it = n.begin(); it != n.end(); ++it) {
       const YAML::Node k = it->first;
@@ -211,7 +196,7 @@ class StateReader {
 
   const Scenario& s_;
   const SourceFile& file_;
-  std::vector<uint32_t> line_starts_;
+  YamlLocator locator_;
   Diagnostics diag_;
 };
 

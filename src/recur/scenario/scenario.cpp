@@ -17,6 +17,23 @@ std::optional<uint32_t> Scenario::find_robot(const std::string& n) const {
   return std::nullopt;
 }
 
+namespace {
+
+template <class Item>
+std::vector<std::string> names_of(const std::vector<Item>& items) {
+  std::vector<std::string> out;
+  out.reserve(items.size());
+  for (const Item& item : items) out.push_back(item.name);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> Scenario::place_names() const { return names_of(places); }
+std::vector<std::string> Scenario::charger_names() const { return names_of(chargers); }
+std::vector<std::string> Scenario::room_names() const { return names_of(rooms); }
+std::vector<std::string> Scenario::robot_names() const { return names_of(robots); }
+
 bool Scenario::adjacent(PlaceId p, PlaceId q) const {
   for (const Door& d : doors)
     if ((d.a == p && d.b == q) || (d.a == q && d.b == p)) return true;

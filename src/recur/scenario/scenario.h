@@ -137,6 +137,12 @@ struct Scenario {
   std::optional<PlaceId> find_place(const std::string& name) const;
   /// Index of a robot name in Scenario::robots, or nullopt.
   std::optional<uint32_t> find_robot(const std::string& name) const;
+  /// The names of the places, chargers, rooms and robots, in their vectors' order (for
+  /// did-you-mean).
+  std::vector<std::string> place_names() const;
+  std::vector<std::string> charger_names() const;
+  std::vector<std::string> room_names() const;
+  std::vector<std::string> robot_names() const;
   /// True when a door joins p and q (p != q).
   bool adjacent(PlaceId p, PlaceId q) const;
   /// p itself and every place one door away, ascending: where a robot at p may be next.

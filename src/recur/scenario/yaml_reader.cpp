@@ -24,12 +24,11 @@
 #include "recur/scenario/format_number.h"
 #include "recur/scenario/travel.h"
 #include "recur/scenario/units.h"
+#include "recur/scenario/yaml_location.h"
 
 namespace recur::scenario {
 
 namespace {
-
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
 constexpr int64_t kWeekMinutes = int64_t{7} * 24 * 60;
 constexpr const char* kWeekdays[] = {"mon", "tue", "wed", "thu", "fri", "sat", "sun"};
@@ -75,22 +74,12 @@ size_t second_document(const std::string& text) {
 
 class Reader {
  public:
-  explicit Reader(const SourceFile& file) : file_(file) {
-    line_starts_.push_back(0);
-    for (uint32_t i = 0; i < file.text.size(); ++i)
-      if (file.text[i] == '\n') line_starts_.push_back(i + 1);
-  }
+  explicit Reader(const SourceFile& file) : file_(file), locator_(file.text) {}
 
   ReadResult run();
 
  private:
-  SourceRange at_mark(const YAML::Mark& m) const {
-    if (m.is_null() || m.line < 0) return {0, 0};
-    size_t line = std::min<size_t>(static_cast<size_t>(m.line), line_starts_.size() - 1);
-    uint32_t off = line_starts_[line] + static_cast<uint32_t>(std::max(m.column, 0));
-    off = std::min<uint32_t>(off, static_cast<uint32_t>(file_.text.size()));
-    return {off, off + 1};
-  }
+  SourceRange at_mark(const YAML::Mark& m) const { return locator_.at_mark(m); }
   // yaml-cpp marks an empty value ("capacity:" and nothing after it) at the next token, often
   // on a later line; entries() remembers such values, which are then located at their key.
   SourceRange at(const YAML::Node& n) const {
@@ -115,27 +104,11 @@ class Reader {
 
   // Checks that `map` only has keys from `allowed` (each at most once) and returns the
   // value of each known key.
-  std::map<std::string, std::pair<YAML::Node, YAML::Node>> fields(
-      const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where) {
-    std::map<std::string, std::pair<YAML::Node, YAML::Node>> out;
-    for (auto& [k, v] : entries(map)) {
-      if (!k.IsScalar()) {
-        error(k, "keys " + where + " must be plain names");
-        continue;
-      }
-      const std::string key = k.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        error(k, "unknown key " + quote(key) + " " + where +
-                     (diag_.full() ? std::string() : did_you_mean(key, allowed)));
-        continue;
-      }
-      if (out.count(key)) {
-        error(k, "duplicate key " + quote(key) + " " + where);
-        continue;
-      }
-      out.emplace(key, std::make_pair(k, v));
-    }
-    return out;
+  YamlFields fields(const YAML::Node& map, const std::vector<std::string>& allowed,
+                    const std::string& where) {
+    entries(map);  // places its empty values (see at())
+    return known_fields(
+        map, allowed, where, [this](const YAML::Node& n) { return at(n); }, diag_);
   }
 
   bool is_map(const YAML::Node& n, const std::string& what) {
@@ -145,12 +118,7 @@ class Reader {
   }
 
   std::optional<int64_t> integer(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      int64_t v = 0;
-      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec == std::errc() && p == s.data() + s.size() && !s.empty()) return v;
-    }
+    if (auto v = scalar_integer(n)) return v;
     error(n, what + " must be an integer, not " + shown(n));
     return std::nullopt;
   }
@@ -166,12 +134,7 @@ class Reader {
   }
 
   std::optional<double> number(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar() && !n.Scalar().empty()) {
-      const std::string& s = n.Scalar();
-      char* end = nullptr;
-      double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() + s.size() && std::isfinite(v)) return v;
-    }
+    if (auto v = scalar_number(n)) return v;
     error(n, what + " must be a number, not " + shown(n));
     return std::nullopt;
   }
@@ -194,23 +157,10 @@ class Reader {
     return std::nullopt;
   }
 
-  static std::string shown(const YAML::Node& n) {
-    if (n.IsScalar()) return quote(n.Scalar());
-    if (n.IsSequence()) return "a list";
-    if (n.IsMap()) return "a map";
-    return "nothing";
-  }
-
   // "auto" or an integer.
   std::optional<std::optional<int64_t>> omega(const YAML::Node& n, const std::string& what) {
     if (n.IsScalar() && n.Scalar() == "auto") return std::optional<int64_t>{};
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      int64_t v = 0;
-      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec == std::errc() && p == s.data() + s.size() && !s.empty())
-        return std::optional<int64_t>{v};
-    }
+    if (auto v = scalar_integer(n)) return std::optional<int64_t>{*v};
     error(n, what + " must be an integer or auto, not " + shown(n));
     return std::nullopt;
   }
@@ -260,13 +210,9 @@ class Reader {
   // An amount: an integer (a negative one too, for the caller's message), a decimal, and
   // when `per` a rate per hour ("0.5/h") or per step ("2/step"), as units.h.
   std::optional<Quantity> amount(const YAML::Node& n, const std::string& what, bool per) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      int64_t v = 0;
-      auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec == std::errc() && p == s.data() + s.size() && !s.empty()) return Quantity{{v, 1}};
-      if (auto q = parse_quantity(s, per)) return q;
-    }
+    if (auto v = scalar_integer(n)) return Quantity{{*v, 1}};
+    if (n.IsScalar())
+      if (auto q = parse_quantity(n.Scalar(), per)) return q;
     error(n, what + " must be " +
                  (per ? "a number per step, as 2 or 0.5, or per hour, as 0.5/h"
                       : "a number, as 8 or 2.5") +
@@ -305,24 +251,8 @@ class Reader {
     return true;
   }
 
-  std::vector<std::string> place_names() const {
-    std::vector<std::string> out;
-    for (const auto& p : s_.places) out.push_back(p.name);
-    return out;
-  }
-  std::vector<std::string> charger_names() const {
-    std::vector<std::string> out;
-    for (const auto& c : s_.chargers) out.push_back(c.name);
-    return out;
-  }
-  std::vector<std::string> room_names() const {
-    std::vector<std::string> out;
-    for (const auto& r : s_.rooms) out.push_back(r.name);
-    return out;
-  }
-
   const SourceFile& file_;
-  std::vector<uint32_t> line_starts_;
+  YamlLocator locator_;
   Diagnostics diag_;
   Scenario s_;
   std::map<std::string, SourceRange> place_seen_;
@@ -364,20 +294,9 @@ ReadResult Reader::run() {
       return {std::nullopt, diag_};
     }
   }
-  YAML::Node root;
-  try {
-    root = YAML::Load(file_.text);
-  } catch (const YAML::DeepRecursion& e) {
-    // yaml-cpp's own message for this is "bad file".
-    error(at_mark(e.mark), "YAML syntax: lists and maps nested too deeply");
-    return {std::nullopt, diag_};
-  } catch (const YAML::ParserException& e) {
-    error(at_mark(e.mark), "YAML syntax: " + e.msg);
-    return {std::nullopt, diag_};
-  } catch (const YAML::Exception& e) {
-    error(at_mark(e.mark), "YAML: " + e.msg);
-    return {std::nullopt, diag_};
-  }
+  const std::optional<YAML::Node> loaded = load_yaml(file_.text, locator_, diag_);
+  if (!loaded) return {std::nullopt, diag_};
+  const YAML::Node& root = *loaded;
   if (size_t second = second_document(file_.text); second != std::string::npos) {
     error(SourceRange{static_cast<uint32_t>(second), static_cast<uint32_t>(second) + 1},
           "a scenario file holds one YAML document, and a second one starts here");
@@ -652,7 +571,7 @@ void Reader::read_doors(const YAML::Node& n) {
       ends[i] = s_.find_place(*nm);
       if (!ends[i])
         error(d[i], "door to nowhere: unknown place " + quote(*nm) +
-                        (diag_.full() ? std::string() : did_you_mean(*nm, place_names())));
+                        (diag_.full() ? std::string() : did_you_mean(*nm, s_.place_names())));
     }
     // The travel time: a whole number of steps, or a length for the robots' speed.
     uint64_t steps = 1;
@@ -749,7 +668,7 @@ void Reader::read_robots(const YAML::Node& n) {
         auto p = s_.find_place(*pn);
         if (!p) {
           error(x, "unknown charger " + quote(*pn) +
-                       (diag_.full() ? std::string() : did_you_mean(*pn, charger_names())));
+                       (diag_.full() ? std::string() : did_you_mean(*pn, s_.charger_names())));
         } else if (!s_.is_charger(*p)) {
           error(x, "robot " + quote(r.name) + " must start on a charger, and " + quote(*pn) +
                        " is a room");
@@ -1042,7 +961,7 @@ void Reader::read_timetable(const YAML::Node& n) {
     auto p = s_.find_place(*nm);
     if (!p) {
       error(k, "unknown room " + quote(*nm) +
-                   (diag_.full() ? std::string() : did_you_mean(*nm, room_names())));
+                   (diag_.full() ? std::string() : did_you_mean(*nm, s_.room_names())));
       continue;
     }
     if (s_.is_charger(*p)) {
