@@ -5,4 +5,5 @@ if(NOT TARGET recur_scenario_exact)
 endif()
 recur_test(NAME recur_scenario_exact_tests
   SOURCES exact_search_test.cpp scenario_bridge_test.cpp contamination_cap_test.cpp start_state_test.cpp
+          determinism_test.cpp
   DEPS recur_scenario_exact)

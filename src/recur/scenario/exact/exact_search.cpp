@@ -22,6 +22,11 @@
 // and no schedule at all proves infeasibility. When a budget stops it, the least bound
 // over the current layer is a lower bound on the optimum. Layers are expanded by all
 // threads; the dominance filter is partitioned by the hash of the robots' places.
+// The result does not depend on the threads: each layer is put in one total order of its
+// states (Candidate::before), a state reached several ways keeps the parent of least energy
+// and then of least index, and the beam's cut and the goal break ties by that order, so the
+// same problem gives the same schedule with any number of threads and any timing (short of a
+// time budget that stops the search).
 // Interchangeable robots are handled by sorting robots of one class in each state. The
 // reconstructed schedule is re-simulated by check_schedule before it is returned.
 #include "recur/scenario/exact/exact_search.h"
@@ -42,10 +47,14 @@ namespace recur::scenario {
 
 const char* to_string(ExactStatus status) {
   switch (status) {
-    case ExactStatus::Optimal: return "optimal";
-    case ExactStatus::Infeasible: return "infeasible";
-    case ExactStatus::Feasible: return "feasible";
-    case ExactStatus::Unknown: return "unknown";
+    case ExactStatus::Optimal:
+      return "optimal";
+    case ExactStatus::Infeasible:
+      return "infeasible";
+    case ExactStatus::Feasible:
+      return "feasible";
+    case ExactStatus::Unknown:
+      return "unknown";
   }
   return "unknown";
 }
@@ -86,6 +95,35 @@ uint64_t hash_bytes(const uint8_t* s, int n) {
 }
 
 enum class PassKind { Beam, Feasibility, Exact };
+
+/// A candidate of the next layer as the dominance filter sees it: its places as a key, its
+/// state (in a thread's bucket), energy so far, bound and parent.
+struct Candidate {
+  uint64_t key;  // the robots' places, one byte each (at most 8 robots)
+  uint32_t sum;  // of the state's bytes after the places
+  int32_t g;
+  const uint8_t* state;
+  int32_t f;
+  uint32_t parent;
+};
+
+/// The total order of a layer's candidates, which fixes the layer's order whatever the
+/// threads: by places, energy (unless `blind`: the pass ignores energy), sum and the state's
+/// bytes; then one state reached several ways comes first with its least energy and, among
+/// those, least parent. Dominance keeps the first of equal states, so that one stays.
+struct CandidateOrder {
+  int stride;
+  bool blind;
+  bool operator()(const Candidate& a, const Candidate& b) const {
+    if (a.key != b.key) return a.key < b.key;
+    if (!blind && a.g != b.g) return a.g < b.g;
+    if (a.sum != b.sum) return a.sum < b.sum;
+    if (const int c = std::memcmp(a.state, b.state, static_cast<size_t>(stride)); c != 0)
+      return c < 0;
+    if (a.g != b.g) return a.g < b.g;
+    return a.parent < b.parent;
+  }
+};
 
 class Search {
  public:
@@ -162,8 +200,7 @@ class Search {
     if (!opt_.interchangeable) return true;  // the tables require the robot's own home
     for (int slot = 0; slot < k_; ++slot) {
       const int o = owner_of_place_[s[slot]];
-      if (o < 0 || class_of_[o] != class_of_[slot] ||
-          robot_charge(s, slot) < home_w(s, o))
+      if (o < 0 || class_of_[o] != class_of_[slot] || robot_charge(s, slot) < home_w(s, o))
         return false;
     }
     return true;
@@ -176,8 +213,7 @@ class Search {
   bool initial_layer(Layer& layer) const;
   void start_layer(Layer& layer) const;
   bool expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t upper_bound);
-  void filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_src,
-                        std::vector<uint32_t>& out_idx);
+  void filter_partition(int d, PassKind kind, std::vector<Candidate>& kept);
   bool over_budget() const {
     return (opt_.time_limit_s > 0 && timer_.seconds() > opt_.time_limit_s) ||
            (opt_.max_states > 0 && stats_.states_kept > opt_.max_states);
@@ -223,7 +259,9 @@ bool Search::room_window(const uint8_t* s, int j, int t, int& d1, int& l2) const
     return d1 > t;
   }
   const int c = s[off_cont_ + j];
-  const int e = pre_.room_end_free ? 1 << 20 : a >= 0 ? thr - 1 - s[off_code_ + a] : pre_.room_omega[j];
+  const int e = pre_.room_end_free ? 1 << 20
+                : a >= 0           ? thr - 1 - s[off_code_ + a]
+                                   : pre_.room_omega[j];
   const int n_ct = (thr - c + rate - 1) / rate;
   if (t + n_ct <= T) d1 = t + n_ct;
   if (c + rate * (T - t) > e) {
@@ -257,7 +295,8 @@ int32_t Search::bound(const uint8_t* s, int t) const {
       if (d1 > 0 && tables_[r].earliest(w, t, s[r], c, j) <= d1) {
         ++count;
         who = r;
-        if (opt_.visit_bound) least = std::min(least, tables_[r].with_visit(w, t, s[r], c, j) - hs[r]);
+        if (opt_.visit_bound)
+          least = std::min(least, tables_[r].with_visit(w, t, s[r], c, j) - hs[r]);
       }
     }
     if (!late_ok || (d1 > 0 && count == 0)) return kInf;
@@ -304,7 +343,8 @@ void Search::successors(const uint8_t* s, int t, F&& emit) const {
     for (int q : pre_.moves[p]) {
       const int c2 = pre_.next_charge(r, q, c);
       if (c2 <= 0 || tables_[r].h(w, t + 1, q, c2) >= kInf) continue;
-      if (count[r] < 32) options[r][count[r]++] = {static_cast<uint8_t>(q), static_cast<uint8_t>(c2)};
+      if (count[r] < 32)
+        options[r][count[r]++] = {static_cast<uint8_t>(q), static_cast<uint8_t>(c2)};
     }
     if (count[r] == 0) return;
   }
@@ -463,7 +503,6 @@ bool Search::expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t
   const size_t n = cur.size();
   std::atomic<size_t> cursor{0};
   std::atomic<uint64_t> generated{0};
-  const bool blind = kind == PassKind::Feasibility;
   auto worker = [&](int id) {
     std::vector<Bucket>& mine = buckets_[id];
     for (Bucket& b : mine) b.clear();
@@ -504,7 +543,8 @@ bool Search::expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t
           while (b.table[slot] != 0) {
             const uint32_t c = b.table[slot] - 1;
             if (std::memcmp(&b.bytes[size_t{c} * S_], child, S_) == 0) {
-              if (!blind && g2 < b.g[c]) {
+              // The least energy, then the least parent: the same for any threads.
+              if (g2 < b.g[c] || (g2 == b.g[c] && i < b.parent[c])) {
                 b.g[c] = g2;
                 b.f[c] = static_cast<int32_t>(f);
                 b.parent[c] = static_cast<uint32_t>(i);
@@ -534,55 +574,73 @@ bool Search::expand(const Layer& cur, int t, Layer& next, PassKind kind, int64_t
   stats_.states_generated += generated.load();
   if (stop_) return false;
   // dominance filter, one partition per thread
-  std::vector<std::vector<uint32_t>> src(threads_), idx(threads_);
+  std::vector<std::vector<Candidate>> kept(threads_);
   {
     std::vector<std::thread> pool;
     for (int d = 1; d < threads_; ++d)
-      pool.emplace_back([&, d] { filter_partition(d, kind, src[d], idx[d]); });
-    filter_partition(0, kind, src[0], idx[0]);
+      pool.emplace_back([&, d] { filter_partition(d, kind, kept[d]); });
+    filter_partition(0, kind, kept[0]);
     for (auto& th : pool) th.join();
   }
   if (stop_) return false;
-  struct Pick {
-    int32_t f, g;
-    uint32_t src, idx;
-  };
-  std::vector<Pick> picks;
-  for (int d = 0; d < threads_; ++d)
-    for (size_t i = 0; i < src[d].size(); ++i) {
-      const Bucket& b = buckets_[src[d][i]][d];
-      picks.push_back({b.f[idx[d][i]], b.g[idx[d][i]], src[d][i] * static_cast<uint32_t>(threads_) + d, idx[d][i]});
+  // The partitions, each in CandidateOrder, merged into one layer in that order.
+  std::vector<Candidate> picks;
+  std::vector<size_t> run_start;
+  for (int d = 0; d < threads_; ++d) {
+    run_start.push_back(picks.size());
+    if (picks.empty())
+      picks = std::move(kept[d]);
+    else
+      picks.insert(picks.end(), kept[d].begin(), kept[d].end());
+    std::vector<Candidate>().swap(kept[d]);
+  }
+  const CandidateOrder order{S_, kind == PassKind::Feasibility};
+  for (size_t width = 1; width < run_start.size(); width *= 2)
+    for (size_t r = 0; r + width < run_start.size(); r += 2 * width) {
+      const size_t last = std::min(run_start.size(), r + 2 * width);
+      const auto end = last < run_start.size()
+                           ? picks.begin() + static_cast<std::ptrdiff_t>(run_start[last])
+                           : picks.end();
+      std::inplace_merge(picks.begin() + static_cast<std::ptrdiff_t>(run_start[r]),
+                         picks.begin() + static_cast<std::ptrdiff_t>(run_start[r + width]), end,
+                         order);
     }
   if (kind == PassKind::Beam && opt_.beam_width > 0 && picks.size() > opt_.beam_width) {
-    std::nth_element(picks.begin(), picks.begin() + static_cast<std::ptrdiff_t>(opt_.beam_width), picks.end(),
-                     [](const Pick& a, const Pick& b) { return a.f != b.f ? a.f < b.f : a.g < b.g; });
-    picks.resize(opt_.beam_width);
+    // The best by bound, then energy, then the layer's order (the position).
+    std::vector<uint32_t> pos(picks.size());
+    std::iota(pos.begin(), pos.end(), 0u);
+    const auto width = static_cast<std::ptrdiff_t>(opt_.beam_width);
+    std::nth_element(pos.begin(), pos.begin() + width, pos.end(), [&](uint32_t a, uint32_t b) {
+      if (picks[a].f != picks[b].f) return picks[a].f < picks[b].f;
+      if (picks[a].g != picks[b].g) return picks[a].g < picks[b].g;
+      return a < b;
+    });
+    pos.resize(opt_.beam_width);
+    std::sort(pos.begin(), pos.end());
+    std::vector<Candidate> beam;
+    beam.reserve(pos.size());
+    for (uint32_t q : pos) beam.push_back(picks[q]);
+    picks.swap(beam);
   }
   next.bytes.resize(picks.size() * S_);
   next.g.resize(picks.size());
   next.f.resize(picks.size());
   next.parent.resize(picks.size());
   for (size_t i = 0; i < picks.size(); ++i) {
-    const Bucket& b = buckets_[picks[i].src / threads_][picks[i].src % threads_];
-    std::memcpy(&next.bytes[i * S_], &b.bytes[size_t{picks[i].idx} * S_], S_);
-    next.g[i] = b.g[picks[i].idx];
-    next.f[i] = b.f[picks[i].idx];
-    next.parent[i] = b.parent[picks[i].idx];
+    std::memcpy(&next.bytes[i * S_], picks[i].state, S_);
+    next.g[i] = picks[i].g;
+    next.f[i] = picks[i].f;
+    next.parent[i] = picks[i].parent;
   }
   return true;
 }
 
 // Keeps the candidates of partition d that no other candidate with the same places
-// dominates (bytes after the places componentwise <=, and energy <= unless blind).
-void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_src,
-                              std::vector<uint32_t>& out_idx) {
-  struct Rec {
-    uint64_t key;
-    int32_t g;
-    uint32_t sum, src, idx;
-  };
+// dominates (bytes after the places componentwise <=, and energy <= unless blind), in
+// CandidateOrder.
+void Search::filter_partition(int d, PassKind kind, std::vector<Candidate>& kept_out) {
   const bool blind = kind == PassKind::Feasibility;
-  std::vector<Rec> recs;
+  std::vector<Candidate> recs;
   for (int s = 0; s < threads_; ++s) {
     const Bucket& b = buckets_[s][d];
     for (uint32_t i = 0; i < b.g.size(); ++i) {
@@ -591,18 +649,14 @@ void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_s
       for (int r = 0; r < k_; ++r) key = (key << 8) | x[r];
       uint32_t sum = 0;
       for (int q = k_; q < S_; ++q) sum += x[q];
-      recs.push_back({key, blind ? 0 : b.g[i], sum, static_cast<uint32_t>(s), i});
+      recs.push_back({key, sum, b.g[i], x, b.f[i], b.parent[i]});
     }
   }
   if (stop_ || over_budget()) {
     stop_ = true;
     return;
   }
-  std::sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) {
-    if (a.key != b.key) return a.key < b.key;
-    if (a.g != b.g) return a.g < b.g;
-    return a.sum < b.sum;
-  });
+  std::sort(recs.begin(), recs.end(), CandidateOrder{S_, blind});
   if (stop_ || over_budget()) {
     stop_ = true;
     return;
@@ -626,7 +680,7 @@ void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_s
           return;
         }
       }
-      const uint8_t* x = &buckets_[recs[j].src][d].bytes[size_t{recs[j].idx} * S_] + k_;
+      const uint8_t* x = recs[j].state + k_;
       bool dominated = false;
       for (size_t q = 0; q < kept.size() && !dominated; ++q) {
         if (kept_sum[q] > recs[j].sum) continue;
@@ -638,8 +692,7 @@ void Search::filter_partition(int d, PassKind kind, std::vector<uint32_t>& out_s
       if (dominated) continue;
       kept.push_back(x);
       kept_sum.push_back(recs[j].sum);
-      out_src.push_back(recs[j].src);
-      out_idx.push_back(recs[j].idx);
+      kept_out.push_back(recs[j]);
     }
     i = j;
   }
@@ -672,12 +725,13 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
   for (int t = t0; t < T; ++t) {
     bool found = false;
     std::vector<int> next_label(k_);
-    successors(chain[t], t, [&](const uint8_t* child, int32_t, const int* places, const uint8_t* perm) {
-      if (found || std::memcmp(child, chain[t + 1], S_) != 0) return;
-      found = true;
-      for (int o = 0; o < k_; ++o) place[t + 1 - t0][label[o]] = places[o];
-      for (int n = 0; n < k_; ++n) next_label[n] = label[perm[n]];
-    });
+    successors(chain[t], t,
+               [&](const uint8_t* child, int32_t, const int* places, const uint8_t* perm) {
+                 if (found || std::memcmp(child, chain[t + 1], S_) != 0) return;
+                 found = true;
+                 for (int o = 0; o < k_; ++o) place[t + 1 - t0][label[o]] = places[o];
+                 for (int n = 0; n < k_; ++n) next_label[n] = label[perm[n]];
+               });
     if (!found) throw Error::internal("exact search: cannot reconstruct step " + std::to_string(t));
     label = next_label;
   }
@@ -685,8 +739,9 @@ ExactSchedule Search::reconstruct(const PlanProblem& problem, int64_t goal) cons
   for (int j = 0; j < m_; ++j)
     room_omega[j] = auto_room_[j] >= 0 ? chain[T][off_cont_ + j] : pre_.room_omega[j];
   ScheduleCheck check = check_schedule(problem, place, robot_omega, room_omega,
-                                      opt_.interchangeable, opt_.room_recurrence);
-  if (!check.ok) throw Error::internal("exact search: schedule fails its own check: " + check.failure);
+                                       opt_.interchangeable, opt_.room_recurrence);
+  if (!check.ok)
+    throw Error::internal("exact search: schedule fails its own check: " + check.failure);
   if (check.trajectory.energy != layers_[T].g[goal])
     throw Error::internal("exact search: energy mismatch in reconstruction");
   return check.trajectory;
@@ -758,8 +813,7 @@ ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options)
     return finish(ExactStatus::Feasible, 0, "feasibility only");
   if (!result.schedule) {
     const bool done = search.run(PassKind::Feasibility, kInf);
-    if (!done)
-      return finish(ExactStatus::Unknown, 0, "budget reached while deciding feasibility");
+    if (!done) return finish(ExactStatus::Unknown, 0, "budget reached while deciding feasibility");
     if (search.best_goal() < 0)
       return finish(ExactStatus::Infeasible, 0,
                     "the complete search found no schedule keeping BC, CT, UT that ends in omega");
