@@ -56,8 +56,7 @@ int run_replan(const CliOptions& o) {
   }
   scenario::ReplanOptions ro;
   ro.down = down_robots(s, o.down);
-  // One search thread unless --jobs says otherwise: with several, equal-energy schedules may
-  // come out in a different order from run to run, and a replanned schedule should repeat.
+  // One search thread unless --jobs says otherwise (the schedule is the same with any number).
   ro.threads = o.jobs > 0 ? static_cast<int>(o.jobs) : 1;
   ro.max_states = o.max_states;
   if (o.timeout > 0) ro.time_limit_s = 0.75 * o.timeout;  // the rest verifies and writes

@@ -3,8 +3,8 @@
 (tests/cli/cases/robustness_school.yaml; docs/robustness.md): the margin-0 optimum is 36, a
 25 % allowance gives the budget 36 + floor(36 * 25 / 100) = 45, margin 1 has no schedule
 (batteries of 4), so the result is margin 0 and it is maximal. Checks that what the JSON
-claims is what its own numbers show (the schedule is any optimal one: the search may pick
-another among equals, so no golden text).
+claims is what its own numbers show (the schedule is one of several optimal ones; which of
+them is the search's tie-break, the same on every run, and no golden text pins it).
 
 usage: synth_robust.py RECUR SOURCE_DIR"""
 import json
@@ -44,8 +44,8 @@ check(r["margin"] == max(accepted), "the result is the largest accepted margin")
 check(rob["margin"] == r["margin"] and min(rob["room_slack"], rob["battery_slack"]) >= r["margin"],
       "the schedule's least slack is at least its margin")
 # Under the failing robot the schedule's violation probabilities are reported per margin. The
-# margin-0 optimum is one of several schedules of energy 36 (the search's threads may return
-# any of them), and some of them the failing robot cannot break: a probability, not its value.
+# margin-0 optimum is one of several schedules of energy 36 (the search's tie-break picks one),
+# and some of them the failing robot cannot break: a probability, not its value.
 for key in ("safety_violation_first_period", "violation_first_period"):
     e = tried[0][key]
     check(0 <= e["lower"] <= e["value"] <= e["upper"] <= 1, key + " is a probability with bounds")
