@@ -346,8 +346,8 @@ Values Checker::eval_prob(const Expr& e) {
     }
   };
   (void)is_temporal;
-  if (!has_bare_temporal(pp)) {
-    // P[ state formula ]: 1 where it holds now, else 0.
+  // P[ state formula ]: 1 where it holds now, else 0.
+  auto state_formula_probability = [&] {
     Values v = bool_values(eval_set(pp));
     v.type = Type::Double;
     if (e.relop) {
@@ -356,7 +356,8 @@ Values Checker::eval_prob(const Expr& e) {
       v.type = Type::Bool;
     }
     return v;
-  }
+  };
+  if (!has_bare_temporal(pp)) return state_formula_probability();
   if (auto rec = eval_recurrence(e, dir, pp)) return *rec;
   for (const auto& a : path.args)
     if (has_bare_temporal(a)) {  // general LTL: automaton product (recur/logic/ltl)
@@ -408,18 +409,7 @@ Values Checker::eval_prob(const Expr& e) {
     default:
       if (path.kind == ExprKind::Unary || path.kind == ExprKind::Binary)
         throw Error::unsupported("LTL path formulas (boolean combinations of temporal operators) inside P");
-      // P[ state formula ]: probability 1 or 0 of the current state satisfying it.
-      {
-        Bitset s = eval_set(pp);
-        Values v = bool_values(s);
-        v.type = Type::Double;
-        if (e.relop) {
-          double b = const_double(e.bound);
-          for (auto& x : v.v) x = compare(x, *e.relop, b) ? 1 : 0;
-          v.type = Type::Bool;
-        }
-        return v;
-      }
+      return state_formula_probability();
   }
   Direction inner = negate ? (dir == Direction::Min ? Direction::Max : Direction::Min) : dir;
   bool top = depth_ == 1 && opts_.want_strategy;

@@ -23,7 +23,7 @@
 // over the current layer is a lower bound on the optimum. Layers are expanded by all
 // threads; the dominance filter is partitioned by the hash of the robots' places.
 // The result does not depend on the threads: each layer is put in one total order of its
-// states (Candidate::before), a state reached several ways keeps the parent of least energy
+// states (CandidateOrder), a state reached several ways keeps the parent of least energy
 // and then of least index, and the beam's cut and the goal break ties by that order, so the
 // same problem gives the same schedule with any number of threads and any timing (short of a
 // time budget that stops the search).

@@ -14,6 +14,14 @@ void block(PlanProblem& p, const std::string& room, int from, int to) {
       for (int t = from; t < to; ++t) r.blocked_steps.push_back(t);
 }
 
+// Rooms R1..R4 are in use at the same steps in both buildings of the case study.
+void block_case_study_timetable(PlanProblem& p) {
+  block(p, "R1", 8, 10);
+  block(p, "R2", 12, 14);
+  block(p, "R3", 10, 12);
+  block(p, "R4", 15, 16);
+}
+
 }  // namespace
 
 PlanProblem reduced_building(int charge_rate) {
@@ -26,10 +34,7 @@ PlanProblem reduced_building(int charge_rate) {
     if (std::string(r) != "R1") p.add_door("R1", r);
   p.add_door("C1", "R1");
   p.add_robot("B1", "C1", 6, charge_rate, 1, 6);
-  block(p, "R1", 8, 10);
-  block(p, "R2", 12, 14);
-  block(p, "R3", 10, 12);
-  block(p, "R4", 15, 16);
+  block_case_study_timetable(p);
   return p;
 }
 
@@ -50,10 +55,7 @@ PlanProblem two_robot_building() {
   p.add_door("R5", "R4");
   p.add_robot("B1", "C1", 4, 3, 1, 4);
   p.add_robot("B2", "C2", 4, 3, 1, 4);
-  block(p, "R1", 8, 10);
-  block(p, "R2", 12, 14);
-  block(p, "R3", 10, 12);
-  block(p, "R4", 15, 16);
+  block_case_study_timetable(p);
   return p;
 }
 
@@ -65,8 +67,8 @@ PlanProblem scaled_3r11() {
   for (int i = 1; i <= 11; ++i) p.add_room("R" + std::to_string(i), 1, 12);
   p.add_place("C2", true);
   p.add_place("C3", true);
-  const char* doors[][2] = {{"C1", "R1"}, {"R1", "R2"}, {"R1", "R3"},  {"R1", "R4"}, {"R1", "R5"},
-                            {"R5", "R6"}, {"R5", "R7"}, {"R5", "C2"},  {"R5", "R9"}, {"R9", "R8"},
+  const char* doors[][2] = {{"C1", "R1"},  {"R1", "R2"},  {"R1", "R3"}, {"R1", "R4"}, {"R1", "R5"},
+                            {"R5", "R6"},  {"R5", "R7"},  {"R5", "C2"}, {"R5", "R9"}, {"R9", "R8"},
                             {"R9", "R10"}, {"R9", "R11"}, {"R9", "C3"}, {"R4", "R6"}, {"R8", "R7"}};
   for (auto& d : doors) p.add_door(d[0], d[1]);
   p.add_robot("B1", "C1", 6, 2, 1, 6);
