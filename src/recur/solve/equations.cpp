@@ -24,6 +24,7 @@
 #include <cmath>
 #include <deque>
 
+#include "recur/solve/block_iteration.h"
 #include "recur/solve/certify.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/policy_iteration.h"
@@ -290,8 +291,8 @@ double bellman(const Equations& eq, uint32_t s, const double* x, uint32_t* best_
   const model::SparseMatrix& m = *eq.matrix;
   const double* vals = m.vals.data();
   const uint32_t* cols = m.cols.data();
-  const double* cr = eq.choice_reward && !eq.choice_reward->empty() ? eq.choice_reward->data()
-                                                                    : nullptr;
+  const double* cr =
+      eq.choice_reward && !eq.choice_reward->empty() ? eq.choice_reward->data() : nullptr;
   double sr = eq.state_reward && !eq.state_reward->empty() ? (*eq.state_reward)[s] : 0;
   bool found = false;
   double best = 0;
@@ -356,8 +357,7 @@ bool certify_acyclic(const Equations& eq, const std::vector<double>& x,
 }
 
 // Policy iteration plus certification; true with x and `out` filled when it worked.
-bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                  SolveStats& stats) {
+bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out, SolveStats& stats) {
   std::vector<double> cand = x;
   std::vector<uint32_t> rows(eq.matrix->num_states(), kNoState);
   ProfileLU lu;
@@ -366,79 +366,6 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   if (!certify(eq, cand, rows, solve_policy, out.lower, out.upper, stats)) return false;
   x = std::move(cand);
   return true;
-}
-
-// Interval iteration on one block (Gauss-Seidel, in place), the states it reaches fixed at
-// their bounds in lo and hi: the topological interval iteration of Baier et al. (CAV 2017).
-// On entry lo holds valid lower bounds of the block (the caller's start values); hi gets
-// `upper` (probabilities) or, without it, a guessed upper bound verified by raising until
-// one sweep raises nothing (then F(hi) <= hi: hi is above the least fixed point, see
-// guess_upper). Stops when every half-width is within epsilon / 4 or when a sweep moves no
-// bound by more than 1e-4 epsilon (the block cannot be tighter than the states it reaches);
-// false when no upper bound verified or the iteration budget ran out.
-bool interval_block(const Equations& block, std::vector<double>& lo, std::vector<double>& hi,
-                    const std::vector<double>* upper, const SolveOptions& opts,
-                    SolveStats& stats) {
-  const double eps = opts.epsilon / 4;
-  // Each block has the whole iteration budget of its own: the blocks are separate problems.
-  const uint32_t first = stats.iterations;
-  auto budget_left = [&] { return stats.iterations - first < opts.max_iterations; };
-  auto rel = [&](double d, double v) {
-    if (!opts.relative) return d;
-    double a = std::fabs(v);
-    return a > 0 ? d / a : (d > 0 ? kInfinity : 0);
-  };
-  if (upper) {
-    for (uint32_t s : block.unknown) hi[s] = (*upper)[s];
-  } else {
-    // Converge from below, then guess above and verify.
-    for (uint32_t it = 0;; ++it) {
-      if (!budget_left()) return false;
-      double diff = 0;
-      for (uint32_t s : block.unknown) {
-        double v = std::max(lo[s], bellman(block, s, lo.data(), nullptr));
-        diff = std::max(diff, rel(v - lo[s], v));
-        lo[s] = v;
-      }
-      ++stats.iterations;
-      if (diff < eps) break;
-    }
-    bool verified = false;
-    for (double delta = eps; !verified && delta < 1; delta *= 100) {
-      for (uint32_t s : block.unknown) hi[s] = lo[s] + std::max(std::fabs(lo[s]) * delta, delta);
-      uint32_t budget = std::max<uint32_t>(100, stats.iterations - first);
-      for (uint32_t k = 0; k < budget && budget_left(); ++k) {
-        bool none_rose = true;
-        for (uint32_t s : block.unknown) {
-          double v = bellman(block, s, hi.data(), nullptr);
-          if (v > hi[s]) {
-            none_rose = false;
-            hi[s] = v;
-          }
-        }
-        ++stats.iterations;
-        if (none_rose) {
-          verified = true;
-          break;
-        }
-      }
-    }
-    if (!verified) return false;
-  }
-  while (budget_left()) {
-    double width = 0, moved = 0;
-    for (uint32_t s : block.unknown) {
-      double l = std::max(lo[s], bellman(block, s, lo.data(), nullptr));
-      double h = std::min(hi[s], bellman(block, s, hi.data(), nullptr));
-      moved = std::max({moved, rel(l - lo[s], h), rel(hi[s] - h, h)});
-      lo[s] = l;
-      hi[s] = h;
-      width = std::max(width, rel((h - l) / 2, l + (h - l) / 2));
-    }
-    ++stats.iterations;
-    if (width <= eps || moved <= 1e-4 * eps) return true;
-  }
-  return false;
 }
 
 // Block by block (topological value iteration's order, Dai et al. 2011, with direct
@@ -488,7 +415,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
       for (uint32_t s : block.unknown) lo[s] = x_in[s];
-      if (!interval_block(block, lo, hi, upper, opts, stats)) return false;
+      if (interval_block(block, lo, hi, upper, opts, stats) == BlockOutcome::Failed) return false;
       for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
       return true;
     };
@@ -506,8 +433,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
       for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) {
         uint32_t t = m.cols[e];
         v += m.vals[e] * x[t];
-        if (ws.local[t] == kNoState)
-          out_width += m.vals[e] * std::max(hi[t] - x[t], x[t] - lo[t]);
+        if (ws.local[t] == kNoState) out_width += m.vals[e] * std::max(hi[t] - x[t], x[t] - lo[t]);
       }
       if (!std::isfinite(v) || !std::isfinite(x[s]) || !std::isfinite(out_width)) finite = false;
       h[i] = 4 * (std::fabs(v - x[s]) + 1e-13 * std::fabs(x[s])) + out_width;
@@ -530,6 +456,19 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
                 verify_bound(block, lo, false, 50, stats);
     if (!certified && !by_intervals()) return fail();
   }
+  out = {std::move(lo), std::move(hi)};
+  return true;
+}
+
+// The whole problem as one block (one SCC whose LU is too large): interval_block from the
+// start values in x (valid lower bounds); true with x the midpoint and `out` the bounds unless
+// it failed, which leaves x and `out` alone for the whole-problem iteration below.
+bool whole_intervals(const Equations& eq, std::vector<double>& x, Enclosure& out,
+                     const std::vector<double>* upper, const SolveOptions& opts,
+                     SolveStats& stats) {
+  std::vector<double> lo = x, hi = x;
+  if (interval_block(eq, lo, hi, upper, opts, stats) == BlockOutcome::Failed) return false;
+  for (uint32_t s : eq.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
   out = {std::move(lo), std::move(hi)};
   return true;
 }
@@ -581,7 +520,9 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     return stats;
   }
   std::vector<double> lo, hi;
-  bool solved = block_solve(eq_pos, x, out, upper, opts, stats) || direct_solve(eq_pos, x, out, stats);
+  bool solved = block_solve(eq_pos, x, out, upper, opts, stats) ||
+                direct_solve(eq_pos, x, out, stats) ||
+                whole_intervals(eq_pos, x, out, upper, opts, stats);
   // The iterations the direct and block solves spent (policy rounds, per-block interval
   // sweeps) are reported but leave the iterative paths below their whole budget.
   const uint32_t direct_iterations = stats.iterations;
@@ -614,7 +555,8 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     for (int attempt = 0; attempt < 10 && stats.iterations < opts.max_iterations; ++attempt) {
       value_iteration(eq_pos, x, eps, opts.relative, opts.max_iterations - stats.iterations,
                       opts.gauss_seidel, stats);
-      uint32_t left = opts.max_iterations > stats.iterations ? opts.max_iterations - stats.iterations : 0;
+      uint32_t left =
+          opts.max_iterations > stats.iterations ? opts.max_iterations - stats.iterations : 0;
       if (guess_upper(eq_pos, x, eps, hi, std::min(left, std::max<uint32_t>(100, stats.iterations)),
                       stats)) {
         verified = true;
@@ -668,7 +610,8 @@ void choose(const Equations& eq, const std::vector<double>& x, double tolerance,
         if (done.test(s) || !unknown.test(s)) continue;
         if (eq.allowed && !eq.allowed->test(r)) continue;
         double q = row_reward(eq, s, r);
-        for (uint64_t k = m.row_start[r]; k < m.row_start[r + 1]; ++k) q += m.vals[k] * x[m.cols[k]];
+        for (uint64_t k = m.row_start[r]; k < m.row_start[r + 1]; ++k)
+          q += m.vals[k] * x[m.cols[k]];
         double best = best_value[s];
         double tol = relative ? tolerance * std::max(std::fabs(best), 1e-300) : tolerance;
         if (std::fabs(q - best) > tol && !(q == best)) continue;
