@@ -7,15 +7,15 @@
 // bound), so a sweep reads the block's own rows and two vectors of its size.
 //
 // Why the extrapolation: on slowly mixing blocks (random walks such as the consensus
-// protocols' shared counter) both bounds approach the fixed point x* geometrically, their
-// errors along the slowest eigenvector v: lo_k ~ x* - a rho^k v, hi_k ~ x* + b rho^k v. The
-// change between snapshots m sweeps apart, d = lo_k - lo_{k-m}, gives rho^m as the ratio of
-// successive changes and x* ~ lo_k + d rho^m / (1 - rho^m) (likewise from above). The
-// candidates x^ -/+ theta (hi - lo) keep the shape of v, for which one Bellman step has slack
-// (1 - rho) theta (hi - lo) > 0 at every state, so they pass the check as soon as the
-// estimate's error is below that: long before the bounds themselves meet. Only candidates
-// that pass F(u) <= u and F(l) >= l (with a rounding margin, as in certify.cpp) are kept, so
-// the extrapolation never costs soundness; a failed one costs two sweeps.
+// protocols' shared counter) both bounds approach the fixed point x* geometrically, each
+// error keeping its shape: lo_k ~ x* - rho^k a, hi_k ~ x* + rho^k b. Snapshots m sweeps
+// apart give rho^m as the ratio of successive changes (largest entries) and the limit
+// g = lo_k + (lo_k - lo_{k-m}) rho^m / (1 - rho^m) (likewise from above). The candidate
+// lo_k + (1 - theta) (g - lo_k) (theta = 0.01, then 0.1) has the error of lo_k, only smaller,
+// so one Bellman step still has slack where lo_k had it. Only candidates that pass
+// F(u) <= u, resp. F(l) >= l (with a rounding margin, as in certify.cpp; the failing states
+// may be moved for a few rounds) replace a bound, so the extrapolation never costs
+// soundness; a failed one costs a sweep.
 #include "recur/solve/block_iteration.h"
 
 #include <algorithm>
@@ -44,13 +44,13 @@ struct LocalBlock {
 // Breadth-first order backwards from the states with a row leaving the block, so that a
 // Gauss-Seidel sweep sees the values its successors got in the same sweep; states that reach
 // no exit (none, when the fixed point is unique) go last.
-std::vector<uint32_t> exit_order(const Equations& eq, const std::vector<uint32_t>& index) {
+std::vector<uint32_t> exit_order(const Equations& eq) {
   const model::SparseMatrix& m = *eq.matrix;
   const std::vector<uint32_t>& states = eq.unknown;
   auto k = static_cast<uint32_t>(states.size());
   auto local = [&](uint32_t t) {
     auto it = std::lower_bound(states.begin(), states.end(), t);
-    return it != states.end() && *it == t ? index[it - states.begin()] : kNoState;
+    return it != states.end() && *it == t ? static_cast<uint32_t>(it - states.begin()) : kNoState;
   };
   std::vector<uint64_t> pred_start(k + 1, 0);
   std::vector<char> exits(k, 0);
@@ -100,9 +100,7 @@ LocalBlock compact(const Equations& eq, const std::vector<double>& lo,
   const model::SparseMatrix& m = *eq.matrix;
   const std::vector<uint32_t>& states = eq.unknown;
   auto k = static_cast<uint32_t>(states.size());
-  std::vector<uint32_t> identity(k);
-  for (uint32_t i = 0; i < k; ++i) identity[i] = i;
-  std::vector<uint32_t> order = exit_order(eq, identity);
+  std::vector<uint32_t> order = exit_order(eq);
   std::vector<uint32_t> pos(k);
   for (uint32_t p = 0; p < k; ++p) pos[order[p]] = p;
   auto local = [&](uint32_t t) {
@@ -279,8 +277,8 @@ class Iteration {
 struct Trend {
   std::vector<double> older, old;
   uint32_t count = 0;
-  // Takes a snapshot; true with `limit` and `ratio` (rho^m) once three snapshots show a
-  // geometric decay.
+  // Takes a snapshot; true with the extrapolated `limit` once the last three snapshots show a
+  // decay (a ratio of successive largest changes strictly between 0 and 1).
   bool take(const std::vector<double>& now, std::vector<double>& limit) {
     bool ok = false;
     if (count >= 2) {
