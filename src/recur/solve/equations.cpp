@@ -379,7 +379,7 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out, S
 // check's rounds repair). The widths add up along the SCC graph instead of multiplying, and
 // a state that fans out to every SCC (the initial state of many models) no longer widens
 // one large LU profile. A block whose factorisation would be too costly (a policy round
-// above 2e8 multiply-adds, i.e. about a tenth of a second), or whose solve does not
+// above 2e7 multiply-adds, i.e. about a hundredth of a second), or whose solve does not
 // certify, gets interval iteration instead (interval_block), with the same downstream
 // bounds. False (x reset to the start values on the unknown states) when some block can be
 // solved neither way; true with x and `out` filled otherwise, precise or not.
@@ -409,8 +409,11 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     for (uint32_t s : eq.unknown) x[s] = x_in[s];
     return false;
   };
+  // A policy round above 2e7 multiply-adds (about a hundredth of a second) costs more than the
+  // interval iteration of block_iteration.h on such blocks (consensus N=6: 25 rounds on
+  // 5,815-state blocks took 0.45 s each, the interval iteration a tenth of that).
   DirectLimits limits;
-  limits.max_flops = 2e8;
+  limits.max_flops = 2e7;
   for (uint32_t k = 0; k < comp.count; ++k) {  // Tarjan closes successor components first
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
