@@ -17,6 +17,7 @@
 #include "recur/plan/master_problem.h"
 #include "recur/plan/patrol.h"
 #include "recur/plan/subgradient.h"
+#include "recur/plan/visit_cuts.h"
 #include "recur/plan/robot_pricing.h"
 
 namespace recur::plan {
@@ -109,7 +110,10 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   double penalty = 1;
   for (const auto& r : problem.robots)
     penalty = std::max(penalty, 1.0 + static_cast<double>(T) * r.capacity);
-  MasterProblem master(problem, std::move(cover), penalty);
+  // Valid inequalities on each room's visits (visit_cuts.h) close most of the covering LP's
+  // integrality gap; both bounds below use them.
+  std::vector<VisitCut> cuts = visit_cuts(problem, cover);
+  MasterProblem master(problem, std::move(cover), penalty, cuts);
   StepPrices prices(problem);
 
   // Round 0: every robot on its own at no prices; its cheapest schedule bounds its energy.
@@ -291,6 +295,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     so.time_limit_s = options.time_limit_s > 0 ? 0.5 * remaining() : 20.0;
     so.upper_bound = best ? static_cast<double>(best->energy) : 0.0;
     so.threads = threads;
+    so.cuts = cuts;
     int candidates = 0;
     so.on_cover = [&](const std::vector<RobotPath>& cover_paths) {
       if (++candidates > 200) return;  // each costs a conflict check; enough of them

@@ -9,7 +9,7 @@ using scenario::PlanProblem;
 
 namespace {
 
-constexpr int kConvexity = 0, kWindow = 1, kOccupancy = 2, kSwap = 3, kLink = 4;
+constexpr int kConvexity = 0, kWindow = 1, kOccupancy = 2, kSwap = 3, kLink = 4, kCut = 5;
 
 uint64_t path_hash(int robot, const RobotPath& path) {
   uint64_t h = 1469598103934665603ULL ^ static_cast<uint64_t>(robot);
@@ -18,7 +18,6 @@ uint64_t path_hash(int robot, const RobotPath& path) {
   for (int p : path.place) mix(static_cast<uint64_t>(p) + 7);
   return h;
 }
-
 
 bool conflicts(const RobotPath& a, const RobotPath& b, int T) {
   for (int t = 1; t < T; ++t)
@@ -32,8 +31,9 @@ bool conflicts(const RobotPath& a, const RobotPath& b, int T) {
 
 }  // namespace
 
-MasterProblem::MasterProblem(const PlanProblem& problem, RoomCover cover, double penalty)
-    : problem_(problem), cover_(std::move(cover)), penalty_(penalty) {
+MasterProblem::MasterProblem(const PlanProblem& problem, RoomCover cover, double penalty,
+                             std::vector<VisitCut> cuts)
+    : problem_(problem), cover_(std::move(cover)), penalty_(penalty), cuts_(std::move(cuts)) {
   const int k = static_cast<int>(problem.robots.size());
   const int T = problem.period;
   const int P = static_cast<int>(problem.places.size());
@@ -108,9 +108,25 @@ MasterProblem::MasterProblem(const PlanProblem& problem, RoomCover cover, double
     mirror_.add_column(a);
     paths_.push_back({-1, RobotPath{}});
   }
+  // Visit cuts, each with an artificial column (like the windows') that keeps the LP feasible
+  // before the paths that meet it are generated.
+  cuts_of_place_.assign(P, {});
+  for (size_t c = 0; c < cuts_.size(); ++c) {
+    const double rhs = static_cast<double>(cuts_[c].rhs);
+    cut_row_.push_back(add_row(rhs, lp::kInfinity, kCut));
+    cuts_of_place_[problem.rooms[cuts_[c].room].place].push_back(static_cast<int>(c));
+    lp::Column a;
+    a.cost = penalty_;
+    a.rows = {cut_row_.back()};
+    a.values = {1.0};
+    lp_.add_column(a);
+    mirror_.add_column(a);
+    paths_.push_back({-1, RobotPath{}});
+  }
 }
 
-std::vector<double> MasterProblem::entries_for(const RobotPath& path, std::vector<int>& rows) const {
+std::vector<double> MasterProblem::entries_for(const RobotPath& path,
+                                               std::vector<int>& rows) const {
   std::vector<double> values;
   const int T = problem_.period;
   const int P = static_cast<int>(problem_.places.size());
@@ -124,6 +140,22 @@ std::vector<double> MasterProblem::entries_for(const RobotPath& path, std::vecto
       rows.push_back(arrival_row_[key]);
       values.push_back(-1.0);
     }
+  }
+  if (!cuts_.empty()) {
+    // A cut row counts a * arrivals + b * steps of the path in the cut's room.
+    std::vector<int> arrivals(P, 0), steps(P, 0);
+    for (int t = 1; t <= T; ++t) {
+      ++steps[path.place[t]];
+      if (path.place[t - 1] != path.place[t]) ++arrivals[path.place[t]];
+    }
+    for (int p = 0; p < P; ++p)
+      for (int c : cuts_of_place_[p]) {
+        const double v =
+            static_cast<double>(cuts_[c].arrivals * arrivals[p] + cuts_[c].presence * steps[p]);
+        if (v == 0) continue;
+        rows.push_back(cut_row_[c]);
+        values.push_back(v);
+      }
   }
   for (int t = 0; t <= T; ++t) {
     auto o = occupancy_row_.find({t, path.place[t]});
@@ -177,7 +209,7 @@ lp::LpSolution MasterProblem::solve_lp(double time_limit_s) {
   lp::LpSolution s = lp_.solve(time_limit_s);
   duals_ = s.duals;
   for (size_t i = 0; i < duals_.size(); ++i) {
-    if (row_kind_[i] == kWindow) duals_[i] = std::max(0.0, duals_[i]);
+    if (row_kind_[i] == kWindow || row_kind_[i] == kCut) duals_[i] = std::max(0.0, duals_[i]);
     if (row_kind_[i] == kOccupancy || row_kind_[i] == kSwap || row_kind_[i] == kLink)
       duals_[i] = std::min(0.0, duals_[i]);
   }
@@ -254,6 +286,16 @@ void MasterProblem::prices(StepPrices& out) const {
     if (presence_row_[key] >= 0) out.at[key] += duals_[presence_row_[key]];
     if (arrival_row_[key] >= 0) out.arrive[key] += duals_[arrival_row_[key]];
   }
+  const int T = problem_.period;
+  for (size_t c = 0; c < cuts_.size(); ++c) {
+    const double y = duals_[cut_row_[c]];
+    if (y == 0) continue;
+    const int pj = problem_.rooms[cuts_[c].room].place;
+    for (int t = 1; t <= T; ++t) {
+      out.at[static_cast<size_t>(t) * P + pj] -= y * static_cast<double>(cuts_[c].presence);
+      out.arrive[static_cast<size_t>(t) * P + pj] -= y * static_cast<double>(cuts_[c].arrivals);
+    }
+  }
   for (const auto& [key, row] : occupancy_row_)
     out.at[static_cast<size_t>(key.first) * P + key.second] -= duals_[row];
   for (const auto& [key, row] : swap_row_) {
@@ -273,12 +315,30 @@ double MasterProblem::row_sum_duals() const {
   for (size_t i = 0; i < duals_.size(); ++i)
     if (row_kind_[i] == kWindow || row_kind_[i] == kOccupancy || row_kind_[i] == kSwap)
       sum += duals_[i];  // each of these rows has the bound 1; link rows have 0
+  for (size_t c = 0; c < cuts_.size(); ++c)
+    sum += duals_[cut_row_[c]] * static_cast<double>(cuts_[c].rhs);
   return sum;
 }
 
 double MasterProblem::lagrangian_bound(const std::vector<double>& cheapest) const {
   double sum = row_sum_duals();
-  for (double c : cheapest) sum += c;
+  // A margin for rounding (docs/large-scale-method.md, "Sound rounding"): every dual enters
+  // at most 2T + 1 prices of each robot's programme, and each price is added at most once
+  // per step, so k * 1e-9 of these magnitudes bounds the floating-point error for T < 1e6.
+  double magnitude = 1;
+  for (size_t i = 0; i < duals_.size(); ++i) {
+    double rhs = 1;
+    if (row_kind_[i] == kCut) rhs = 0;  // counted below with its right-hand side
+    magnitude += std::abs(duals_[i]) * (rhs + 2.0 * problem_.period + 1);
+  }
+  for (size_t c = 0; c < cuts_.size(); ++c)
+    magnitude += std::abs(duals_[cut_row_[c]]) *
+                 static_cast<double>(cuts_[c].rhs +
+                                     (cuts_[c].arrivals + cuts_[c].presence) * 2 * problem_.period);
+  for (double c : cheapest) {
+    sum += c;
+    magnitude += std::abs(c);
+  }
   // The link columns live in [0, 1]: each adds its reduced cost where that is negative.
   for (int col : static_columns_) {
     const lp::Column& c = mirror_.columns[col];
@@ -286,9 +346,8 @@ double MasterProblem::lagrangian_bound(const std::vector<double>& cheapest) cons
     for (size_t i = 0; i < c.rows.size(); ++i) rc -= duals_[c.rows[i]] * c.values[i];
     sum += std::min(0.0, rc);
   }
-  return sum;
+  return sum - 1e-9 * static_cast<double>(problem_.robots.size()) * magnitude;
 }
-
 
 void MasterProblem::fix(int column) {
   const int robot = paths_[column].first;

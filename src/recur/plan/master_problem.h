@@ -8,9 +8,9 @@
 // however many windows its visits fall in: u[j][t] <= (robots in room j at step t) and
 // v[j][t] <= (robots arriving in j at step t), and a window w counts u at its first step
 // plus v at its other steps. A path that stays in a room through a window thus counts once,
-// not once per step, which keeps the LP bound from being fooled by fractional waiting. The master owns the
-// bookkeeping from rows to prices: the duals of its rows become StepPrices for pricing, and
-// the same duals give the Lagrangian lower bound.
+// not once per step, which keeps the LP bound from being fooled by fractional waiting. The master
+// owns the bookkeeping from rows to prices: the duals of its rows become StepPrices for pricing,
+// and the same duals give the Lagrangian lower bound.
 #include <cstdint>
 #include <map>
 #include <unordered_map>
@@ -20,12 +20,16 @@
 #include "recur/lp/linear_program.h"
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/robot_pricing.h"
+#include "recur/plan/visit_cuts.h"
 
 namespace recur::plan {
 
 class MasterProblem {
  public:
-  MasterProblem(const scenario::PlanProblem& problem, RoomCover cover, double penalty);
+  /// `cuts` (visit_cuts.h) become rows of their own: valid for every schedule, they only
+  /// tighten the LP and its Lagrangian bound.
+  MasterProblem(const scenario::PlanProblem& problem, RoomCover cover, double penalty,
+                std::vector<VisitCut> cuts = {});
 
   struct PathColumn {
     int column;  ///< the path's column, new or already there
@@ -87,20 +91,23 @@ class MasterProblem {
   RoomCover cover_;
   double penalty_;
   lp::ColumnLp lp_;
-  lp::LinearProgram mirror_;               // same rows and columns, for the MILP
-  std::vector<int> window_row_;            // window -> row
-  std::vector<int> presence_row_;          // t * P + place -> link row, or -1
-  std::vector<int> arrival_row_;           // t * P + place -> link row, or -1
-  std::vector<int> static_columns_;        // the u and v link columns
-  std::vector<int> artificial_column_;     // window -> its artificial column
-  std::vector<std::pair<int, RobotPath>> paths_;  // column -> (robot, path); -1 = artificial
+  lp::LinearProgram mirror_;                          // same rows and columns, for the MILP
+  std::vector<int> window_row_;                       // window -> row
+  std::vector<int> presence_row_;                     // t * P + place -> link row, or -1
+  std::vector<int> arrival_row_;                      // t * P + place -> link row, or -1
+  std::vector<int> static_columns_;                   // the u and v link columns
+  std::vector<int> artificial_column_;                // window -> its artificial column
+  std::vector<std::pair<int, RobotPath>> paths_;      // column -> (robot, path); -1 = artificial
   std::map<std::pair<int, int>, int> occupancy_row_;  // (t, place) -> row
   std::map<std::pair<int, int>, int> swap_row_;       // (t, slot of the lower place) -> row
   std::vector<std::vector<int>> window_of_room_;      // room -> windows
   std::unordered_multimap<uint64_t, int> column_of_hash_;  // path hash -> column
   std::vector<double> duals_;
-  std::vector<int> row_kind_;  // 0 convexity, 1 window, 2 occupancy, 3 swap, 4 link
-  std::vector<int> fixed_;     // columns fixed by fix()
+  std::vector<int> row_kind_;  // 0 convexity, 1 window, 2 occupancy, 3 swap, 4 link, 5 cut
+  std::vector<VisitCut> cuts_;
+  std::vector<int> cut_row_;                     // cut -> row
+  std::vector<std::vector<int>> cuts_of_place_;  // place -> its room's cuts
+  std::vector<int> fixed_;                       // columns fixed by fix()
   std::vector<int> switched_off_;
 };
 

@@ -9,15 +9,19 @@
 
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/robot_pricing.h"
+#include "recur/plan/visit_cuts.h"
 #include "recur/scenario/exact/plan_problem.h"
 
 namespace recur::plan {
 
 struct SubgradientOptions {
   double time_limit_s = 10;
-  double upper_bound = 0;   ///< the energy of the best schedule known (steers the step)
+  double upper_bound = 0;  ///< the energy of the best schedule known (steers the step)
   int threads = 1;
   int max_steps = 100000;
+  /// Visit cuts (visit_cuts.h), dualised with the windows: valid for every schedule, they
+  /// lift the bound above the covering LP's.
+  std::vector<VisitCut> cuts;
   /// Called with the robots' priced paths whenever they cover every window (a Lagrangian
   /// heuristic: they may still conflict, which the callee checks); may be empty.
   std::function<void(const std::vector<RobotPath>&)> on_cover;
