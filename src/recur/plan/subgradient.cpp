@@ -14,6 +14,8 @@ using scenario::PlanProblem;
 namespace {
 
 constexpr double kDeflection = 0.7;
+// Steps without a better bound before the step length halves.
+constexpr int kPatience = 40;
 // Each cut is scaled to right-hand side kCutScale: a room has one to four cuts against a
 // window per step, and unscaled the cuts' multipliers grow far too slowly (measured).
 constexpr double kCutScale = 20.0;
@@ -101,7 +103,7 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
     if (value > out.bound + 1e-9) {
       out.bound = value;
       since_better = 0;
-    } else if (++since_better >= 20) {
+    } else if (++since_better >= kPatience) {
       theta /= 2;
       since_better = 0;
       if (theta < 1e-4) break;
