@@ -30,13 +30,20 @@ bool is_jump(Ins op) {
 // The fused form of comparison `op` of a variable with a constant, or Ins::Pop if none.
 Ins fused(Ins op) {
   switch (op) {
-    case Ins::EqI: return Ins::VarEqI;
-    case Ins::NeqI: return Ins::VarNeqI;
-    case Ins::LtI: return Ins::VarLtI;
-    case Ins::LeI: return Ins::VarLeI;
-    case Ins::GtI: return Ins::VarGtI;
-    case Ins::GeI: return Ins::VarGeI;
-    default: return Ins::Pop;
+    case Ins::EqI:
+      return Ins::VarEqI;
+    case Ins::NeqI:
+      return Ins::VarNeqI;
+    case Ins::LtI:
+      return Ins::VarLtI;
+    case Ins::LeI:
+      return Ins::VarLeI;
+    case Ins::GtI:
+      return Ins::VarGtI;
+    case Ins::GeI:
+      return Ins::VarGeI;
+    default:
+      return Ins::Pop;
   }
 }
 
@@ -90,7 +97,49 @@ std::vector<Instr> fuse(std::vector<Instr> code) {
 // Fusing keeps PushD operands as they are, so `exact` (indexed by operand) stays valid.
 CompiledExpr::CompiledExpr(std::vector<Instr> code, ast::Type type, SourceRange range,
                            std::vector<Rational> exact)
-    : code_(fuse(std::move(code))), type_(type), range_(range), exact_(std::move(exact)) {}
+    : code_(fuse(std::move(code))), type_(type), range_(range), exact_(std::move(exact)) {
+  classify();
+}
+
+// A conjunction `t1 & t2 & ... & tk` of fused tests compiles (however it is bracketed) to
+// "t1 JumpIfFalseKeep Pop t2 JumpIfFalseKeep Pop ... tk" where every jump lands on a later
+// JumpIfFalseKeep or at the end: a false test's value is carried to the end, so the value is
+// that of all tests holding, and it is evaluated as that list. (eval_exact is unaffected.)
+void CompiledExpr::classify() {
+  const size_t n = code_.size();
+  if (n == 1 && (code_[0].op == Ins::PushI || code_[0].op == Ins::PushD)) {
+    shape_ = Shape::Constant;
+    const_.type = type_;
+    if (code_[0].op == Ins::PushD) {
+      const_.d = code_[0].d;
+      const_.type = ast::Type::Double;
+    } else {
+      const_.i = code_[0].i;
+    }
+    return;
+  }
+  if (n == 1 && code_[0].op == Ins::Load && code_[0].i >= 0 && code_[0].i <= INT32_MAX) {
+    shape_ = Shape::Load;
+    load_var_ = static_cast<uint32_t>(code_[0].i);
+    return;
+  }
+  if (n % 3 != 1 || type_ != ast::Type::Bool) return;
+  std::vector<VarTest> tests;
+  for (size_t pc = 0; pc < n; pc += 3) {
+    const Instr& t = code_[pc];
+    if (t.op < Ins::VarEqI || t.op > Ins::VarGeI) return;
+    tests.push_back({static_cast<uint32_t>(static_cast<uint64_t>(t.i) & 0xFFFFFFFFu), t.op,
+                     static_cast<int32_t>(t.i >> 32)});
+    if (pc + 1 == n) break;
+    const Instr& j = code_[pc + 1];
+    if (j.op != Ins::JumpIfFalseKeep || code_[pc + 2].op != Ins::Pop) return;
+    const int64_t target = static_cast<int64_t>(pc + 1) + j.i;
+    if (target <= static_cast<int64_t>(pc + 1) || target > static_cast<int64_t>(n)) return;
+    if (target < static_cast<int64_t>(n) && target % 3 != 1) return;
+  }
+  shape_ = Shape::Tests;
+  tests_ = std::move(tests);
+}
 
 bool CompiledExpr::is_constant() const {
   for (const auto& in : code_)
@@ -108,7 +157,8 @@ union Slot {
 // leaving the 32-bit range is an error, not a silent wrap. Operands are 32-bit, so the
 // int64 result is exact before the check.
 inline int64_t check32(int64_t v, const char* op) {
-  if (v < INT32_MIN || v > INT32_MAX) throw EvalError{std::string("integer overflow in '") + op + "'"};
+  if (v < INT32_MIN || v > INT32_MAX)
+    throw EvalError{std::string("integer overflow in '") + op + "'"};
   return v;
 }
 
@@ -147,39 +197,125 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
   for (size_t pc = 0; pc < n; ++pc) {
     const Instr& in = code_[pc];
     switch (in.op) {
-      case Ins::PushI: st[++sp].i = in.i; break;
-      case Ins::PushD: st[++sp].d = in.d; break;
-      case Ins::Load: st[++sp].i = vars[static_cast<size_t>(in.i)]; break;
-      case Ins::VarEqI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] == (in.i >> 32); break;
-      case Ins::VarNeqI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] != (in.i >> 32); break;
-      case Ins::VarLtI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] < (in.i >> 32); break;
-      case Ins::VarLeI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] <= (in.i >> 32); break;
-      case Ins::VarGtI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] > (in.i >> 32); break;
-      case Ins::VarGeI: st[++sp].i = vars[static_cast<uint32_t>(in.i)] >= (in.i >> 32); break;
-      case Ins::I2D: st[sp].d = static_cast<double>(st[sp].i); break;
-      case Ins::AddI: --sp; st[sp].i = check32(st[sp].i + st[sp + 1].i, "+"); break;
-      case Ins::SubI: --sp; st[sp].i = check32(st[sp].i - st[sp + 1].i, "-"); break;
-      case Ins::MulI: --sp; st[sp].i = check32(st[sp].i * st[sp + 1].i, "*"); break;
-      case Ins::NegI: st[sp].i = check32(-st[sp].i, "-"); break;
-      case Ins::AddD: --sp; st[sp].d = st[sp].d + st[sp + 1].d; break;
-      case Ins::SubD: --sp; st[sp].d = st[sp].d - st[sp + 1].d; break;
-      case Ins::MulD: --sp; st[sp].d = st[sp].d * st[sp + 1].d; break;
-      case Ins::DivD: --sp; st[sp].d = st[sp].d / st[sp + 1].d; break;
-      case Ins::NegD: st[sp].d = -st[sp].d; break;
-      case Ins::Not: st[sp].i = !st[sp].i; break;
-      case Ins::Iff: --sp; st[sp].i = (st[sp].i != 0) == (st[sp + 1].i != 0); break;
-      case Ins::EqI: --sp; st[sp].i = st[sp].i == st[sp + 1].i; break;
-      case Ins::NeqI: --sp; st[sp].i = st[sp].i != st[sp + 1].i; break;
-      case Ins::LtI: --sp; st[sp].i = st[sp].i < st[sp + 1].i; break;
-      case Ins::LeI: --sp; st[sp].i = st[sp].i <= st[sp + 1].i; break;
-      case Ins::GtI: --sp; st[sp].i = st[sp].i > st[sp + 1].i; break;
-      case Ins::GeI: --sp; st[sp].i = st[sp].i >= st[sp + 1].i; break;
-      case Ins::EqD: --sp; st[sp].i = st[sp].d == st[sp + 1].d; break;
-      case Ins::NeqD: --sp; st[sp].i = st[sp].d != st[sp + 1].d; break;
-      case Ins::LtD: --sp; st[sp].i = st[sp].d < st[sp + 1].d; break;
-      case Ins::LeD: --sp; st[sp].i = st[sp].d <= st[sp + 1].d; break;
-      case Ins::GtD: --sp; st[sp].i = st[sp].d > st[sp + 1].d; break;
-      case Ins::GeD: --sp; st[sp].i = st[sp].d >= st[sp + 1].d; break;
+      case Ins::PushI:
+        st[++sp].i = in.i;
+        break;
+      case Ins::PushD:
+        st[++sp].d = in.d;
+        break;
+      case Ins::Load:
+        st[++sp].i = vars[static_cast<size_t>(in.i)];
+        break;
+      case Ins::VarEqI:
+        st[++sp].i = vars[static_cast<uint32_t>(in.i)] == (in.i >> 32);
+        break;
+      case Ins::VarNeqI:
+        st[++sp].i = vars[static_cast<uint32_t>(in.i)] != (in.i >> 32);
+        break;
+      case Ins::VarLtI:
+        st[++sp].i = vars[static_cast<uint32_t>(in.i)] < (in.i >> 32);
+        break;
+      case Ins::VarLeI:
+        st[++sp].i = vars[static_cast<uint32_t>(in.i)] <= (in.i >> 32);
+        break;
+      case Ins::VarGtI:
+        st[++sp].i = vars[static_cast<uint32_t>(in.i)] > (in.i >> 32);
+        break;
+      case Ins::VarGeI:
+        st[++sp].i = vars[static_cast<uint32_t>(in.i)] >= (in.i >> 32);
+        break;
+      case Ins::I2D:
+        st[sp].d = static_cast<double>(st[sp].i);
+        break;
+      case Ins::AddI:
+        --sp;
+        st[sp].i = check32(st[sp].i + st[sp + 1].i, "+");
+        break;
+      case Ins::SubI:
+        --sp;
+        st[sp].i = check32(st[sp].i - st[sp + 1].i, "-");
+        break;
+      case Ins::MulI:
+        --sp;
+        st[sp].i = check32(st[sp].i * st[sp + 1].i, "*");
+        break;
+      case Ins::NegI:
+        st[sp].i = check32(-st[sp].i, "-");
+        break;
+      case Ins::AddD:
+        --sp;
+        st[sp].d = st[sp].d + st[sp + 1].d;
+        break;
+      case Ins::SubD:
+        --sp;
+        st[sp].d = st[sp].d - st[sp + 1].d;
+        break;
+      case Ins::MulD:
+        --sp;
+        st[sp].d = st[sp].d * st[sp + 1].d;
+        break;
+      case Ins::DivD:
+        --sp;
+        st[sp].d = st[sp].d / st[sp + 1].d;
+        break;
+      case Ins::NegD:
+        st[sp].d = -st[sp].d;
+        break;
+      case Ins::Not:
+        st[sp].i = !st[sp].i;
+        break;
+      case Ins::Iff:
+        --sp;
+        st[sp].i = (st[sp].i != 0) == (st[sp + 1].i != 0);
+        break;
+      case Ins::EqI:
+        --sp;
+        st[sp].i = st[sp].i == st[sp + 1].i;
+        break;
+      case Ins::NeqI:
+        --sp;
+        st[sp].i = st[sp].i != st[sp + 1].i;
+        break;
+      case Ins::LtI:
+        --sp;
+        st[sp].i = st[sp].i < st[sp + 1].i;
+        break;
+      case Ins::LeI:
+        --sp;
+        st[sp].i = st[sp].i <= st[sp + 1].i;
+        break;
+      case Ins::GtI:
+        --sp;
+        st[sp].i = st[sp].i > st[sp + 1].i;
+        break;
+      case Ins::GeI:
+        --sp;
+        st[sp].i = st[sp].i >= st[sp + 1].i;
+        break;
+      case Ins::EqD:
+        --sp;
+        st[sp].i = st[sp].d == st[sp + 1].d;
+        break;
+      case Ins::NeqD:
+        --sp;
+        st[sp].i = st[sp].d != st[sp + 1].d;
+        break;
+      case Ins::LtD:
+        --sp;
+        st[sp].i = st[sp].d < st[sp + 1].d;
+        break;
+      case Ins::LeD:
+        --sp;
+        st[sp].i = st[sp].d <= st[sp + 1].d;
+        break;
+      case Ins::GtD:
+        --sp;
+        st[sp].i = st[sp].d > st[sp + 1].d;
+        break;
+      case Ins::GeD:
+        --sp;
+        st[sp].i = st[sp].d >= st[sp + 1].d;
+        break;
       // Jumps are relative to the jump instruction.
       case Ins::JumpIfFalseKeep:
         if (!st[sp].i) pc += static_cast<size_t>(in.i) - 1;
@@ -190,17 +326,45 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
       case Ins::JumpIfFalse:
         if (!st[sp--].i) pc += static_cast<size_t>(in.i) - 1;
         break;
-      case Ins::Jump: pc += static_cast<size_t>(in.i) - 1; break;
-      case Ins::Pop: --sp; break;
-      case Ins::MinI: --sp; st[sp].i = std::min(st[sp].i, st[sp + 1].i); break;
-      case Ins::MaxI: --sp; st[sp].i = std::max(st[sp].i, st[sp + 1].i); break;
-      case Ins::MinD: --sp; st[sp].d = std::fmin(st[sp].d, st[sp + 1].d); break;
-      case Ins::MaxD: --sp; st[sp].d = std::fmax(st[sp].d, st[sp + 1].d); break;
-      case Ins::Floor: st[sp].i = to_int(std::floor(st[sp].d), "floor"); break;
-      case Ins::Ceil: st[sp].i = to_int(std::ceil(st[sp].d), "ceil"); break;
-      case Ins::Round: st[sp].i = to_int(std::floor(st[sp].d + 0.5), "round"); break;
-      case Ins::PowI: --sp; st[sp].i = int_pow(st[sp].i, st[sp + 1].i); break;
-      case Ins::PowD: --sp; st[sp].d = std::pow(st[sp].d, st[sp + 1].d); break;
+      case Ins::Jump:
+        pc += static_cast<size_t>(in.i) - 1;
+        break;
+      case Ins::Pop:
+        --sp;
+        break;
+      case Ins::MinI:
+        --sp;
+        st[sp].i = std::min(st[sp].i, st[sp + 1].i);
+        break;
+      case Ins::MaxI:
+        --sp;
+        st[sp].i = std::max(st[sp].i, st[sp + 1].i);
+        break;
+      case Ins::MinD:
+        --sp;
+        st[sp].d = std::fmin(st[sp].d, st[sp + 1].d);
+        break;
+      case Ins::MaxD:
+        --sp;
+        st[sp].d = std::fmax(st[sp].d, st[sp + 1].d);
+        break;
+      case Ins::Floor:
+        st[sp].i = to_int(std::floor(st[sp].d), "floor");
+        break;
+      case Ins::Ceil:
+        st[sp].i = to_int(std::ceil(st[sp].d), "ceil");
+        break;
+      case Ins::Round:
+        st[sp].i = to_int(std::floor(st[sp].d + 0.5), "round");
+        break;
+      case Ins::PowI:
+        --sp;
+        st[sp].i = int_pow(st[sp].i, st[sp + 1].i);
+        break;
+      case Ins::PowD:
+        --sp;
+        st[sp].d = std::pow(st[sp].d, st[sp + 1].d);
+        break;
       case Ins::Mod: {
         --sp;
         int64_t a = st[sp].i, b = st[sp + 1].i;
@@ -213,7 +377,10 @@ Value CompiledExpr::eval(std::span<const int32_t> vars) const {
         st[sp].i = r;
         break;
       }
-      case Ins::Log: --sp; st[sp].d = std::log(st[sp].d) / std::log(st[sp + 1].d); break;
+      case Ins::Log:
+        --sp;
+        st[sp].d = std::log(st[sp].d) / std::log(st[sp + 1].d);
+        break;
     }
   }
   Value v;

@@ -36,18 +36,57 @@ struct ExactValue {
 };
 
 enum class Ins : uint8_t {
-  PushI, PushD, Load,  // operand: value / variable index
-  I2D,                 // convert top of stack from int to double
-  AddI, SubI, MulI, NegI, AddD, SubD, MulD, DivD, NegD,
-  Not, Iff,
-  EqI, NeqI, LtI, LeI, GtI, GeI, EqD, NeqD, LtD, LeD, GtD, GeD,
-  JumpIfFalseKeep, JumpIfTrueKeep, JumpIfFalse, Jump, Pop,  // control flow; operand: relative offset
-  MinI, MaxI, MinD, MaxD,  // binary
-  Floor, Ceil, Round,      // double -> int
-  PowI, PowD, Mod, Log,
+  PushI,
+  PushD,
+  Load,  // operand: value / variable index
+  I2D,   // convert top of stack from int to double
+  AddI,
+  SubI,
+  MulI,
+  NegI,
+  AddD,
+  SubD,
+  MulD,
+  DivD,
+  NegD,
+  Not,
+  Iff,
+  EqI,
+  NeqI,
+  LtI,
+  LeI,
+  GtI,
+  GeI,
+  EqD,
+  NeqD,
+  LtD,
+  LeD,
+  GtD,
+  GeD,
+  JumpIfFalseKeep,
+  JumpIfTrueKeep,
+  JumpIfFalse,
+  Jump,
+  Pop,  // control flow; operand: relative offset
+  MinI,
+  MaxI,
+  MinD,
+  MaxD,  // binary
+  Floor,
+  Ceil,
+  Round,  // double -> int
+  PowI,
+  PowD,
+  Mod,
+  Log,
   // Fused "Load v; PushI c; <cmp>I" (the guards' `x = 3` tests): operand i holds the variable
   // index in its low 32 bits and the constant in its high 32 bits.
-  VarEqI, VarNeqI, VarLtI, VarLeI, VarGtI, VarGeI,
+  VarEqI,
+  VarNeqI,
+  VarLtI,
+  VarLeI,
+  VarGtI,
+  VarGeI,
 };
 
 struct Instr {
@@ -76,15 +115,68 @@ class CompiledExpr {
 
   /// Evaluates against variable values; throws EvalError.
   Value eval(std::span<const int32_t> vars) const;
-  bool eval_bool(std::span<const int32_t> vars) const { return eval(vars).i != 0; }
-  int64_t eval_int(std::span<const int32_t> vars) const { return eval(vars).i; }
-  double eval_double(std::span<const int32_t> vars) const { return eval(vars).as_double(); }
+  bool eval_bool(std::span<const int32_t> vars) const {
+    if (shape_ == Shape::Tests) return holds(vars);
+    if (shape_ == Shape::Constant) return const_.i != 0;
+    return eval(vars).i != 0;
+  }
+  int64_t eval_int(std::span<const int32_t> vars) const {
+    if (shape_ == Shape::Constant) return const_.i;
+    if (shape_ == Shape::Load) return vars[load_var_];
+    return eval(vars).i;
+  }
+  double eval_double(std::span<const int32_t> vars) const {
+    if (shape_ == Shape::Constant) return const_.as_double();
+    return eval(vars).as_double();
+  }
   /// Exact evaluation (compiled_expr_exact.cpp): doubles are rationals, with PRISM's exact
   /// semantics; pow with a non-integer exponent and log throw EvalError (not exact).
   ExactValue eval_exact(std::span<const int32_t> vars) const;
 
  private:
+  // The shapes most guards and updates have, evaluated without the interpreter loop: a
+  // literal, one variable, or a conjunction of comparisons of variables with constants.
+  enum class Shape : uint8_t { General, Constant, Load, Tests };
+  struct VarTest {
+    uint32_t var;
+    Ins op;  // one of VarEqI .. VarGeI
+    int32_t value;
+  };
+  void classify();
+  bool holds(std::span<const int32_t> vars) const {
+    for (const VarTest& t : tests_) {
+      const int32_t x = vars[t.var];
+      bool ok = false;
+      switch (t.op) {
+        case Ins::VarEqI:
+          ok = x == t.value;
+          break;
+        case Ins::VarNeqI:
+          ok = x != t.value;
+          break;
+        case Ins::VarLtI:
+          ok = x < t.value;
+          break;
+        case Ins::VarLeI:
+          ok = x <= t.value;
+          break;
+        case Ins::VarGtI:
+          ok = x > t.value;
+          break;
+        default:
+          ok = x >= t.value;
+          break;
+      }
+      if (!ok) return false;
+    }
+    return true;
+  }
+
   std::vector<Instr> code_;
+  Shape shape_ = Shape::General;
+  Value const_;                 // Shape::Constant
+  uint32_t load_var_ = 0;       // Shape::Load
+  std::vector<VarTest> tests_;  // Shape::Tests
   ast::Type type_ = ast::Type::Unknown;
   SourceRange range_;
   std::vector<Rational> exact_;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
@@ -34,7 +35,8 @@ std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> 
   for (size_t i = 0; i < prog.vars.size(); ++i) {
     if (i) s += ",";
     s += prog.vars[i].name + "=";
-    s += prog.vars[i].type == lang::ast::Type::Bool ? (v[i] ? "true" : "false") : std::to_string(v[i]);
+    s += prog.vars[i].type == lang::ast::Type::Bool ? (v[i] ? "true" : "false")
+                                                    : std::to_string(v[i]);
   }
   return s + ")";
 }
@@ -50,6 +52,10 @@ template <class T>
 class Blocks {
  public:
   static constexpr size_t kShift = 20, kSize = size_t{1} << kShift;
+  Blocks() = default;
+  Blocks(std::initializer_list<T> xs) {
+    for (T x : xs) push_back(x);
+  }
   void push_back(T x) {
     if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);
     blocks_.back().push_back(x);
@@ -69,16 +75,39 @@ class Blocks {
   size_t size_ = 0;
 };
 
-// The branches of the choices of one state under construction: valuations side by side in
-// one flat array (nvars values each) and their probabilities; in exact mode also their
+// Sorts a row's entries by column, moving the values with them: rows are short, so by
+// insertion, and longer ones through a sorted copy.
+void sort_row(uint32_t* cols, double* vals, uint64_t len) {
+  if (len > 32) {
+    std::vector<std::pair<uint32_t, double>> row(len);
+    for (uint64_t k = 0; k < len; ++k) row[k] = {cols[k], vals[k]};
+    std::sort(row.begin(), row.end());
+    for (uint64_t k = 0; k < len; ++k) std::tie(cols[k], vals[k]) = row[k];
+    return;
+  }
+  for (uint64_t k = 1; k < len; ++k) {
+    const uint32_t c = cols[k];
+    const double v = vals[k];
+    uint64_t j = k;
+    for (; j > 0 && cols[j - 1] > c; --j) {
+      cols[j] = cols[j - 1];
+      vals[j] = vals[j - 1];
+    }
+    cols[j] = c;
+    vals[j] = v;
+  }
+}
+
+// The branches of the choices of one state under construction: packed successor states side
+// by side in one flat array (`words` each) and their probabilities; in exact mode also their
 // rational probabilities (q, parallel to prob; empty otherwise).
 struct Branches {
-  std::vector<int32_t> vars;
+  std::vector<uint64_t> keys;
   std::vector<double> prob;
   std::vector<Rational> q;
   size_t size() const { return prob.size(); }
   void clear() {
-    vars.clear();
+    keys.clear();
     prob.clear();
     q.clear();
   }
@@ -131,7 +160,7 @@ class Explorer {
   uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
   void explore_state(uint32_t s, std::span<const int32_t> vars);
   void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src);
-  void begin_choice(uint32_t action, std::span<const int32_t> src);
+  void begin_choice(uint32_t action);
   void end_choice();
   double eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars, SourceRange r);
   Rational eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars,
@@ -188,7 +217,7 @@ class Explorer {
   std::vector<uint32_t> touched_, unlabelled_, follow_;
   std::vector<const std::vector<uint32_t>*> enabled_lists_;
   std::vector<size_t> pick_;
-  std::vector<bool> covered_;                          // per module: see explore_state
+  std::vector<bool> covered_;                              // per module: see explore_state
   std::vector<std::vector<uint32_t>> module_action_cmds_;  // per (action, module)
   Timer timer_;
 
@@ -199,24 +228,24 @@ class Explorer {
     size_t first, end;
   };
   std::vector<Choice> choices_;
-  std::vector<double> choice_rewards_;  // choices_.size() x number of reward structures
+  std::vector<double> choice_rewards_;     // choices_.size() x number of reward structures
   std::vector<Rational> choice_qrewards_;  // exact mode: parallel to choice_rewards_
   Branches arena_, cur_, next_;
-  std::vector<std::pair<uint32_t, int32_t>> writes_;
+  std::vector<StateEncoding::Write> writes_;
+  std::vector<uint64_t> src_key_;  // the packed state being explored
   std::vector<uint32_t> succ_;
-  std::vector<uint64_t> succ_keys_;
   std::vector<size_t> choice_order_;
   std::vector<std::pair<uint32_t, double>> row_;
   std::vector<std::pair<uint32_t, Rational>> qrow_;  // exact mode
 
   // Rows as built, in state-id order (BFS explores states in id order).
-  std::vector<uint32_t> group_start_{0};
-  std::vector<uint64_t> row_start_{0};
+  Blocks<uint32_t> group_start_{0};
+  Blocks<uint64_t> row_start_{0};
   Blocks<uint32_t> cols_;
   Blocks<double> vals_;
-  std::vector<uint32_t> actions_;
-  std::vector<std::vector<double>> trans_rewards_;  // per reward structure, per row
-  std::vector<Rational> qvals_;                     // exact mode: parallel to vals_
+  Blocks<uint32_t> actions_;
+  std::vector<std::vector<double>> trans_rewards_;     // per reward structure, per row
+  std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
   std::vector<std::vector<Rational>> qtrans_rewards_;  // exact mode: parallel to trans_rewards_
   std::vector<uint32_t> deadlocks_;
   std::vector<uint64_t> key_;
@@ -225,7 +254,8 @@ class Explorer {
 void Explorer::build_index() {
   const uint32_t nmod = static_cast<uint32_t>(prog_.module_names.size());
   index_.assign(nmod, {});
-  for (uint32_t c = 0; c < prog_.commands.size(); ++c) index_[prog_.commands[c].module].all.push_back(c);
+  for (uint32_t c = 0; c < prog_.commands.size(); ++c)
+    index_[prog_.commands[c].module].all.push_back(c);
   for (uint32_t m = 0; m < nmod; ++m) {
     ModuleIndex& ix = index_[m];
     if (ix.all.size() < 8 || prog_.vars.empty()) continue;
@@ -267,8 +297,9 @@ double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t>
     located(prog_, r, err.message + " in state " + valuation_text(prog_, vars));
   }
   if (!(p >= 0) || std::isinf(p))
-    located(prog_, r, "update probability " + std::to_string(p) + " is not a valid probability in state " +
-                          valuation_text(prog_, vars));
+    located(prog_, r,
+            "update probability " + std::to_string(p) + " is not a valid probability in state " +
+                valuation_text(prog_, vars));
   return p;
 }
 
@@ -288,10 +319,10 @@ Rational Explorer::eval_prob_exact(const lang::CompiledExpr& e, std::span<const 
   return p;
 }
 
-void Explorer::begin_choice(uint32_t action, std::span<const int32_t> src) {
+void Explorer::begin_choice(uint32_t action) {
   choices_.push_back({action, 0, 0});
   cur_.clear();
-  cur_.vars.insert(cur_.vars.end(), src.begin(), src.end());
+  cur_.keys.insert(cur_.keys.end(), src_key_.begin(), src_key_.end());
   cur_.prob.push_back(1.0);
   if (exact_) cur_.q.emplace_back(1);
 }
@@ -299,7 +330,7 @@ void Explorer::begin_choice(uint32_t action, std::span<const int32_t> src) {
 void Explorer::end_choice() {
   Choice& ch = choices_.back();
   ch.first = arena_.size();
-  arena_.vars.insert(arena_.vars.end(), cur_.vars.begin(), cur_.vars.end());
+  arena_.keys.insert(arena_.keys.end(), cur_.keys.begin(), cur_.keys.end());
   arena_.prob.insert(arena_.prob.end(), cur_.prob.begin(), cur_.prob.end());
   arena_.q.insert(arena_.q.end(), cur_.q.begin(), cur_.q.end());
   ch.end = arena_.size();
@@ -338,13 +369,14 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
                 "variable '" + var.name + "' would take value " + std::to_string(v) +
                     ", outside its range [" + std::to_string(var.low) + ".." +
                     std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
-      writes_.emplace_back(a.var, static_cast<int32_t>(v));
+      writes_.push_back(enc_.write(a.var, static_cast<int32_t>(v)));
     }
+    const size_t words = enc_.words();
     for (size_t b = 0; b < cur_.size(); ++b) {
-      const size_t at = next_.vars.size();
-      next_.vars.insert(next_.vars.end(), cur_.vars.begin() + static_cast<ptrdiff_t>(b * nvars_),
-                        cur_.vars.begin() + static_cast<ptrdiff_t>((b + 1) * nvars_));
-      for (auto [var, v] : writes_) next_.vars[at + var] = v;
+      const size_t at = next_.keys.size();
+      next_.keys.insert(next_.keys.end(), cur_.keys.begin() + static_cast<ptrdiff_t>(b * words),
+                        cur_.keys.begin() + static_cast<ptrdiff_t>((b + 1) * words));
+      for (const auto& w : writes_) w.apply(next_.keys.data() + at);
       next_.prob.push_back(cur_.prob[b] * p);
       if (exact_) next_.q.push_back(cur_.q[b] * qp);
     }
@@ -407,7 +439,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   for (uint32_t m = 0; m < nmod; ++m) {
     const ModuleIndex& ix = index_[m];
     const std::vector<uint32_t>* cands =
-        ix.var < 0 ? &ix.all : &ix.by_value[static_cast<size_t>(vars[static_cast<size_t>(ix.var)] - ix.low)];
+        ix.var < 0 ? &ix.all
+                   : &ix.by_value[static_cast<size_t>(vars[static_cast<size_t>(ix.var)] - ix.low)];
     if (covered_[m]) {
       // Every action of this module synchronises with an earlier one: only actions some
       // earlier module enabled can fire, so only their commands need their guards tested.
@@ -434,7 +467,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
   }
   for (uint32_t ci : unlabelled_) {
-    begin_choice(0, vars);
+    begin_choice(0);
     add_command_branches(prog_.commands[ci], vars);
     end_choice();
   }
@@ -454,7 +487,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     if (ok) {
       pick_.assign(enabled.size(), 0);
       while (true) {
-        begin_choice(a, vars);
+        begin_choice(a);
         for (size_t k = 0; k < enabled.size(); ++k)
           add_command_branches(prog_.commands[(*enabled[k])[pick_[k]]], vars);
         end_choice();
@@ -472,7 +505,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       throw Error::input(prog_.file_name + ": error: deadlock in state " +
                          valuation_text(prog_, vars) +
                          " (no command is enabled; drop --no-fix-deadlocks to add self-loops)");
-    begin_choice(0, vars);
+    begin_choice(0);
     end_choice();
   }
   // Transition rewards of each choice, from the source state and the choice's action.
@@ -533,22 +566,17 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   // misses overlap instead of following one another.
   const size_t words = enc_.words();
   succ_.resize(arena_.size());
-  succ_keys_.resize(arena_.size() * words);
-  for (size_t b = 0; b < arena_.size(); ++b) {
-    enc_.pack(std::span<const int32_t>(arena_.vars.data() + b * nvars_, nvars_), succ_keys_.data() + b * words);
-    store_->prefetch(succ_keys_.data() + b * words);
-  }
+  for (size_t b = 0; b < arena_.size(); ++b) store_->prefetch(arena_.keys.data() + b * words);
   for (size_t b = 0; b < arena_.size(); ++b) {
     bool inserted = false;
-    succ_[b] = store_->intern(succ_keys_.data() + b * words, inserted);
+    succ_[b] = store_->intern(arena_.keys.data() + b * words, inserted);
     if (inserted) check_limits();
   }
   choice_order_.resize(choices_.size());
   std::iota(choice_order_.begin(), choice_order_.end(), 0);
   if (prog_.type == lang::ast::ModelType::Pomdp)
-    std::stable_sort(choice_order_.begin(), choice_order_.end(), [&](size_t x, size_t y) {
-      return choices_[x].action < choices_[y].action;
-    });
+    std::stable_sort(choice_order_.begin(), choice_order_.end(),
+                     [&](size_t x, size_t y) { return choices_[x].action < choices_[y].action; });
   for (size_t ci : choice_order_) {
     const Choice& ch = choices_[ci];
     if (exact_)
@@ -642,8 +670,7 @@ std::vector<uint32_t> Explorer::initial_states() {
     }
     if (i == SIZE_MAX || nvars_ == 0) break;
   }
-  if (init.empty())
-    located(prog_, prog_.init.range(), "the init block is satisfied by no state");
+  if (init.empty()) located(prog_, prog_.init.range(), "the init block is satisfied by no state");
   return init;
 }
 
@@ -651,8 +678,11 @@ BuildResult Explorer::run() {
   BuildResult res;
   std::vector<uint32_t> init = initial_states();
   std::vector<int32_t> vars(nvars_);
+  src_key_.resize(enc_.words());
   for (uint32_t s = 0; s < store_->size(); ++s) {
-    enc_.unpack(store_->key(s), vars);
+    // A copy: interning successors may move the store's keys.
+    std::copy_n(store_->key(s), enc_.words(), src_key_.begin());
+    enc_.unpack(src_key_.data(), vars);
     explore_state(s, vars);
   }
   const uint32_t n = store_->size();
@@ -674,16 +704,32 @@ BuildResult Explorer::run() {
   for (uint32_t i = 0; i < n; ++i) new_id[order[i]] = i;
 
   Model& m = res.model;
-  m.type = prog_.type == lang::ast::ModelType::Dtmc  ? ModelType::Dtmc
+  m.type = prog_.type == lang::ast::ModelType::Dtmc    ? ModelType::Dtmc
            : prog_.type == lang::ast::ModelType::Pomdp ? ModelType::Pomdp
                                                        : ModelType::Mdp;
   m.action_names = prog_.action_names;
+  // The valuations first: the packed keys are then freed before the transitions are copied.
+  for (const auto& v : prog_.vars) {
+    m.variable_names.push_back(v.name);
+    m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
+  }
+  {
+    m.valuations.reserve(size_t{n} * nvars_);
+    std::vector<int32_t> buf(nvars_);
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      enc_.unpack(store_->key(order[ns]), buf);
+      m.valuations.insert(m.valuations.end(), buf.begin(), buf.end());
+    }
+  }
+  store_.reset();
+
   auto& mx = m.matrix;
   const uint32_t nrows = static_cast<uint32_t>(actions_.size());
   const uint64_t nnz = cols_.size();
-  // Renumber the columns and sort each row by its new columns, in place.
-  for (uint32_t r = 0; r < nrows; ++r) {
-    if (exact_) {
+  if (exact_) {
+    // Exact mode renumbers and sorts the rows in place first (the rationals move with them);
+    // double mode does it while copying the columns, below.
+    for (uint32_t r = 0; r < nrows; ++r) {
       qrow_.clear();
       for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
         qrow_.emplace_back(new_id[cols_[k]], std::move(qvals_[k]));
@@ -695,63 +741,64 @@ BuildResult Explorer::run() {
         vals_[k] = q.to_double();
         qvals_[k++] = std::move(q);
       }
-      continue;
-    }
-    row_.clear();
-    for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) row_.emplace_back(new_id[cols_[k]], vals_[k]);
-    std::sort(row_.begin(), row_.end());
-    uint64_t k = row_start_[r];
-    for (auto [c, p] : row_) {
-      cols_[k] = c;
-      vals_[k++] = p;
     }
   }
-  // The rows in the new state order: first the structure, then the columns (freeing the old
-  // ones), then the values, so that at most one and a half copies of the transitions exist.
-  mx.group_start.resize(size_t{n} + 1);
-  mx.row_start.resize(size_t{nrows} + 1);
-  m.choice_action.resize(nrows);
-  mx.group_start[0] = 0;
-  mx.row_start[0] = 0;
-  {
-    uint32_t row = 0;
-    for (uint32_t ns = 0; ns < n; ++ns) {
-      uint32_t os = order[ns];
-      for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r, ++row) {
-        mx.row_start[row + 1] = mx.row_start[row] + (row_start_[r + 1] - row_start_[r]);
-        m.choice_action[row] = actions_[r];
-      }
-      mx.group_start[ns + 1] = row;
+  // The rows in the new state order, each array appended to (never zero-filled) and each
+  // source freed once copied: the structure, then the values, then the columns, so that at
+  // most the old columns and both copies of the values exist at once.
+  mx.group_start.clear();
+  mx.group_start.reserve(size_t{n} + 1);
+  mx.row_start.clear();
+  mx.row_start.reserve(size_t{nrows} + 1);
+  m.choice_action.reserve(nrows);
+  mx.group_start.push_back(0);
+  mx.row_start.push_back(0);
+  for (uint32_t ns = 0; ns < n; ++ns) {
+    const uint32_t os = order[ns];
+    for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
+      mx.row_start.push_back(mx.row_start.back() + (row_start_[r + 1] - row_start_[r]));
+      m.choice_action.push_back(actions_[r]);
     }
+    mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
   }
-  auto permute_rows = [&](auto& from, auto& to) {
-    to.resize(nnz);
-    uint32_t row = 0;
+  actions_.clear();
+  // Calls f(k) for each old entry index k in the new order.
+  auto for_each_entry = [&](auto&& f) {
     for (uint32_t ns = 0; ns < n; ++ns) {
-      uint32_t os = order[ns];
-      for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r, ++row) {
-        uint64_t at = mx.row_start[row];
-        for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k) to[at++] = std::move(from[k]);
-      }
+      const uint32_t os = order[ns];
+      const uint64_t end = row_start_[group_start_[os + 1]];
+      for (uint64_t k = row_start_[group_start_[os]]; k < end; ++k) f(k);
     }
-    from.clear();
   };
-  permute_rows(cols_, mx.cols);
-  permute_rows(vals_, mx.vals);
+  mx.vals.clear();
+  mx.vals.reserve(nnz);
+  for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); });
+  vals_.clear();
   std::shared_ptr<ExactModel> ex;
   if (exact_) {
     ex = std::make_shared<ExactModel>();
-    permute_rows(qvals_, ex->probs);
+    ex->probs.reserve(nnz);
+    for_each_entry([&](uint64_t k) { ex->probs.push_back(std::move(qvals_[k])); });
     qvals_ = {};
     ex->rewards.resize(prog_.rewards.size());
   }
+  mx.cols.clear();
+  mx.cols.reserve(nnz);
+  if (exact_)
+    for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); });
+  else
+    for_each_entry([&](uint64_t k) { mx.cols.push_back(new_id[cols_[k]]); });
+  cols_.clear();
+  if (!exact_)
+    for (uint32_t r = 0; r < nrows; ++r)
+      sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
+               mx.row_start[r + 1] - mx.row_start[r]);
   // Per-row values (transition rewards) in the new state order.
   auto permute_choices = [&](auto& from, auto& to) {
-    to.resize(nrows);
-    uint32_t row = 0;
+    to.reserve(nrows);
     for (uint32_t ns = 0; ns < n; ++ns)
       for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r)
-        to[row++] = std::move(from[r]);
+        to.push_back(std::move(from[r]));
     from = {};
   };
   m.rewards.resize(prog_.rewards.size());
@@ -761,17 +808,8 @@ BuildResult Explorer::run() {
     permute_choices(trans_rewards_[rw], m.rewards[rw].choice);
     if (ex) permute_choices(qtrans_rewards_[rw], ex->rewards[rw].choice);
   }
-  row_start_ = {};
-  actions_ = {};
-
-  for (const auto& v : prog_.vars) {
-    m.variable_names.push_back(v.name);
-    m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
-  }
-  m.valuations.resize(size_t{n} * nvars_);
-  for (uint32_t ns = 0; ns < n; ++ns)
-    enc_.unpack(store_->key(order[ns]), std::span<int32_t>(m.valuations.data() + size_t{ns} * nvars_, nvars_));
-  store_.reset();
+  row_start_.clear();
+  group_start_.clear();
 
   res.discovery_order.resize(n);
   for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];
@@ -831,12 +869,15 @@ BuildResult Explorer::run() {
         try {
           val = value_of(prog_.observables[k], v);
         } catch (const lang::EvalError& err) {
-          located(prog_, prog_.observables[k].range(), err.message + " in state " + valuation_text(prog_, v));
+          located(prog_, prog_.observables[k].range(),
+                  err.message + " in state " + valuation_text(prog_, v));
         }
-        o[k] = static_cast<int32_t>(val.type == lang::ast::Type::Double ? std::lround(val.d) : val.i);
+        o[k] =
+            static_cast<int32_t>(val.type == lang::ast::Type::Double ? std::lround(val.d) : val.i);
       }
       auto [it, inserted] = obs_ids.emplace(o, static_cast<uint32_t>(obs_ids.size()));
-      if (inserted) m.observation_valuations.insert(m.observation_valuations.end(), o.begin(), o.end());
+      if (inserted)
+        m.observation_valuations.insert(m.observation_valuations.end(), o.begin(), o.end());
       m.observation[s] = it->second;
     }
     m.num_observations = static_cast<uint32_t>(obs_ids.size());
@@ -855,8 +896,8 @@ BuildResult Explorer::run() {
       if (!same) {
         std::span<const int32_t> vs(m.valuations.data() + size_t{s} * nvars_, nvars_);
         std::span<const int32_t> vt(m.valuations.data() + size_t{t} * nvars_, nvars_);
-        throw Error::input(prog_.file_name + ": error: states " + valuation_text(prog_, vt) + " and " +
-                           valuation_text(prog_, vs) +
+        throw Error::input(prog_.file_name + ": error: states " + valuation_text(prog_, vt) +
+                           " and " + valuation_text(prog_, vs) +
                            " have the same observation but different available actions");
       }
     }
@@ -870,10 +911,13 @@ BuildResult Explorer::run() {
   res.stats.deadlocks = static_cast<uint32_t>(deadlocks_.size());
   res.stats.seconds = timer_.seconds();
   if (!deadlocks_.empty())
-    res.warnings.push_back("warning: " + std::to_string(deadlocks_.size()) +
-                           " deadlock state" + (deadlocks_.size() > 1 ? "s" : "") +
-                           " found and fixed by self-loops (first: " +
-                           valuation_text(prog_, std::span<const int32_t>(m.valuations.data() + size_t{new_id[deadlocks_[0]]} * nvars_, nvars_)) + ")");
+    res.warnings.push_back(
+        "warning: " + std::to_string(deadlocks_.size()) + " deadlock state" +
+        (deadlocks_.size() > 1 ? "s" : "") + " found and fixed by self-loops (first: " +
+        valuation_text(prog_,
+                       std::span<const int32_t>(
+                           m.valuations.data() + size_t{new_id[deadlocks_[0]]} * nvars_, nvars_)) +
+        ")");
   return res;
 }
 

@@ -56,6 +56,21 @@ class StateEncoding {
   /// Values must lie within [low, high] of their variable.
   void pack(std::span<const int32_t> vars, uint64_t* out) const;
   void unpack(const uint64_t* in, std::span<int32_t> vars) const;
+  /// Where variable `var` holding `value` sits in a packed state: word `word` with the bits
+  /// under `mask` replaced by `bits`. Successors are made from their source's packed words by
+  /// such writes, without unpacking and repacking.
+  struct Write {
+    uint32_t word;
+    uint64_t mask, bits;
+    void apply(uint64_t* key) const { key[word] = (key[word] & ~mask) | bits; }
+  };
+  Write write(uint32_t var, int32_t value) const {
+    const uint32_t w = width_[var];
+    const uint64_t ones = w == 64 ? ~uint64_t{0} : (uint64_t{1} << w) - 1;
+    const uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(value) - low_[var]);
+    if (w == 0) return {0, 0, 0};  // a constant variable is not stored
+    return {word_[var], ones << shift_[var], (v & ones) << shift_[var]};
+  }
 
  private:
   std::vector<int32_t> low_;
