@@ -57,7 +57,7 @@ class Blocks {
     for (T x : xs) push_back(x);
   }
   void push_back(T x) {
-    if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);
+    if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);  // huge pages
     blocks_.back().push_back(x);
     ++size_;
   }
@@ -71,7 +71,7 @@ class Blocks {
   }
 
  private:
-  std::vector<std::vector<T>> blocks_;
+  std::vector<std::vector<T, HugePageAllocator<T>>> blocks_;
   size_t size_ = 0;
 };
 
@@ -714,7 +714,7 @@ BuildResult Explorer::run() {
     m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
   }
   {
-    m.valuations.reserve(size_t{n} * nvars_);
+    reserve_huge(m.valuations, size_t{n} * nvars_);
     std::vector<int32_t> buf(nvars_);
     for (uint32_t ns = 0; ns < n; ++ns) {
       enc_.unpack(store_->key(order[ns]), buf);
@@ -747,10 +747,10 @@ BuildResult Explorer::run() {
   // source freed once copied: the structure, then the values, then the columns, so that at
   // most the old columns and both copies of the values exist at once.
   mx.group_start.clear();
-  mx.group_start.reserve(size_t{n} + 1);
+  reserve_huge(mx.group_start, size_t{n} + 1);
   mx.row_start.clear();
-  mx.row_start.reserve(size_t{nrows} + 1);
-  m.choice_action.reserve(nrows);
+  reserve_huge(mx.row_start, size_t{nrows} + 1);
+  reserve_huge(m.choice_action, nrows);
   mx.group_start.push_back(0);
   mx.row_start.push_back(0);
   for (uint32_t ns = 0; ns < n; ++ns) {
@@ -771,7 +771,7 @@ BuildResult Explorer::run() {
     }
   };
   mx.vals.clear();
-  mx.vals.reserve(nnz);
+  reserve_huge(mx.vals, nnz);
   for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); });
   vals_.clear();
   std::shared_ptr<ExactModel> ex;
@@ -783,7 +783,7 @@ BuildResult Explorer::run() {
     ex->rewards.resize(prog_.rewards.size());
   }
   mx.cols.clear();
-  mx.cols.reserve(nnz);
+  reserve_huge(mx.cols, nnz);
   if (exact_)
     for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); });
   else
@@ -795,7 +795,7 @@ BuildResult Explorer::run() {
                mx.row_start[r + 1] - mx.row_start[r]);
   // Per-row values (transition rewards) in the new state order.
   auto permute_choices = [&](auto& from, auto& to) {
-    to.reserve(nrows);
+    reserve_huge(to, nrows);
     for (uint32_t ns = 0; ns < n; ++ns)
       for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r)
         to.push_back(std::move(from[r]));

@@ -45,6 +45,23 @@ struct HugePageAllocator {
   }
 };
 
+/// Marks the whole 2 MiB pages inside [p, p + bytes) for transparent huge pages: for the big
+/// arrays of std::allocator (the final model's), reserved and then filled, this replaces a
+/// page fault per 4 KiB by one per 2 MiB.
+inline void advise_huge_pages(const void* p, size_t bytes) {
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+/// Reserves room for `n` elements of `v` and marks it for huge pages.
+template <class V>
+void reserve_huge(V& v, size_t n) {
+  v.reserve(n);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(typename V::value_type));
+}
+
 class StateEncoding {
  public:
   StateEncoding() = default;
