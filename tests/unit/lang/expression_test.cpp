@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lang_test_util.h"
+#include "recur/lang/program.h"
 
 namespace recur::lang {
 namespace {
@@ -45,7 +46,7 @@ TEST(Precedence, RelationalAboveEqualityAboveNot) {
 }
 
 TEST(Precedence, AndOrIffImplies) {
-  EXPECT_EQ(value("true | false & false"), "true");    // & binds tighter than |
+  EXPECT_EQ(value("true | false & false"), "true");  // & binds tighter than |
   EXPECT_EQ(value("false & false | true"), "true");
   EXPECT_EQ(value("false | true <=> false"), "false");  // | binds tighter than <=>
   EXPECT_EQ(value("true <=> false => false"), "true");  // (true <=> false) => false
@@ -93,7 +94,8 @@ TEST(Typing, ModAndLog) {
   EXPECT_EQ(type_of("log(8, 2)"), "double");
   EXPECT_EQ(value("mod(-7, 3)"), "2");  // a modulo, not C's remainder
   EXPECT_EQ(value("log(8, 2)"), "3");
-  EXPECT_EQ(type_of("mod(i, 2.0)"), "e:1:1: error: function 'mod' needs int arguments\nmod(i, 2.0)\n^~~~~~~~~~~\n");
+  EXPECT_EQ(type_of("mod(i, 2.0)"),
+            "e:1:1: error: function 'mod' needs int arguments\nmod(i, 2.0)\n^~~~~~~~~~~\n");
 }
 
 TEST(Typing, ConditionalBranchesPromote) {
@@ -107,15 +109,22 @@ TEST(Typing, ConditionalBranchesPromote) {
 }
 
 TEST(Typing, Errors) {
-  EXPECT_EQ(type_of("b + 1"), "e:1:1: error: operator '+' needs numeric operands, found bool and int\nb + 1\n^~~~~\n");
-  EXPECT_EQ(type_of("i & b"), "e:1:1: error: operator '&' needs bool operands, found int\ni & b\n^\n");
+  EXPECT_EQ(
+      type_of("b + 1"),
+      "e:1:1: error: operator '+' needs numeric operands, found bool and int\nb + 1\n^~~~~\n");
+  EXPECT_EQ(type_of("i & b"),
+            "e:1:1: error: operator '&' needs bool operands, found int\ni & b\n^\n");
   EXPECT_EQ(type_of("!i"), "e:1:1: error: operator '!' needs a bool operand, found int\n!i\n^~\n");
   EXPECT_EQ(type_of("b = 1"), "e:1:1: error: cannot compare bool with int\nb = 1\n^~~~~\n");
-  EXPECT_EQ(type_of("i ? 1 : 2"), "e:1:1: error: the condition of '? :' must be bool, found int\ni ? 1 : 2\n^\n");
-  EXPECT_EQ(type_of("floor(b)"),
-            "e:1:7: error: function 'floor' needs numeric arguments, found bool\nfloor(b)\n      ^\n");
-  EXPECT_EQ(type_of("pow(2)"), "e:1:1: error: function 'pow' takes 2 arguments, found 1\npow(2)\n^~~~~~\n");
-  EXPECT_EQ(type_of("bb + 1"), "e:1:1: error: unknown identifier 'bb' (did you mean \"b\"?)\nbb + 1\n^~\n");
+  EXPECT_EQ(type_of("i ? 1 : 2"),
+            "e:1:1: error: the condition of '? :' must be bool, found int\ni ? 1 : 2\n^\n");
+  EXPECT_EQ(
+      type_of("floor(b)"),
+      "e:1:7: error: function 'floor' needs numeric arguments, found bool\nfloor(b)\n      ^\n");
+  EXPECT_EQ(type_of("pow(2)"),
+            "e:1:1: error: function 'pow' takes 2 arguments, found 1\npow(2)\n^~~~~~\n");
+  EXPECT_EQ(type_of("bb + 1"),
+            "e:1:1: error: unknown identifier 'bb' (did you mean \"b\"?)\nbb + 1\n^~\n");
 }
 
 TEST(Typing, BoolEquality) {
@@ -147,15 +156,17 @@ TEST(Evaluation, IntegerPowerOverflowAndSpecialBases) {
   EXPECT_EQ(value("pow(0, 5)"), "0");
   EXPECT_EQ(value("pow(-2, 31)"), "-2147483648");
   // A huge exponent must not loop for seconds.
-  EXPECT_EQ(value("pow(3, 2147483647)"),
-            "e:1:1: error: overflow evaluating integer power\npow(3, 2147483647)\n^~~~~~~~~~~~~~~~~~\n");
+  EXPECT_EQ(
+      value("pow(3, 2147483647)"),
+      "e:1:1: error: overflow evaluating integer power\npow(3, 2147483647)\n^~~~~~~~~~~~~~~~~~\n");
 }
 
 TEST(Evaluation, ModuloNeedsAPositiveDivisor) {
   EXPECT_EQ(value("mod(7, 0)"),
             "e:1:1: error: modulo with non-positive divisor in mod(7, 0)\nmod(7, 0)\n^~~~~~~~~\n");
-  EXPECT_EQ(value("mod(7, -3)"),
-            "e:1:1: error: modulo with non-positive divisor in mod(7, -3)\nmod(7, -3)\n^~~~~~~~~~\n");
+  EXPECT_EQ(
+      value("mod(7, -3)"),
+      "e:1:1: error: modulo with non-positive divisor in mod(7, -3)\nmod(7, -3)\n^~~~~~~~~~\n");
 }
 
 TEST(Evaluation, RoundingOutsideTheIntRangeIsAnError) {
@@ -175,3 +186,41 @@ TEST(Evaluation, NestedConditionalsCompileInLinearTime) {
 
 }  // namespace
 }  // namespace recur::lang
+
+// Guards and updates of the common shapes (a literal, one variable, a conjunction of
+// variable-constant tests however bracketed) are evaluated without the interpreter; they
+// must agree with it on every valuation.
+TEST(Evaluation, FastShapesAgreeWithTheInterpreter) {
+  auto prog = recur::lang::test::checked(R"(mdp
+module m
+  x : [0..3];
+  y : [0..3];
+  [] x=1 & y=2 -> (x'=y);
+  [] (x=1 & y>0) & x<3 -> (x'=2);
+  [] x!=1 & (y>=1 & (y!=3 & x<=2)) -> (y'=x);
+  [] x=1 | y=2 -> (y'=3);
+  [] x>=2 -> (y'=0);
+  [] true -> (x'=0);
+  [] x=1 & y=x -> (y'=1);
+endmodule
+)");
+  ASSERT_TRUE(prog);
+  int checked_guards = 0;
+  for (const auto& c : prog->commands) {
+    for (int32_t x = 0; x <= 3; ++x)
+      for (int32_t y = 0; y <= 3; ++y) {
+        const std::vector<int32_t> v{x, y};
+        EXPECT_EQ(c.guard.eval_bool(v), c.guard.eval(v).i != 0) << "x=" << x << " y=" << y;
+        for (const auto& u : c.updates)
+          for (const auto& a : u.assignments) EXPECT_EQ(a.value.eval_int(v), a.value.eval(v).i);
+      }
+    ++checked_guards;
+  }
+  EXPECT_EQ(checked_guards, 7);
+  // Spot checks of the values themselves.
+  const std::vector<int32_t> x1y2{1, 2}, x2y1{2, 1};
+  EXPECT_TRUE(prog->commands[0].guard.eval_bool(x1y2));
+  EXPECT_FALSE(prog->commands[0].guard.eval_bool(x2y1));
+  EXPECT_TRUE(prog->commands[2].guard.eval_bool(x2y1));
+  EXPECT_EQ(prog->commands[0].updates[0].assignments[0].value.eval_int(x1y2), 2);
+}

@@ -48,11 +48,13 @@ struct HugePageAllocator {
 /// Marks the whole 2 MiB pages inside [p, p + bytes) for transparent huge pages: for the big
 /// arrays of std::allocator (the final model's), reserved and then filled, this replaces a
 /// page fault per 4 KiB by one per 2 MiB.
-inline void advise_huge_pages(const void* p, size_t bytes) {
-  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+inline void advise_huge_pages(void* p, size_t bytes) {
+  constexpr size_t kHuge = size_t{2} << 20;
+  const size_t misalign = reinterpret_cast<uintptr_t>(p) & (kHuge - 1);
+  const size_t lead = misalign ? kHuge - misalign : 0;
+  if (bytes <= lead) return;
+  const size_t len = (bytes - lead) & ~(kHuge - 1);
+  if (len) madvise(static_cast<char*>(p) + lead, len, MADV_HUGEPAGE);
 }
 
 /// Reserves room for `n` elements of `v` and marks it for huge pages.
