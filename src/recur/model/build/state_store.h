@@ -45,6 +45,25 @@ struct HugePageAllocator {
   }
 };
 
+/// Marks the whole 2 MiB pages inside [p, p + bytes) for transparent huge pages: for the big
+/// arrays of std::allocator (the final model's), reserved and then filled, this replaces a
+/// page fault per 4 KiB by one per 2 MiB.
+inline void advise_huge_pages(void* p, size_t bytes) {
+  constexpr size_t kHuge = size_t{2} << 20;
+  const size_t misalign = reinterpret_cast<uintptr_t>(p) & (kHuge - 1);
+  const size_t lead = misalign ? kHuge - misalign : 0;
+  if (bytes <= lead) return;
+  const size_t len = (bytes - lead) & ~(kHuge - 1);
+  if (len) madvise(static_cast<char*>(p) + lead, len, MADV_HUGEPAGE);
+}
+
+/// Reserves room for `n` elements of `v` and marks it for huge pages.
+template <class V>
+void reserve_huge(V& v, size_t n) {
+  v.reserve(n);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(typename V::value_type));
+}
+
 class StateEncoding {
  public:
   StateEncoding() = default;
@@ -56,6 +75,21 @@ class StateEncoding {
   /// Values must lie within [low, high] of their variable.
   void pack(std::span<const int32_t> vars, uint64_t* out) const;
   void unpack(const uint64_t* in, std::span<int32_t> vars) const;
+  /// Where variable `var` holding `value` sits in a packed state: word `word` with the bits
+  /// under `mask` replaced by `bits`. Successors are made from their source's packed words by
+  /// such writes, without unpacking and repacking.
+  struct Write {
+    uint32_t word;
+    uint64_t mask, bits;
+    void apply(uint64_t* key) const { key[word] = (key[word] & ~mask) | bits; }
+  };
+  Write write(uint32_t var, int32_t value) const {
+    const uint32_t w = width_[var];
+    const uint64_t ones = w == 64 ? ~uint64_t{0} : (uint64_t{1} << w) - 1;
+    const uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(value) - low_[var]);
+    if (w == 0) return {0, 0, 0};  // a constant variable is not stored
+    return {word_[var], ones << shift_[var], (v & ones) << shift_[var]};
+  }
 
  private:
   std::vector<int32_t> low_;
