@@ -334,7 +334,7 @@ void Search::successors(const uint8_t* s, int t, F&& emit) const {
     uint8_t place, charge;
   };
   Option options[8][32];
-  int count[8];
+  int count[8] = {};
   int32_t g_add = 0;
   for (int r = 0; r < k_; ++r) {
     const int p = s[r], c = robot_charge(s, r), w = robot_w(s, r);
