@@ -16,14 +16,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-ExactOptions search_options(const ReplanOptions& o) {
-  ExactOptions eo;
-  eo.time_limit_s = o.time_limit_s;
-  eo.max_states = o.max_states;
-  eo.threads = o.threads;
-  return eo;
-}
-
 // The exact search's share under auto without --timeout (it finishes on the examples in
 // well under a second).
 constexpr double kExactAutoShare = 10.0;
@@ -48,6 +40,14 @@ void proof_of(const plan::LargeScaleResult& ls, const PlanProblem& p, ReplanSolv
 }
 
 }  // namespace
+
+ExactOptions search_options(const ReplanOptions& o) {
+  ExactOptions eo;
+  eo.time_limit_s = o.time_limit_s;
+  eo.max_states = o.max_states;
+  eo.threads = o.threads;
+  return eo;
+}
 
 // The exact search where it finishes (--method exact; auto on problems auto_tries_exact
 // accepts, within its share of the budget), the large-scale method otherwise or on the rest

@@ -32,6 +32,9 @@ struct ReplanSolve {
   std::vector<std::string> proof_robots;
 };
 
+/// The exact search's options for a replanning search: the user's budget and threads.
+ExactOptions search_options(const ReplanOptions& o);
+
 /// --method exact: the exact search; auto: the exact search where auto_tries_exact accepts
 /// the problem (within its share of the budget), then the large-scale method on the rest,
 /// or the large-scale method alone; large-scale: that method alone. `candidate` (rows t0..T)

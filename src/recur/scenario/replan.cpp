@@ -181,14 +181,6 @@ void verify_rest(const Scenario& s, const ReplanOptions& o, const logic::EngineO
                           " differs from the search's " + num(out.energy));
 }
 
-ExactOptions search_options(const ReplanOptions& o) {
-  ExactOptions eo;
-  eo.time_limit_s = o.time_limit_s;
-  eo.max_states = o.max_states;
-  eo.threads = o.threads;
-  return eo;
-}
-
 }  // namespace
 
 Scenario without_robots(const Scenario& s, const std::vector<uint32_t>& robots) {
