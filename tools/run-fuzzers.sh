@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets with the asan-ubsan preset (clang++, ASan + UBSan, RECUR_FUZZ on) and runs each for a
 # bounded time on a seed corpus: tests/fuzz/corpus/<target>/ plus the models and properties
 # files of ../shared/prism-corpus, the bundled examples and the malformed-input corpus.
-# Crashes are written to build/asan-ubsan/artifacts/.
+# Crashes are written to build/asan-ubsan/artifacts/. The mutation seed is fixed (RECUR_FUZZ_SEED,
+# default 1) so that a CI run can be repeated; set it to 0 for a random seed in a long campaign.
 # usage: tools/run-fuzzers.sh [SECONDS_PER_TARGET] [TARGET...]   (default 60 s; lang props scenario)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,7 +46,7 @@ for t in "${targets[@]}"; do
     scenario) extra=(-max_len=16384 -dict=tests/fuzz/scenario.dict) ;;
   esac
   echo "== ${t}_fuzzer: ${secs} s, seeds $(ls "$work/$t" | wc -l)"
-  build/asan-ubsan/tests/fuzz/${t}_fuzzer "$work/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  build/asan-ubsan/tests/fuzz/${t}_fuzzer "$work/$t" -max_total_time="$secs" -seed="${RECUR_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
     "${extra[@]}" -print_final_stats=1 -artifact_prefix=build/asan-ubsan/artifacts/${t}- \
     >"build/asan-ubsan/${t}_fuzzer.log" 2>&1 || status=1
   grep -E "^#[0-9]+.*(DONE|pulse|cov:)" "build/asan-ubsan/${t}_fuzzer.log" | tail -1 || true

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -58,7 +59,8 @@ std::vector<std::vector<PlaceId>> joint_targets(const Scenario& s) {
 }
 
 std::string a_lot_decl(double v) {
-  if (v == static_cast<double>(static_cast<int64_t>(v)) && v <= 2147483647.0)
+  // The range test comes first: casting a double beyond int64 (a_lot: 1e300) is UB.
+  if (v >= 0.0 && v <= 2147483647.0 && v == std::trunc(v))
     return "const int a_lot = " + format_number(v) + ";";
   return "const double a_lot = " + format_number(v) + ";";
 }
@@ -67,7 +69,12 @@ class Writer {
  public:
   Writer(const Scenario& s, Kind kind, const Omega& init, const Omega& bound,
          const Schedule* schedule, size_t max_bytes)
-      : s_(s), n_{s}, kind_(kind), init_(init), bound_(bound), schedule_(schedule),
+      : s_(s),
+        n_{s},
+        kind_(kind),
+        init_(init),
+        bound_(bound),
+        schedule_(schedule),
         max_bytes_(max_bytes) {
     if (kind == Kind::MSigma) {
       // Only the joint actions the schedule takes: an action without a time command would
@@ -118,8 +125,9 @@ class Writer {
   }
   [[noreturn]] void over_limit(const std::string& what) const {
     const char* model = kind_ == Kind::M ? "M" : kind_ == Kind::MPrime ? "M'" : "M^sigma";
-    throw Error::limit("limit reached: the PRISM model " + std::string(model) + " of this scenario (" +
-                       what + ") would take more than " + std::to_string(max_bytes_ >> 20) +
+    throw Error::limit("limit reached: the PRISM model " + std::string(model) +
+                       " of this scenario (" + what + ") would take more than " +
+                       std::to_string(max_bytes_ >> 20) +
                        " MB (--memory-limit; the default is 80% of the memory)");
   }
   void header();
@@ -214,8 +222,9 @@ void Writer::header() {
         sched += (r ? "/" : "") + place_name(schedule_->place[t][r]);
     }
     line(sched);
-    line("// initial state: the worst state of omega (robots at their omega charge, rooms at "
-         "their omega contamination)");
+    line(
+        "// initial state: the worst state of omega (robots at their omega charge, rooms at "
+        "their omega contamination)");
   }
 }
 
@@ -312,8 +321,8 @@ void Writer::contamination() {
       std::vector<uint32_t> others;
       for (uint32_t i = 0; i < m; ++i) {
         if (cleaned[i])
-          reset += (reset.empty() ? "" : " & ") + std::string("(") + contamination_var(i) +
-                   "'=false)";
+          reset +=
+              (reset.empty() ? "" : " & ") + std::string("(") + contamination_var(i) + "'=false)";
         else
           others.push_back(i);
       }
@@ -321,7 +330,8 @@ void Writer::contamination() {
         body = reset;
       } else {
         std::string sum;
-        for (size_t j = 0; j < others.size(); ++j) sum += (j ? "+" : "") + ("pr" + num(others[j] + 1));
+        for (size_t j = 0; j < others.size(); ++j)
+          sum += (j ? "+" : "") + ("pr" + num(others[j] + 1));
         // The remainder as PRISM evaluates it, in doubles from the left: pr values that add up
         // to exactly 1 in decimal can leave -1.1e-16, not a probability. Only then (the sum is
         // 1 within rounding; generate_m refuses more) is it clamped, so that every other model
@@ -338,8 +348,8 @@ void Writer::contamination() {
     } else {
       for (uint32_t i = 0; i < m; ++i) {
         const std::string d = contamination_var(i), k = num(i + 1);
-        body += (i ? " & " : "") + std::string("(") + d + "'=" +
-                (cleaned[i] ? "0" : "min(" + d + "+rate" + k + ",thr" + k + ")") + ")";
+        body += (i ? " & " : "") + std::string("(") + d +
+                "'=" + (cleaned[i] ? "0" : "min(" + d + "+rate" + k + ",thr" + k + ")") + ")";
       }
     }
     line("  [" + names_[a] + "] true -> " + body + ";");
@@ -354,7 +364,8 @@ void Writer::time_module() {
     std::string g = "!error_or_final";
     if (kind_ == Kind::MSigma) {
       g += " & (";
-      for (size_t i = 0; i < steps_[a].size(); ++i) g += (i ? "|" : "") + ("t=" + num(steps_[a][i]));
+      for (size_t i = 0; i < steps_[a].size(); ++i)
+        g += (i ? "|" : "") + ("t=" + num(steps_[a][i]));
       g += ")";
     }
     line("  [" + names_[a] + "] " + g + " -> (t'=min(t+1,T));");
@@ -375,11 +386,11 @@ std::vector<std::string> Writer::penalty_items() {
       const Robot& b = s_.robots[r];
       if (tg[r] == b.start)
         items.push_back("[" + names_[a] + "] t=T-1 & min(" + n_.c(r) + "+" + n_.chargerate(r) +
-                        "," + n_.maxcharge(r) + ")<" + n_.chgthres(r) + ": a_lot; // omegaR: " +
-                        b.name + " ends below " + n_.chgthres(r));
+                        "," + n_.maxcharge(r) + ")<" + n_.chgthres(r) +
+                        ": a_lot; // omegaR: " + b.name + " ends below " + n_.chgthres(r));
       else
-        items.push_back("[" + names_[a] + "] t=T-1: a_lot; // FR: " + b.name +
-                        " ends away from " + place_name(b.start));
+        items.push_back("[" + names_[a] + "] t=T-1: a_lot; // FR: " + b.name + " ends away from " +
+                        place_name(b.start));
     }
   }
   for (uint32_t i = 0; i < s_.rooms.size(); ++i)
@@ -405,9 +416,9 @@ std::vector<std::string> Writer::utilisation_items() {
       const int64_t from = s_.time.start_minute + b[j] * s_.time.step_minutes;
       const int64_t to = s_.time.start_minute + (b[k] + 1) * s_.time.step_minutes;
       for (uint32_t r = 0; r < s_.robots.size(); ++r)
-        items.push_back(n_.x(r) + "=" + num(s_.rooms[i].place) + " & t>=" + num(b[j]) +
-                        " & t<" + num(b[k] + 1) + ": a_lot; // " + s_.rooms[i].name +
-                        " in use " + clock_text(from) + "-" + clock_text(to));
+        items.push_back(n_.x(r) + "=" + num(s_.rooms[i].place) + " & t>=" + num(b[j]) + " & t<" +
+                        num(b[k] + 1) + ": a_lot; // " + s_.rooms[i].name + " in use " +
+                        clock_text(from) + "-" + clock_text(to));
       j = k + 1;
     }
   }
@@ -479,8 +490,9 @@ std::string requirement_props(const Scenario& s, const Omega& bound, bool per_su
   };
   out += "// Table 2 of the paper, checked from the initial state (the worst state of omega).\n";
   out += "// FR: every robot is finally back at its start\n\"FR\": " + conj(k, fr) + "\n";
-  out += "// omegaR: every robot finally has at least its omega charge\n\"omegaR\": " +
-         conj(k, wr) + "\n";
+  out +=
+      "// omegaR: every robot finally has at least its omega charge\n\"omegaR\": " + conj(k, wr) +
+      "\n";
   out += "// omegaC: every room finally has at most its omega contamination\n\"omegaC\": " +
          conj(m, wc) + "\n";
   out += "// BC: no battery is ever empty\n\"BC\": " + conj(k, bc) + "\n";
@@ -498,9 +510,9 @@ std::string requirement_props(const Scenario& s, const Omega& bound, bool per_su
 }
 
 void check_fits(const Scenario& s, const Omega& o) {
-  RECUR_REQUIRE(o.robot_charge.size() == s.robots.size() &&
-                    o.room_contamination.size() == s.rooms.size(),
-                "omega must have one value per robot and per room");
+  RECUR_REQUIRE(
+      o.robot_charge.size() == s.robots.size() && o.room_contamination.size() == s.rooms.size(),
+      "omega must have one value per robot and per room");
 }
 
 }  // namespace
@@ -555,8 +567,8 @@ bool pr_sum_exceeds_one(const std::vector<double>& prs) {
   double sum = 0;
   for (double p : prs) sum += p;
   // Each value is within half an ulp of its decimal, and each addition rounds once more.
-  const double slack = 4.0 * static_cast<double>(prs.size() + 1) *
-                       std::numeric_limits<double>::epsilon();
+  const double slack =
+      4.0 * static_cast<double>(prs.size() + 1) * std::numeric_limits<double>::epsilon();
   return sum > 1 + slack;
 }
 
@@ -572,16 +584,14 @@ std::optional<Diagnostic> pr_distribution_error(const Scenario& s, const std::st
   for (double p : prs) sum += p;
   return Diagnostic{Severity::Error, s.rooms_where,
                     "the rooms' pr add up to " + format_number(sum) + ", more than 1" +
-                        (defaults ? " (a room without pr has rate/threshold)" : "") + "; " +
-                        who +
+                        (defaults ? " (a room without pr has rate/threshold)" : "") + "; " + who +
                         " needs them to be a distribution (M sets at most one flag per step): "
                         "give the rooms pr values that add up to at most 1, or use the exact "
                         "method, which does not use pr"};
 }
 
 GeneratedModel generate_m(const Scenario& s, size_t max_bytes) {
-  if (auto d = pr_distribution_error(s, "the POMDP M"))
-    throw Error::input("error: " + d->message);
+  if (auto d = pr_distribution_error(s, "the POMDP M")) throw Error::input("error: " + d->message);
   Omega o = initial_omega(s);
   GeneratedModel g;
   g.prism = Writer(s, Kind::M, o, o, nullptr, max_bytes).model();

@@ -34,7 +34,8 @@ TEST(Generate, OneRobotMatchesCaseStudyUpToComments) {
   text.replace(text.find("charge: 4"), 9, "charge: 3");
   Scenario s = test::from_text(text);
   std::string ours = code_of(generate_m(s).prism);
-  std::string theirs = code_of(slurp(recur::test::shared_path("case-study/reduced_cr3_frtrans.prism")));
+  std::string theirs =
+      code_of(slurp(recur::test::shared_path("case-study/reduced_cr3_frtrans.prism")));
   ASSERT_FALSE(theirs.empty());
   EXPECT_EQ(ours, theirs);
 }
@@ -42,6 +43,18 @@ TEST(Generate, OneRobotMatchesCaseStudyUpToComments) {
 TEST(Generate, SynthesisQuery) {
   EXPECT_NE(generate_m(example("reduced")).props.find("R{\"combined\"}min=? [ F t=T ]"),
             std::string::npos);
+}
+
+// a_lot beyond the int range is written as a double; the scenario fuzzer found that the
+// integer test cast 1e300 to int64 first (undefined behaviour).
+TEST(Generate, ALotBeyondIntIsDouble) {
+  Scenario s = example("reduced");
+  s.synthesis.a_lot = 1e300;
+  EXPECT_NE(generate_m(s).prism.find("const double a_lot = "), std::string::npos);
+  s.synthesis.a_lot = 4294967296.0;
+  EXPECT_NE(generate_m(s).prism.find("const double a_lot = "), std::string::npos);
+  s.synthesis.a_lot = 1e7;
+  EXPECT_NE(generate_m(s).prism.find("const int a_lot = 10000000;"), std::string::npos);
 }
 
 TEST(Generate, ActionNamesRoundTrip) {
