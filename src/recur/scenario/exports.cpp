@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "recur/base/csv.h"
+#include "recur/scenario/schedule.h"
 
 namespace recur::scenario {
 
@@ -91,21 +92,6 @@ std::string rrule(const Scenario& s) {
   return "FREQ=MINUTELY;INTERVAL=" + std::to_string(p);
 }
 
-std::string json_text(const std::string& v) {
-  std::string o = "\"";
-  for (char c : v) {
-    if (c == '"' || c == '\\')
-      o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
 
 }  // namespace
 
@@ -200,18 +186,18 @@ std::string icalendar(const Scenario& s, const Schedule& schedule, const Calenda
 }
 
 std::string waypoints_json(const Scenario& s, const Schedule& schedule) {
-  std::string o = "{\"format\": \"recur-waypoints-1\", \"scenario\": " + json_text(s.name) +
+  std::string o = "{\"format\": \"recur-waypoints-1\", \"scenario\": " + json_string(s.name) +
                   ", \"step_minutes\": " + std::to_string(s.time.step_minutes) +
                   ", \"period_steps\": " + std::to_string(s.time.period) + ", \"robots\": {";
   const std::vector<Stay> all = stays(s, schedule);
   for (uint32_t r = 0; r < s.robots.size(); ++r) {
-    o += std::string(r ? ", " : "") + json_text(s.robots[r].name) + ": [";
+    o += std::string(r ? ", " : "") + json_string(s.robots[r].name) + ": [";
     bool first = true;
     for (const Stay& st : all) {
       // The navigation stack drives through a transit place: it has no pose of its own.
       if (st.robot != r || s.is_transit(st.place)) continue;
       const int64_t a = minute_of(s, st.first), b = minute_of(s, st.end);
-      o += std::string(first ? "" : ", ") + "{\"place\": " + json_text(s.places[st.place].name) +
+      o += std::string(first ? "" : ", ") + "{\"place\": " + json_string(s.places[st.place].name) +
            ", \"step\": " + std::to_string(st.first) +
            ", \"day\": " + std::to_string(a / 1440 + 1) + ", \"arrive\": \"" + hhmm(a) +
            "\", \"leave\": \"" + hhmm(b) + "\", \"dwell_s\": " + std::to_string((b - a) * 60) + "}";
