@@ -5,3 +5,6 @@ target_link_libraries(recur_exact_bench PRIVATE recur_scenario_exact)
 add_executable(recur_engine_bench engine_bench.cpp)
 target_link_libraries(recur_engine_bench PRIVATE recur_logic benchmark::benchmark)
 target_compile_definitions(recur_engine_bench PRIVATE RECUR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(recur_bound_bench bound_bench.cpp)
+target_link_libraries(recur_bound_bench PRIVATE recur_plan recur_scenario)

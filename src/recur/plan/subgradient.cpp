@@ -103,6 +103,7 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
     if (value > out.bound + 1e-9) {
       out.bound = value;
       since_better = 0;
+      if (options.on_better) options.on_better(out.steps, value);
     } else if (++since_better >= kPatience) {
       theta /= 2;
       since_better = 0;

@@ -25,6 +25,9 @@ struct SubgradientOptions {
   /// Called with the robots' priced paths whenever they cover every window (a Lagrangian
   /// heuristic: they may still conflict, which the callee checks); may be empty.
   std::function<void(const std::vector<RobotPath>&)> on_cover;
+  /// Called with the step (1-based) and the value whenever the bound improves, for benches
+  /// that trace the convergence (bench/bound_bench.cpp); may be empty.
+  std::function<void(int, double)> on_better;
 };
 
 struct SubgradientResult {

@@ -69,7 +69,7 @@ TEST(LargeScale, AgreesWithTheExactSearch) {
 // one: on random problems it never exceeds the optimum and often comes close.
 TEST(Subgradient, BoundNeverExceedsTheOptimum) {
   std::mt19937 rng(9);
-  int compared = 0, positive = 0;
+  int compared = 0, positive = 0, traced = 0;
   for (int i = 0; i < 200; ++i) {
     const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, 8);
     SCOPED_TRACE("instance " + std::to_string(i));
@@ -82,13 +82,27 @@ TEST(Subgradient, BoundNeverExceedsTheOptimum) {
     so.time_limit_s = 2;
     so.max_steps = 300;
     so.upper_bound = static_cast<double>(exact.schedule->energy);
+    // The trace of improvements (bench/bound_bench.cpp) rises and ends at the bound (no
+    // steps at all without windows).
+    std::vector<std::pair<int, double>> trace;
+    so.on_better = [&](int step, double value) { trace.emplace_back(step, value); };
     const SubgradientResult sg = subgradient_bound(pb, cover, so);
     EXPECT_LE(sg.bound, static_cast<double>(exact.schedule->energy) + 1e-6);
     ++compared;
     positive += sg.bound > 0.5;
+    ASSERT_EQ(trace.empty(), sg.steps == 0);
+    traced += !trace.empty();
+    if (trace.empty()) continue;
+    for (size_t t = 1; t < trace.size(); ++t) {
+      EXPECT_GT(trace[t].first, trace[t - 1].first);
+      EXPECT_GT(trace[t].second, trace[t - 1].second);
+    }
+    EXPECT_LE(trace.back().first, sg.steps);
+    EXPECT_EQ(trace.back().second, sg.bound);
   }
   EXPECT_GT(compared, 40);
   EXPECT_GT(positive, 20);
+  EXPECT_GT(traced, 20);
 }
 
 TEST(LargeScale, ARoomNoRobotCanReachIsExplained) {

@@ -1,0 +1,47 @@
+// The large-scale method's Lagrangian bound alone (subgradient.h) on a scenario: the bound
+// after each improvement, with its step and time, for tuning the dual method.
+// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "recur/plan/cover_windows.h"
+#include "recur/plan/subgradient.h"
+#include "recur/plan/visit_cuts.h"
+#include "recur/scenario/exact/plan_from_scenario.h"
+#include "recur/scenario/yaml_reader.h"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound]\n");
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  std::stringstream text;
+  text << in.rdbuf();
+  recur::SourceFile file{argv[1], text.str()};
+  recur::scenario::ReadResult r = recur::scenario::read_scenario(file);
+  if (!r.scenario) {
+    std::fprintf(stderr, "%s: cannot read the scenario\n", argv[1]);
+    return 2;
+  }
+  const recur::scenario::PlanProblem problem = recur::scenario::plan_problem_from(*r.scenario);
+  const recur::plan::RoomCover cover = recur::plan::cover_windows(problem);
+  recur::plan::SubgradientOptions so;
+  so.time_limit_s = argc > 2 ? std::atof(argv[2]) : 20;
+  so.upper_bound = argc > 3 ? std::atof(argv[3]) : 0;
+  so.threads = 2;
+  so.cuts = recur::plan::visit_cuts(problem, cover);
+  const auto t0 = std::chrono::steady_clock::now();
+  so.on_better = [&](int step, double bound) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("step %5d  %7.2f s  bound %.2f\n", step, s, bound);
+  };
+  const recur::plan::SubgradientResult sg = recur::plan::subgradient_bound(problem, cover, so);
+  std::printf("final: %d steps, bound %.2f (%zu windows, %zu cuts)\n", sg.steps, sg.bound,
+              cover.windows.size(), so.cuts.size());
+  return 0;
+}
