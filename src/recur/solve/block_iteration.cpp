@@ -28,6 +28,12 @@ namespace {
 constexpr double kUnit = 1.2e-16;  // above 2^-53, the unit roundoff of double
 constexpr uint32_t kPeriod = 16;   // sweeps between snapshots of the bounds
 constexpr uint32_t kRepairRounds = 4;
+// Rounds for the upper candidates of the reward phase: such a candidate fails at few states
+// (where the lower sweeps have not yet found the best choice), which a few more rounds raise.
+// On consensus N=6 `R{"steps"}max`, the 104,214-state block's candidates never verified with
+// 4 rounds (the guess verified only after 1,408 sweeps and ~4,000 raising rounds, 6.8 s);
+// with 8 rounds and the candidate below the block took 1,454 sweeps and rounds in all (2.1 s).
+constexpr uint32_t kRewardRepairRounds = 8;
 
 // The block with local indices in sweep order.
 struct LocalBlock {
@@ -361,14 +367,20 @@ BlockOutcome interval_block(const Equations& block, std::vector<double>& lo_full
         break;
       }
       if (sweep % kPeriod == 0 && trend.take(lo, guess_lo)) {
-        // Candidate: the extrapolated limit plus a tenth of its distance from lo (at least
-        // the target half-width), along the direction of the last changes.
+        // Candidate: the extrapolated limit plus its distance from lo (at least the target
+        // half-width), along the direction of the last changes. Twice the extrapolated step
+        // is loose, but it covers a misjudged decay ratio, and the sweeps of both bounds
+        // below (with their own extrapolation) close a loose upper bound quickly; a tenth
+        // of the distance failed at some state on every try of the large consensus blocks.
         cand = guess_lo;
         for (uint32_t p = 0; p < k; ++p) {
           double ahead = guess_lo[p] - lo[p];
-          cand[p] = guess_lo[p] + std::max(0.1 * ahead, 0.5 * target(guess_lo[p]));
+          cand[p] = guess_lo[p] + std::max(ahead, 0.5 * target(guess_lo[p]));
         }
-        if (try_upper(cand)) {
+        uint32_t rounds = 0;
+        bool ok = it.verify(cand, true, kRewardRepairRounds, rounds);
+        stats.iterations += rounds;
+        if (ok) {
           hi = cand;
           verified = true;
         }

@@ -128,39 +128,37 @@ Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2,
   Predecessors pre = predecessors(mx);
   // Only states that can reach phi2 at all are candidates.
   Bitset u = backward_closure(mx, pre, phi1, phi2);
-  std::vector<char> stays(mx.num_rows(), 0);  // row has all successors in u
+  // outside[r]: entries of row r into states not in u. Kept up to date as u shrinks (each
+  // removed state counts once per entry into it), instead of rescanning every row per round:
+  // the rounds are many on large models (consensus N=6 `Pmax`: 28).
+  std::vector<uint32_t> outside(mx.num_rows(), 0);
+  for (uint32_t s = u.first(); s < n; s = u.next(s + 1))
+    for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
+      for (uint32_t c : mx.row_cols(r))
+        if (!u.test(c)) ++outside[r];
   std::vector<int32_t> layer_choice(n, -1);
-  std::vector<uint32_t> stack;
+  const std::vector<uint32_t> targets = phi2.indices();
+  std::vector<uint32_t> queue;
   while (true) {
-    Bitset candidates = u - phi2;
-    for (uint32_t s = candidates.first(); s < n; s = candidates.next(s + 1)) {
-      for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r) {
-        bool all_in = true;
-        for (uint32_t c : mx.row_cols(r))
-          if (!u.test(c)) {
-            all_in = false;
-            break;
-          }
-        stays[r] = all_in;
-      }
-    }
-    // Attractor of phi2 within u, breadth first, so that choices follow the layers.
+    // Attractor of phi2 within u over rows that stay in u, breadth first, so that choices
+    // follow the layers.
     Bitset v = phi2;
-    std::deque<uint32_t> queue;
-    for (uint32_t s : phi2.indices()) queue.push_back(s);
-    while (!queue.empty()) {
-      uint32_t t = queue.front();
-      queue.pop_front();
+    queue = targets;
+    for (size_t head = 0; head < queue.size(); ++head) {
+      uint32_t t = queue[head];
       for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
         uint32_t r = pre.row[e];
         uint32_t s = pre.owner(r);
-        if (v.test(s) || !candidates.test(s) || !stays[r]) continue;
+        if (v.test(s) || !u.test(s) || outside[r] != 0) continue;
         v.set(s);
         layer_choice[s] = static_cast<int32_t>(r - mx.first_row(s));
         queue.push_back(s);
       }
     }
     if (v == u) break;
+    Bitset gone = u - v;
+    for (uint32_t t = gone.first(); t < n; t = gone.next(t + 1))
+      for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) ++outside[pre.row[e]];
     u = v;
   }
   if (choices) {

@@ -4,6 +4,8 @@
 // split into SCCs and drop the rows that leave their SCC, until nothing changes.
 #include "recur/solve/scc.h"
 
+#include "recur/solve/graph.h"
+
 namespace recur::solve {
 
 using model::SparseMatrix;
@@ -118,35 +120,58 @@ Components maximal_end_components(const SparseMatrix& m, const Bitset& states,
   uint32_t n = m.num_states();
   Bitset live = states;
   Bitset active(m.num_rows());
+  std::vector<uint32_t> rows_left(n, 0);  // active rows per live state
   for (uint32_t s = live.first(); s < n; s = live.next(s + 1))
     for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r)
-      if (!eligible || eligible->test(r)) active.set(r);
+      if (!eligible || eligible->test(r)) {
+        active.set(r);
+        ++rows_left[s];
+      }
+  // A state without active rows is in no end component, nor is a row that may enter such a
+  // state: removing them at once (the attractor of the removed states, over the backward
+  // graph) does in one round what the plain loop does one layer per SCC decomposition
+  // (consensus N=6 `Pmax`: 18 decompositions of up to 619k states, 1.1 s, before).
+  Predecessors pre = predecessors(m);
+  std::vector<uint32_t> removed;
+  auto drop_row = [&](uint32_t r) {
+    active.reset(r);
+    uint32_t s = pre.owner(r);
+    if (--rows_left[s] == 0) {
+      live.reset(s);
+      removed.push_back(s);
+    }
+  };
+  auto propagate = [&] {
+    while (!removed.empty()) {
+      uint32_t t = removed.back();
+      removed.pop_back();
+      for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e)
+        if (uint32_t r = pre.row[e]; active.test(r) && live.test(pre.owner(r))) drop_row(r);
+    }
+  };
+  for (uint32_t s = live.first(); s < n; s = live.next(s + 1))
+    if (rows_left[s] == 0) {
+      live.reset(s);
+      removed.push_back(s);
+    }
+  for (uint32_t s = 0; s < n; ++s)  // rows leaving the analysed set
+    if (!states.test(s)) removed.push_back(s);
+  propagate();
   Components c;
   while (true) {
     c = strongly_connected(m, live, &active);
     bool changed = false;
-    for (uint32_t s = live.first(); s < n; s = live.next(s + 1)) {
-      bool has_row = false;
-      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
+    for (uint32_t s = live.first(); s < n; s = live.next(s + 1))
+      for (uint32_t r = m.first_row(s); r < m.end_row(s) && live.test(s); ++r) {
         if (!active.test(r)) continue;
-        bool inside = true;
         for (uint32_t t : m.row_cols(r))
           if (!live.test(t) || c.of[t] != c.of[s]) {
-            inside = false;
+            drop_row(r);
+            changed = true;
             break;
           }
-        if (inside) {
-          has_row = true;
-        } else {
-          active.reset(r);
-          changed = true;
-        }
       }
-      if (!has_row) {
-        live.reset(s);
-        changed = true;
-      }
-    }
+    propagate();
     if (!changed) break;
   }
   // Renumber the surviving SCCs densely.
