@@ -20,11 +20,14 @@
 #include "recur/solve/equations.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <thread>
 
 #include "recur/solve/block_iteration.h"
+#include "recur/solve/block_schedule.h"
 #include "recur/solve/certify.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/policy_iteration.h"
@@ -402,9 +405,6 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   const std::vector<double> x_in = x;  // valid lower bounds (the caller's start values)
   std::vector<double> lo = x, hi = x;
   std::vector<uint32_t> rows(n, kNoState);
-  BlockWorkspace ws(m);
-  Equations block = eq;
-  std::vector<double> h;
   auto fail = [&] {
     for (uint32_t s : eq.unknown) x[s] = x_in[s];
     return false;
@@ -414,20 +414,33 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   // 5,815-state blocks took 0.45 s each, the interval iteration a tenth of that).
   DirectLimits limits;
   limits.max_flops = 2e7;
-  for (uint32_t k = 0; k < comp.count; ++k) {  // Tarjan closes successor components first
+  // What one thread needs of its own: blocks of one level write disjoint entries of x, lo,
+  // hi and rows, and read only entries of lower levels, which are final.
+  struct Worker {
+    BlockWorkspace ws;
+    Equations block;
+    SolveStats stats;
+    std::vector<double> h;
+  };
+  std::vector<Worker> workers;
+  workers.push_back({BlockWorkspace(m), eq, {}, {}});
+  workers[0].block.unknown.clear();
+  // Solves component k with worker w; false when it can be solved neither way.
+  auto solve_block = [&](uint32_t k, Worker& w) {
+    Equations& block = w.block;
+    SolveStats& st = w.stats;
+    std::vector<double>& h = w.h;
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
       for (uint32_t s : block.unknown) lo[s] = x_in[s];
-      if (interval_block(block, lo, hi, upper, opts, stats) == BlockOutcome::Failed) return false;
+      if (interval_block(block, lo, hi, upper, opts, st) == BlockOutcome::Failed) return false;
       for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
       return true;
     };
     ProfileLU lu;
-    if (!block_policy_iteration(block, x, rows, lu, limits, ws, stats)) {
-      if (!by_intervals()) return fail();
-      continue;
-    }
-    for (uint32_t i = 0; i < block.unknown.size(); ++i) ws.local[block.unknown[i]] = i;
+    if (!block_policy_iteration(block, x, rows, lu, limits, w.ws, st)) return by_intervals();
+    std::vector<uint32_t>& local = w.ws.local;
+    for (uint32_t i = 0; i < block.unknown.size(); ++i) local[block.unknown[i]] = i;
     h.assign(block.unknown.size(), 0.0);
     bool finite = true;
     for (size_t i = 0; i < block.unknown.size(); ++i) {
@@ -436,12 +449,12 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
       for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) {
         uint32_t t = m.cols[e];
         v += m.vals[e] * x[t];
-        if (ws.local[t] == kNoState) out_width += m.vals[e] * std::max(hi[t] - x[t], x[t] - lo[t]);
+        if (local[t] == kNoState) out_width += m.vals[e] * std::max(hi[t] - x[t], x[t] - lo[t]);
       }
       if (!std::isfinite(v) || !std::isfinite(x[s]) || !std::isfinite(out_width)) finite = false;
       h[i] = 4 * (std::fabs(v - x[s]) + 1e-13 * std::fabs(x[s])) + out_width;
     }
-    for (uint32_t s : block.unknown) ws.local[s] = kNoState;
+    for (uint32_t s : block.unknown) local[s] = kNoState;
     bool certified = finite;
     if (certified) {
       lu.solve(h);
@@ -455,10 +468,42 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
         hi[s] = x[s] + h[i];
       }
     }
-    certified = certified && verify_bound(block, hi, true, 50, stats) &&
-                verify_bound(block, lo, false, 50, stats);
-    if (!certified && !by_intervals()) return fail();
+    certified = certified && verify_bound(block, hi, true, 50, st) &&
+                verify_bound(block, lo, false, 50, st);
+    return certified || by_intervals();
+  };
+  // Levels with enough work run on all cores (consensus N=6 `Pmax`: 12 blocks of 23,261
+  // states at 0.33 s each sit on 3 levels of 4); small levels stay on this thread, where a
+  // thread would cost more than it saves.
+  constexpr uint32_t kParallelStates = 20000;
+  const uint32_t cores = std::max(1u, std::thread::hardware_concurrency());
+  bool ok = true;
+  for (std::vector<uint32_t>& level : component_levels(m, comp, start, members, eq.allowed)) {
+    uint64_t states = 0;
+    for (uint32_t k : level) states += start[k + 1] - start[k];
+    if (cores < 2 || level.size() < 2 || states < kParallelStates) {
+      for (uint32_t k : level)
+        if (!(ok = solve_block(k, workers[0]))) break;
+    } else {
+      // Largest blocks first, so that the threads end together.
+      std::stable_sort(level.begin(), level.end(), [&](uint32_t a, uint32_t b) {
+        return start[a + 1] - start[a] > start[b + 1] - start[b];
+      });
+      uint32_t used = std::min<uint32_t>(cores, static_cast<uint32_t>(level.size()));
+      while (workers.size() < used) {
+        workers.push_back(workers[0]);
+        workers.back().stats = {};
+      }
+      std::atomic<bool> failed{false};
+      run_parallel(static_cast<uint32_t>(level.size()), used, [&](uint32_t i, uint32_t w) {
+        if (!failed && !solve_block(level[i], workers[w])) failed = true;
+      });
+      ok = !failed;
+    }
+    if (!ok) break;
   }
+  for (const Worker& w : workers) stats.iterations += w.stats.iterations;
+  if (!ok) return fail();
   out = {std::move(lo), std::move(hi)};
   return true;
 }

@@ -133,7 +133,7 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
 }
 
 BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m)
-    : pre(predecessors(m)), local(m.num_states(), kNoState) {}
+    : pre(std::make_shared<const Predecessors>(predecessors(m))), local(m.num_states(), kNoState) {}
 
 namespace {
 
@@ -159,9 +159,10 @@ bool block_attractor(const Equations& eq, const BlockWorkspace& ws, std::vector<
   }
   for (size_t head = 0; head < queue.size(); ++head) {
     uint32_t t = queue[head];
-    for (uint64_t e = ws.pre.start[t]; e < ws.pre.start[t + 1]; ++e) {
-      uint32_t r = ws.pre.row[e];
-      uint32_t s = ws.pre.owner(r);
+    const Predecessors& pre = *ws.pre;
+    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
+      uint32_t r = pre.row[e];
+      uint32_t s = pre.owner(r);
       uint32_t i = ws.local[s];
       if (i == kNoState || done[i] || (eq.allowed && !eq.allowed->test(r))) continue;
       done[i] = 1;

@@ -5,6 +5,7 @@
 // result (certify.h); this only has to be accurate, and fast on the banded chains that make
 // value iteration slow (consensus protocols, random walks).
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "recur/solve/equations.h"
@@ -30,10 +31,11 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
 
 /// What block_policy_iteration shares across the blocks of one problem, so that a block
 /// costs time in its own size: the backward graph and a state -> local index map (all
-/// kNoState between calls).
+/// kNoState between calls). A copy shares the backward graph and has its own map, for a
+/// block solved on another thread.
 struct BlockWorkspace {
   explicit BlockWorkspace(const model::SparseMatrix& m);
-  Predecessors pre;
+  std::shared_ptr<const Predecessors> pre;
   std::vector<uint32_t> local;
 };
 
