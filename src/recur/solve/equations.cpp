@@ -560,7 +560,7 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   }
   // Sound mode: states whose value is exactly 0 are fixed first.
   Equations eq_pos = eq;
-  eq_pos.unknown = positive_unknown(eq, unknown, x);
+  if (!eq.known_positive) eq_pos.unknown = positive_unknown(eq, unknown, x);
   for (uint32_t s : eq.unknown) x[s] = 0;
   if (eq_pos.unknown.empty()) {
     out = {x, x};

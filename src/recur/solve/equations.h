@@ -17,11 +17,14 @@ namespace recur::solve {
 /// One fixed-point problem. Pointers are borrowed and may be null (zero rewards, all rows).
 struct Equations {
   const model::SparseMatrix* matrix = nullptr;
-  std::vector<uint32_t> unknown;                     ///< increasing state ids
-  const std::vector<double>* state_reward = nullptr;  ///< per state
-  const std::vector<double>* choice_reward = nullptr; ///< per row
-  const Bitset* allowed = nullptr;                    ///< rows that may be chosen
+  std::vector<uint32_t> unknown;                       ///< increasing state ids
+  const std::vector<double>* state_reward = nullptr;   ///< per state
+  const std::vector<double>* choice_reward = nullptr;  ///< per row
+  const Bitset* allowed = nullptr;                     ///< rows that may be chosen
   Direction dir = Direction::Max;
+  /// The caller's precomputation proved every unknown state's value positive (prob0 took
+  /// the zeros out), so sound mode need not look for states whose value is exactly 0.
+  bool known_positive = false;
 };
 
 /// Solves `eq`. On entry `x` (size num_states) holds the fixed values of the known states and
@@ -36,8 +39,7 @@ struct Equations {
 /// interval, whose midpoint is returned in x; if it did not converge, the last interval,
 /// with upper = +Infinity where no upper bound verified).
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           const std::vector<double>* upper = nullptr,
-                           Enclosure* bounds = nullptr);
+                           const std::vector<double>* upper = nullptr, Enclosure* bounds = nullptr);
 
 /// Optimal local choices for the unknown states of `eq` under values `x` (choices[s] for
 /// other states are left alone). Without `progress`, the first row with the optimal value.

@@ -36,9 +36,9 @@ std::vector<int32_t> default_choices(const Model& m) {
 namespace {
 
 void require_sizes(const Model& m, const Bitset& a, const char* what) {
-  RECUR_REQUIRE(a.size() == m.num_states(),
-                std::string(what) + " has " + std::to_string(a.size()) + " bits for " +
-                    std::to_string(m.num_states()) + " states");
+  RECUR_REQUIRE(a.size() == m.num_states(), std::string(what) + " has " + std::to_string(a.size()) +
+                                                " bits for " + std::to_string(m.num_states()) +
+                                                " states");
 }
 
 std::vector<uint32_t> list(const Bitset& b) { return b.indices(); }
@@ -54,6 +54,7 @@ SolveStats solve_pmax_quotient(const Model& m, const Bitset& maybe, std::vector<
   Components ecs = maximal_end_components(m.matrix, maybe, nullptr, &internal);
   Equations eq;
   eq.dir = Direction::Max;
+  eq.known_positive = true;  // prob0A took out every state of Pmax = 0
   if (ecs.count == 0) {
     eq.matrix = &m.matrix;
     eq.unknown = list(maybe);
@@ -117,8 +118,10 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   std::vector<int32_t>* record = opts.produce_choices && nondet ? &choices : nullptr;
   Bitset no, yes;
   if (!nondet) {
+    // prob1a(phi1, phi2) is the complement of the states reaching prob0 through phi1 \ phi2;
+    // for a DTMC prob0E is prob0A, which is computed already.
     no = prob0a(m, phi1, phi2);
-    yes = prob1a(m, phi1, phi2);
+    yes = ~backward_reachable(m, phi1 - phi2, no);
   } else if (dir == Direction::Max) {
     no = prob0a(m, phi1, phi2);
     yes = prob1e(m, phi1, phi2, record);
@@ -134,6 +137,7 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   eq.matrix = &m.matrix;
   eq.unknown = list(maybe);
   eq.dir = nondet ? dir : Direction::Max;
+  eq.known_positive = true;  // the no-states hold every state of value 0
   Enclosure bounds{sol.values, sol.values};
   if (!eq.unknown.empty()) {
     if (opts.sound && nondet && dir == Direction::Max) {
