@@ -50,14 +50,23 @@ struct LocalBlock {
 // Breadth-first order backwards from the states with a row leaving the block, so that a
 // Gauss-Seidel sweep sees the values its successors got in the same sweep; states that reach
 // no exit (none, when the fixed point is unique) go last.
-std::vector<uint32_t> exit_order(const Equations& eq) {
+// The index of state t in the block's sorted states, or kNoState: from `map` (filled for the
+// block's states) when the caller lends one, else by binary search (log k per entry, 5 % of
+// consensus N=6 `Pmax`).
+struct BlockIndex {
+  const std::vector<uint32_t>& states;
+  const std::vector<uint32_t>* map;
+  uint32_t operator()(uint32_t t) const {
+    if (map) return (*map)[t];
+    auto it = std::lower_bound(states.begin(), states.end(), t);
+    return it != states.end() && *it == t ? static_cast<uint32_t>(it - states.begin()) : kNoState;
+  }
+};
+
+std::vector<uint32_t> exit_order(const Equations& eq, const BlockIndex& local) {
   const model::SparseMatrix& m = *eq.matrix;
   const std::vector<uint32_t>& states = eq.unknown;
   auto k = static_cast<uint32_t>(states.size());
-  auto local = [&](uint32_t t) {
-    auto it = std::lower_bound(states.begin(), states.end(), t);
-    return it != states.end() && *it == t ? static_cast<uint32_t>(it - states.begin()) : kNoState;
-  };
   std::vector<uint64_t> pred_start(k + 1, 0);
   std::vector<char> exits(k, 0);
   for (uint32_t i = 0; i < k; ++i)
@@ -102,16 +111,16 @@ std::vector<uint32_t> exit_order(const Equations& eq) {
 }
 
 LocalBlock compact(const Equations& eq, const std::vector<double>& lo,
-                   const std::vector<double>& hi) {
+                   const std::vector<double>& hi, const BlockIndex& index) {
   const model::SparseMatrix& m = *eq.matrix;
   const std::vector<uint32_t>& states = eq.unknown;
   auto k = static_cast<uint32_t>(states.size());
-  std::vector<uint32_t> order = exit_order(eq);
+  std::vector<uint32_t> order = exit_order(eq, index);
   std::vector<uint32_t> pos(k);
   for (uint32_t p = 0; p < k; ++p) pos[order[p]] = p;
   auto local = [&](uint32_t t) {
-    auto it = std::lower_bound(states.begin(), states.end(), t);
-    return it != states.end() && *it == t ? pos[it - states.begin()] : kNoState;
+    uint32_t i = index(t);
+    return i == kNoState ? kNoState : pos[i];
   };
   const bool sr = eq.state_reward && !eq.state_reward->empty();
   const bool cr = eq.choice_reward && !eq.choice_reward->empty();
@@ -312,8 +321,14 @@ struct Trend {
 
 BlockOutcome interval_block(const Equations& block, std::vector<double>& lo_full,
                             std::vector<double>& hi_full, const std::vector<double>* upper,
-                            const SolveOptions& opts, SolveStats& stats) {
-  const LocalBlock b = compact(block, lo_full, hi_full);
+                            const SolveOptions& opts, SolveStats& stats,
+                            std::vector<uint32_t>* index_map) {
+  const std::vector<uint32_t>& states = block.unknown;
+  if (index_map)
+    for (uint32_t i = 0; i < states.size(); ++i) (*index_map)[states[i]] = i;
+  const LocalBlock b = compact(block, lo_full, hi_full, BlockIndex{states, index_map});
+  if (index_map)
+    for (uint32_t s : states) (*index_map)[s] = kNoState;
   const uint32_t k = b.size();
   const Iteration it(b, opts, block.dir == Direction::Max);
   const uint32_t first = stats.iterations;

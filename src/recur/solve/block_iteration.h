@@ -22,9 +22,11 @@ enum class BlockOutcome {
 /// bound that verifies (optimistic value iteration). On exit lo and hi hold certified bounds
 /// of the block unless the outcome is Failed. The fixed point of the block must be unique
 /// (the callers' precomputations and quotients ensure it). `stats.iterations` counts sweeps;
-/// the block has opts.max_iterations of them.
+/// the block has opts.max_iterations of them. `index_map` (may be null) is scratch for
+/// looking up the block's states: size num_states, all kNoState on entry and again on exit.
 BlockOutcome interval_block(const Equations& block, std::vector<double>& lo,
                             std::vector<double>& hi, const std::vector<double>* upper,
-                            const SolveOptions& opts, SolveStats& stats);
+                            const SolveOptions& opts, SolveStats& stats,
+                            std::vector<uint32_t>* index_map = nullptr);
 
 }  // namespace recur::solve

@@ -433,7 +433,8 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
       for (uint32_t s : block.unknown) lo[s] = x_in[s];
-      if (interval_block(block, lo, hi, upper, opts, st) == BlockOutcome::Failed) return false;
+      if (interval_block(block, lo, hi, upper, opts, st, &w.ws.local) == BlockOutcome::Failed)
+        return false;
       for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
       return true;
     };
