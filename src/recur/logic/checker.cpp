@@ -233,8 +233,11 @@ Values Checker::eval_plain(const ExprPtr& e) {
       double x = c->eval({}).as_double();
       std::fill(v.v.begin(), v.v.end(), x);
     } else {
-      for (uint32_t s = 0; s < n_; ++s)
-        v.v[s] = c->eval(std::span<const int32_t>(m_.valuations.data() + size_t{s} * nv, nv)).as_double();
+      std::vector<int32_t> vals(nv);
+      for (uint32_t s = 0; s < n_; ++s) {
+        m_.valuations.unpack(s, vals);
+        v.v[s] = c->eval(vals).as_double();
+      }
     }
   } catch (const lang::EvalError& err) {
     error(e->range, err.message);
@@ -780,7 +783,7 @@ std::string Checker::state_text(uint32_t s) const {
   const size_t nv = m_.variable_names.size();
   std::string out = "(";
   for (size_t k = 0; k < nv; ++k) {
-    int32_t v = m_.valuations[size_t{s} * nv + k];
+    int32_t v = m_.value(s, static_cast<uint32_t>(k));
     bool is_bool = k < m_.variable_is_bool.size() && m_.variable_is_bool[k];
     out += (k ? "," : "") + m_.variable_names[k] + "=" +
            (is_bool ? (v ? "true" : "false") : std::to_string(v));

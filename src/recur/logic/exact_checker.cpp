@@ -208,10 +208,10 @@ ExactValues ExactChecker::eval_plain(const ExprPtr& e) {
   try {
     std::optional<lang::ExactValue> same;
     if (c->is_constant()) same = c->eval_exact({});
+    std::vector<int32_t> vals(nv);
     for (uint32_t s = 0; s < n_; ++s) {
-      lang::ExactValue x =
-          same ? *same
-               : c->eval_exact(std::span<const int32_t>(m_.valuations.data() + size_t{s} * nv, nv));
+      if (!same) m_.valuations.unpack(s, vals);
+      lang::ExactValue x = same ? *same : c->eval_exact(vals);
       if (v.type == Type::Bool)
         v.truth.set(s, x.i != 0);
       else

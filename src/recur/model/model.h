@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "recur/base/bitset.h"
+#include "recur/model/valuations.h"
 
 namespace recur::model {
 
@@ -65,10 +66,10 @@ struct Model {
   std::map<std::string, Bitset> labels;
   std::vector<RewardStructure> rewards;
 
-  /// Variable values per state, row-major (bools as 0/1); may be empty.
+  /// Variable values per state (bools as 0/1), bit-packed; may be empty (no states).
   std::vector<std::string> variable_names;
   std::vector<uint8_t> variable_is_bool;  // per variable (may be empty: all ints)
-  std::vector<int32_t> valuations;
+  Valuations valuations;
 
   /// POMDP only: observation id per state, and the observables' values per observation.
   std::vector<uint32_t> observation;
@@ -80,9 +81,12 @@ struct Model {
   uint32_t num_choices() const { return matrix.num_rows(); }
   uint64_t num_transitions() const { return matrix.num_entries(); }
   bool is_nondeterministic() const { return type != ModelType::Dtmc; }
-  int32_t value(uint32_t state, uint32_t var) const {
-    return valuations[size_t{state} * variable_names.size() + var];
+  /// Whether every state has its variables' values (a model read from .tra files has none).
+  bool has_valuations() const {
+    return !variable_names.empty() && valuations.num_vars() == variable_names.size() &&
+           valuations.num_states() == num_states();
   }
+  int32_t value(uint32_t state, uint32_t var) const { return valuations.value(state, var); }
   /// The state set of label `name`; Error{Internal} if absent.
   const Bitset& label(const std::string& name) const;
   /// Index of reward structure `name`, or -1.

@@ -118,14 +118,7 @@ InducedModel induce_mapped(const Model& mdp, const MemorylessStrategy& strategy,
 
   d.variable_names = mdp.variable_names;
   d.variable_is_bool = mdp.variable_is_bool;
-  size_t nv = mdp.variable_names.size();
-  if (nv > 0 && mdp.valuations.size() == size_t{n} * nv) {
-    d.valuations.reserve(size_t{k} * nv);
-    for (uint32_t i = 0; i < k; ++i) {
-      auto begin = mdp.valuations.begin() + static_cast<ptrdiff_t>(size_t{out.original_state[i]} * nv);
-      d.valuations.insert(d.valuations.end(), begin, begin + static_cast<ptrdiff_t>(nv));
-    }
-  }
+  if (mdp.has_valuations()) d.valuations = mdp.valuations.select(out.original_state);
   if (mdp.observation.size() == n) {
     d.observation.resize(k);
     for (uint32_t i = 0; i < k; ++i) d.observation[i] = mdp.observation[out.original_state[i]];

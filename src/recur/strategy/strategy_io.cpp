@@ -13,7 +13,7 @@ std::string strategy_table(const model::Model& m, const MemorylessStrategy& stra
   uint32_t n = m.num_states();
   RECUR_REQUIRE(strategy.choice.size() == n, "strategy_table: strategy size mismatch");
   size_t nv = m.variable_names.size();
-  bool with_vals = nv > 0 && m.valuations.size() == size_t{n} * nv;
+  bool with_vals = m.has_valuations();
   std::vector<std::string> c0{"state"}, c1{"valuation"}, c2{"action"};
   if (with_vals) {
     std::string h = "(";
@@ -29,7 +29,7 @@ std::string strategy_table(const model::Model& m, const MemorylessStrategy& stra
       std::string v = "(";
       for (size_t i = 0; i < nv; ++i)
         v += (i ? "," : "") + m.variable_names[i] + "=" +
-             std::to_string(m.valuations[size_t{s} * nv + i]);
+             std::to_string(m.value(s, static_cast<uint32_t>(i)));
       c1.push_back(v + ")");
     }
     uint32_t row = m.matrix.first_row(s) + static_cast<uint32_t>(c);

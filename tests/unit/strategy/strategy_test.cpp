@@ -16,7 +16,7 @@ using test::make_mdp;
 model::Model small_mdp() {
   auto m = make_mdp({{{{1, 1}}, {{2, 1}}}, {{{3, 1}}}, {{{3, 0.5}, {0, 0.5}}}, {}});
   m.variable_names = {"x", "y"};
-  m.valuations = {0, 0, 1, 0, 2, 1, 3, 1};
+  m.valuations = model::Valuations::from_rows(2, std::vector<int32_t>{0, 0, 1, 0, 2, 1, 3, 1});
   m.labels["goal"] = bits(4, {3});
   m.rewards.push_back({"r", {1, 2, 3, 4}, {10, 20, 30, 40}});
   return m;
@@ -40,7 +40,7 @@ TEST(Induce, ReachableOnlyRenumbers) {
   EXPECT_EQ(d.initial_states, std::vector<uint32_t>{0});
   EXPECT_EQ(d.rewards[0].state, (std::vector<double>{1, 3, 4}));
   EXPECT_EQ(d.rewards[0].choice, (std::vector<double>{20, 40, 0}));
-  EXPECT_EQ(d.valuations, (std::vector<int32_t>{0, 0, 2, 1, 3, 1}));
+  EXPECT_EQ(d.valuations.rows(), (std::vector<int32_t>{0, 0, 2, 1, 3, 1}));
   EXPECT_EQ(d.action_names[d.choice_action[0]], "a2");
 }
 
@@ -63,7 +63,7 @@ TEST(StrategyTable, Text) {
             "0      (x=0,y=0)  a2\n"
             "1      (x=1,y=0)  a1\n"
             "2      (x=2,y=1)  a1\n");
-  m.valuations.clear();
+  m.valuations = {};
   m.action_names[1] = "";
   EXPECT_EQ(strategy_table(m, {{1, 0, -1, -1}}, nullptr),
             "state  action\n"

@@ -713,14 +713,10 @@ BuildResult Explorer::run() {
     m.variable_names.push_back(v.name);
     m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
   }
-  {
-    reserve_huge(m.valuations, size_t{n} * nvars_);
-    std::vector<int32_t> buf(nvars_);
-    for (uint32_t ns = 0; ns < n; ++ns) {
-      enc_.unpack(store_->key(order[ns]), buf);
-      m.valuations.insert(m.valuations.end(), buf.begin(), buf.end());
-    }
-  }
+  // They stay packed: the model keeps the store's words, in the new order.
+  m.valuations = Valuations(enc_);
+  m.valuations.reserve(n);
+  for (uint32_t ns = 0; ns < n; ++ns) m.valuations.push_packed(store_->key(order[ns]));
   store_.reset();
 
   auto& mx = m.matrix;
@@ -828,8 +824,9 @@ BuildResult Explorer::run() {
       if (ex) ex->rewards[r].state.assign(n, Rational());
     }
   std::vector<Bitset> labels(prog_.labels.size(), Bitset(n));
+  std::vector<int32_t> v(nvars_);  // the values of state s
   for (uint32_t s = 0; s < n; ++s) {
-    std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
+    m.valuations.unpack(s, v);
     for (size_t r = 0; r < prog_.rewards.size(); ++r) {
       for (const auto& item : prog_.rewards[r].items) {
         if (item.transition) continue;
@@ -863,7 +860,7 @@ BuildResult Explorer::run() {
     m.observation.resize(n);
     std::vector<int32_t> o(prog_.observables.size());
     for (uint32_t s = 0; s < n; ++s) {
-      std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
+      m.valuations.unpack(s, v);
       for (size_t k = 0; k < o.size(); ++k) {
         lang::Value val;
         try {
@@ -894,8 +891,9 @@ BuildResult Explorer::run() {
       for (uint32_t k = 0; same && k < mx.num_choices(s); ++k)
         same = m.choice_action[mx.first_row(s) + k] == m.choice_action[mx.first_row(t) + k];
       if (!same) {
-        std::span<const int32_t> vs(m.valuations.data() + size_t{s} * nvars_, nvars_);
-        std::span<const int32_t> vt(m.valuations.data() + size_t{t} * nvars_, nvars_);
+        std::vector<int32_t> vs(nvars_), vt(nvars_);
+        m.valuations.unpack(s, vs);
+        m.valuations.unpack(t, vt);
         throw Error::input(prog_.file_name + ": error: states " + valuation_text(prog_, vt) +
                            " and " + valuation_text(prog_, vs) +
                            " have the same observation but different available actions");
@@ -910,14 +908,13 @@ BuildResult Explorer::run() {
   res.stats.initial_states = static_cast<uint32_t>(m.initial_states.size());
   res.stats.deadlocks = static_cast<uint32_t>(deadlocks_.size());
   res.stats.seconds = timer_.seconds();
-  if (!deadlocks_.empty())
-    res.warnings.push_back(
-        "warning: " + std::to_string(deadlocks_.size()) + " deadlock state" +
-        (deadlocks_.size() > 1 ? "s" : "") + " found and fixed by self-loops (first: " +
-        valuation_text(prog_,
-                       std::span<const int32_t>(
-                           m.valuations.data() + size_t{new_id[deadlocks_[0]]} * nvars_, nvars_)) +
-        ")");
+  if (!deadlocks_.empty()) {
+    m.valuations.unpack(new_id[deadlocks_[0]], v);
+    res.warnings.push_back("warning: " + std::to_string(deadlocks_.size()) + " deadlock state" +
+                           (deadlocks_.size() > 1 ? "s" : "") +
+                           " found and fixed by self-loops (first: " + valuation_text(prog_, v) +
+                           ")");
+  }
   return res;
 }
 

@@ -1,10 +1,7 @@
 #pragma once
-// Bit-packed states (each variable in ceil(log2(range)) bits, as Storm's VariableInformation)
-// interned in an open-addressing hash table: a state costs its packed words plus one id.
-//
-// The packing preserves order: the first variable sits in the highest bits of the first word,
-// so comparing two packed states word by word as unsigned numbers compares their valuations
-// lexicographically (PRISM's state order), and sorting the states needs no unpacking.
+// Bit-packed states (StateEncoding, recur/model/state_encoding.h) interned in an
+// open-addressing hash table: a state costs its packed words plus one id. The packing
+// preserves order, so sorting the states (PRISM's lexicographic order) needs no unpacking.
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -12,6 +9,8 @@
 #include <new>
 #include <span>
 #include <vector>
+
+#include "recur/model/state_encoding.h"
 
 namespace recur::model::build {
 
@@ -63,40 +62,6 @@ void reserve_huge(V& v, size_t n) {
   v.reserve(n);
   advise_huge_pages(v.data(), v.capacity() * sizeof(typename V::value_type));
 }
-
-class StateEncoding {
- public:
-  StateEncoding() = default;
-  StateEncoding(const std::vector<int32_t>& low, const std::vector<int32_t>& high);
-  uint32_t words() const { return words_; }
-  uint32_t num_vars() const { return static_cast<uint32_t>(low_.size()); }
-  /// Bits used in word w (the others are always zero).
-  uint32_t bits_in_word(uint32_t w) const { return used_[w]; }
-  /// Values must lie within [low, high] of their variable.
-  void pack(std::span<const int32_t> vars, uint64_t* out) const;
-  void unpack(const uint64_t* in, std::span<int32_t> vars) const;
-  /// Where variable `var` holding `value` sits in a packed state: word `word` with the bits
-  /// under `mask` replaced by `bits`. Successors are made from their source's packed words by
-  /// such writes, without unpacking and repacking.
-  struct Write {
-    uint32_t word;
-    uint64_t mask, bits;
-    void apply(uint64_t* key) const { key[word] = (key[word] & ~mask) | bits; }
-  };
-  Write write(uint32_t var, int32_t value) const {
-    const uint32_t w = width_[var];
-    const uint64_t ones = w == 64 ? ~uint64_t{0} : (uint64_t{1} << w) - 1;
-    const uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(value) - low_[var]);
-    if (w == 0) return {0, 0, 0};  // a constant variable is not stored
-    return {word_[var], ones << shift_[var], (v & ones) << shift_[var]};
-  }
-
- private:
-  std::vector<int32_t> low_;
-  std::vector<uint32_t> word_, shift_, width_;
-  std::vector<uint32_t> used_;  // per word: bits used, counted from the top
-  uint32_t words_ = 1;
-};
 
 class StateStore {
  public:

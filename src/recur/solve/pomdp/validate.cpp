@@ -74,8 +74,8 @@ std::vector<std::string> validate_pomdp(const model::Model& m) {
 std::vector<uint32_t> prism_unobservations(const model::Model& m,
                                            std::span<const uint32_t> discovery_order) {
   const uint32_t n = m.num_states();
-  const size_t nv = m.variable_names.size();
-  if (nv == 0 || m.valuations.size() != n * nv)
+  const auto nv = static_cast<uint32_t>(m.variable_names.size());
+  if (!m.has_valuations())
     throw Error::usage("prism_unobservations needs the model's state valuations");
   std::vector<uint32_t> order(discovery_order.begin(), discovery_order.end());
   if (order.empty()) {
