@@ -14,6 +14,7 @@
 
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
+#include "recur/model/build/probabilities.h"
 #include "recur/model/build/state_store.h"
 
 namespace recur::model::build {
@@ -45,35 +46,6 @@ std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> 
   Diagnostic d{Severity::Error, r, msg};
   throw Error::input(prog.source ? render(*prog.source, d) : prog.file_name + ": error: " + msg);
 }
-
-// An append-only array in blocks of 2^20 elements: growing never copies what is stored (no
-// reallocation peak, no overshoot beyond one block), which matters for the transitions.
-template <class T>
-class Blocks {
- public:
-  static constexpr size_t kShift = 20, kSize = size_t{1} << kShift;
-  Blocks() = default;
-  Blocks(std::initializer_list<T> xs) {
-    for (T x : xs) push_back(x);
-  }
-  void push_back(T x) {
-    if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);  // huge pages
-    blocks_.back().push_back(x);
-    ++size_;
-  }
-  T& operator[](size_t i) { return blocks_[i >> kShift][i & (kSize - 1)]; }
-  T operator[](size_t i) const { return blocks_[i >> kShift][i & (kSize - 1)]; }
-  size_t size() const { return size_; }
-  void clear() {
-    blocks_.clear();
-    blocks_.shrink_to_fit();
-    size_ = 0;
-  }
-
- private:
-  std::vector<std::vector<T, HugePageAllocator<T>>> blocks_;
-  size_t size_ = 0;
-};
 
 // Sorts a row's entries by column, moving the values with them: rows are short, so by
 // insertion, and longer ones through a sorted copy.
@@ -152,6 +124,7 @@ class Explorer {
     }
     trans_rewards_.resize(p.rewards.size());
     qtrans_rewards_.resize(p.rewards.size());
+    if (exact_) vals_ = ProbabilityColumn(false);  // written in place when renumbering
   }
 
   BuildResult run();
@@ -242,7 +215,7 @@ class Explorer {
   Blocks<uint32_t> group_start_{0};
   Blocks<uint64_t> row_start_{0};
   Blocks<uint32_t> cols_;
-  Blocks<double> vals_;
+  ProbabilityColumn vals_;
   Blocks<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;     // per reward structure, per row
   std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
@@ -722,9 +695,13 @@ BuildResult Explorer::run() {
   auto& mx = m.matrix;
   const uint32_t nrows = static_cast<uint32_t>(actions_.size());
   const uint64_t nnz = cols_.size();
-  if (exact_) {
-    // Exact mode renumbers and sorts the rows in place first (the rationals move with them);
-    // double mode does it while copying the columns, below.
+  if (!exact_) {
+    // The columns are renumbered in place, in exploration order: there the successors of
+    // consecutive states lie close together, so new_id is read almost sequentially (in the
+    // new order each read would be a cache miss). The rows are sorted after the copy.
+    for (uint64_t k = 0; k < nnz; ++k) cols_[k] = new_id[cols_[k]];
+  } else {
+    // Exact mode renumbers and sorts the rows in place first (the rationals move with them).
     for (uint32_t r = 0; r < nrows; ++r) {
       qrow_.clear();
       for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
@@ -734,14 +711,15 @@ BuildResult Explorer::run() {
       uint64_t k = row_start_[r];
       for (auto& [c, q] : qrow_) {
         cols_[k] = c;
-        vals_[k] = q.to_double();
+        vals_.set(k, q.to_double());
         qvals_[k++] = std::move(q);
       }
     }
   }
   // The rows in the new state order, each array appended to (never zero-filled) and each
   // source freed once copied: the structure, then the values, then the columns, so that at
-  // most the old columns and both copies of the values exist at once.
+  // most the old columns, the old values (4-byte indices while compact) and the new values
+  // exist at once.
   mx.group_start.clear();
   reserve_huge(mx.group_start, size_t{n} + 1);
   mx.row_start.clear();
@@ -780,10 +758,7 @@ BuildResult Explorer::run() {
   }
   mx.cols.clear();
   reserve_huge(mx.cols, nnz);
-  if (exact_)
-    for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); });
-  else
-    for_each_entry([&](uint64_t k) { mx.cols.push_back(new_id[cols_[k]]); });
+  for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); });
   cols_.clear();
   if (!exact_)
     for (uint32_t r = 0; r < nrows; ++r)
