@@ -70,15 +70,17 @@ Bitset prob1(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction d
   return prob1e(m, phi1, phi2);
 }
 
-Bitset prob0a(const Model& m, const Bitset& phi1, const Bitset& phi2) {
-  Predecessors pre = predecessors(m.matrix);
+Bitset prob0a(const Model& m, const Bitset& phi1, const Bitset& phi2, const Predecessors* given) {
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(m.matrix));
   return ~backward_closure(m.matrix, pre, phi1, phi2);
 }
 
-Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices) {
+Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vector<int32_t>* choices,
+              const Predecessors* given) {
   const SparseMatrix& mx = m.matrix;
-  Predecessors pre = predecessors(mx);
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(mx));
   uint32_t n = mx.num_states();
   // unhit[s]: choices of s without a successor in the forced set yet.
   std::vector<uint32_t> unhit(n);
@@ -115,17 +117,19 @@ Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2,
   return result;
 }
 
-Bitset prob1a(const Model& m, const Bitset& phi1, const Bitset& phi2) {
-  Bitset no = prob0e(m, phi1, phi2);
-  Predecessors pre = predecessors(m.matrix);
+Bitset prob1a(const Model& m, const Bitset& phi1, const Bitset& phi2, const Predecessors* given) {
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(m.matrix));
+  Bitset no = prob0e(m, phi1, phi2, nullptr, &pre);
   return ~backward_closure(m.matrix, pre, phi1 - phi2, no);
 }
 
-Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices) {
+Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vector<int32_t>* choices,
+              const Predecessors* given) {
   const SparseMatrix& mx = m.matrix;
   uint32_t n = mx.num_states();
-  Predecessors pre = predecessors(mx);
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(mx));
   // Only states that can reach phi2 at all are candidates.
   Bitset u = backward_closure(mx, pre, phi1, phi2);
   std::vector<char> stays(mx.num_rows(), 0);  // row has all successors in u

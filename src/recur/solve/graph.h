@@ -31,19 +31,23 @@ Bitset prob0(const model::Model& m, const Bitset& phi1, const Bitset& phi2, Dire
 Bitset prob1(const model::Model& m, const Bitset& phi1, const Bitset& phi2, Direction dir);
 
 /// prob0A: P(phi1 U phi2) = 0 under all strategies (no path reaches phi2 through phi1).
-Bitset prob0a(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
+/// Each of prob0a/prob0e/prob1a/prob1e takes the backward graph `pre` of m.matrix if the
+/// caller has it (a model of 178M transitions has a 1 GB one), else builds its own.
+Bitset prob0a(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
+              const Predecessors* pre = nullptr);
 /// prob0E: some strategy gives probability 0. If `choices` is given (size num_states), it
 /// receives, for the result states, a local choice keeping the probability at 0.
 Bitset prob0e(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices = nullptr);
+              std::vector<int32_t>* choices = nullptr, const Predecessors* pre = nullptr);
 /// prob1A: every strategy gives probability 1.
-Bitset prob1a(const model::Model& m, const Bitset& phi1, const Bitset& phi2);
+Bitset prob1a(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
+              const Predecessors* pre = nullptr);
 /// prob1E: some strategy gives probability 1. If `choices` is given (size num_states), it
 /// receives, for the result states outside phi2, a local choice that stays inside the result
 /// and moves one attractor layer closer to phi2: following these choices reaches phi2 with
 /// probability 1 (a plain argmax could loop in an end component forever).
 Bitset prob1e(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices = nullptr);
+              std::vector<int32_t>* choices = nullptr, const Predecessors* pre = nullptr);
 
 /// Breadth-first backward attractor of `from` inside `within`: each state of `within`
 /// outside `from` that can reach `from` (using rows in `rows`, all if null) gets in

@@ -116,15 +116,19 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   std::vector<int32_t> choices = default_choices(m);
   std::vector<int32_t>* record = opts.produce_choices && nondet ? &choices : nullptr;
   Bitset no, yes;
-  if (!nondet) {
-    no = prob0a(m, phi1, phi2);
-    yes = prob1a(m, phi1, phi2);
-  } else if (dir == Direction::Max) {
-    no = prob0a(m, phi1, phi2);
-    yes = prob1e(m, phi1, phi2, record);
-  } else {
-    no = prob0e(m, phi1, phi2, record);
-    yes = prob1a(m, phi1, phi2);
+  {
+    // One backward graph for both precomputations (on rabin N=5 it is 1.1 GB).
+    const Predecessors pre = predecessors(m.matrix);
+    if (!nondet) {
+      no = prob0a(m, phi1, phi2, &pre);
+      yes = prob1a(m, phi1, phi2, &pre);
+    } else if (dir == Direction::Max) {
+      no = prob0a(m, phi1, phi2, &pre);
+      yes = prob1e(m, phi1, phi2, record, &pre);
+    } else {
+      no = prob0e(m, phi1, phi2, record, &pre);
+      yes = prob1a(m, phi1, phi2, &pre);
+    }
   }
   sol.values.assign(n, 0.0);
   for (uint32_t s = yes.first(); s < n; s = yes.next(s + 1)) sol.values[s] = 1.0;

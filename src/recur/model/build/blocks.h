@@ -25,6 +25,8 @@ class Blocks {
   }
   T& operator[](size_t i) { return blocks_[i >> kShift][i & (kSize - 1)]; }
   T operator[](size_t i) const { return blocks_[i >> kShift][i & (kSize - 1)]; }
+  /// Hints that element i will be read soon.
+  void prefetch(size_t i) const { __builtin_prefetch(&blocks_[i >> kShift][i & (kSize - 1)]); }
   size_t size() const { return size_; }
   void clear() {
     blocks_.clear();

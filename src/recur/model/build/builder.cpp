@@ -689,7 +689,10 @@ BuildResult Explorer::run() {
   // They stay packed: the model keeps the store's words, in the new order.
   m.valuations = Valuations(enc_);
   m.valuations.reserve(n);
-  for (uint32_t ns = 0; ns < n; ++ns) m.valuations.push_packed(store_->key(order[ns]));
+  for (uint32_t ns = 0; ns < n; ++ns) {
+    if (ns + 16 < n) __builtin_prefetch(store_->key(order[ns + 16]));
+    m.valuations.push_packed(store_->key(order[ns]));
+  }
   store_.reset();
 
   auto& mx = m.matrix;
@@ -727,43 +730,34 @@ BuildResult Explorer::run() {
   reserve_huge(m.choice_action, nrows);
   mx.group_start.push_back(0);
   mx.row_start.push_back(0);
+  // Where each new state's entries begin among the old ones. The states are visited in the
+  // new order, i.e. at random in the old arrays: finding a state's old rows costs dependent
+  // cache misses (group_start_, then row_start_), paid once here, not once per array copied.
+  std::vector<uint64_t> entry_from;
+  reserve_huge(entry_from, n);
+  constexpr uint32_t kAhead = 16;  // prefetch distance: group_start_, then its rows
   for (uint32_t ns = 0; ns < n; ++ns) {
+    if (ns + kAhead < n) group_start_.prefetch(order[ns + kAhead]);
+    if (ns + kAhead / 2 < n) {
+      const uint32_t r = group_start_[order[ns + kAhead / 2]];
+      row_start_.prefetch(r);
+      actions_.prefetch(r);
+    }
     const uint32_t os = order[ns];
-    for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
+    const uint32_t r0 = group_start_[os], r1 = group_start_[os + 1];
+    entry_from.push_back(row_start_[r0]);
+    for (uint32_t r = r0; r < r1; ++r) {
       mx.row_start.push_back(mx.row_start.back() + (row_start_[r + 1] - row_start_[r]));
       m.choice_action.push_back(actions_[r]);
     }
     mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
   }
   actions_.clear();
-  // Calls f(k) for each old entry index k in the new order.
-  auto for_each_entry = [&](auto&& f) {
-    for (uint32_t ns = 0; ns < n; ++ns) {
-      const uint32_t os = order[ns];
-      const uint64_t end = row_start_[group_start_[os + 1]];
-      for (uint64_t k = row_start_[group_start_[os]]; k < end; ++k) f(k);
-    }
-  };
-  mx.vals.clear();
-  reserve_huge(mx.vals, nnz);
-  for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); });
-  vals_.clear();
   std::shared_ptr<ExactModel> ex;
   if (exact_) {
     ex = std::make_shared<ExactModel>();
-    ex->probs.reserve(nnz);
-    for_each_entry([&](uint64_t k) { ex->probs.push_back(std::move(qvals_[k])); });
-    qvals_ = {};
     ex->rewards.resize(prog_.rewards.size());
   }
-  mx.cols.clear();
-  reserve_huge(mx.cols, nnz);
-  for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); });
-  cols_.clear();
-  if (!exact_)
-    for (uint32_t r = 0; r < nrows; ++r)
-      sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
-               mx.row_start[r + 1] - mx.row_start[r]);
   // Per-row values (transition rewards) in the new state order.
   auto permute_choices = [&](auto& from, auto& to) {
     reserve_huge(to, nrows);
@@ -781,6 +775,36 @@ BuildResult Explorer::run() {
   }
   row_start_.clear();
   group_start_.clear();
+  // Calls f(k) for each old entry index k in the new order, prefetch(k) for the first entry
+  // of a state kAhead states ahead.
+  auto for_each_entry = [&](auto&& f, auto&& prefetch) {
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      if (ns + kAhead < n) prefetch(entry_from[ns + kAhead]);
+      const uint64_t len = mx.row_start[mx.group_start[ns + 1]] - mx.row_start[mx.group_start[ns]];
+      for (uint64_t k = entry_from[ns]; k < entry_from[ns] + len; ++k) f(k);
+    }
+  };
+  mx.vals.clear();
+  reserve_huge(mx.vals, nnz);
+  for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); },
+                 [&](uint64_t k) { vals_.prefetch(k); });
+  vals_.clear();
+  if (exact_) {
+    ex->probs.reserve(nnz);
+    for_each_entry([&](uint64_t k) { ex->probs.push_back(std::move(qvals_[k])); },
+                   [](uint64_t /*k*/) {});
+    qvals_ = {};
+  }
+  mx.cols.clear();
+  reserve_huge(mx.cols, nnz);
+  for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); },
+                 [&](uint64_t k) { cols_.prefetch(k); });
+  cols_.clear();
+  entry_from = {};
+  if (!exact_)
+    for (uint32_t r = 0; r < nrows; ++r)
+      sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
+               mx.row_start[r + 1] - mx.row_start[r]);
 
   res.discovery_order.resize(n);
   for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];

@@ -30,6 +30,12 @@ class ProbabilityColumn {
       ids_.push_back(id);
   }
   double operator[](size_t k) const { return raw_mode_ ? raw_[k] : distinct_[ids_[k]]; }
+  void prefetch(size_t k) const {
+    if (raw_mode_)
+      raw_.prefetch(k);
+    else
+      ids_.prefetch(k);
+  }
   void set(size_t k, double p) {
     if (raw_mode_) {
       raw_[k] = p;
