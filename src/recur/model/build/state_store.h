@@ -14,9 +14,11 @@
 
 namespace recur::model::build {
 
-/// Allocator for the big tables: blocks of 4 MiB or more are 2 MiB-aligned and marked for
-/// transparent huge pages (madvise), so that the random probes of a hash table of a few
-/// gigabytes do not each miss the TLB as well as the cache.
+/// Allocator for the big tables: blocks of 4 MiB or more are mapped on their own, 2 MiB-aligned
+/// and marked for transparent huge pages (madvise), so that the random probes of a hash table
+/// of a few gigabytes do not each miss the TLB as well as the cache; and so that freeing them
+/// gives the memory back at once (malloc would keep blocks of a few MiB in its heap, where the
+/// builder's freed transition blocks stayed resident beside the final model's arrays).
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
@@ -24,20 +26,35 @@ struct HugePageAllocator {
   HugePageAllocator() = default;
   template <class U>
   explicit HugePageAllocator(const HugePageAllocator<U>& /*other*/) {}
+  static bool mapped(size_t n) { return n * sizeof(T) >= 2 * kHuge; }
+  static size_t mapped_bytes(size_t n) { return (n * sizeof(T) + kHuge - 1) / kHuge * kHuge; }
   T* allocate(size_t n) {
-    size_t bytes = n * sizeof(T);
-    void* p = nullptr;
-    if (bytes >= 2 * kHuge) {
-      bytes = (bytes + kHuge - 1) / kHuge * kHuge;
-      p = std::aligned_alloc(kHuge, bytes);
-      if (p) madvise(p, bytes, MADV_HUGEPAGE);
-    } else {
-      p = std::malloc(bytes ? bytes : 1);
+    if (!mapped(n)) {
+      void* p = std::malloc(n ? n * sizeof(T) : 1);
+      if (!p) throw std::bad_alloc();
+      return static_cast<T*>(p);
     }
-    if (!p) throw std::bad_alloc();
+    // Map kHuge more than needed and unmap the unaligned ends.
+    const size_t bytes = mapped_bytes(n);
+    void* raw =
+        mmap(nullptr, bytes + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const uintptr_t begin = reinterpret_cast<uintptr_t>(raw);
+    const uintptr_t aligned = (begin + kHuge - 1) & ~(kHuge - 1);
+    if (aligned > begin) munmap(raw, aligned - begin);
+    const uintptr_t end = begin + bytes + kHuge;
+    if (end > aligned + bytes)
+      munmap(reinterpret_cast<void*>(aligned + bytes), end - aligned - bytes);
+    void* p = reinterpret_cast<void*>(aligned);
+    madvise(p, bytes, MADV_HUGEPAGE);
     return static_cast<T*>(p);
   }
-  void deallocate(T* p, size_t /*n*/) { std::free(p); }
+  void deallocate(T* p, size_t n) {
+    if (mapped(n))
+      munmap(p, mapped_bytes(n));
+    else
+      std::free(p);
+  }
   template <class U>
   bool operator==(const HugePageAllocator<U>& /*other*/) const {
     return true;
