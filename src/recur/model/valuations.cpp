@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "recur/base/error.h"
+#include "recur/base/huge_pages.h"
 
 namespace recur::model {
 
@@ -29,7 +30,7 @@ std::vector<int32_t> Valuations::rows() const {
   return out;
 }
 
-void Valuations::reserve(uint32_t states) { words_.reserve(size_t{states} * enc_.words()); }
+void Valuations::reserve(uint32_t states) { reserve_huge(words_, size_t{states} * enc_.words()); }
 
 void Valuations::push_packed(const uint64_t* key) {
   words_.insert(words_.end(), key, key + enc_.words());

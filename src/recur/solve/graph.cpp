@@ -14,6 +14,8 @@
 
 #include <deque>
 
+#include "recur/base/huge_pages.h"
+
 namespace recur::solve {
 
 using model::Model;
@@ -22,10 +24,14 @@ using model::SparseMatrix;
 Predecessors predecessors(const SparseMatrix& m) {
   Predecessors p;
   uint32_t n = m.num_states();
+  // Huge pages: rabin N=5's backward graph is 1.1 GB (recur/base/huge_pages.h).
+  reserve_huge(p.start, size_t{n} + 1);
   p.start.assign(size_t{n} + 1, 0);
   for (uint32_t c : m.cols) ++p.start[c + 1];
   for (uint32_t s = 0; s < n; ++s) p.start[s + 1] += p.start[s];
+  reserve_huge(p.row, m.cols.size());
   p.row.resize(m.cols.size());
+  reserve_huge(p.row_state, m.num_rows());
   p.row_state.resize(m.num_rows());
   std::vector<uint64_t> fill(p.start.begin(), p.start.end() - 1);
   for (uint32_t s = 0; s < n; ++s) {
@@ -125,13 +131,13 @@ Bitset prob1a(const Model& m, const Bitset& phi1, const Bitset& phi2, const Pred
 }
 
 Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vector<int32_t>* choices,
-              const Predecessors* given) {
+              const Predecessors* given, const Bitset* can_reach) {
   const SparseMatrix& mx = m.matrix;
   uint32_t n = mx.num_states();
   Predecessors own;
   const Predecessors& pre = given ? *given : (own = predecessors(mx));
   // Only states that can reach phi2 at all are candidates.
-  Bitset u = backward_closure(mx, pre, phi1, phi2);
+  Bitset u = can_reach ? *can_reach : backward_closure(mx, pre, phi1, phi2);
   std::vector<char> stays(mx.num_rows(), 0);  // row has all successors in u
   std::vector<int32_t> layer_choice(n, -1);
   std::vector<uint32_t> stack;

@@ -46,8 +46,10 @@ Bitset prob1a(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
 /// receives, for the result states outside phi2, a local choice that stays inside the result
 /// and moves one attractor layer closer to phi2: following these choices reaches phi2 with
 /// probability 1 (a plain argmax could loop in an end component forever).
+/// `can_reach`, if given, is E[phi1 U phi2] (the complement of prob0a), which prob1e starts from.
 Bitset prob1e(const model::Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices = nullptr, const Predecessors* pre = nullptr);
+              std::vector<int32_t>* choices = nullptr, const Predecessors* pre = nullptr,
+              const Bitset* can_reach = nullptr);
 
 /// Breadth-first backward attractor of `from` inside `within`: each state of `within`
 /// outside `from` that can reach `from` (using rows in `rows`, all if null) gets in

@@ -124,7 +124,8 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
       yes = prob1a(m, phi1, phi2, &pre);
     } else if (dir == Direction::Max) {
       no = prob0a(m, phi1, phi2, &pre);
-      yes = prob1e(m, phi1, phi2, record, &pre);
+      const Bitset can_reach = ~no;
+      yes = prob1e(m, phi1, phi2, record, &pre, &can_reach);
     } else {
       no = prob0e(m, phi1, phi2, record, &pre);
       yes = prob1a(m, phi1, phi2, &pre);

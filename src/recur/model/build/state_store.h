@@ -2,83 +2,14 @@
 // Bit-packed states (StateEncoding, recur/model/state_encoding.h) interned in an
 // open-addressing hash table: a state costs its packed words plus one id. The packing
 // preserves order, so sorting the states (PRISM's lexicographic order) needs no unpacking.
-#include <sys/mman.h>
-
 #include <cstdint>
-#include <cstdlib>
-#include <new>
 #include <span>
 #include <vector>
 
+#include "recur/base/huge_pages.h"
 #include "recur/model/state_encoding.h"
 
 namespace recur::model::build {
-
-/// Allocator for the big tables: blocks of 4 MiB or more are mapped on their own, 2 MiB-aligned
-/// and marked for transparent huge pages (madvise), so that the random probes of a hash table
-/// of a few gigabytes do not each miss the TLB as well as the cache; and so that freeing them
-/// gives the memory back at once (malloc would keep blocks of a few MiB in its heap, where the
-/// builder's freed transition blocks stayed resident beside the final model's arrays).
-template <class T>
-struct HugePageAllocator {
-  using value_type = T;
-  static constexpr size_t kHuge = size_t{2} << 20;
-  HugePageAllocator() = default;
-  template <class U>
-  explicit HugePageAllocator(const HugePageAllocator<U>& /*other*/) {}
-  static bool mapped(size_t n) { return n * sizeof(T) >= 2 * kHuge; }
-  static size_t mapped_bytes(size_t n) { return (n * sizeof(T) + kHuge - 1) / kHuge * kHuge; }
-  T* allocate(size_t n) {
-    if (!mapped(n)) {
-      void* p = std::malloc(n ? n * sizeof(T) : 1);
-      if (!p) throw std::bad_alloc();
-      return static_cast<T*>(p);
-    }
-    // Map kHuge more than needed and unmap the unaligned ends.
-    const size_t bytes = mapped_bytes(n);
-    void* raw =
-        mmap(nullptr, bytes + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (raw == MAP_FAILED) throw std::bad_alloc();
-    const uintptr_t begin = reinterpret_cast<uintptr_t>(raw);
-    const uintptr_t aligned = (begin + kHuge - 1) & ~(kHuge - 1);
-    if (aligned > begin) munmap(raw, aligned - begin);
-    const uintptr_t end = begin + bytes + kHuge;
-    if (end > aligned + bytes)
-      munmap(reinterpret_cast<void*>(aligned + bytes), end - aligned - bytes);
-    void* p = reinterpret_cast<void*>(aligned);
-    madvise(p, bytes, MADV_HUGEPAGE);
-    return static_cast<T*>(p);
-  }
-  void deallocate(T* p, size_t n) {
-    if (mapped(n))
-      munmap(p, mapped_bytes(n));
-    else
-      std::free(p);
-  }
-  template <class U>
-  bool operator==(const HugePageAllocator<U>& /*other*/) const {
-    return true;
-  }
-};
-
-/// Marks the whole 2 MiB pages inside [p, p + bytes) for transparent huge pages: for the big
-/// arrays of std::allocator (the final model's), reserved and then filled, this replaces a
-/// page fault per 4 KiB by one per 2 MiB.
-inline void advise_huge_pages(void* p, size_t bytes) {
-  constexpr size_t kHuge = size_t{2} << 20;
-  const size_t misalign = reinterpret_cast<uintptr_t>(p) & (kHuge - 1);
-  const size_t lead = misalign ? kHuge - misalign : 0;
-  if (bytes <= lead) return;
-  const size_t len = (bytes - lead) & ~(kHuge - 1);
-  if (len) madvise(static_cast<char*>(p) + lead, len, MADV_HUGEPAGE);
-}
-
-/// Reserves room for `n` elements of `v` and marks it for huge pages.
-template <class V>
-void reserve_huge(V& v, size_t n) {
-  v.reserve(n);
-  advise_huge_pages(v.data(), v.capacity() * sizeof(typename V::value_type));
-}
 
 class StateStore {
  public:
