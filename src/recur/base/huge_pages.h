@@ -37,15 +37,14 @@ struct HugePageAllocator {
     void* raw =
         mmap(nullptr, bytes + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) throw std::bad_alloc();
-    const uintptr_t begin = reinterpret_cast<uintptr_t>(raw);
-    const uintptr_t aligned = (begin + kHuge - 1) & ~(kHuge - 1);
-    if (aligned > begin) munmap(raw, aligned - begin);
-    const uintptr_t end = begin + bytes + kHuge;
-    if (end > aligned + bytes)
-      munmap(reinterpret_cast<void*>(aligned + bytes), end - aligned - bytes);
-    void* p = reinterpret_cast<void*>(aligned);
+    char* const begin = static_cast<char*>(raw);
+    const size_t misalign = reinterpret_cast<uintptr_t>(raw) & (kHuge - 1);
+    const size_t lead = misalign ? kHuge - misalign : 0;  // < kHuge
+    char* const p = begin + lead;
+    if (lead) munmap(begin, lead);
+    munmap(p + bytes, kHuge - lead);  // the tail: what is left of the extra kHuge
     madvise(p, bytes, MADV_HUGEPAGE);
-    return static_cast<T*>(p);
+    return static_cast<T*>(static_cast<void*>(p));
   }
   void deallocate(T* p, size_t n) {
     if (mapped(n))

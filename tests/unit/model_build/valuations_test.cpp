@@ -39,7 +39,7 @@ TEST(Valuations, PackedStatesKeepTheirEncodingAcrossWords) {
     EXPECT_EQ(v.value(0, k), a[k]);
     EXPECT_EQ(v.value(1, k), b[k]);
   }
-  EXPECT_EQ(v.memory_bytes(), 2 * 2 * sizeof(uint64_t));
+  EXPECT_EQ(v.memory_bytes(), size_t{4} * sizeof(uint64_t));
   const std::vector<uint32_t> pick{1, 1, 0};
   Valuations s = v.select(pick);
   EXPECT_EQ(s.rows(), (std::vector<int32_t>{12345, -1, 0, 12345, -1, 0, INT32_MAX, INT32_MIN, 1}));
