@@ -1,6 +1,6 @@
 #pragma once
 // The probabilities of the transitions under construction. Models have few distinct
-// probabilities (rabin N=5: 8 over 178M transitions), so while there are at most
+// probabilities (rabin N=4: 6 over 3.6M transitions), so while there are at most
 // kMaxDistinct of them an entry is a 4-byte index into a table of the distinct values (their
 // exact bits) instead of an 8-byte double; past that the column turns into plain doubles.
 // This halves the largest array the builder holds while exploring and while it copies the
