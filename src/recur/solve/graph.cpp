@@ -14,6 +14,8 @@
 
 #include <deque>
 
+#include "recur/base/huge_pages.h"
+
 namespace recur::solve {
 
 using model::Model;
@@ -22,10 +24,14 @@ using model::SparseMatrix;
 Predecessors predecessors(const SparseMatrix& m) {
   Predecessors p;
   uint32_t n = m.num_states();
+  // Huge pages: rabin N=5's backward graph is 1.1 GB (recur/base/huge_pages.h).
+  reserve_huge(p.start, size_t{n} + 1);
   p.start.assign(size_t{n} + 1, 0);
   for (uint32_t c : m.cols) ++p.start[c + 1];
   for (uint32_t s = 0; s < n; ++s) p.start[s + 1] += p.start[s];
+  reserve_huge(p.row, m.cols.size());
   p.row.resize(m.cols.size());
+  reserve_huge(p.row_state, m.num_rows());
   p.row_state.resize(m.num_rows());
   std::vector<uint64_t> fill(p.start.begin(), p.start.end() - 1);
   for (uint32_t s = 0; s < n; ++s) {
@@ -70,15 +76,17 @@ Bitset prob1(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction d
   return prob1e(m, phi1, phi2);
 }
 
-Bitset prob0a(const Model& m, const Bitset& phi1, const Bitset& phi2) {
-  Predecessors pre = predecessors(m.matrix);
+Bitset prob0a(const Model& m, const Bitset& phi1, const Bitset& phi2, const Predecessors* given) {
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(m.matrix));
   return ~backward_closure(m.matrix, pre, phi1, phi2);
 }
 
-Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices) {
+Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vector<int32_t>* choices,
+              const Predecessors* given) {
   const SparseMatrix& mx = m.matrix;
-  Predecessors pre = predecessors(mx);
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(mx));
   uint32_t n = mx.num_states();
   // unhit[s]: choices of s without a successor in the forced set yet.
   std::vector<uint32_t> unhit(n);
@@ -115,19 +123,21 @@ Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2,
   return result;
 }
 
-Bitset prob1a(const Model& m, const Bitset& phi1, const Bitset& phi2) {
-  Bitset no = prob0e(m, phi1, phi2);
-  Predecessors pre = predecessors(m.matrix);
+Bitset prob1a(const Model& m, const Bitset& phi1, const Bitset& phi2, const Predecessors* given) {
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(m.matrix));
+  Bitset no = prob0e(m, phi1, phi2, nullptr, &pre);
   return ~backward_closure(m.matrix, pre, phi1 - phi2, no);
 }
 
-Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2,
-              std::vector<int32_t>* choices) {
+Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vector<int32_t>* choices,
+              const Predecessors* given, const Bitset* can_reach) {
   const SparseMatrix& mx = m.matrix;
   uint32_t n = mx.num_states();
-  Predecessors pre = predecessors(mx);
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(mx));
   // Only states that can reach phi2 at all are candidates.
-  Bitset u = backward_closure(mx, pre, phi1, phi2);
+  Bitset u = can_reach ? *can_reach : backward_closure(mx, pre, phi1, phi2);
   // outside[r]: entries of row r into states not in u. Kept up to date as u shrinks (each
   // removed state counts once per entry into it), instead of rescanning every row per round:
   // the rounds are many on large models (consensus N=6 `Pmax`: 28).
@@ -205,8 +215,10 @@ Bitset reachable(const Model& m, const Bitset& from) {
   return seen;
 }
 
-Bitset backward_reachable(const Model& m, const Bitset& through, const Bitset& to) {
-  Predecessors pre = predecessors(m.matrix);
+Bitset backward_reachable(const Model& m, const Bitset& through, const Bitset& to,
+                          const Predecessors* given) {
+  Predecessors own;
+  const Predecessors& pre = given ? *given : (own = predecessors(m.matrix));
   return backward_closure(m.matrix, pre, through, to);
 }
 

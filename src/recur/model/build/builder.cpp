@@ -14,6 +14,7 @@
 
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
+#include "recur/model/build/probabilities.h"
 #include "recur/model/build/state_store.h"
 
 namespace recur::model::build {
@@ -45,35 +46,6 @@ std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> 
   Diagnostic d{Severity::Error, r, msg};
   throw Error::input(prog.source ? render(*prog.source, d) : prog.file_name + ": error: " + msg);
 }
-
-// An append-only array in blocks of 2^20 elements: growing never copies what is stored (no
-// reallocation peak, no overshoot beyond one block), which matters for the transitions.
-template <class T>
-class Blocks {
- public:
-  static constexpr size_t kShift = 20, kSize = size_t{1} << kShift;
-  Blocks() = default;
-  Blocks(std::initializer_list<T> xs) {
-    for (T x : xs) push_back(x);
-  }
-  void push_back(T x) {
-    if (size_ == blocks_.size() * kSize) blocks_.emplace_back().reserve(kSize);  // huge pages
-    blocks_.back().push_back(x);
-    ++size_;
-  }
-  T& operator[](size_t i) { return blocks_[i >> kShift][i & (kSize - 1)]; }
-  T operator[](size_t i) const { return blocks_[i >> kShift][i & (kSize - 1)]; }
-  size_t size() const { return size_; }
-  void clear() {
-    blocks_.clear();
-    blocks_.shrink_to_fit();
-    size_ = 0;
-  }
-
- private:
-  std::vector<std::vector<T, HugePageAllocator<T>>> blocks_;
-  size_t size_ = 0;
-};
 
 // Sorts a row's entries by column, moving the values with them: rows are short, so by
 // insertion, and longer ones through a sorted copy.
@@ -152,6 +124,7 @@ class Explorer {
     }
     trans_rewards_.resize(p.rewards.size());
     qtrans_rewards_.resize(p.rewards.size());
+    if (exact_) vals_ = ProbabilityColumn(false);  // written in place when renumbering
   }
 
   BuildResult run();
@@ -242,7 +215,7 @@ class Explorer {
   Blocks<uint32_t> group_start_{0};
   Blocks<uint64_t> row_start_{0};
   Blocks<uint32_t> cols_;
-  Blocks<double> vals_;
+  ProbabilityColumn vals_;
   Blocks<uint32_t> actions_;
   std::vector<std::vector<double>> trans_rewards_;     // per reward structure, per row
   std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
@@ -713,22 +686,25 @@ BuildResult Explorer::run() {
     m.variable_names.push_back(v.name);
     m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
   }
-  {
-    reserve_huge(m.valuations, size_t{n} * nvars_);
-    std::vector<int32_t> buf(nvars_);
-    for (uint32_t ns = 0; ns < n; ++ns) {
-      enc_.unpack(store_->key(order[ns]), buf);
-      m.valuations.insert(m.valuations.end(), buf.begin(), buf.end());
-    }
+  // They stay packed: the model keeps the store's words, in the new order.
+  m.valuations = Valuations(enc_);
+  m.valuations.reserve(n);
+  for (uint32_t ns = 0; ns < n; ++ns) {
+    if (ns + 16 < n) __builtin_prefetch(store_->key(order[ns + 16]));
+    m.valuations.push_packed(store_->key(order[ns]));
   }
   store_.reset();
 
   auto& mx = m.matrix;
   const uint32_t nrows = static_cast<uint32_t>(actions_.size());
   const uint64_t nnz = cols_.size();
-  if (exact_) {
-    // Exact mode renumbers and sorts the rows in place first (the rationals move with them);
-    // double mode does it while copying the columns, below.
+  if (!exact_) {
+    // The columns are renumbered in place, in exploration order: there the successors of
+    // consecutive states lie close together, so new_id is read almost sequentially (in the
+    // new order each read would be a cache miss). The rows are sorted after the copy.
+    for (uint64_t k = 0; k < nnz; ++k) cols_[k] = new_id[cols_[k]];
+  } else {
+    // Exact mode renumbers and sorts the rows in place first (the rationals move with them).
     for (uint32_t r = 0; r < nrows; ++r) {
       qrow_.clear();
       for (uint64_t k = row_start_[r]; k < row_start_[r + 1]; ++k)
@@ -738,14 +714,15 @@ BuildResult Explorer::run() {
       uint64_t k = row_start_[r];
       for (auto& [c, q] : qrow_) {
         cols_[k] = c;
-        vals_[k] = q.to_double();
+        vals_.set(k, q.to_double());
         qvals_[k++] = std::move(q);
       }
     }
   }
   // The rows in the new state order, each array appended to (never zero-filled) and each
   // source freed once copied: the structure, then the values, then the columns, so that at
-  // most the old columns and both copies of the values exist at once.
+  // most the old columns, the old values (4-byte indices while compact) and the new values
+  // exist at once.
   mx.group_start.clear();
   reserve_huge(mx.group_start, size_t{n} + 1);
   mx.row_start.clear();
@@ -753,46 +730,34 @@ BuildResult Explorer::run() {
   reserve_huge(m.choice_action, nrows);
   mx.group_start.push_back(0);
   mx.row_start.push_back(0);
+  // Where each new state's entries begin among the old ones. The states are visited in the
+  // new order, i.e. at random in the old arrays: finding a state's old rows costs dependent
+  // cache misses (group_start_, then row_start_), paid once here, not once per array copied.
+  std::vector<uint64_t> entry_from;
+  reserve_huge(entry_from, n);
+  constexpr uint32_t kAhead = 16;  // prefetch distance: group_start_, then its rows
   for (uint32_t ns = 0; ns < n; ++ns) {
+    if (ns + kAhead < n) group_start_.prefetch(order[ns + kAhead]);
+    if (ns + kAhead / 2 < n) {
+      const uint32_t r = group_start_[order[ns + kAhead / 2]];
+      row_start_.prefetch(r);
+      actions_.prefetch(r);
+    }
     const uint32_t os = order[ns];
-    for (uint32_t r = group_start_[os]; r < group_start_[os + 1]; ++r) {
+    const uint32_t r0 = group_start_[os], r1 = group_start_[os + 1];
+    entry_from.push_back(row_start_[r0]);
+    for (uint32_t r = r0; r < r1; ++r) {
       mx.row_start.push_back(mx.row_start.back() + (row_start_[r + 1] - row_start_[r]));
       m.choice_action.push_back(actions_[r]);
     }
     mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
   }
   actions_.clear();
-  // Calls f(k) for each old entry index k in the new order.
-  auto for_each_entry = [&](auto&& f) {
-    for (uint32_t ns = 0; ns < n; ++ns) {
-      const uint32_t os = order[ns];
-      const uint64_t end = row_start_[group_start_[os + 1]];
-      for (uint64_t k = row_start_[group_start_[os]]; k < end; ++k) f(k);
-    }
-  };
-  mx.vals.clear();
-  reserve_huge(mx.vals, nnz);
-  for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); });
-  vals_.clear();
   std::shared_ptr<ExactModel> ex;
   if (exact_) {
     ex = std::make_shared<ExactModel>();
-    ex->probs.reserve(nnz);
-    for_each_entry([&](uint64_t k) { ex->probs.push_back(std::move(qvals_[k])); });
-    qvals_ = {};
     ex->rewards.resize(prog_.rewards.size());
   }
-  mx.cols.clear();
-  reserve_huge(mx.cols, nnz);
-  if (exact_)
-    for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); });
-  else
-    for_each_entry([&](uint64_t k) { mx.cols.push_back(new_id[cols_[k]]); });
-  cols_.clear();
-  if (!exact_)
-    for (uint32_t r = 0; r < nrows; ++r)
-      sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
-               mx.row_start[r + 1] - mx.row_start[r]);
   // Per-row values (transition rewards) in the new state order.
   auto permute_choices = [&](auto& from, auto& to) {
     reserve_huge(to, nrows);
@@ -810,6 +775,36 @@ BuildResult Explorer::run() {
   }
   row_start_.clear();
   group_start_.clear();
+  // Calls f(k) for each old entry index k in the new order, prefetch(k) for the first entry
+  // of a state kAhead states ahead.
+  auto for_each_entry = [&](auto&& f, auto&& prefetch) {
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      if (ns + kAhead < n) prefetch(entry_from[ns + kAhead]);
+      const uint64_t len = mx.row_start[mx.group_start[ns + 1]] - mx.row_start[mx.group_start[ns]];
+      for (uint64_t k = entry_from[ns]; k < entry_from[ns] + len; ++k) f(k);
+    }
+  };
+  mx.vals.clear();
+  reserve_huge(mx.vals, nnz);
+  for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); },
+                 [&](uint64_t k) { vals_.prefetch(k); });
+  vals_.clear();
+  if (exact_) {
+    ex->probs.reserve(nnz);
+    for_each_entry([&](uint64_t k) { ex->probs.push_back(std::move(qvals_[k])); },
+                   [](uint64_t /*k*/) {});
+    qvals_ = {};
+  }
+  mx.cols.clear();
+  reserve_huge(mx.cols, nnz);
+  for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); },
+                 [&](uint64_t k) { cols_.prefetch(k); });
+  cols_.clear();
+  entry_from = {};
+  if (!exact_)
+    for (uint32_t r = 0; r < nrows; ++r)
+      sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
+               mx.row_start[r + 1] - mx.row_start[r]);
 
   res.discovery_order.resize(n);
   for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];
@@ -828,8 +823,9 @@ BuildResult Explorer::run() {
       if (ex) ex->rewards[r].state.assign(n, Rational());
     }
   std::vector<Bitset> labels(prog_.labels.size(), Bitset(n));
+  std::vector<int32_t> v(nvars_);  // the values of state s
   for (uint32_t s = 0; s < n; ++s) {
-    std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
+    m.valuations.unpack(s, v);
     for (size_t r = 0; r < prog_.rewards.size(); ++r) {
       for (const auto& item : prog_.rewards[r].items) {
         if (item.transition) continue;
@@ -863,7 +859,7 @@ BuildResult Explorer::run() {
     m.observation.resize(n);
     std::vector<int32_t> o(prog_.observables.size());
     for (uint32_t s = 0; s < n; ++s) {
-      std::span<const int32_t> v(m.valuations.data() + size_t{s} * nvars_, nvars_);
+      m.valuations.unpack(s, v);
       for (size_t k = 0; k < o.size(); ++k) {
         lang::Value val;
         try {
@@ -894,8 +890,9 @@ BuildResult Explorer::run() {
       for (uint32_t k = 0; same && k < mx.num_choices(s); ++k)
         same = m.choice_action[mx.first_row(s) + k] == m.choice_action[mx.first_row(t) + k];
       if (!same) {
-        std::span<const int32_t> vs(m.valuations.data() + size_t{s} * nvars_, nvars_);
-        std::span<const int32_t> vt(m.valuations.data() + size_t{t} * nvars_, nvars_);
+        std::vector<int32_t> vs(nvars_), vt(nvars_);
+        m.valuations.unpack(s, vs);
+        m.valuations.unpack(t, vt);
         throw Error::input(prog_.file_name + ": error: states " + valuation_text(prog_, vt) +
                            " and " + valuation_text(prog_, vs) +
                            " have the same observation but different available actions");
@@ -910,14 +907,13 @@ BuildResult Explorer::run() {
   res.stats.initial_states = static_cast<uint32_t>(m.initial_states.size());
   res.stats.deadlocks = static_cast<uint32_t>(deadlocks_.size());
   res.stats.seconds = timer_.seconds();
-  if (!deadlocks_.empty())
-    res.warnings.push_back(
-        "warning: " + std::to_string(deadlocks_.size()) + " deadlock state" +
-        (deadlocks_.size() > 1 ? "s" : "") + " found and fixed by self-loops (first: " +
-        valuation_text(prog_,
-                       std::span<const int32_t>(
-                           m.valuations.data() + size_t{new_id[deadlocks_[0]]} * nvars_, nvars_)) +
-        ")");
+  if (!deadlocks_.empty()) {
+    m.valuations.unpack(new_id[deadlocks_[0]], v);
+    res.warnings.push_back("warning: " + std::to_string(deadlocks_.size()) + " deadlock state" +
+                           (deadlocks_.size() > 1 ? "s" : "") +
+                           " found and fixed by self-loops (first: " + valuation_text(prog_, v) +
+                           ")");
+  }
   return res;
 }
 

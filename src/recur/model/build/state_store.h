@@ -1,102 +1,15 @@
 #pragma once
-// Bit-packed states (each variable in ceil(log2(range)) bits, as Storm's VariableInformation)
-// interned in an open-addressing hash table: a state costs its packed words plus one id.
-//
-// The packing preserves order: the first variable sits in the highest bits of the first word,
-// so comparing two packed states word by word as unsigned numbers compares their valuations
-// lexicographically (PRISM's state order), and sorting the states needs no unpacking.
-#include <sys/mman.h>
-
+// Bit-packed states (StateEncoding, recur/model/state_encoding.h) interned in an
+// open-addressing hash table: a state costs its packed words plus one id. The packing
+// preserves order, so sorting the states (PRISM's lexicographic order) needs no unpacking.
 #include <cstdint>
-#include <cstdlib>
-#include <new>
 #include <span>
 #include <vector>
 
+#include "recur/base/huge_pages.h"
+#include "recur/model/state_encoding.h"
+
 namespace recur::model::build {
-
-/// Allocator for the big tables: blocks of 4 MiB or more are 2 MiB-aligned and marked for
-/// transparent huge pages (madvise), so that the random probes of a hash table of a few
-/// gigabytes do not each miss the TLB as well as the cache.
-template <class T>
-struct HugePageAllocator {
-  using value_type = T;
-  static constexpr size_t kHuge = size_t{2} << 20;
-  HugePageAllocator() = default;
-  template <class U>
-  explicit HugePageAllocator(const HugePageAllocator<U>& /*other*/) {}
-  T* allocate(size_t n) {
-    size_t bytes = n * sizeof(T);
-    void* p = nullptr;
-    if (bytes >= 2 * kHuge) {
-      bytes = (bytes + kHuge - 1) / kHuge * kHuge;
-      p = std::aligned_alloc(kHuge, bytes);
-      if (p) madvise(p, bytes, MADV_HUGEPAGE);
-    } else {
-      p = std::malloc(bytes ? bytes : 1);
-    }
-    if (!p) throw std::bad_alloc();
-    return static_cast<T*>(p);
-  }
-  void deallocate(T* p, size_t /*n*/) { std::free(p); }
-  template <class U>
-  bool operator==(const HugePageAllocator<U>& /*other*/) const {
-    return true;
-  }
-};
-
-/// Marks the whole 2 MiB pages inside [p, p + bytes) for transparent huge pages: for the big
-/// arrays of std::allocator (the final model's), reserved and then filled, this replaces a
-/// page fault per 4 KiB by one per 2 MiB.
-inline void advise_huge_pages(void* p, size_t bytes) {
-  constexpr size_t kHuge = size_t{2} << 20;
-  const size_t misalign = reinterpret_cast<uintptr_t>(p) & (kHuge - 1);
-  const size_t lead = misalign ? kHuge - misalign : 0;
-  if (bytes <= lead) return;
-  const size_t len = (bytes - lead) & ~(kHuge - 1);
-  if (len) madvise(static_cast<char*>(p) + lead, len, MADV_HUGEPAGE);
-}
-
-/// Reserves room for `n` elements of `v` and marks it for huge pages.
-template <class V>
-void reserve_huge(V& v, size_t n) {
-  v.reserve(n);
-  advise_huge_pages(v.data(), v.capacity() * sizeof(typename V::value_type));
-}
-
-class StateEncoding {
- public:
-  StateEncoding() = default;
-  StateEncoding(const std::vector<int32_t>& low, const std::vector<int32_t>& high);
-  uint32_t words() const { return words_; }
-  uint32_t num_vars() const { return static_cast<uint32_t>(low_.size()); }
-  /// Bits used in word w (the others are always zero).
-  uint32_t bits_in_word(uint32_t w) const { return used_[w]; }
-  /// Values must lie within [low, high] of their variable.
-  void pack(std::span<const int32_t> vars, uint64_t* out) const;
-  void unpack(const uint64_t* in, std::span<int32_t> vars) const;
-  /// Where variable `var` holding `value` sits in a packed state: word `word` with the bits
-  /// under `mask` replaced by `bits`. Successors are made from their source's packed words by
-  /// such writes, without unpacking and repacking.
-  struct Write {
-    uint32_t word;
-    uint64_t mask, bits;
-    void apply(uint64_t* key) const { key[word] = (key[word] & ~mask) | bits; }
-  };
-  Write write(uint32_t var, int32_t value) const {
-    const uint32_t w = width_[var];
-    const uint64_t ones = w == 64 ? ~uint64_t{0} : (uint64_t{1} << w) - 1;
-    const uint64_t v = static_cast<uint64_t>(static_cast<int64_t>(value) - low_[var]);
-    if (w == 0) return {0, 0, 0};  // a constant variable is not stored
-    return {word_[var], ones << shift_[var], (v & ones) << shift_[var]};
-  }
-
- private:
-  std::vector<int32_t> low_;
-  std::vector<uint32_t> word_, shift_, width_;
-  std::vector<uint32_t> used_;  // per word: bits used, counted from the top
-  uint32_t words_ = 1;
-};
 
 class StateStore {
  public:
