@@ -33,7 +33,7 @@ class Valuations {
   std::vector<int32_t> rows() const;
   /// The packed words of `state` (encoding().words() of them).
   const uint64_t* packed(uint32_t state) const {
-    return words_.data() + size_t{state} * enc_.words();
+    return words_.data() + static_cast<size_t>(state) * enc_.words();
   }
 
   void reserve(uint32_t states);
