@@ -1,6 +1,6 @@
 // The large-scale method's Lagrangian bound alone (subgradient.h) on a scenario: the bound
 // after each improvement, with its step and time, for tuning the dual method.
-// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound]
+// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -9,14 +9,17 @@
 #include <string>
 
 #include "recur/plan/cover_windows.h"
+#include "recur/plan/patrol.h"
 #include "recur/plan/subgradient.h"
 #include "recur/plan/visit_cuts.h"
+#include "recur/plan/warm_start.h"
 #include "recur/scenario/exact/plan_from_scenario.h"
 #include "recur/scenario/yaml_reader.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound]\n");
+    std::fprintf(stderr,
+                 "usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]]\n");
     return 2;
   }
   std::ifstream in(argv[1]);
@@ -36,6 +39,21 @@ int main(int argc, char** argv) {
   so.threads = 2;
   so.cuts = recur::plan::visit_cuts(problem, cover);
   const auto t0 = std::chrono::steady_clock::now();
+  // "warm": start from each robot alone with its patrol part's rooms (warm_start.h).
+  if (argc > 4 && std::string(argv[4]) == "warm") {
+    const recur::plan::PatrolPlan patrol = recur::plan::patrol_schedule(problem, cover);
+    if (patrol.paths) {
+      std::vector<double> upper;
+      for (const auto& p : *patrol.paths) upper.push_back(static_cast<double>(p.energy));
+      recur::plan::WarmStartOptions wo;
+      wo.time_limit_s = (argc > 5 ? std::atof(argv[5]) : 0.25) * so.time_limit_s;
+      wo.threads = so.threads;
+      so.start = recur::plan::part_multipliers(problem, cover, so.cuts, patrol.owner, upper, wo);
+      so.time_limit_s -= wo.time_limit_s;
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("warm start from the patrols' parts in %.2f s\n", s);
+    }
+  }
   so.on_better = [&](int step, double bound) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("step %5d  %7.2f s  bound %.2f\n", step, s, bound);

@@ -19,6 +19,7 @@
 #include "recur/plan/robot_pricing.h"
 #include "recur/plan/subgradient.h"
 #include "recur/plan/visit_cuts.h"
+#include "recur/plan/warm_start.h"
 
 namespace recur::plan {
 
@@ -141,8 +142,10 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   // A first schedule from patrols of a partition of the building (patrol.h): instant where
   // it works, and its paths join the master so that the MILP starts from it.
   std::vector<RobotPath> patrol_paths;
+  std::vector<int> patrol_owner;  // the patrols' parts, for the subgradient's warm start
   {
     PatrolPlan patrol = patrol_schedule(problem, master.cover());
+    patrol_owner = patrol.owner;
     if (patrol.paths)
       patrol_paths = *patrol.paths;
     else
@@ -332,13 +335,28 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   }
   // On large floors the master LP converges too slowly for a bound in time (a re-solve
   // takes seconds); subgradient steps on the covering Lagrangian give one in milliseconds
-  // per step. They get half the budget there (20 s without one), column generation the rest.
+  // per step. They get half the budget there (20 s without one), column generation the rest;
+  // three quarters when the patrols already gave a schedule, since then the master's rounds
+  // only feed the final dive, and on the measured floors neither its bound nor its dive beat
+  // the subgradient and the patrols (docs/large-scale-method.md, "Limits").
   if (master.cover().windows.size() > 1500) {
     SubgradientOptions so;
-    so.time_limit_s = options.time_limit_s > 0 ? 0.5 * remaining() : 20.0;
+    so.time_limit_s = options.time_limit_s > 0 ? (best ? 0.75 : 0.5) * remaining() : 20.0;
     so.upper_bound = best ? static_cast<double>(best->energy) : 0.0;
     so.threads = threads;
     so.cuts = cuts;
+    // Each robot alone with its part's rooms first (warm_start.h): measured on the generated
+    // floors, the union of the parts' multipliers is worth most of the bound at once, where
+    // from 0 the floor's subgradient needs hundreds of steps to get there.
+    if (!patrol_paths.empty() && !problem.initial) {
+      WarmStartOptions wo;
+      wo.time_limit_s = 0.25 * so.time_limit_s;
+      wo.threads = threads;
+      std::vector<double> upper;
+      for (const RobotPath& p : patrol_paths) upper.push_back(static_cast<double>(p.energy));
+      so.start = part_multipliers(problem, master.cover(), cuts, patrol_owner, upper, wo);
+      so.time_limit_s = std::max(0.0, so.time_limit_s - wo.time_limit_s);
+    }
     int candidates = 0;
     so.on_cover = [&](const std::vector<RobotPath>& cover_paths) {
       if (++candidates > 200) return;  // each costs a conflict check; enough of them
@@ -414,8 +432,9 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     converged = added == 0;
     if (out.stats.iterations % 10 == 0 || converged)
       say("large-scale: round " + std::to_string(out.stats.iterations) + ", " +
-          std::to_string(master.columns()) + " columns, lower bound " + std::to_string(bound) +
-          (best ? ", best " + std::to_string(best->energy) : ""));
+          std::to_string(master.columns()) + " columns, master LP " +
+          std::to_string(static_cast<int64_t>(std::floor(lp.objective))) + ", lower bound " +
+          std::to_string(bound) + (best ? ", best " + std::to_string(best->energy) : ""));
     if (converged || gap_reached() || elapsed() >= loop_share) break;
     if (!best && elapsed() >= next_mip) {
       // Columns were just added; the MILP needs an LP solved over all of them first.

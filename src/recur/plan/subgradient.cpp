@@ -47,6 +47,8 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
   // Multipliers: the windows, then the cuts (each scaled to right-hand side kCutScale).
   const size_t C = options.cuts.size();
   std::vector<double> pi(W + C, 0.0), g(W + C), d(W + C, 0.0);
+  if (options.start.size() == W + C)
+    for (size_t i = 0; i < W + C; ++i) pi[i] = std::max(0.0, options.start[i]);
   StepPrices prices(problem);
   double theta = 2.0;
   int since_better = 0;
@@ -102,6 +104,7 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
     ++out.steps;
     if (value > out.bound + 1e-9) {
       out.bound = value;
+      out.multipliers = pi;
       since_better = 0;
       if (options.on_better) options.on_better(out.steps, value);
     } else if (++since_better >= kPatience) {

@@ -22,6 +22,9 @@ struct SubgradientOptions {
   /// Visit cuts (visit_cuts.h), dualised with the windows: valid for every schedule, they
   /// lift the bound above the covering LP's.
   std::vector<VisitCut> cuts;
+  /// Multipliers to start from (windows, then cuts, as in SubgradientResult::multipliers);
+  /// empty: all 0. Any start gives a valid bound; a good one saves steps (warm_start.h).
+  std::vector<double> start;
   /// Called with the robots' priced paths whenever they cover every window (a Lagrangian
   /// heuristic: they may still conflict, which the callee checks); may be empty.
   std::function<void(const std::vector<RobotPath>&)> on_cover;
@@ -33,6 +36,9 @@ struct SubgradientOptions {
 struct SubgradientResult {
   double bound = 0;  ///< the best Lagrangian value reached (before rounding up)
   int steps = 0;
+  /// The multipliers of that value: the windows', then the cuts' (in the scaled units the
+  /// method works in; SubgradientOptions::start takes them back).
+  std::vector<double> multipliers;
 };
 
 SubgradientResult subgradient_bound(const scenario::PlanProblem& problem, const RoomCover& cover,
