@@ -353,6 +353,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
       wo.time_limit_s = 0.25 * so.time_limit_s;
       wo.threads = threads;
       std::vector<double> upper;
+      upper.reserve(patrol_paths.size());
       for (const RobotPath& p : patrol_paths) upper.push_back(static_cast<double>(p.energy));
       so.start = part_multipliers(problem, master.cover(), cuts, patrol_owner, upper, wo);
       so.time_limit_s = std::max(0.0, so.time_limit_s - wo.time_limit_s);

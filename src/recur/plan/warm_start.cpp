@@ -24,7 +24,8 @@ std::vector<double> part_multipliers(const PlanProblem& problem, const RoomCover
   };
   const int n = std::max(1, std::min(options.threads, k));
   // Parts run n at a time; each gets an equal share of the wall-clock budget.
-  const double per_part = options.time_limit_s / static_cast<double>((k + n - 1) / n);
+  const int rounds = (k + n - 1) / n;
+  const double per_part = options.time_limit_s / static_cast<double>(rounds);
   // Each part writes only its own rooms' entries of `out`, so the threads never share one.
   auto solve_part = [&](int r) {
     PlanProblem alone = problem;
