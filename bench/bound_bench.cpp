@@ -59,6 +59,23 @@ int main(int argc, char** argv) {
     std::printf("step %5d  %7.2f s  bound %.2f\n", step, s, bound);
   };
   const recur::plan::SubgradientResult sg = recur::plan::subgradient_bound(problem, cover, so);
+  // What the relaxation does at the best multipliers: each robot's excursions off the
+  // chargers (first step, length, the charger it ends on, the part of the building it visits).
+  for (size_t b = 0; b < sg.paths.size(); ++b) {
+    const auto& place = sg.paths[b].place;
+    std::printf("%s (energy %lld):", problem.robots[b].name.c_str(),
+                static_cast<long long>(sg.paths[b].energy));
+    for (int t = 0; t <= problem.period; ++t) {
+      if (problem.places[place[t]].is_charger) continue;
+      int e = t;
+      while (e <= problem.period && !problem.places[place[e]].is_charger) ++e;
+      std::printf(" [%d+%d %s..%s->%s]", t, e - t, problem.places[place[t]].name.c_str(),
+                  problem.places[place[e - 1]].name.c_str(),
+                  e <= problem.period ? problem.places[place[e]].name.c_str() : "?");
+      t = e;
+    }
+    std::printf("\n");
+  }
   std::printf("final: %d steps, bound %.2f (%zu windows, %zu cuts)\n", sg.steps, sg.bound,
               cover.windows.size(), so.cuts.size());
   return 0;

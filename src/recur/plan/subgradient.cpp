@@ -105,6 +105,8 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
     if (value > out.bound + 1e-9) {
       out.bound = value;
       out.multipliers = pi;
+      out.paths.clear();
+      for (int r = 0; r < k; ++r) out.paths.push_back(paths[r].front());
       since_better = 0;
       if (options.on_better) options.on_better(out.steps, value);
     } else if (++since_better >= kPatience) {

@@ -39,6 +39,8 @@ struct SubgradientResult {
   /// The multipliers of that value: the windows', then the cuts' (in the scaled units the
   /// method works in; SubgradientOptions::start takes them back).
   std::vector<double> multipliers;
+  /// Each robot's cheapest path at those multipliers (what the relaxation does there).
+  std::vector<RobotPath> paths;
 };
 
 SubgradientResult subgradient_bound(const scenario::PlanProblem& problem, const RoomCover& cover,
