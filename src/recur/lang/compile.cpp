@@ -307,6 +307,36 @@ Type Compiler::gen(const ast::ExprPtr& ep, Code& out) {
   }
 }
 
+void flatten_and(const ast::ExprPtr& e, std::vector<const ast::ExprPtr*>& out) {
+  if (e->kind == ExprKind::Binary && e->op == Op::And) {
+    flatten_and(e->args[0], out);
+    flatten_and(e->args[1], out);
+  } else {
+    out.push_back(&e);
+  }
+}
+
+// The conjuncts of a top-level conjunction, each compiled alone (CompiledExpr::set_conjuncts);
+// empty when `e` is none.
+std::vector<CompiledExpr> conjunct_parts(const ast::ExprPtr& e, const Scope& scope,
+                                         Diagnostics& diags) {
+  std::vector<const ast::ExprPtr*> conj;
+  flatten_and(e, conj);
+  std::vector<CompiledExpr> parts;
+  if (conj.size() < 2) return parts;
+  for (const ast::ExprPtr* x : conj) {
+    Compiler c(scope, diags);
+    try {
+      Code code;
+      if (c.gen(*x, code) != Type::Bool) return {};
+      parts.emplace_back(std::move(code), Type::Bool, (*x)->range);
+    } catch (Fail&) {
+      return {};  // the whole compiled, so its parts do; no second diagnostic either way
+    }
+  }
+  return parts;
+}
+
 }  // namespace
 
 std::optional<CompiledExpr> compile(const ast::ExprPtr& e, const Scope& scope, Diagnostics& diags,
@@ -322,7 +352,9 @@ std::optional<CompiledExpr> compile(const ast::ExprPtr& e, const Scope& scope, D
       c.fail(e->range, std::string(what) + " must be " + ast::type_name(expected) + ", found " +
                            ast::type_name(t));
     }
-    return CompiledExpr(std::move(code), t, e->range, std::move(c.exact_));
+    CompiledExpr out(std::move(code), t, e->range, std::move(c.exact_));
+    if (t == Type::Bool && !scope.exact) out.set_conjuncts(conjunct_parts(e, scope, diags));
+    return out;
   } catch (Fail&) {
     return std::nullopt;
   }

@@ -1,5 +1,6 @@
 #include "recur/lang/compiled_expr.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -139,6 +140,63 @@ void CompiledExpr::classify() {
   }
   shape_ = Shape::Tests;
   tests_ = std::move(tests);
+}
+
+namespace {
+// True if evaluating `code` may raise an EvalError (integer overflow, mod, pow, rounding).
+bool may_raise(const std::vector<Instr>& code) {
+  for (const Instr& in : code)
+    switch (in.op) {
+      case Ins::AddI:
+      case Ins::SubI:
+      case Ins::MulI:
+      case Ins::NegI:
+      case Ins::PowI:
+      case Ins::Mod:
+      case Ins::Floor:
+      case Ins::Ceil:
+      case Ins::Round:
+        return true;
+      default:
+        break;
+    }
+  return false;
+}
+
+bool is_int_compare(Ins op) { return op >= Ins::EqI && op <= Ins::GeI; }
+}  // namespace
+
+void CompiledExpr::set_conjuncts(std::vector<CompiledExpr> parts) {
+  if (type_ != ast::Type::Bool || parts.size() < 2) return;
+  std::vector<VarTest> tests;
+  std::vector<CompiledExpr> rest;
+  bool raises = false;
+  for (CompiledExpr& p : parts) {
+    const auto& c = p.code_;
+    if (p.type_ != ast::Type::Bool) return;
+    if (p.shape_ == Shape::Tests && p.rest_.empty()) {
+      tests.insert(tests.end(), p.tests_.begin(), p.tests_.end());
+    } else if (c.size() == 3 && c[0].op == Ins::Load && c[1].op == Ins::Load &&
+               is_int_compare(c[2].op) && c[0].i >= 0 && c[0].i <= INT32_MAX && c[1].i >= 0 &&
+               c[1].i <= INT32_MAX) {
+      tests.push_back({static_cast<uint32_t>(c[0].i), c[2].op, static_cast<int32_t>(c[1].i)});
+    } else if (p.shape_ == Shape::Load) {  // a boolean variable
+      tests.push_back({p.load_var_, Ins::VarNeqI, 0});
+    } else if (c.size() == 2 && c[0].op == Ins::Load && c[1].op == Ins::Not && c[0].i >= 0 &&
+               c[0].i <= INT32_MAX) {
+      tests.push_back({static_cast<uint32_t>(c[0].i), Ins::VarEqI, 0});
+    } else {
+      raises = raises || may_raise(c);
+      tests.push_back({0, Ins::Pop, static_cast<int32_t>(rest.size())});
+      rest.push_back(std::move(p));
+    }
+  }
+  if (!raises)
+    std::stable_partition(tests.begin(), tests.end(),
+                          [](const VarTest& t) { return t.op != Ins::Pop; });
+  shape_ = Shape::Tests;
+  tests_ = std::move(tests);
+  rest_ = std::move(rest);
 }
 
 bool CompiledExpr::is_constant() const {

@@ -133,13 +133,23 @@ class CompiledExpr {
   /// semantics; pow with a non-integer exponent and log throw EvalError (not exact).
   ExactValue eval_exact(std::span<const int32_t> vars) const;
 
+  /// Gives a boolean conjunction `c1 & ... & ck` its parts, each compiled alone (compile()
+  /// passes them): eval_bool then tests the parts one by one, comparisons of a variable with a
+  /// constant or another variable without the interpreter, and stops at the first false one
+  /// (most guards of a state fail on their first cheap test). When no other part can raise an
+  /// EvalError, the cheap tests go first; otherwise the parts keep their order, so an error
+  /// is raised exactly where the whole expression would raise it.
+  void set_conjuncts(std::vector<CompiledExpr> parts);
+
  private:
   // The shapes most guards and updates have, evaluated without the interpreter loop: a
   // literal, one variable, or a conjunction of comparisons of variables with constants.
   enum class Shape : uint8_t { General, Constant, Load, Tests };
+  // op VarEqI .. VarGeI: variable `var` against the constant `value`; EqI .. GeI: against
+  // the variable with index `value`; Pop: the general part rest_[value].
   struct VarTest {
     uint32_t var;
-    Ins op;  // one of VarEqI .. VarGeI
+    Ins op;
     int32_t value;
   };
   void classify();
@@ -148,6 +158,27 @@ class CompiledExpr {
       const int32_t x = vars[t.var];
       bool ok = false;
       switch (t.op) {
+        case Ins::Pop:
+          ok = rest_[static_cast<uint32_t>(t.value)].eval_bool(vars);
+          break;
+        case Ins::EqI:
+          ok = x == vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::NeqI:
+          ok = x != vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::LtI:
+          ok = x < vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::LeI:
+          ok = x <= vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::GtI:
+          ok = x > vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::GeI:
+          ok = x >= vars[static_cast<uint32_t>(t.value)];
+          break;
         case Ins::VarEqI:
           ok = x == t.value;
           break;
@@ -177,6 +208,7 @@ class CompiledExpr {
   Value const_;                 // Shape::Constant
   uint32_t load_var_ = 0;       // Shape::Load
   std::vector<VarTest> tests_;  // Shape::Tests
+  std::vector<CompiledExpr> rest_;  // Shape::Tests: the parts that are no simple comparison
   ast::Type type_ = ast::Type::Unknown;
   SourceRange range_;
   std::vector<Rational> exact_;

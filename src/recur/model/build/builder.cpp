@@ -203,10 +203,15 @@ class Explorer {
   std::vector<Choice> choices_;
   std::vector<double> choice_rewards_;     // choices_.size() x number of reward structures
   std::vector<Rational> choice_qrewards_;  // exact mode: parallel to choice_rewards_
-  Branches arena_, cur_, next_;
+  Branches arena_, next_;
+  bool fresh_choice_ = false;  // the current choice has no command yet
+  static constexpr double kOne = 1.0;
+  const Rational qone_{1};
+  Rational qp_, qsum_;  // exact mode: scratch of add_command_branches
   std::vector<StateEncoding::Write> writes_;
   std::vector<uint64_t> src_key_;  // the packed state being explored
   std::vector<uint32_t> succ_;
+  std::vector<uint64_t> hashes_;  // per branch: its key's hash
   std::vector<size_t> choice_order_;
   std::vector<std::pair<uint32_t, double>> row_;
   std::vector<std::pair<uint32_t, Rational>> qrow_;  // exact mode
@@ -292,36 +297,59 @@ Rational Explorer::eval_prob_exact(const lang::CompiledExpr& e, std::span<const 
   return p;
 }
 
+// A choice's branches are built at the end of the arena, starting from the source state with
+// probability 1; each command of the choice multiplies them by its updates.
 void Explorer::begin_choice(uint32_t action) {
-  choices_.push_back({action, 0, 0});
-  cur_.clear();
-  cur_.keys.insert(cur_.keys.end(), src_key_.begin(), src_key_.end());
-  cur_.prob.push_back(1.0);
-  if (exact_) cur_.q.emplace_back(1);
+  choices_.push_back({action, arena_.size(), 0});
+  fresh_choice_ = true;
 }
 
 void Explorer::end_choice() {
-  Choice& ch = choices_.back();
-  ch.first = arena_.size();
-  arena_.keys.insert(arena_.keys.end(), cur_.keys.begin(), cur_.keys.end());
-  arena_.prob.insert(arena_.prob.end(), cur_.prob.begin(), cur_.prob.end());
-  arena_.q.insert(arena_.q.end(), cur_.q.begin(), cur_.q.end());
-  ch.end = arena_.size();
+  if (fresh_choice_) {  // no command: the source state itself (a deadlock's self-loop)
+    arena_.keys.insert(arena_.keys.end(), src_key_.begin(), src_key_.end());
+    arena_.prob.push_back(1.0);
+    if (exact_) arena_.q.emplace_back(1);
+  }
+  choices_.back().end = arena_.size();
 }
 
-// Multiplies the branches in cur_ by the updates of c.
+// Multiplies the branches of the current choice by the updates of c.
 void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src) {
-  next_.clear();
+  const size_t words = enc_.words();
+  const size_t first = choices_.back().first;
+  // The branches so far: the source state alone for the choice's first command, else the
+  // choice's branches, moved aside.
+  const uint64_t* base_keys = src_key_.data();
+  const double* base_p = &kOne;
+  const Rational* base_q = &qone_;
+  size_t nbase = 1;
+  if (!fresh_choice_) {
+    next_.clear();
+    next_.keys.assign(arena_.keys.begin() + static_cast<ptrdiff_t>(first * words),
+                      arena_.keys.end());
+    next_.prob.assign(arena_.prob.begin() + static_cast<ptrdiff_t>(first), arena_.prob.end());
+    arena_.keys.resize(first * words);
+    arena_.prob.resize(first);
+    if (exact_) {
+      next_.q.assign(std::make_move_iterator(arena_.q.begin() + static_cast<ptrdiff_t>(first)),
+                     std::make_move_iterator(arena_.q.end()));
+      arena_.q.resize(first);
+    }
+    base_keys = next_.keys.data();
+    base_p = next_.prob.data();
+    base_q = next_.q.data();
+    nbase = next_.prob.size();
+  }
+  fresh_choice_ = false;
   double sum = 0;
-  Rational qsum;
+  if (exact_) qsum_ = Rational(0);
   for (const auto& u : c.updates) {
     double p;
-    Rational qp;
     if (exact_) {
-      qp = eval_prob_exact(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
-      qsum += qp;
-      p = qp.to_double();
-      if (qp.is_zero()) continue;
+      qp_ = eval_prob_exact(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
+      qsum_ += qp_;
+      p = qp_.to_double();
+      if (qp_.is_zero()) continue;
     } else {
       p = eval_prob(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
       sum += p;
@@ -344,28 +372,25 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
                     std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
       writes_.push_back(enc_.write(a.var, static_cast<int32_t>(v)));
     }
-    const size_t words = enc_.words();
-    for (size_t b = 0; b < cur_.size(); ++b) {
-      const size_t at = next_.keys.size();
-      next_.keys.insert(next_.keys.end(), cur_.keys.begin() + static_cast<ptrdiff_t>(b * words),
-                        cur_.keys.begin() + static_cast<ptrdiff_t>((b + 1) * words));
-      for (const auto& w : writes_) w.apply(next_.keys.data() + at);
-      next_.prob.push_back(cur_.prob[b] * p);
-      if (exact_) next_.q.push_back(cur_.q[b] * qp);
+    for (size_t b = 0; b < nbase; ++b) {
+      const size_t at = arena_.keys.size();
+      arena_.keys.insert(arena_.keys.end(), base_keys + b * words, base_keys + (b + 1) * words);
+      for (const auto& w : writes_) w.apply(arena_.keys.data() + at);
+      arena_.prob.push_back(base_p[b] * p);
+      if (exact_) arena_.q.push_back(base_q[b] * qp_);
     }
   }
   if (exact_) {
     // Exact mode: the sum must be exactly 1 (PRISM's exact engine checks the same).
-    if (qsum != Rational(1))
+    if (qsum_ != Rational(1))
       located(prog_, c.range,
-              "update probabilities sum to " + qsum.to_string() + ", not 1, in state " +
+              "update probabilities sum to " + qsum_.to_string() + ", not 1, in state " +
                   valuation_text(prog_, src) + " (exact arithmetic)");
   } else if (std::fabs(sum - 1.0) > 1e-6) {
     located(prog_, c.range,
             "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
                 valuation_text(prog_, src));
   }
-  std::swap(cur_, next_);
 }
 
 uint32_t Explorer::intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue) {
@@ -538,11 +563,16 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   // Pack all successors, prefetch their table slots, then look them up: the lookups' cache
   // misses overlap instead of following one another.
   const size_t words = enc_.words();
-  succ_.resize(arena_.size());
-  for (size_t b = 0; b < arena_.size(); ++b) store_->prefetch(arena_.keys.data() + b * words);
-  for (size_t b = 0; b < arena_.size(); ++b) {
+  const size_t nb = arena_.size();
+  succ_.resize(nb);
+  hashes_.resize(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    hashes_[b] = store_->hash(arena_.keys.data() + b * words);
+    store_->prefetch_hash(hashes_[b]);
+  }
+  for (size_t b = 0; b < nb; ++b) {
     bool inserted = false;
-    succ_[b] = store_->intern(arena_.keys.data() + b * words, inserted);
+    succ_[b] = store_->intern(arena_.keys.data() + b * words, hashes_[b], inserted);
     if (inserted) check_limits();
   }
   choice_order_.resize(choices_.size());
@@ -571,7 +601,18 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
 void Explorer::add_row(const Choice& ch) {
   row_.clear();
   for (size_t b = ch.first; b < ch.end; ++b) row_.emplace_back(succ_[b], arena_.prob[b]);
-  std::sort(row_.begin(), row_.end());
+  // By (successor, probability): equal successors are summed in ascending order of their
+  // probabilities. Rows are short, so by insertion.
+  if (row_.size() > 32) {
+    std::sort(row_.begin(), row_.end());
+  } else {
+    for (size_t k = 1; k < row_.size(); ++k) {
+      const auto x = row_[k];
+      size_t j = k;
+      for (; j > 0 && x < row_[j - 1]; --j) row_[j] = row_[j - 1];
+      row_[j] = x;
+    }
+  }
   size_t w = 0;
   for (size_t k = 0; k < row_.size(); ++k) {
     if (w > 0 && row_[w - 1].first == row_[k].first)
@@ -661,7 +702,6 @@ BuildResult Explorer::run() {
   const uint32_t n = store_->size();
   store_->drop_table();
   arena_ = {};
-  cur_ = {};
   next_ = {};
 
   // PRISM's state order: lexicographic in the variables' values, which is the order of the

@@ -67,12 +67,14 @@ class ProbabilityColumn {
   // Index of p in distinct_, added if new; past kMaxDistinct switches to raw mode instead.
   uint32_t id_of(double p) {
     const uint64_t b = bits_of(p);
+    // Consecutive entries often share their probability (a state's uniform choices).
+    if (last_id_ < distinct_.size() && bits_of(distinct_[last_id_]) == b) return last_id_;
     if (!slots_.empty()) {
       const size_t mask = slots_.size() - 1;
       for (size_t pos = hash(b) & mask;; pos = (pos + 1) & mask) {
         const uint32_t slot = slots_[pos];
         if (slot == 0) break;
-        if (bits_of(distinct_[slot - 1]) == b) return slot - 1;
+        if (bits_of(distinct_[slot - 1]) == b) return last_id_ = slot - 1;
       }
     }
     if (distinct_.size() == kMaxDistinct) {
@@ -88,7 +90,7 @@ class ProbabilityColumn {
       while (slots_[pos] != 0) pos = (pos + 1) & mask;
       slots_[pos] = static_cast<uint32_t>(distinct_.size());
     }
-    return static_cast<uint32_t>(distinct_.size() - 1);
+    return last_id_ = static_cast<uint32_t>(distinct_.size() - 1);
   }
   void rehash(size_t n) {
     slots_.assign(n, 0);
@@ -111,6 +113,7 @@ class ProbabilityColumn {
   Blocks<double> raw_;            // raw mode: the probability per entry
   std::vector<double> distinct_;  // compact mode: the distinct values met so far
   std::vector<uint32_t> slots_;   // open addressing over distinct_: index + 1, 0 = empty
+  uint32_t last_id_ = UINT32_MAX;  // the id id_of returned last
 };
 
 }  // namespace recur::model::build

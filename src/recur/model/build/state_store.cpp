@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 
 namespace recur::model::build {
 
@@ -67,15 +66,15 @@ uint32_t StateStore::find(const uint64_t* k) const {
   for (size_t pos = hash(k) & mask;; pos = (pos + 1) & mask) {
     uint32_t id = table_[pos];
     if (id == UINT32_MAX) return UINT32_MAX;
-    if (std::memcmp(key(id), k, static_cast<size_t>(words_) * 8) == 0) return id;
+    if (same(key(id), k, words_)) return id;
   }
 }
 
-uint32_t StateStore::intern(const uint64_t* k, bool& inserted) {
+uint32_t StateStore::intern(const uint64_t* k, uint64_t h, bool& inserted) {
   if ((size_t{count_} + 1) * 10 > slots() * 7) grow();
   if (words_ == 1) {
     const size_t mask = table1_.size() - 1;
-    size_t pos = hash(k) & mask;
+    size_t pos = h & mask;
     while (true) {
       Slot1& e = table1_[pos];
       if (e.id == UINT32_MAX) break;
@@ -92,11 +91,11 @@ uint32_t StateStore::intern(const uint64_t* k, bool& inserted) {
     return id;
   }
   const size_t mask = table_.size() - 1;
-  size_t pos = hash(k) & mask;
+  size_t pos = h & mask;
   while (true) {
     uint32_t id = table_[pos];
     if (id == UINT32_MAX) break;
-    if (std::equal(k, k + words_, key(id))) {
+    if (same(k, key(id), words_)) {
       inserted = false;
       return id;
     }

@@ -16,17 +16,21 @@ class StateStore {
   explicit StateStore(uint32_t words);
   /// Id of the packed state, inserting it if new; `inserted` tells which. Ids are dense and
   /// given in insertion order.
-  uint32_t intern(const uint64_t* key, bool& inserted);
-  /// Hints that `key` will be looked up soon (loads its table slot into the cache).
-  void prefetch(const uint64_t* key) const {
+  uint32_t intern(const uint64_t* key, bool& inserted) { return intern(key, hash(key), inserted); }
+  /// The same with the key's hash (hash(key)) computed by the caller.
+  uint32_t intern(const uint64_t* key, uint64_t h, bool& inserted);
+  uint64_t hash(const uint64_t* key) const;
+  /// Hints that a key of hash `h` will be looked up soon (loads its table slot into the cache).
+  void prefetch_hash(uint64_t h) const {
     const size_t n = slots();
     if (n == 0) return;
-    const size_t pos = hash(key) & (n - 1);
+    const size_t pos = h & (n - 1);
     if (words_ == 1)
       __builtin_prefetch(table1_.data() + pos);
     else
       __builtin_prefetch(table_.data() + pos);
   }
+  void prefetch(const uint64_t* key) const { prefetch_hash(hash(key)); }
   /// Id of the packed state, or UINT32_MAX if absent.
   uint32_t find(const uint64_t* key) const;
   uint32_t size() const { return count_; }
@@ -45,7 +49,11 @@ class StateStore {
   }
 
  private:
-  uint64_t hash(const uint64_t* key) const;
+  static bool same(const uint64_t* a, const uint64_t* b, uint32_t words) {
+    uint64_t diff = 0;  // no memcmp call for keys of a few words
+    for (uint32_t i = 0; i < words; ++i) diff |= a[i] ^ b[i];
+    return diff == 0;
+  }
   void grow();
   uint32_t words_;
   uint32_t count_ = 0;
