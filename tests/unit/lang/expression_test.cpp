@@ -224,3 +224,50 @@ endmodule
   EXPECT_TRUE(prog->commands[2].guard.eval_bool(x2y1));
   EXPECT_EQ(prog->commands[0].updates[0].assignments[0].value.eval_int(x1y2), 2);
 }
+
+// Conjunctions with comparisons of two variables, boolean variables and general parts are
+// tested part by part (CompiledExpr::set_conjuncts); they agree with the interpreter, and an
+// evaluation error is raised exactly where the interpreter raises it.
+TEST(Evaluation, ConjunctionPartsAgreeWithTheInterpreter) {
+  auto prog = recur::lang::test::checked(R"(mdp
+module m
+  x : [0..3];
+  y : [0..3];
+  b : bool;
+  [] x=y & y<3 & b -> (x'=0);
+  [] x!=y & !b & x<=y -> (x'=0);
+  [] x>y & (x=3 | y=0) & x>=y -> (x'=0);
+  [] y<x & x+y>2 & b -> (x'=0);
+  [] mod(x, y)=0 & x=1 -> (x'=0);
+  [] x=1 & mod(x, y)=0 -> (x'=0);
+endmodule
+)");
+  ASSERT_TRUE(prog);
+  for (size_t k = 0; k < prog->commands.size(); ++k) {
+    const auto& g = prog->commands[k].guard;
+    for (int32_t x = 0; x <= 3; ++x)
+      for (int32_t y = 0; y <= 3; ++y)
+        for (int32_t b = 0; b <= 1; ++b) {
+          const std::vector<int32_t> v{x, y, b};
+          bool fast = false, slow = false, fast_err = false, slow_err = false;
+          try {
+            fast = g.eval_bool(v);
+          } catch (const recur::lang::EvalError&) {
+            fast_err = true;
+          }
+          try {
+            slow = g.eval(v).i != 0;
+          } catch (const recur::lang::EvalError&) {
+            slow_err = true;
+          }
+          EXPECT_EQ(fast_err, slow_err) << "command " << k << " x=" << x << " y=" << y;
+          EXPECT_EQ(fast, slow) << "command " << k << " x=" << x << " y=" << y << " b=" << b;
+        }
+  }
+  // mod by zero: raised when the mod part comes first, not when x=1 fails before it.
+  const std::vector<int32_t> x0y0{0, 0, 0};
+  EXPECT_THROW((void)prog->commands[4].guard.eval_bool(x0y0), recur::lang::EvalError);
+  EXPECT_FALSE(prog->commands[5].guard.eval_bool(x0y0));
+  const std::vector<int32_t> x2y2b{2, 2, 1};
+  EXPECT_TRUE(prog->commands[0].guard.eval_bool(x2y2b));
+}
