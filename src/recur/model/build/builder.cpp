@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -132,6 +133,8 @@ class Explorer {
  private:
   uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
   void explore_state(uint32_t s, std::span<const int32_t> vars);
+  void finish_state(size_t c0, size_t c1);
+  void explore_batch(uint32_t s0, uint32_t s1, std::vector<int32_t>& vars);
   void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src);
   void begin_choice(uint32_t action);
   void end_choice();
@@ -194,7 +197,7 @@ class Explorer {
   std::vector<std::vector<uint32_t>> module_action_cmds_;  // per (action, module)
   Timer timer_;
 
-  // The choices of the state being explored: action, branches [first, end) in arena_, and
+  // The choices of the batch's states (explore_batch): action, branches [first, end) in arena_, and
   // (per reward structure) the transition reward.
   struct Choice {
     uint32_t action;
@@ -213,6 +216,7 @@ class Explorer {
   std::vector<uint32_t> succ_;
   std::vector<uint64_t> hashes_;  // per branch: its key's hash
   std::vector<size_t> choice_order_;
+  std::vector<size_t> batch_choices_;  // per state of the batch: its first choice, then the end
   std::vector<std::pair<uint32_t, double>> row_;
   std::vector<std::pair<uint32_t, Rational>> qrow_;  // exact mode
 
@@ -428,8 +432,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       located(prog_, c.guard.range(), err.message + " in state " + valuation_text(prog_, vars));
     }
   };
-  choices_.clear();
-  arena_.clear();
+  // This state's choices and branches follow those of the earlier states of the batch.
+  const size_t c0 = choices_.size(), b0 = arena_.size();
   // Enabled commands, found through each module's index on one variable's value.
   unlabelled_.clear();
   touched_.clear();
@@ -496,7 +500,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
     for (uint32_t m : sync_modules_[a]) enabled_[size_t{a} * nmod + m].clear();
   }
-  const bool dead = choices_.empty();
+  const bool dead = choices_.size() == c0;
   if (dead) {
     deadlocks_.push_back(s);
     if (!opts_.fix_deadlocks)
@@ -508,11 +512,11 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   }
   // Transition rewards of each choice, from the source state and the choice's action.
   const size_t nrew = prog_.rewards.size();
-  choice_rewards_.assign(choices_.size() * nrew, 0.0);
-  if (exact_) choice_qrewards_.assign(choices_.size() * nrew, Rational());
+  choice_rewards_.resize(choices_.size() * nrew, 0.0);
+  if (exact_) choice_qrewards_.resize(choices_.size() * nrew, Rational());
   for (size_t r = 0; r < nrew && !dead; ++r) {
     if (!prog_.rewards[r].has_transition_items) continue;
-    for (size_t k = 0; k < choices_.size(); ++k) {
+    for (size_t k = c0; k < choices_.size(); ++k) {
       for (const auto& item : prog_.rewards[r].items) {
         if (!item.transition || item.action != choices_[k].action) continue;
         try {
@@ -530,53 +534,61 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       }
     }
   }
-  if (prog_.type == lang::ast::ModelType::Dtmc && choices_.size() > 1) {
+  const size_t nch = choices_.size() - c0;
+  if (prog_.type == lang::ast::ModelType::Dtmc && nch > 1) {
     // PRISM resolves a DTMC's overlapping commands uniformly at random. The branches of all
     // choices lie side by side in the arena: one choice over all of them.
-    double w = 1.0 / static_cast<double>(choices_.size());
-    for (double& p : arena_.prob) p *= w;
+    double w = 1.0 / static_cast<double>(nch);
+    for (size_t b = b0; b < arena_.size(); ++b) arena_.prob[b] *= w;
     for (size_t r = 0; r < nrew; ++r) {
       double sum = 0;
-      for (size_t k = 0; k < choices_.size(); ++k) sum += choice_rewards_[k * nrew + r] * w;
-      choice_rewards_[r] = sum;
+      for (size_t k = c0; k < choices_.size(); ++k) sum += choice_rewards_[k * nrew + r] * w;
+      choice_rewards_[c0 * nrew + r] = sum;
     }
-    choice_rewards_.resize(nrew);
+    choice_rewards_.resize((c0 + 1) * nrew);
     if (exact_) {
       // The doubles are the rounded rationals, as everywhere in exact mode.
-      const Rational qw(1, static_cast<int64_t>(choices_.size()));
-      for (size_t b = 0; b < arena_.size(); ++b) {
+      const Rational qw(1, static_cast<int64_t>(nch));
+      for (size_t b = b0; b < arena_.size(); ++b) {
         arena_.q[b] *= qw;
         arena_.prob[b] = arena_.q[b].to_double();
       }
       for (size_t r = 0; r < nrew; ++r) {
         Rational sum;
-        for (size_t k = 0; k < choices_.size(); ++k) sum += choice_qrewards_[k * nrew + r] * qw;
-        choice_qrewards_[r] = sum;
-        choice_rewards_[r] = sum.to_double();
+        for (size_t k = c0; k < choices_.size(); ++k) sum += choice_qrewards_[k * nrew + r] * qw;
+        choice_qrewards_[c0 * nrew + r] = sum;
+        choice_rewards_[c0 * nrew + r] = sum.to_double();
       }
-      choice_qrewards_.resize(nrew);
+      choice_qrewards_.resize((c0 + 1) * nrew);
     }
-    choices_.assign(1, {0, 0, arena_.size()});
+    choices_.resize(c0 + 1);
+    choices_[c0] = {0, b0, arena_.size()};
   }
-  // Successors are numbered in generation order (PRISM's discovery order), before any
-  // reordering of the choices.
-  // Pack all successors, prefetch their table slots, then look them up: the lookups' cache
-  // misses overlap instead of following one another.
+  // The successors' hashes now, their table slots prefetched: the batch's lookups (in
+  // finish_state) then find them in the cache instead of waiting for each in turn.
   const size_t words = enc_.words();
-  const size_t nb = arena_.size();
-  succ_.resize(nb);
-  hashes_.resize(nb);
-  for (size_t b = 0; b < nb; ++b) {
+  hashes_.resize(arena_.size());
+  for (size_t b = b0; b < arena_.size(); ++b) {
     hashes_[b] = store_->hash(arena_.keys.data() + b * words);
     store_->prefetch_hash(hashes_[b]);
   }
-  for (size_t b = 0; b < nb; ++b) {
+}
+
+// Interns the successors of one explored state (its choices [c0, c1) of the batch) and
+// appends its rows. Successors are numbered in generation order (PRISM's discovery order),
+// before any reordering of the choices.
+void Explorer::finish_state(size_t c0, size_t c1) {
+  const size_t words = enc_.words();
+  const size_t nrew = prog_.rewards.size();
+  const size_t b0 = choices_[c0].first, b1 = choices_[c1 - 1].end;
+  succ_.resize(arena_.size());
+  for (size_t b = b0; b < b1; ++b) {
     bool inserted = false;
     succ_[b] = store_->intern(arena_.keys.data() + b * words, hashes_[b], inserted);
     if (inserted) check_limits();
   }
-  choice_order_.resize(choices_.size());
-  std::iota(choice_order_.begin(), choice_order_.end(), 0);
+  choice_order_.resize(c1 - c0);
+  std::iota(choice_order_.begin(), choice_order_.end(), c0);
   if (prog_.type == lang::ast::ModelType::Pomdp)
     std::stable_sort(choice_order_.begin(), choice_order_.end(),
                      [&](size_t x, size_t y) { return choices_[x].action < choices_[y].action; });
@@ -595,6 +607,34 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
   }
   group_start_.push_back(static_cast<uint32_t>(actions_.size()));
+}
+
+// Explores states [s0, s1) (all interned already), then interns their successors and appends
+// their rows in state order: the ids, rows and errors are those of one state at a time, but
+// the table slots of a whole batch are prefetched before the first lookup.
+void Explorer::explore_batch(uint32_t s0, uint32_t s1, std::vector<int32_t>& vars) {
+  choices_.clear();
+  arena_.clear();
+  choice_rewards_.clear();
+  choice_qrewards_.clear();
+  batch_choices_.assign(1, 0);
+  std::exception_ptr failed;
+  for (uint32_t s = s0; s < s1; ++s) {
+    std::copy_n(store_->key(s), enc_.words(), src_key_.begin());
+    enc_.unpack(src_key_.data(), vars);
+    try {
+      explore_state(s, vars);
+    } catch (...) {
+      // Reported after the earlier states' successors, as without batching (one of them may
+      // reach a limit first).
+      failed = std::current_exception();
+      break;
+    }
+    batch_choices_.push_back(choices_.size());
+  }
+  for (size_t k = 0; k + 1 < batch_choices_.size(); ++k)
+    finish_state(batch_choices_[k], batch_choices_[k + 1]);
+  if (failed) std::rethrow_exception(failed);
 }
 
 // One row's entries from the choice's branches: sorted by successor, duplicates summed.
@@ -693,11 +733,12 @@ BuildResult Explorer::run() {
   std::vector<uint32_t> init = initial_states();
   std::vector<int32_t> vars(nvars_);
   src_key_.resize(enc_.words());
-  for (uint32_t s = 0; s < store_->size(); ++s) {
-    // A copy: interning successors may move the store's keys.
-    std::copy_n(store_->key(s), enc_.words(), src_key_.begin());
-    enc_.unpack(src_key_.data(), vars);
-    explore_state(s, vars);
+  constexpr uint32_t kBatch = 16;
+  for (uint32_t s = 0; s < store_->size();) {
+    // States known now: the batch never waits for a successor found within it.
+    const uint32_t s1 = std::min(store_->size(), s + kBatch);
+    explore_batch(s, s1, vars);
+    s = s1;
   }
   const uint32_t n = store_->size();
   store_->drop_table();

@@ -7,9 +7,15 @@ namespace recur::model::build {
 
 StateStore::StateStore(uint32_t words) : words_(words) {
   if (words_ == 1)
-    table1_.assign(1024, Slot1{0, UINT32_MAX});
+    table1_ = ZeroedArray<Slot1>(1024);
   else
-    table_.assign(1024, UINT32_MAX);
+    table_ = ZeroedArray<uint32_t>(1024);
+}
+
+void StateStore::add_key(const uint64_t* k) {
+  if ((count_ & (kChunk - 1)) == 0) chunks_.emplace_back().reserve(size_t{kChunk} * words_);
+  chunks_.back().insert(chunks_.back().end(), k, k + words_);
+  ++count_;
 }
 
 // Each word goes through a full 64-bit finaliser (splitmix64) before it is folded in: the
@@ -31,42 +37,45 @@ uint64_t StateStore::hash(const uint64_t* key) const {
 
 void StateStore::grow() {
   if (words_ == 1) {
-    std::vector<Slot1, HugePageAllocator<Slot1>> bigger(table1_.size() * 2, Slot1{0, UINT32_MAX});
+    ZeroedArray<Slot1> bigger(table1_.size() * 2);
     const size_t mask = bigger.size() - 1;
-    for (const Slot1& e : table1_) {
-      if (e.id == UINT32_MAX) continue;
-      size_t pos = hash(&e.key) & mask;
-      while (bigger[pos].id != UINT32_MAX) pos = (pos + 1) & mask;
+    for (size_t i = 0; i < table1_.size(); ++i) {
+      const Slot1 e = table1_[i];
+      if (e.id == 0) continue;
+      const uint64_t k = e.key;
+      size_t pos = hash(&k) & mask;
+      while (bigger[pos].id != 0) pos = (pos + 1) & mask;
       bigger[pos] = e;
     }
-    table1_.swap(bigger);
+    table1_ = std::move(bigger);
     return;
   }
-  std::vector<uint32_t, HugePageAllocator<uint32_t>> bigger(table_.size() * 2, UINT32_MAX);
+  ZeroedArray<uint32_t> bigger(table_.size() * 2);
   const size_t mask = bigger.size() - 1;
   for (uint32_t id = 0; id < count_; ++id) {
     size_t pos = hash(key(id)) & mask;
-    while (bigger[pos] != UINT32_MAX) pos = (pos + 1) & mask;
-    bigger[pos] = id;
+    while (bigger[pos] != 0) pos = (pos + 1) & mask;
+    bigger[pos] = id + 1;
   }
-  table_.swap(bigger);
+  table_ = std::move(bigger);
 }
 
 uint32_t StateStore::find(const uint64_t* k) const {
   if (words_ == 1) {
-    if (table1_.empty()) return UINT32_MAX;
+    if (table1_.size() == 0) return UINT32_MAX;
     const size_t mask = table1_.size() - 1;
     for (size_t pos = hash(k) & mask;; pos = (pos + 1) & mask) {
-      const Slot1& e = table1_[pos];
-      if (e.id == UINT32_MAX || e.key == k[0]) return e.id;
+      const Slot1 e = table1_[pos];
+      if (e.id == 0) return UINT32_MAX;
+      if (e.key == k[0]) return e.id - 1;
     }
   }
-  if (table_.empty()) return UINT32_MAX;
+  if (table_.size() == 0) return UINT32_MAX;
   const size_t mask = table_.size() - 1;
   for (size_t pos = hash(k) & mask;; pos = (pos + 1) & mask) {
-    uint32_t id = table_[pos];
-    if (id == UINT32_MAX) return UINT32_MAX;
-    if (same(key(id), k, words_)) return id;
+    const uint32_t slot = table_[pos];
+    if (slot == 0) return UINT32_MAX;
+    if (same(key(slot - 1), k, words_)) return slot - 1;
   }
 }
 
@@ -76,34 +85,34 @@ uint32_t StateStore::intern(const uint64_t* k, uint64_t h, bool& inserted) {
     const size_t mask = table1_.size() - 1;
     size_t pos = h & mask;
     while (true) {
-      Slot1& e = table1_[pos];
-      if (e.id == UINT32_MAX) break;
+      const Slot1 e = table1_[pos];
+      if (e.id == 0) break;
       if (e.key == k[0]) {
         inserted = false;
-        return e.id;
+        return e.id - 1;
       }
       pos = (pos + 1) & mask;
     }
-    uint32_t id = count_++;
-    keys_.push_back(k[0]);
-    table1_[pos] = {k[0], id};
+    const uint32_t id = count_;
+    add_key(k);
+    table1_[pos] = {k[0], id + 1};
     inserted = true;
     return id;
   }
   const size_t mask = table_.size() - 1;
   size_t pos = h & mask;
   while (true) {
-    uint32_t id = table_[pos];
-    if (id == UINT32_MAX) break;
-    if (same(k, key(id), words_)) {
+    const uint32_t slot = table_[pos];
+    if (slot == 0) break;
+    if (same(k, key(slot - 1), words_)) {
       inserted = false;
-      return id;
+      return slot - 1;
     }
     pos = (pos + 1) & mask;
   }
-  uint32_t id = count_++;
-  keys_.insert(keys_.end(), k, k + words_);
-  table_[pos] = id;
+  const uint32_t id = count_;
+  add_key(k);
+  table_[pos] = id + 1;
   inserted = true;
   return id;
 }
@@ -123,8 +132,7 @@ std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc) const {
       const uint64_t mask = (uint64_t{1} << width) - 1;
       std::fill(count.begin(), count.end(), 0);
       for (uint32_t i = 0; i < n; ++i) {
-        const size_t at = static_cast<size_t>(ids[i]) * words_ + w;
-        digit[i] = static_cast<uint16_t>((keys_[at] >> low) & mask);
+        digit[i] = static_cast<uint16_t>((key(ids[i])[w] >> low) & mask);
         ++count[digit[i]];
       }
       uint32_t sum = 0;

@@ -3,6 +3,7 @@
 // open-addressing hash table: a state costs its packed words plus one id. The packing
 // preserves order, so sorting the states (PRISM's lexicographic order) needs no unpacking.
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -10,6 +11,43 @@
 #include "recur/model/state_encoding.h"
 
 namespace recur::model::build {
+
+// A fixed-size array whose elements start as zero bytes without being written: big ones are
+// fresh mappings (the kernel hands out zeroed pages, on huge pages), small ones are cleared.
+// The hash tables' empty slot is all zeros, so a table of a gigabyte is not filled by hand
+// after the kernel has already zeroed it.
+template <class T>
+class ZeroedArray {
+ public:
+  ZeroedArray() = default;
+  explicit ZeroedArray(size_t n) : p_(HugePageAllocator<T>().allocate(n)), n_(n) {
+    if (!HugePageAllocator<T>::mapped(n)) std::memset(static_cast<void*>(p_), 0, n * sizeof(T));
+  }
+  ZeroedArray(const ZeroedArray&) = delete;
+  ZeroedArray& operator=(const ZeroedArray&) = delete;
+  ZeroedArray(ZeroedArray&& o) noexcept : p_(o.p_), n_(o.n_) { o.p_ = nullptr, o.n_ = 0; }
+  ZeroedArray& operator=(ZeroedArray&& o) noexcept {
+    if (this != &o) {
+      release();
+      p_ = o.p_, n_ = o.n_;
+      o.p_ = nullptr, o.n_ = 0;
+    }
+    return *this;
+  }
+  ~ZeroedArray() { release(); }
+  T& operator[](size_t i) { return p_[i]; }
+  const T& operator[](size_t i) const { return p_[i]; }
+  const T* data() const { return p_; }
+  size_t size() const { return n_; }
+
+ private:
+  void release() {
+    if (p_) HugePageAllocator<T>().deallocate(p_, n_);
+    p_ = nullptr, n_ = 0;
+  }
+  T* p_ = nullptr;
+  size_t n_ = 0;
+};
 
 class StateStore {
  public:
@@ -35,9 +73,14 @@ class StateStore {
   uint32_t find(const uint64_t* key) const;
   uint32_t size() const { return count_; }
   uint32_t words() const { return words_; }
-  const uint64_t* key(uint32_t id) const { return keys_.data() + size_t{id} * words_; }
+  /// The key of `id`: `words` words, stable while the store lives (the keys are kept in
+  /// chunks that never move, so growing copies none).
+  const uint64_t* key(uint32_t id) const {
+    return chunks_[id >> kChunkShift].data() + size_t{id & (kChunk - 1)} * words_;
+  }
   size_t memory_bytes() const {
-    return keys_.capacity() * 8 + table_.capacity() * 4 + table1_.capacity() * sizeof(Slot1);
+    return chunks_.size() * size_t{kChunk} * words_ * 8 + table_.size() * 4 +
+           table1_.size() * sizeof(Slot1);
   }
   /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
   /// sort over the `bits_in_word` used bits of each word.
@@ -49,24 +92,27 @@ class StateStore {
   }
 
  private:
+  static constexpr uint32_t kChunkShift = 16, kChunk = uint32_t{1} << kChunkShift;
   static bool same(const uint64_t* a, const uint64_t* b, uint32_t words) {
     uint64_t diff = 0;  // no memcmp call for keys of a few words
     for (uint32_t i = 0; i < words; ++i) diff |= a[i] ^ b[i];
     return diff == 0;
   }
   void grow();
+  void add_key(const uint64_t* k);
   uint32_t words_;
   uint32_t count_ = 0;
-  std::vector<uint64_t, HugePageAllocator<uint64_t>> keys_;
-  std::vector<uint32_t, HugePageAllocator<uint32_t>>
-      table_;  // UINT32_MAX = empty (keys of two words or more)
+  std::vector<std::vector<uint64_t, HugePageAllocator<uint64_t>>> chunks_;  // kChunk keys each
+  ZeroedArray<uint32_t> table_;  // id + 1, 0 = empty (keys of two words or more)
   // One-word keys (most models) sit in the table beside their id: a probe touches one
-  // cache line instead of two (the slot, then the key).
-  struct Slot1 {
+  // cache line instead of two (the slot, then the key). Packed to 12 bytes: rabin N=5's
+  // table is then 0.75 GB, not 1 GB.
+  struct __attribute__((packed)) Slot1 {
     uint64_t key;
-    uint32_t id;  // UINT32_MAX = empty
+    uint32_t id;  // id + 1, 0 = empty
   };
-  std::vector<Slot1, HugePageAllocator<Slot1>> table1_;
+  static_assert(sizeof(Slot1) == 12);
+  ZeroedArray<Slot1> table1_;
   size_t slots() const { return words_ == 1 ? table1_.size() : table_.size(); }
 };
 
