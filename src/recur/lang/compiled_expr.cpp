@@ -144,7 +144,7 @@ void CompiledExpr::classify() {
 
 namespace {
 // True if evaluating `code` may raise an EvalError (integer overflow, mod, pow, rounding).
-bool may_raise(const std::vector<Instr>& code) {
+bool code_may_raise(const std::vector<Instr>& code) {
   for (const Instr& in : code)
     switch (in.op) {
       case Ins::AddI:
@@ -186,7 +186,7 @@ void CompiledExpr::set_conjuncts(std::vector<CompiledExpr> parts) {
                c[0].i <= INT32_MAX) {
       tests.push_back({static_cast<uint32_t>(c[0].i), Ins::VarEqI, 0});
     } else {
-      raises = raises || may_raise(c);
+      raises = raises || code_may_raise(c);
       tests.push_back({0, Ins::Pop, static_cast<int32_t>(rest.size())});
       rest.push_back(std::move(p));
     }
@@ -198,6 +198,8 @@ void CompiledExpr::set_conjuncts(std::vector<CompiledExpr> parts) {
   tests_ = std::move(tests);
   rest_ = std::move(rest);
 }
+
+bool CompiledExpr::may_raise() const { return code_may_raise(code_); }
 
 bool CompiledExpr::is_constant() const {
   for (const auto& in : code_)

@@ -112,6 +112,8 @@ class CompiledExpr {
   SourceRange range() const { return range_; }
   bool empty() const { return code_.empty(); }
   bool is_constant() const;  // no variable loads
+  /// False if evaluation (eval, eval_bool; not eval_exact) can never raise an EvalError.
+  bool may_raise() const;
 
   /// Evaluates against variable values; throws EvalError.
   Value eval(std::span<const int32_t> vars) const;

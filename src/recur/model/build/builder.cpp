@@ -107,6 +107,7 @@ class Explorer {
     enabled_.resize(p.action_names.size() * size_t{nmod});
     stamp_.assign(p.action_names.size(), 0);
     build_index();
+    build_packed_tests();
     module_action_cmds_.resize(p.action_names.size() * size_t{nmod});
     for (uint32_t c = 0; c < p.commands.size(); ++c)
       module_action_cmds_[size_t{p.commands[c].action} * nmod + p.commands[c].module].push_back(c);
@@ -186,6 +187,18 @@ class Explorer {
     std::vector<uint32_t> all;
   };
   void build_index();
+  void build_packed_tests();
+  // A guard's top-level `v = c` conjuncts (its GuardConstraints of one value) tested on the
+  // source's packed words at once: (word & mask) == bits for each word they touch, before the
+  // guard itself is evaluated. Most commands of a state fail there. Only for guards that
+  // cannot raise an evaluation error (skipping one must not hide an error) and not in exact
+  // mode; `never`: the conjuncts contradict each other or a variable's range.
+  struct PackedTest {
+    uint32_t first = 0, end = 0;  // into packed_words_
+    bool never = false;
+  };
+  std::vector<PackedTest> packed_tests_;           // per command
+  std::vector<StateEncoding::Write> packed_words_;
   std::vector<ModuleIndex> index_;
   std::vector<std::vector<uint32_t>> sync_modules_;
   std::vector<std::vector<uint32_t>> enabled_;  // per (action, module): enabled commands
@@ -266,6 +279,37 @@ void Explorer::build_index() {
       for (size_t i = 0; i < allowed.size(); ++i)
         if (allowed[i]) ix.by_value[i].push_back(c);
     }
+  }
+}
+
+void Explorer::build_packed_tests() {
+  packed_tests_.assign(prog_.commands.size(), {});
+  for (uint32_t c = 0; c < prog_.commands.size(); ++c) {
+    const auto& cmd = prog_.commands[c];
+    PackedTest& pt = packed_tests_[c];
+    pt.first = pt.end = static_cast<uint32_t>(packed_words_.size());
+    if (exact_ || cmd.guard.may_raise()) continue;
+    std::vector<StateEncoding::Write> words(enc_.words(), StateEncoding::Write{0, 0, 0});
+    for (const auto& k : cmd.constraints) {
+      if (k.values.size() != 1) continue;
+      const auto& var = prog_.vars[k.var];
+      const int32_t v = k.values[0];
+      if (v < var.low || v > var.high) {
+        pt.never = true;
+        break;
+      }
+      const StateEncoding::Write w = enc_.write(k.var, v);
+      StateEncoding::Write& acc = words[w.word];
+      if ((acc.bits & w.mask) != (w.bits & acc.mask)) {  // another value for the same bits
+        pt.never = true;
+        break;
+      }
+      acc.mask |= w.mask;
+      acc.bits |= w.bits;
+    }
+    for (uint32_t wd = 0; wd < enc_.words(); ++wd)
+      if (words[wd].mask != 0) packed_words_.push_back({wd, words[wd].mask, words[wd].bits});
+    pt.end = static_cast<uint32_t>(packed_words_.size());
   }
 }
 
@@ -455,7 +499,12 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
     for (uint32_t ci : *cands) {
       const auto& c = prog_.commands[ci];
-      if (!guard(c)) continue;
+      const PackedTest& pt = packed_tests_[ci];
+      if (pt.never) continue;
+      bool ok = true;
+      for (uint32_t k = pt.first; k < pt.end && ok; ++k)
+        ok = (src_key_[packed_words_[k].word] & packed_words_[k].mask) == packed_words_[k].bits;
+      if (!ok || !guard(c)) continue;
       if (c.action == 0) {
         unlabelled_.push_back(ci);
         continue;
