@@ -11,9 +11,12 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <optional>
+#include <thread>
 #include <tuple>
 
 #include "recur/base/error.h"
+#include "recur/base/prefault.h"
 #include "recur/base/timer.h"
 #include "recur/model/build/probabilities.h"
 #include "recur/model/build/state_store.h"
@@ -91,6 +94,7 @@ class Explorer {
   Explorer(const CheckedProgram& p, const BuildOptions& o)
       : prog_(p), opts_(o), exact_(o.exact), nvars_(p.vars.size()) {
     RECUR_REQUIRE(!o.exact || p.exact, "an exact build needs a program checked in exact mode");
+    threads_ = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     std::vector<int32_t> lo, hi;
     for (const auto& v : p.vars) {
       lo.push_back(v.low);
@@ -175,6 +179,7 @@ class Explorer {
   const CheckedProgram& prog_;
   const BuildOptions& opts_;
   bool exact_ = false;
+  unsigned threads_ = 1;
   size_t nvars_;
   StateEncoding enc_;
   std::unique_ptr<StateStore> store_;
@@ -858,6 +863,10 @@ BuildResult Explorer::run() {
   mx.row_start.clear();
   reserve_huge(mx.row_start, size_t{nrows} + 1);
   reserve_huge(m.choice_action, nrows);
+  const Prefault pf_rows(mx.row_start.data(), mx.row_start.capacity() * sizeof(mx.row_start[0]),
+                        threads_ > 1);
+  const Prefault pf_actions(m.choice_action.data(),
+                           m.choice_action.capacity() * sizeof(m.choice_action[0]), threads_ > 1);
   mx.group_start.push_back(0);
   mx.row_start.push_back(0);
   // Where each new state's entries begin among the old ones. The states are visited in the
@@ -916,6 +925,8 @@ BuildResult Explorer::run() {
   };
   mx.vals.clear();
   reserve_huge(mx.vals, nnz);
+  std::optional<Prefault> pf_vals;
+  pf_vals.emplace(mx.vals.data(), nnz * sizeof(double), threads_ > 1);
   for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); },
                  [&](uint64_t k) { vals_.prefetch(k); });
   vals_.clear();
@@ -927,6 +938,8 @@ BuildResult Explorer::run() {
   }
   mx.cols.clear();
   reserve_huge(mx.cols, nnz);
+  pf_vals.reset();
+  const Prefault pf_cols(mx.cols.data(), nnz * sizeof(uint32_t), threads_ > 1);
   for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); },
                  [&](uint64_t k) { cols_.prefetch(k); });
   cols_.clear();
@@ -953,35 +966,63 @@ BuildResult Explorer::run() {
       if (ex) ex->rewards[r].state.assign(n, Rational());
     }
   std::vector<Bitset> labels(prog_.labels.size(), Bitset(n));
-  std::vector<int32_t> v(nvars_);  // the values of state s
-  for (uint32_t s = 0; s < n; ++s) {
-    m.valuations.unpack(s, v);
-    for (size_t r = 0; r < prog_.rewards.size(); ++r) {
-      for (const auto& item : prog_.rewards[r].items) {
-        if (item.transition) continue;
-        try {
-          if (ex) {
-            if (bool_of(item.guard, v)) {
-              ex->rewards[r].state[s] += exact_reward(item, v);
-              m.rewards[r].state[s] = ex->rewards[r].state[s].to_double();
+  // States [s0, s1) on one thread each; the ranges start at multiples of 64, so no two threads
+  // write the same word of a label's bitset.
+  auto label_states = [&](uint32_t s0, uint32_t s1) {
+    std::vector<int32_t> v(nvars_);  // the values of state s
+    for (uint32_t s = s0; s < s1; ++s) {
+      m.valuations.unpack(s, v);
+      for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+        for (const auto& item : prog_.rewards[r].items) {
+          if (item.transition) continue;
+          try {
+            if (ex) {
+              if (bool_of(item.guard, v)) {
+                ex->rewards[r].state[s] += exact_reward(item, v);
+                m.rewards[r].state[s] = ex->rewards[r].state[s].to_double();
+              }
+            } else if (item.guard.eval_bool(v)) {
+              m.rewards[r].state[s] += reward_value(item, v);
             }
-          } else if (item.guard.eval_bool(v)) {
-            m.rewards[r].state[s] += reward_value(item, v);
+          } catch (const lang::EvalError& err) {
+            located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
           }
+        }
+      }
+      for (size_t l = 0; l < prog_.labels.size(); ++l) {
+        try {
+          if (bool_of(prog_.labels[l].second, v)) labels[l].set(s);
         } catch (const lang::EvalError& err) {
-          located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
+          located(prog_, prog_.labels[l].second.range(), err.message);
         }
       }
     }
-    for (size_t l = 0; l < prog_.labels.size(); ++l) {
-      try {
-        if (bool_of(prog_.labels[l].second, v)) labels[l].set(s);
-      } catch (const lang::EvalError& err) {
-        located(prog_, prog_.labels[l].second.range(), err.message);
-      }
+  };
+  {
+    const uint32_t half = threads_ > 1 && n >= 65536 ? (n / 2) & ~63u : n;
+    std::exception_ptr second;
+    std::thread other;
+    if (half < n)
+      other = std::thread([&] {
+        try {
+          label_states(half, n);
+        } catch (...) {
+          second = std::current_exception();
+        }
+      });
+    std::exception_ptr first;
+    try {
+      label_states(0, half);
+    } catch (...) {
+      first = std::current_exception();
     }
+    if (other.joinable()) other.join();
+    // The error of the first failing state, as one thread would report it.
+    if (first) std::rethrow_exception(first);
+    if (second) std::rethrow_exception(second);
   }
   for (size_t l = 0; l < prog_.labels.size(); ++l) m.labels[prog_.labels[l].first] = labels[l];
+  std::vector<int32_t> v(nvars_);  // the values of a state
 
   if (m.type == ModelType::Pomdp) {
     m.observable_names = prog_.observable_names;

@@ -22,6 +22,10 @@ struct BuildOptions {
   /// rewards are evaluated in rational arithmetic and BuildResult::exact holds the rational
   /// probabilities and rewards; probabilities must sum to exactly 1.
   bool exact = false;
+  /// Threads the build may use (0: the machine's cores). A second one faults in the big
+  /// arrays' fresh pages while the first fills them (base/prefault.h) and evaluates the
+  /// labels and state rewards of half the states; the states and rows are the same for any.
+  unsigned threads = 0;
   std::function<void(const std::string&)> progress;
 };
 
