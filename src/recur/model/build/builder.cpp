@@ -112,6 +112,7 @@ class Explorer {
     stamp_.assign(p.action_names.size(), 0);
     build_index();
     build_packed_tests();
+    build_update_plans();
     module_action_cmds_.resize(p.action_names.size() * size_t{nmod});
     for (uint32_t c = 0; c < p.commands.size(); ++c)
       module_action_cmds_[size_t{p.commands[c].action} * nmod + p.commands[c].module].push_back(c);
@@ -193,6 +194,17 @@ class Explorer {
   };
   void build_index();
   void build_packed_tests();
+  void build_update_plans();
+  // Per update: the writes of its assignments of constants in range, merged per word
+  // (fixed_writes_[first, end)); fixed_assign_[assign_first + j] says whether assignment j is
+  // one of them. The others are evaluated per state.
+  struct UpdatePlan {
+    uint32_t first = 0, end = 0, assign_first = 0;
+  };
+  std::vector<uint32_t> update_base_;  // per command: its first update's index in plans_
+  std::vector<UpdatePlan> plans_;
+  std::vector<StateEncoding::Write> fixed_writes_;
+  std::vector<uint8_t> fixed_assign_;
   // A guard's top-level `v = c` conjuncts (its GuardConstraints of one value) tested on the
   // source's packed words at once: (word & mask) == bits for each word they touch, before the
   // guard itself is evaluated. Most commands of a state fail there. Only for guards that
@@ -318,6 +330,41 @@ void Explorer::build_packed_tests() {
   }
 }
 
+void Explorer::build_update_plans() {
+  const std::vector<int32_t> none;
+  for (const auto& cmd : prog_.commands) {
+    update_base_.push_back(static_cast<uint32_t>(plans_.size()));
+    for (const auto& u : cmd.updates) {
+      UpdatePlan plan;
+      plan.first = static_cast<uint32_t>(fixed_writes_.size());
+      plan.assign_first = static_cast<uint32_t>(fixed_assign_.size());
+      std::vector<StateEncoding::Write> words(enc_.words(), StateEncoding::Write{0, 0, 0});
+      for (const auto& a : u.assignments) {
+        bool fixed = false;
+        if (a.value.is_constant()) {
+          try {
+            const int64_t v = int_of(a.value, none);
+            const auto& var = prog_.vars[a.var];
+            if (v >= var.low && v <= var.high) {  // else the error is raised per state
+              const StateEncoding::Write w = enc_.write(a.var, static_cast<int32_t>(v));
+              words[w.word].mask |= w.mask;
+              words[w.word].bits |= w.bits;
+              fixed = true;
+            }
+          } catch (const lang::EvalError&) {
+            // raised per state, with the state in the message
+          }
+        }
+        fixed_assign_.push_back(fixed ? 1 : 0);
+      }
+      for (uint32_t wd = 0; wd < enc_.words(); ++wd)
+        if (words[wd].mask != 0) fixed_writes_.push_back({wd, words[wd].mask, words[wd].bits});
+      plan.end = static_cast<uint32_t>(fixed_writes_.size());
+      plans_.push_back(plan);
+    }
+  }
+}
+
 double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars,
                            SourceRange r) {
   if (e.empty()) return 1.0;
@@ -394,6 +441,7 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
     nbase = next_.prob.size();
   }
   fresh_choice_ = false;
+  const auto ci = static_cast<size_t>(&c - prog_.commands.data());
   double sum = 0;
   if (exact_) qsum_ = Rational(0);
   for (const auto& u : c.updates) {
@@ -408,9 +456,15 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
       sum += p;
       if (p == 0) continue;
     }
-    // Assignments read the source state; modules write disjoint variables.
-    writes_.clear();
-    for (const auto& a : u.assignments) {
+    // Assignments read the source state; modules write disjoint variables. Those of a
+    // constant in range were turned into writes once (build_update_plans).
+    const uint32_t ui = update_base_[ci] + static_cast<uint32_t>(&u - c.updates.data());
+    const uint8_t* fixed = fixed_assign_.data() + plans_[ui].assign_first;
+    writes_.assign(fixed_writes_.begin() + plans_[ui].first,
+                   fixed_writes_.begin() + plans_[ui].end);
+    for (size_t j = 0; j < u.assignments.size(); ++j) {
+      if (fixed[j]) continue;
+      const auto& a = u.assignments[j];
       int64_t v;
       try {
         v = int_of(a.value, src);
