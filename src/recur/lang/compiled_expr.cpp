@@ -124,6 +124,17 @@ void CompiledExpr::classify() {
     load_var_ = static_cast<uint32_t>(code_[0].i);
     return;
   }
+  if (n == 3 && type_ == ast::Type::Int && code_[0].op == Ins::Load && code_[0].i >= 0 &&
+      code_[0].i <= INT32_MAX && code_[1].op == Ins::PushI && code_[1].i >= INT32_MIN &&
+      code_[1].i <= INT32_MAX &&
+      (code_[2].op == Ins::AddI || code_[2].op == Ins::SubI || code_[2].op == Ins::MinI ||
+       code_[2].op == Ins::MaxI)) {
+    shape_ = Shape::Arith;
+    load_var_ = static_cast<uint32_t>(code_[0].i);
+    arith_op_ = code_[2].op;
+    const_.i = code_[1].i;
+    return;
+  }
   if (n % 3 != 1 || type_ != ast::Type::Bool) return;
   std::vector<VarTest> tests;
   for (size_t pc = 0; pc < n; pc += 3) {

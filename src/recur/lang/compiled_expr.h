@@ -1,6 +1,7 @@
 #pragma once
 // Expressions compiled to flat, typed postfix code, evaluated against a state (an array of
 // variable values) in the builder's hot loop; no AST is walked per state.
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -125,6 +126,23 @@ class CompiledExpr {
   int64_t eval_int(std::span<const int32_t> vars) const {
     if (shape_ == Shape::Constant) return const_.i;
     if (shape_ == Shape::Load) return vars[load_var_];
+    if (shape_ == Shape::Arith) {
+      const int64_t x = vars[load_var_], c = const_.i;
+      int64_t r = 0;
+      switch (arith_op_) {
+        case Ins::AddI:
+          r = x + c;
+          break;
+        case Ins::SubI:
+          r = x - c;
+          break;
+        case Ins::MinI:
+          return std::min(x, c);
+        default:
+          return std::max(x, c);
+      }
+      if (r >= INT32_MIN && r <= INT32_MAX) return r;  // else the interpreter raises the error
+    }
     return eval(vars).i;
   }
   double eval_double(std::span<const int32_t> vars) const {
@@ -146,7 +164,8 @@ class CompiledExpr {
  private:
   // The shapes most guards and updates have, evaluated without the interpreter loop: a
   // literal, one variable, or a conjunction of comparisons of variables with constants.
-  enum class Shape : uint8_t { General, Constant, Load, Tests };
+  // Arith: `v + c`, `v - c`, `min(v, c)`, `max(v, c)` (updates such as b' = max(b, 1)).
+  enum class Shape : uint8_t { General, Constant, Load, Tests, Arith };
   // op VarEqI .. VarGeI: variable `var` against the constant `value`; EqI .. GeI: against
   // the variable with index `value`; Pop: the general part rest_[value].
   struct VarTest {
@@ -208,7 +227,8 @@ class CompiledExpr {
   std::vector<Instr> code_;
   Shape shape_ = Shape::General;
   Value const_;                 // Shape::Constant
-  uint32_t load_var_ = 0;       // Shape::Load
+  uint32_t load_var_ = 0;       // Shape::Load, Shape::Arith
+  Ins arith_op_ = Ins::AddI;    // Shape::Arith; its constant is const_.i
   std::vector<VarTest> tests_;  // Shape::Tests
   std::vector<CompiledExpr> rest_;  // Shape::Tests: the parts that are no simple comparison
   ast::Type type_ = ast::Type::Unknown;

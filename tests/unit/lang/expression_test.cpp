@@ -188,7 +188,7 @@ TEST(Evaluation, NestedConditionalsCompileInLinearTime) {
 }  // namespace recur::lang
 
 // Guards and updates of the common shapes (a literal, one variable, a conjunction of
-// variable-constant tests however bracketed) are evaluated without the interpreter; they
+// variable-constant tests however bracketed, v+c, v-c, min(v,c), max(v,c)) are evaluated without the interpreter; they
 // must agree with it on every valuation.
 TEST(Evaluation, FastShapesAgreeWithTheInterpreter) {
   auto prog = recur::lang::test::checked(R"(mdp
@@ -196,11 +196,11 @@ module m
   x : [0..3];
   y : [0..3];
   [] x=1 & y=2 -> (x'=y);
-  [] (x=1 & y>0) & x<3 -> (x'=2);
+  [] (x=1 & y>0) & x<3 -> (x'=max(y, 2));
   [] x!=1 & (y>=1 & (y!=3 & x<=2)) -> (y'=x);
   [] x=1 | y=2 -> (y'=3);
-  [] x>=2 -> (y'=0);
-  [] true -> (x'=0);
+  [] x>=2 -> (y'=min(x, 1));
+  [] true -> (x'=y-1) & (y'=x+2);
   [] x=1 & y=x -> (y'=1);
 endmodule
 )");
