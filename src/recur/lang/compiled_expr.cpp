@@ -156,8 +156,7 @@ void CompiledExpr::classify() {
 namespace {
 // True if evaluating `code` may raise an EvalError (integer overflow, mod, pow, rounding).
 bool code_may_raise(const std::vector<Instr>& code) {
-  for (const Instr& in : code)
-    switch (in.op) {
+  for (const Instr& in : code) switch (in.op) {
       case Ins::AddI:
       case Ins::SubI:
       case Ins::MulI:

@@ -226,10 +226,10 @@ class CompiledExpr {
 
   std::vector<Instr> code_;
   Shape shape_ = Shape::General;
-  Value const_;                 // Shape::Constant
-  uint32_t load_var_ = 0;       // Shape::Load, Shape::Arith
-  Ins arith_op_ = Ins::AddI;    // Shape::Arith; its constant is const_.i
-  std::vector<VarTest> tests_;  // Shape::Tests
+  Value const_;                     // Shape::Constant
+  uint32_t load_var_ = 0;           // Shape::Load, Shape::Arith
+  Ins arith_op_ = Ins::AddI;        // Shape::Arith; its constant is const_.i
+  std::vector<VarTest> tests_;      // Shape::Tests
   std::vector<CompiledExpr> rest_;  // Shape::Tests: the parts that are no simple comparison
   ast::Type type_ = ast::Type::Unknown;
   SourceRange range_;

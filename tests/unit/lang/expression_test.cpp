@@ -188,8 +188,8 @@ TEST(Evaluation, NestedConditionalsCompileInLinearTime) {
 }  // namespace recur::lang
 
 // Guards and updates of the common shapes (a literal, one variable, a conjunction of
-// variable-constant tests however bracketed, v+c, v-c, min(v,c), max(v,c)) are evaluated without the interpreter; they
-// must agree with it on every valuation.
+// variable-constant tests however bracketed, v+c, v-c, min(v,c), max(v,c)) are evaluated without
+// the interpreter; they must agree with it on every valuation.
 TEST(Evaluation, FastShapesAgreeWithTheInterpreter) {
   auto prog = recur::lang::test::checked(R"(mdp
 module m

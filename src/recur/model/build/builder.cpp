@@ -214,7 +214,7 @@ class Explorer {
     uint32_t first = 0, end = 0;  // into packed_words_
     bool never = false;
   };
-  std::vector<PackedTest> packed_tests_;           // per command
+  std::vector<PackedTest> packed_tests_;  // per command
   std::vector<StateEncoding::Write> packed_words_;
   std::vector<ModuleIndex> index_;
   std::vector<std::vector<uint32_t>> sync_modules_;
@@ -918,9 +918,9 @@ BuildResult Explorer::run() {
   reserve_huge(mx.row_start, size_t{nrows} + 1);
   reserve_huge(m.choice_action, nrows);
   const Prefault pf_rows(mx.row_start.data(), mx.row_start.capacity() * sizeof(mx.row_start[0]),
-                        threads_ > 1);
+                         threads_ > 1);
   const Prefault pf_actions(m.choice_action.data(),
-                           m.choice_action.capacity() * sizeof(m.choice_action[0]), threads_ > 1);
+                            m.choice_action.capacity() * sizeof(m.choice_action[0]), threads_ > 1);
   mx.group_start.push_back(0);
   mx.row_start.push_back(0);
   // Where each new state's entries begin among the old ones. The states are visited in the

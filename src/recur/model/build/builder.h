@@ -13,11 +13,11 @@
 namespace recur::model::build {
 
 struct BuildOptions {
-  bool fix_deadlocks = true;    // PRISM's default: self-loops, with a warning
-  uint64_t max_states = 0;      // 0: no limit
-  size_t memory_limit = 0;      // bytes; 0: no limit
-  double timeout_seconds = 0;   // 0: no limit
-  bool sort_states = true;      // PRISM numbers states in lexicographic order of valuations
+  bool fix_deadlocks = true;   // PRISM's default: self-loops, with a warning
+  uint64_t max_states = 0;     // 0: no limit
+  size_t memory_limit = 0;     // bytes; 0: no limit
+  double timeout_seconds = 0;  // 0: no limit
+  bool sort_states = true;     // PRISM numbers states in lexicographic order of valuations
   /// Exact mode (the program must be checked with exact = true): guards, updates, labels and
   /// rewards are evaluated in rational arithmetic and BuildResult::exact holds the rational
   /// probabilities and rewards; probabilities must sum to exactly 1.

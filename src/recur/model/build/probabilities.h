@@ -109,10 +109,10 @@ class ProbabilityColumn {
   }
 
   bool raw_mode_;
-  Blocks<uint32_t> ids_;          // compact mode: index into distinct_ per entry
-  Blocks<double> raw_;            // raw mode: the probability per entry
-  std::vector<double> distinct_;  // compact mode: the distinct values met so far
-  std::vector<uint32_t> slots_;   // open addressing over distinct_: index + 1, 0 = empty
+  Blocks<uint32_t> ids_;           // compact mode: index into distinct_ per entry
+  Blocks<double> raw_;             // raw mode: the probability per entry
+  std::vector<double> distinct_;   // compact mode: the distinct values met so far
+  std::vector<uint32_t> slots_;    // open addressing over distinct_: index + 1, 0 = empty
   uint32_t last_id_ = UINT32_MAX;  // the id id_of returned last
 };
 
