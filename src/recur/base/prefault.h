@@ -19,17 +19,18 @@ class Prefault {
   Prefault() = default;
   /// Starts faulting in the whole pages of [p, p + bytes), in order, in chunks of 16 MiB.
   /// `enabled` = false (one core) does nothing.
-  Prefault(const void* p, size_t bytes, bool enabled) {
-    constexpr uintptr_t kPage = 4096;
-    const uintptr_t lo = (reinterpret_cast<uintptr_t>(p) + kPage - 1) & ~(kPage - 1);
-    const uintptr_t hi = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kPage - 1);
-    if (!enabled || hi <= lo || hi - lo < (size_t{8} << 20)) return;
-    thread_ = std::thread([this, lo, hi] {
-      constexpr uintptr_t kChunk = uintptr_t{16} << 20;
-      for (uintptr_t at = lo; at < hi && !stop_.load(std::memory_order_relaxed); at += kChunk)
+  Prefault(void* p, size_t bytes, bool enabled) {
+    constexpr size_t kPage = 4096;
+    char* const base = static_cast<char*>(p);
+    const size_t lead = (kPage - (reinterpret_cast<uintptr_t>(base) & (kPage - 1))) & (kPage - 1);
+    if (!enabled || bytes < lead + (size_t{8} << 20)) return;
+    char* const lo = base + lead;
+    const size_t len = (bytes - lead) & ~(kPage - 1);
+    thread_ = std::thread([this, lo, len] {
+      constexpr size_t kChunk = size_t{16} << 20;
+      for (size_t at = 0; at < len && !stop_.load(std::memory_order_relaxed); at += kChunk)
         // Failure (an old kernel) only means the writer faults the pages in itself.
-        if (madvise(reinterpret_cast<void*>(at), std::min(kChunk, hi - at), MADV_POPULATE_WRITE))
-          return;
+        if (madvise(lo + at, std::min(kChunk, len - at), MADV_POPULATE_WRITE)) return;
     });
   }
   Prefault(const Prefault&) = delete;

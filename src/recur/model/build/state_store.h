@@ -79,8 +79,8 @@ class StateStore {
     return chunks_[id >> kChunkShift].data() + size_t{id & (kChunk - 1)} * words_;
   }
   size_t memory_bytes() const {
-    return chunks_.size() * size_t{kChunk} * words_ * 8 + table_.size() * 4 +
-           table1_.size() * sizeof(Slot1);
+    const size_t key_words = static_cast<size_t>(kChunk) * words_ * chunks_.size();
+    return key_words * 8 + table_.size() * 4 + table1_.size() * sizeof(Slot1);
   }
   /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
   /// sort over the `bits_in_word` used bits of each word.
