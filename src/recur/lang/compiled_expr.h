@@ -1,6 +1,7 @@
 #pragma once
 // Expressions compiled to flat, typed postfix code, evaluated against a state (an array of
 // variable values) in the builder's hot loop; no AST is walked per state.
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -112,6 +113,8 @@ class CompiledExpr {
   SourceRange range() const { return range_; }
   bool empty() const { return code_.empty(); }
   bool is_constant() const;  // no variable loads
+  /// False if evaluation (eval, eval_bool; not eval_exact) can never raise an EvalError.
+  bool may_raise() const;
 
   /// Evaluates against variable values; throws EvalError.
   Value eval(std::span<const int32_t> vars) const;
@@ -123,6 +126,23 @@ class CompiledExpr {
   int64_t eval_int(std::span<const int32_t> vars) const {
     if (shape_ == Shape::Constant) return const_.i;
     if (shape_ == Shape::Load) return vars[load_var_];
+    if (shape_ == Shape::Arith) {
+      const int64_t x = vars[load_var_], c = const_.i;
+      int64_t r = 0;
+      switch (arith_op_) {
+        case Ins::AddI:
+          r = x + c;
+          break;
+        case Ins::SubI:
+          r = x - c;
+          break;
+        case Ins::MinI:
+          return std::min(x, c);
+        default:
+          return std::max(x, c);
+      }
+      if (r >= INT32_MIN && r <= INT32_MAX) return r;  // else the interpreter raises the error
+    }
     return eval(vars).i;
   }
   double eval_double(std::span<const int32_t> vars) const {
@@ -133,13 +153,24 @@ class CompiledExpr {
   /// semantics; pow with a non-integer exponent and log throw EvalError (not exact).
   ExactValue eval_exact(std::span<const int32_t> vars) const;
 
+  /// Gives a boolean conjunction `c1 & ... & ck` its parts, each compiled alone (compile()
+  /// passes them): eval_bool then tests the parts one by one, comparisons of a variable with a
+  /// constant or another variable without the interpreter, and stops at the first false one
+  /// (most guards of a state fail on their first cheap test). When no other part can raise an
+  /// EvalError, the cheap tests go first; otherwise the parts keep their order, so an error
+  /// is raised exactly where the whole expression would raise it.
+  void set_conjuncts(std::vector<CompiledExpr> parts);
+
  private:
   // The shapes most guards and updates have, evaluated without the interpreter loop: a
   // literal, one variable, or a conjunction of comparisons of variables with constants.
-  enum class Shape : uint8_t { General, Constant, Load, Tests };
+  // Arith: `v + c`, `v - c`, `min(v, c)`, `max(v, c)` (updates such as b' = max(b, 1)).
+  enum class Shape : uint8_t { General, Constant, Load, Tests, Arith };
+  // op VarEqI .. VarGeI: variable `var` against the constant `value`; EqI .. GeI: against
+  // the variable with index `value`; Pop: the general part rest_[value].
   struct VarTest {
     uint32_t var;
-    Ins op;  // one of VarEqI .. VarGeI
+    Ins op;
     int32_t value;
   };
   void classify();
@@ -148,6 +179,27 @@ class CompiledExpr {
       const int32_t x = vars[t.var];
       bool ok = false;
       switch (t.op) {
+        case Ins::Pop:
+          ok = rest_[static_cast<uint32_t>(t.value)].eval_bool(vars);
+          break;
+        case Ins::EqI:
+          ok = x == vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::NeqI:
+          ok = x != vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::LtI:
+          ok = x < vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::LeI:
+          ok = x <= vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::GtI:
+          ok = x > vars[static_cast<uint32_t>(t.value)];
+          break;
+        case Ins::GeI:
+          ok = x >= vars[static_cast<uint32_t>(t.value)];
+          break;
         case Ins::VarEqI:
           ok = x == t.value;
           break;
@@ -174,9 +226,11 @@ class CompiledExpr {
 
   std::vector<Instr> code_;
   Shape shape_ = Shape::General;
-  Value const_;                 // Shape::Constant
-  uint32_t load_var_ = 0;       // Shape::Load
-  std::vector<VarTest> tests_;  // Shape::Tests
+  Value const_;                     // Shape::Constant
+  uint32_t load_var_ = 0;           // Shape::Load, Shape::Arith
+  Ins arith_op_ = Ins::AddI;        // Shape::Arith; its constant is const_.i
+  std::vector<VarTest> tests_;      // Shape::Tests
+  std::vector<CompiledExpr> rest_;  // Shape::Tests: the parts that are no simple comparison
   ast::Type type_ = ast::Type::Unknown;
   SourceRange range_;
   std::vector<Rational> exact_;

@@ -7,12 +7,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <optional>
+#include <thread>
 #include <tuple>
 
 #include "recur/base/error.h"
+#include "recur/base/prefault.h"
 #include "recur/base/timer.h"
 #include "recur/model/build/probabilities.h"
 #include "recur/model/build/state_store.h"
@@ -90,6 +94,7 @@ class Explorer {
   Explorer(const CheckedProgram& p, const BuildOptions& o)
       : prog_(p), opts_(o), exact_(o.exact), nvars_(p.vars.size()) {
     RECUR_REQUIRE(!o.exact || p.exact, "an exact build needs a program checked in exact mode");
+    threads_ = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     std::vector<int32_t> lo, hi;
     for (const auto& v : p.vars) {
       lo.push_back(v.low);
@@ -106,6 +111,8 @@ class Explorer {
     enabled_.resize(p.action_names.size() * size_t{nmod});
     stamp_.assign(p.action_names.size(), 0);
     build_index();
+    build_packed_tests();
+    build_update_plans();
     module_action_cmds_.resize(p.action_names.size() * size_t{nmod});
     for (uint32_t c = 0; c < p.commands.size(); ++c)
       module_action_cmds_[size_t{p.commands[c].action} * nmod + p.commands[c].module].push_back(c);
@@ -132,6 +139,8 @@ class Explorer {
  private:
   uint32_t intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue);
   void explore_state(uint32_t s, std::span<const int32_t> vars);
+  void finish_state(size_t c0, size_t c1);
+  void explore_batch(uint32_t s0, uint32_t s1, std::vector<int32_t>& vars);
   void add_command_branches(const CompiledCommand& c, std::span<const int32_t> src);
   void begin_choice(uint32_t action);
   void end_choice();
@@ -171,6 +180,7 @@ class Explorer {
   const CheckedProgram& prog_;
   const BuildOptions& opts_;
   bool exact_ = false;
+  unsigned threads_ = 1;
   size_t nvars_;
   StateEncoding enc_;
   std::unique_ptr<StateStore> store_;
@@ -183,6 +193,29 @@ class Explorer {
     std::vector<uint32_t> all;
   };
   void build_index();
+  void build_packed_tests();
+  void build_update_plans();
+  // Per update: the writes of its assignments of constants in range, merged per word
+  // (fixed_writes_[first, end)); fixed_assign_[assign_first + j] says whether assignment j is
+  // one of them. The others are evaluated per state.
+  struct UpdatePlan {
+    uint32_t first = 0, end = 0, assign_first = 0;
+  };
+  std::vector<uint32_t> update_base_;  // per command: its first update's index in plans_
+  std::vector<UpdatePlan> plans_;
+  std::vector<StateEncoding::Write> fixed_writes_;
+  std::vector<uint8_t> fixed_assign_;
+  // A guard's top-level `v = c` conjuncts (its GuardConstraints of one value) tested on the
+  // source's packed words at once: (word & mask) == bits for each word they touch, before the
+  // guard itself is evaluated. Most commands of a state fail there. Only for guards that
+  // cannot raise an evaluation error (skipping one must not hide an error) and not in exact
+  // mode; `never`: the conjuncts contradict each other or a variable's range.
+  struct PackedTest {
+    uint32_t first = 0, end = 0;  // into packed_words_
+    bool never = false;
+  };
+  std::vector<PackedTest> packed_tests_;  // per command
+  std::vector<StateEncoding::Write> packed_words_;
   std::vector<ModuleIndex> index_;
   std::vector<std::vector<uint32_t>> sync_modules_;
   std::vector<std::vector<uint32_t>> enabled_;  // per (action, module): enabled commands
@@ -194,7 +227,7 @@ class Explorer {
   std::vector<std::vector<uint32_t>> module_action_cmds_;  // per (action, module)
   Timer timer_;
 
-  // The choices of the state being explored: action, branches [first, end) in arena_, and
+  // The choices of the batch's states (explore_batch): action, branches [first, end) in arena_, and
   // (per reward structure) the transition reward.
   struct Choice {
     uint32_t action;
@@ -203,11 +236,17 @@ class Explorer {
   std::vector<Choice> choices_;
   std::vector<double> choice_rewards_;     // choices_.size() x number of reward structures
   std::vector<Rational> choice_qrewards_;  // exact mode: parallel to choice_rewards_
-  Branches arena_, cur_, next_;
+  Branches arena_, next_;
+  bool fresh_choice_ = false;  // the current choice has no command yet
+  static constexpr double kOne = 1.0;
+  const Rational qone_{1};
+  Rational qp_, qsum_;  // exact mode: scratch of add_command_branches
   std::vector<StateEncoding::Write> writes_;
   std::vector<uint64_t> src_key_;  // the packed state being explored
   std::vector<uint32_t> succ_;
+  std::vector<uint64_t> hashes_;  // per branch: its key's hash
   std::vector<size_t> choice_order_;
+  std::vector<size_t> batch_choices_;  // per state of the batch: its first choice, then the end
   std::vector<std::pair<uint32_t, double>> row_;
   std::vector<std::pair<uint32_t, Rational>> qrow_;  // exact mode
 
@@ -260,6 +299,72 @@ void Explorer::build_index() {
   }
 }
 
+void Explorer::build_packed_tests() {
+  packed_tests_.assign(prog_.commands.size(), {});
+  for (uint32_t c = 0; c < prog_.commands.size(); ++c) {
+    const auto& cmd = prog_.commands[c];
+    PackedTest& pt = packed_tests_[c];
+    pt.first = pt.end = static_cast<uint32_t>(packed_words_.size());
+    if (exact_ || cmd.guard.may_raise()) continue;
+    std::vector<StateEncoding::Write> words(enc_.words(), StateEncoding::Write{0, 0, 0});
+    for (const auto& k : cmd.constraints) {
+      if (k.values.size() != 1) continue;
+      const auto& var = prog_.vars[k.var];
+      const int32_t v = k.values[0];
+      if (v < var.low || v > var.high) {
+        pt.never = true;
+        break;
+      }
+      const StateEncoding::Write w = enc_.write(k.var, v);
+      StateEncoding::Write& acc = words[w.word];
+      if ((acc.bits & w.mask) != (w.bits & acc.mask)) {  // another value for the same bits
+        pt.never = true;
+        break;
+      }
+      acc.mask |= w.mask;
+      acc.bits |= w.bits;
+    }
+    for (uint32_t wd = 0; wd < enc_.words(); ++wd)
+      if (words[wd].mask != 0) packed_words_.push_back({wd, words[wd].mask, words[wd].bits});
+    pt.end = static_cast<uint32_t>(packed_words_.size());
+  }
+}
+
+void Explorer::build_update_plans() {
+  const std::vector<int32_t> none;
+  for (const auto& cmd : prog_.commands) {
+    update_base_.push_back(static_cast<uint32_t>(plans_.size()));
+    for (const auto& u : cmd.updates) {
+      UpdatePlan plan;
+      plan.first = static_cast<uint32_t>(fixed_writes_.size());
+      plan.assign_first = static_cast<uint32_t>(fixed_assign_.size());
+      std::vector<StateEncoding::Write> words(enc_.words(), StateEncoding::Write{0, 0, 0});
+      for (const auto& a : u.assignments) {
+        bool fixed = false;
+        if (a.value.is_constant()) {
+          try {
+            const int64_t v = int_of(a.value, none);
+            const auto& var = prog_.vars[a.var];
+            if (v >= var.low && v <= var.high) {  // else the error is raised per state
+              const StateEncoding::Write w = enc_.write(a.var, static_cast<int32_t>(v));
+              words[w.word].mask |= w.mask;
+              words[w.word].bits |= w.bits;
+              fixed = true;
+            }
+          } catch (const lang::EvalError&) {
+            // raised per state, with the state in the message
+          }
+        }
+        fixed_assign_.push_back(fixed ? 1 : 0);
+      }
+      for (uint32_t wd = 0; wd < enc_.words(); ++wd)
+        if (words[wd].mask != 0) fixed_writes_.push_back({wd, words[wd].mask, words[wd].bits});
+      plan.end = static_cast<uint32_t>(fixed_writes_.size());
+      plans_.push_back(plan);
+    }
+  }
+}
+
 double Explorer::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars,
                            SourceRange r) {
   if (e.empty()) return 1.0;
@@ -292,44 +397,74 @@ Rational Explorer::eval_prob_exact(const lang::CompiledExpr& e, std::span<const 
   return p;
 }
 
+// A choice's branches are built at the end of the arena, starting from the source state with
+// probability 1; each command of the choice multiplies them by its updates.
 void Explorer::begin_choice(uint32_t action) {
-  choices_.push_back({action, 0, 0});
-  cur_.clear();
-  cur_.keys.insert(cur_.keys.end(), src_key_.begin(), src_key_.end());
-  cur_.prob.push_back(1.0);
-  if (exact_) cur_.q.emplace_back(1);
+  choices_.push_back({action, arena_.size(), 0});
+  fresh_choice_ = true;
 }
 
 void Explorer::end_choice() {
-  Choice& ch = choices_.back();
-  ch.first = arena_.size();
-  arena_.keys.insert(arena_.keys.end(), cur_.keys.begin(), cur_.keys.end());
-  arena_.prob.insert(arena_.prob.end(), cur_.prob.begin(), cur_.prob.end());
-  arena_.q.insert(arena_.q.end(), cur_.q.begin(), cur_.q.end());
-  ch.end = arena_.size();
+  if (fresh_choice_) {  // no command: the source state itself (a deadlock's self-loop)
+    arena_.keys.insert(arena_.keys.end(), src_key_.begin(), src_key_.end());
+    arena_.prob.push_back(1.0);
+    if (exact_) arena_.q.emplace_back(1);
+  }
+  choices_.back().end = arena_.size();
 }
 
-// Multiplies the branches in cur_ by the updates of c.
+// Multiplies the branches of the current choice by the updates of c.
 void Explorer::add_command_branches(const CompiledCommand& c, std::span<const int32_t> src) {
-  next_.clear();
+  const size_t words = enc_.words();
+  const size_t first = choices_.back().first;
+  // The branches so far: the source state alone for the choice's first command, else the
+  // choice's branches, moved aside.
+  const uint64_t* base_keys = src_key_.data();
+  const double* base_p = &kOne;
+  const Rational* base_q = &qone_;
+  size_t nbase = 1;
+  if (!fresh_choice_) {
+    next_.clear();
+    next_.keys.assign(arena_.keys.begin() + static_cast<ptrdiff_t>(first * words),
+                      arena_.keys.end());
+    next_.prob.assign(arena_.prob.begin() + static_cast<ptrdiff_t>(first), arena_.prob.end());
+    arena_.keys.resize(first * words);
+    arena_.prob.resize(first);
+    if (exact_) {
+      next_.q.assign(std::make_move_iterator(arena_.q.begin() + static_cast<ptrdiff_t>(first)),
+                     std::make_move_iterator(arena_.q.end()));
+      arena_.q.resize(first);
+    }
+    base_keys = next_.keys.data();
+    base_p = next_.prob.data();
+    base_q = next_.q.data();
+    nbase = next_.prob.size();
+  }
+  fresh_choice_ = false;
+  const auto ci = static_cast<size_t>(&c - prog_.commands.data());
   double sum = 0;
-  Rational qsum;
+  if (exact_) qsum_ = Rational(0);
   for (const auto& u : c.updates) {
     double p;
-    Rational qp;
     if (exact_) {
-      qp = eval_prob_exact(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
-      qsum += qp;
-      p = qp.to_double();
-      if (qp.is_zero()) continue;
+      qp_ = eval_prob_exact(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
+      qsum_ += qp_;
+      p = qp_.to_double();
+      if (qp_.is_zero()) continue;
     } else {
       p = eval_prob(u.prob, src, u.prob.empty() ? u.range : u.prob.range());
       sum += p;
       if (p == 0) continue;
     }
-    // Assignments read the source state; modules write disjoint variables.
-    writes_.clear();
-    for (const auto& a : u.assignments) {
+    // Assignments read the source state; modules write disjoint variables. Those of a
+    // constant in range were turned into writes once (build_update_plans).
+    const uint32_t ui = update_base_[ci] + static_cast<uint32_t>(&u - c.updates.data());
+    const uint8_t* fixed = fixed_assign_.data() + plans_[ui].assign_first;
+    writes_.assign(fixed_writes_.begin() + plans_[ui].first,
+                   fixed_writes_.begin() + plans_[ui].end);
+    for (size_t j = 0; j < u.assignments.size(); ++j) {
+      if (fixed[j]) continue;
+      const auto& a = u.assignments[j];
       int64_t v;
       try {
         v = int_of(a.value, src);
@@ -344,28 +479,25 @@ void Explorer::add_command_branches(const CompiledCommand& c, std::span<const in
                     std::to_string(var.high) + "], in state " + valuation_text(prog_, src));
       writes_.push_back(enc_.write(a.var, static_cast<int32_t>(v)));
     }
-    const size_t words = enc_.words();
-    for (size_t b = 0; b < cur_.size(); ++b) {
-      const size_t at = next_.keys.size();
-      next_.keys.insert(next_.keys.end(), cur_.keys.begin() + static_cast<ptrdiff_t>(b * words),
-                        cur_.keys.begin() + static_cast<ptrdiff_t>((b + 1) * words));
-      for (const auto& w : writes_) w.apply(next_.keys.data() + at);
-      next_.prob.push_back(cur_.prob[b] * p);
-      if (exact_) next_.q.push_back(cur_.q[b] * qp);
+    for (size_t b = 0; b < nbase; ++b) {
+      const size_t at = arena_.keys.size();
+      arena_.keys.insert(arena_.keys.end(), base_keys + b * words, base_keys + (b + 1) * words);
+      for (const auto& w : writes_) w.apply(arena_.keys.data() + at);
+      arena_.prob.push_back(base_p[b] * p);
+      if (exact_) arena_.q.push_back(base_q[b] * qp_);
     }
   }
   if (exact_) {
     // Exact mode: the sum must be exactly 1 (PRISM's exact engine checks the same).
-    if (qsum != Rational(1))
+    if (qsum_ != Rational(1))
       located(prog_, c.range,
-              "update probabilities sum to " + qsum.to_string() + ", not 1, in state " +
+              "update probabilities sum to " + qsum_.to_string() + ", not 1, in state " +
                   valuation_text(prog_, src) + " (exact arithmetic)");
   } else if (std::fabs(sum - 1.0) > 1e-6) {
     located(prog_, c.range,
             "update probabilities sum to " + std::to_string(sum) + ", not 1, in state " +
                 valuation_text(prog_, src));
   }
-  std::swap(cur_, next_);
 }
 
 uint32_t Explorer::intern(std::span<const int32_t> vars, std::vector<uint32_t>* queue) {
@@ -403,8 +535,8 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       located(prog_, c.guard.range(), err.message + " in state " + valuation_text(prog_, vars));
     }
   };
-  choices_.clear();
-  arena_.clear();
+  // This state's choices and branches follow those of the earlier states of the batch.
+  const size_t c0 = choices_.size(), b0 = arena_.size();
   // Enabled commands, found through each module's index on one variable's value.
   unlabelled_.clear();
   touched_.clear();
@@ -426,7 +558,12 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
     for (uint32_t ci : *cands) {
       const auto& c = prog_.commands[ci];
-      if (!guard(c)) continue;
+      const PackedTest& pt = packed_tests_[ci];
+      if (pt.never) continue;
+      bool ok = true;
+      for (uint32_t k = pt.first; k < pt.end && ok; ++k)
+        ok = (src_key_[packed_words_[k].word] & packed_words_[k].mask) == packed_words_[k].bits;
+      if (!ok || !guard(c)) continue;
       if (c.action == 0) {
         unlabelled_.push_back(ci);
         continue;
@@ -471,7 +608,7 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
     }
     for (uint32_t m : sync_modules_[a]) enabled_[size_t{a} * nmod + m].clear();
   }
-  const bool dead = choices_.empty();
+  const bool dead = choices_.size() == c0;
   if (dead) {
     deadlocks_.push_back(s);
     if (!opts_.fix_deadlocks)
@@ -483,11 +620,11 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   }
   // Transition rewards of each choice, from the source state and the choice's action.
   const size_t nrew = prog_.rewards.size();
-  choice_rewards_.assign(choices_.size() * nrew, 0.0);
-  if (exact_) choice_qrewards_.assign(choices_.size() * nrew, Rational());
+  choice_rewards_.resize(choices_.size() * nrew, 0.0);
+  if (exact_) choice_qrewards_.resize(choices_.size() * nrew, Rational());
   for (size_t r = 0; r < nrew && !dead; ++r) {
     if (!prog_.rewards[r].has_transition_items) continue;
-    for (size_t k = 0; k < choices_.size(); ++k) {
+    for (size_t k = c0; k < choices_.size(); ++k) {
       for (const auto& item : prog_.rewards[r].items) {
         if (!item.transition || item.action != choices_[k].action) continue;
         try {
@@ -505,48 +642,61 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
       }
     }
   }
-  if (prog_.type == lang::ast::ModelType::Dtmc && choices_.size() > 1) {
+  const size_t nch = choices_.size() - c0;
+  if (prog_.type == lang::ast::ModelType::Dtmc && nch > 1) {
     // PRISM resolves a DTMC's overlapping commands uniformly at random. The branches of all
     // choices lie side by side in the arena: one choice over all of them.
-    double w = 1.0 / static_cast<double>(choices_.size());
-    for (double& p : arena_.prob) p *= w;
+    double w = 1.0 / static_cast<double>(nch);
+    for (size_t b = b0; b < arena_.size(); ++b) arena_.prob[b] *= w;
     for (size_t r = 0; r < nrew; ++r) {
       double sum = 0;
-      for (size_t k = 0; k < choices_.size(); ++k) sum += choice_rewards_[k * nrew + r] * w;
-      choice_rewards_[r] = sum;
+      for (size_t k = c0; k < choices_.size(); ++k) sum += choice_rewards_[k * nrew + r] * w;
+      choice_rewards_[c0 * nrew + r] = sum;
     }
-    choice_rewards_.resize(nrew);
+    choice_rewards_.resize((c0 + 1) * nrew);
     if (exact_) {
       // The doubles are the rounded rationals, as everywhere in exact mode.
-      const Rational qw(1, static_cast<int64_t>(choices_.size()));
-      for (size_t b = 0; b < arena_.size(); ++b) {
+      const Rational qw(1, static_cast<int64_t>(nch));
+      for (size_t b = b0; b < arena_.size(); ++b) {
         arena_.q[b] *= qw;
         arena_.prob[b] = arena_.q[b].to_double();
       }
       for (size_t r = 0; r < nrew; ++r) {
         Rational sum;
-        for (size_t k = 0; k < choices_.size(); ++k) sum += choice_qrewards_[k * nrew + r] * qw;
-        choice_qrewards_[r] = sum;
-        choice_rewards_[r] = sum.to_double();
+        for (size_t k = c0; k < choices_.size(); ++k) sum += choice_qrewards_[k * nrew + r] * qw;
+        choice_qrewards_[c0 * nrew + r] = sum;
+        choice_rewards_[c0 * nrew + r] = sum.to_double();
       }
-      choice_qrewards_.resize(nrew);
+      choice_qrewards_.resize((c0 + 1) * nrew);
     }
-    choices_.assign(1, {0, 0, arena_.size()});
+    choices_.resize(c0 + 1);
+    choices_[c0] = {0, b0, arena_.size()};
   }
-  // Successors are numbered in generation order (PRISM's discovery order), before any
-  // reordering of the choices.
-  // Pack all successors, prefetch their table slots, then look them up: the lookups' cache
-  // misses overlap instead of following one another.
+  // The successors' hashes now, their table slots prefetched: the batch's lookups (in
+  // finish_state) then find them in the cache instead of waiting for each in turn.
   const size_t words = enc_.words();
+  hashes_.resize(arena_.size());
+  for (size_t b = b0; b < arena_.size(); ++b) {
+    hashes_[b] = store_->hash(arena_.keys.data() + b * words);
+    store_->prefetch_hash(hashes_[b]);
+  }
+}
+
+// Interns the successors of one explored state (its choices [c0, c1) of the batch) and
+// appends its rows. Successors are numbered in generation order (PRISM's discovery order),
+// before any reordering of the choices.
+void Explorer::finish_state(size_t c0, size_t c1) {
+  const size_t words = enc_.words();
+  const size_t nrew = prog_.rewards.size();
+  const size_t b0 = choices_[c0].first, b1 = choices_[c1 - 1].end;
   succ_.resize(arena_.size());
-  for (size_t b = 0; b < arena_.size(); ++b) store_->prefetch(arena_.keys.data() + b * words);
-  for (size_t b = 0; b < arena_.size(); ++b) {
+  for (size_t b = b0; b < b1; ++b) {
     bool inserted = false;
-    succ_[b] = store_->intern(arena_.keys.data() + b * words, inserted);
+    succ_[b] = store_->intern(arena_.keys.data() + b * words, hashes_[b], inserted);
     if (inserted) check_limits();
   }
-  choice_order_.resize(choices_.size());
-  std::iota(choice_order_.begin(), choice_order_.end(), 0);
+  choice_order_.resize(c1 - c0);
+  std::iota(choice_order_.begin(), choice_order_.end(), c0);
   if (prog_.type == lang::ast::ModelType::Pomdp)
     std::stable_sort(choice_order_.begin(), choice_order_.end(),
                      [&](size_t x, size_t y) { return choices_[x].action < choices_[y].action; });
@@ -567,11 +717,50 @@ void Explorer::explore_state(uint32_t s, std::span<const int32_t> vars) {
   group_start_.push_back(static_cast<uint32_t>(actions_.size()));
 }
 
+// Explores states [s0, s1) (all interned already), then interns their successors and appends
+// their rows in state order: the ids, rows and errors are those of one state at a time, but
+// the table slots of a whole batch are prefetched before the first lookup.
+void Explorer::explore_batch(uint32_t s0, uint32_t s1, std::vector<int32_t>& vars) {
+  choices_.clear();
+  arena_.clear();
+  choice_rewards_.clear();
+  choice_qrewards_.clear();
+  batch_choices_.assign(1, 0);
+  std::exception_ptr failed;
+  for (uint32_t s = s0; s < s1; ++s) {
+    std::copy_n(store_->key(s), enc_.words(), src_key_.begin());
+    enc_.unpack(src_key_.data(), vars);
+    try {
+      explore_state(s, vars);
+    } catch (...) {
+      // Reported after the earlier states' successors, as without batching (one of them may
+      // reach a limit first).
+      failed = std::current_exception();
+      break;
+    }
+    batch_choices_.push_back(choices_.size());
+  }
+  for (size_t k = 0; k + 1 < batch_choices_.size(); ++k)
+    finish_state(batch_choices_[k], batch_choices_[k + 1]);
+  if (failed) std::rethrow_exception(failed);
+}
+
 // One row's entries from the choice's branches: sorted by successor, duplicates summed.
 void Explorer::add_row(const Choice& ch) {
   row_.clear();
   for (size_t b = ch.first; b < ch.end; ++b) row_.emplace_back(succ_[b], arena_.prob[b]);
-  std::sort(row_.begin(), row_.end());
+  // By (successor, probability): equal successors are summed in ascending order of their
+  // probabilities. Rows are short, so by insertion.
+  if (row_.size() > 32) {
+    std::sort(row_.begin(), row_.end());
+  } else {
+    for (size_t k = 1; k < row_.size(); ++k) {
+      const auto x = row_[k];
+      size_t j = k;
+      for (; j > 0 && x < row_[j - 1]; --j) row_[j] = row_[j - 1];
+      row_[j] = x;
+    }
+  }
   size_t w = 0;
   for (size_t k = 0; k < row_.size(); ++k) {
     if (w > 0 && row_[w - 1].first == row_[k].first)
@@ -652,16 +841,16 @@ BuildResult Explorer::run() {
   std::vector<uint32_t> init = initial_states();
   std::vector<int32_t> vars(nvars_);
   src_key_.resize(enc_.words());
-  for (uint32_t s = 0; s < store_->size(); ++s) {
-    // A copy: interning successors may move the store's keys.
-    std::copy_n(store_->key(s), enc_.words(), src_key_.begin());
-    enc_.unpack(src_key_.data(), vars);
-    explore_state(s, vars);
+  constexpr uint32_t kBatch = 16;
+  for (uint32_t s = 0; s < store_->size();) {
+    // States known now: the batch never waits for a successor found within it.
+    const uint32_t s1 = std::min(store_->size(), s + kBatch);
+    explore_batch(s, s1, vars);
+    s = s1;
   }
   const uint32_t n = store_->size();
   store_->drop_table();
   arena_ = {};
-  cur_ = {};
   next_ = {};
 
   // PRISM's state order: lexicographic in the variables' values, which is the order of the
@@ -728,6 +917,10 @@ BuildResult Explorer::run() {
   mx.row_start.clear();
   reserve_huge(mx.row_start, size_t{nrows} + 1);
   reserve_huge(m.choice_action, nrows);
+  const Prefault pf_rows(mx.row_start.data(), mx.row_start.capacity() * sizeof(mx.row_start[0]),
+                         threads_ > 1);
+  const Prefault pf_actions(m.choice_action.data(),
+                            m.choice_action.capacity() * sizeof(m.choice_action[0]), threads_ > 1);
   mx.group_start.push_back(0);
   mx.row_start.push_back(0);
   // Where each new state's entries begin among the old ones. The states are visited in the
@@ -786,6 +979,8 @@ BuildResult Explorer::run() {
   };
   mx.vals.clear();
   reserve_huge(mx.vals, nnz);
+  std::optional<Prefault> pf_vals;
+  pf_vals.emplace(mx.vals.data(), nnz * sizeof(double), threads_ > 1);
   for_each_entry([&](uint64_t k) { mx.vals.push_back(vals_[k]); },
                  [&](uint64_t k) { vals_.prefetch(k); });
   vals_.clear();
@@ -797,6 +992,8 @@ BuildResult Explorer::run() {
   }
   mx.cols.clear();
   reserve_huge(mx.cols, nnz);
+  pf_vals.reset();
+  const Prefault pf_cols(mx.cols.data(), nnz * sizeof(uint32_t), threads_ > 1);
   for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); },
                  [&](uint64_t k) { cols_.prefetch(k); });
   cols_.clear();
@@ -823,35 +1020,63 @@ BuildResult Explorer::run() {
       if (ex) ex->rewards[r].state.assign(n, Rational());
     }
   std::vector<Bitset> labels(prog_.labels.size(), Bitset(n));
-  std::vector<int32_t> v(nvars_);  // the values of state s
-  for (uint32_t s = 0; s < n; ++s) {
-    m.valuations.unpack(s, v);
-    for (size_t r = 0; r < prog_.rewards.size(); ++r) {
-      for (const auto& item : prog_.rewards[r].items) {
-        if (item.transition) continue;
-        try {
-          if (ex) {
-            if (bool_of(item.guard, v)) {
-              ex->rewards[r].state[s] += exact_reward(item, v);
-              m.rewards[r].state[s] = ex->rewards[r].state[s].to_double();
+  // States [s0, s1) on one thread each; the ranges start at multiples of 64, so no two threads
+  // write the same word of a label's bitset.
+  auto label_states = [&](uint32_t s0, uint32_t s1) {
+    std::vector<int32_t> v(nvars_);  // the values of state s
+    for (uint32_t s = s0; s < s1; ++s) {
+      m.valuations.unpack(s, v);
+      for (size_t r = 0; r < prog_.rewards.size(); ++r) {
+        for (const auto& item : prog_.rewards[r].items) {
+          if (item.transition) continue;
+          try {
+            if (ex) {
+              if (bool_of(item.guard, v)) {
+                ex->rewards[r].state[s] += exact_reward(item, v);
+                m.rewards[r].state[s] = ex->rewards[r].state[s].to_double();
+              }
+            } else if (item.guard.eval_bool(v)) {
+              m.rewards[r].state[s] += reward_value(item, v);
             }
-          } else if (item.guard.eval_bool(v)) {
-            m.rewards[r].state[s] += reward_value(item, v);
+          } catch (const lang::EvalError& err) {
+            located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
           }
+        }
+      }
+      for (size_t l = 0; l < prog_.labels.size(); ++l) {
+        try {
+          if (bool_of(prog_.labels[l].second, v)) labels[l].set(s);
         } catch (const lang::EvalError& err) {
-          located(prog_, item.range, err.message + " in state " + valuation_text(prog_, v));
+          located(prog_, prog_.labels[l].second.range(), err.message);
         }
       }
     }
-    for (size_t l = 0; l < prog_.labels.size(); ++l) {
-      try {
-        if (bool_of(prog_.labels[l].second, v)) labels[l].set(s);
-      } catch (const lang::EvalError& err) {
-        located(prog_, prog_.labels[l].second.range(), err.message);
-      }
+  };
+  {
+    const uint32_t half = threads_ > 1 && n >= 65536 ? (n / 2) & ~63u : n;
+    std::exception_ptr second;
+    std::thread other;
+    if (half < n)
+      other = std::thread([&] {
+        try {
+          label_states(half, n);
+        } catch (...) {
+          second = std::current_exception();
+        }
+      });
+    std::exception_ptr first;
+    try {
+      label_states(0, half);
+    } catch (...) {
+      first = std::current_exception();
     }
+    if (other.joinable()) other.join();
+    // The error of the first failing state, as one thread would report it.
+    if (first) std::rethrow_exception(first);
+    if (second) std::rethrow_exception(second);
   }
   for (size_t l = 0; l < prog_.labels.size(); ++l) m.labels[prog_.labels[l].first] = labels[l];
+  std::vector<int32_t> v(nvars_);  // the values of a state
 
   if (m.type == ModelType::Pomdp) {
     m.observable_names = prog_.observable_names;

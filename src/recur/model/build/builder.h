@@ -13,15 +13,19 @@
 namespace recur::model::build {
 
 struct BuildOptions {
-  bool fix_deadlocks = true;    // PRISM's default: self-loops, with a warning
-  uint64_t max_states = 0;      // 0: no limit
-  size_t memory_limit = 0;      // bytes; 0: no limit
-  double timeout_seconds = 0;   // 0: no limit
-  bool sort_states = true;      // PRISM numbers states in lexicographic order of valuations
+  bool fix_deadlocks = true;   // PRISM's default: self-loops, with a warning
+  uint64_t max_states = 0;     // 0: no limit
+  size_t memory_limit = 0;     // bytes; 0: no limit
+  double timeout_seconds = 0;  // 0: no limit
+  bool sort_states = true;     // PRISM numbers states in lexicographic order of valuations
   /// Exact mode (the program must be checked with exact = true): guards, updates, labels and
   /// rewards are evaluated in rational arithmetic and BuildResult::exact holds the rational
   /// probabilities and rewards; probabilities must sum to exactly 1.
   bool exact = false;
+  /// Threads the build may use (0: the machine's cores). A second one faults in the big
+  /// arrays' fresh pages while the first fills them (base/prefault.h) and evaluates the
+  /// labels and state rewards of half the states; the states and rows are the same for any.
+  unsigned threads = 0;
   std::function<void(const std::string&)> progress;
 };
 
