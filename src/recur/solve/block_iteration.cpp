@@ -320,7 +320,7 @@ struct Trend {
 }  // namespace
 
 BlockOutcome interval_block(const Equations& block, std::vector<double>& lo_full,
-                            std::vector<double>& hi_full, const std::vector<double>* upper,
+                            std::vector<double>& hi_full, std::optional<double> upper,
                             const SolveOptions& opts, SolveStats& stats,
                             std::vector<uint32_t>* index_map) {
   const std::vector<uint32_t>& states = block.unknown;
@@ -357,7 +357,7 @@ BlockOutcome interval_block(const Equations& block, std::vector<double>& lo_full
   };
 
   if (upper) {
-    for (uint32_t p = 0; p < k; ++p) hi[p] = (*upper)[b.state[p]];
+    std::fill(hi.begin(), hi.end(), *upper);
   } else {
     // No upper bound yet (rewards): iterate from below and extrapolate a candidate every
     // kPeriod sweeps; when the lower sweeps settle, fall back to a uniform guess above them

@@ -30,6 +30,7 @@
 #include "recur/solve/block_schedule.h"
 #include "recur/solve/certify.h"
 #include "recur/solve/graph.h"
+#include "recur/solve/interval_update.h"
 #include "recur/solve/policy_iteration.h"
 #include "recur/solve/scc.h"
 
@@ -384,10 +385,10 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out, S
 // one large LU profile. A block whose factorisation would be too costly (a policy round
 // above 2e7 multiply-adds, i.e. about a hundredth of a second), or whose solve does not
 // certify, gets interval iteration instead (interval_block), with the same downstream
-// bounds. False (x reset to the start values on the unknown states) when some block can be
+// bounds. False (x reset to 0, the start value, on the unknown states) when some block can be
 // solved neither way; true with x and `out` filled otherwise, precise or not.
 bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                 const std::vector<double>* upper, const SolveOptions& opts, SolveStats& stats) {
+                 std::optional<double> upper, const SolveOptions& opts, SolveStats& stats) {
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
   Bitset unknown(n);
@@ -402,11 +403,12 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t s : eq.unknown) members[fill[comp.of[s]]++] = s;
   }
-  const std::vector<double> x_in = x;  // valid lower bounds (the caller's start values)
+  // The unknown states start at 0 (the caller's valid lower bound), so no copy of the start
+  // vector is kept: a block that fails restarts from 0.
   std::vector<double> lo = x, hi = x;
   std::vector<uint32_t> rows(n, kNoState);
   auto fail = [&] {
-    for (uint32_t s : eq.unknown) x[s] = x_in[s];
+    for (uint32_t s : eq.unknown) x[s] = 0;
     return false;
   };
   // A policy round above 2e7 multiply-adds (about a hundredth of a second) costs more than the
@@ -424,15 +426,19 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   };
   std::vector<Worker> workers;
   workers.push_back({BlockWorkspace(m), eq, {}, {}});
-  workers[0].block.unknown.clear();
+  workers[0].block.unknown = {};
   // Solves component k with worker w; false when it can be solved neither way.
   auto solve_block = [&](uint32_t k, Worker& w) {
+    // A single state (most blocks of crowds and nand) needs no solve: its update from the
+    // blocks it reaches is exact, and the same pass gives its bounds.
+    if (start[k + 1] - start[k] == 1 && interval_update(eq, members[start[k]], x, lo, hi))
+      return true;
     Equations& block = w.block;
     SolveStats& st = w.stats;
     std::vector<double>& h = w.h;
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
-      for (uint32_t s : block.unknown) lo[s] = x_in[s];
+      for (uint32_t s : block.unknown) lo[s] = 0;
       if (interval_block(block, lo, hi, upper, opts, st, &w.ws.local) == BlockOutcome::Failed)
         return false;
       for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
@@ -513,7 +519,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
 // start values in x (valid lower bounds); true with x the midpoint and `out` the bounds unless
 // it failed, which leaves x and `out` alone for the whole-problem iteration below.
 bool whole_intervals(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                     const std::vector<double>* upper, const SolveOptions& opts,
+                     std::optional<double> upper, const SolveOptions& opts,
                      SolveStats& stats) {
   std::vector<double> lo = x, hi = x;
   if (interval_block(eq, lo, hi, upper, opts, stats) == BlockOutcome::Failed) return false;
@@ -525,7 +531,7 @@ bool whole_intervals(const Equations& eq, std::vector<double>& x, Enclosure& out
 }  // namespace
 
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           const std::vector<double>* upper, Enclosure* bounds) {
+                           std::optional<double> upper, Enclosure* bounds) {
   auto t0 = std::chrono::steady_clock::now();
   SolveStats stats;
   Enclosure local_bounds;
@@ -540,11 +546,23 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
 
   std::vector<uint32_t> order;
   if (acyclic_order(eq, unknown, order)) {
-    for (uint32_t s : order) x[s] = exact_update(eq, s, x);
     stats.iterations = 1;
-    // Sound mode certifies the pass (it is exact only up to rounding; the check's sweeps
-    // are not counted, so iterations == 1 still means "one exact pass"); should that fail
-    // (an infinite value, say), the iterative sound path below decides.
+    // Sound mode computes certified bounds in the same pass (interval_update.h; it is exact
+    // only up to rounding); where that does not apply, the pass is certified afterwards
+    // (the check's sweeps are not counted, so iterations == 1 still means "one exact pass"),
+    // and should that fail (an infinite value, say), the iterative sound path below decides.
+    if (opts.sound) {
+      out.lower = x;
+      out.upper = x;
+      bool bounded = true;
+      for (uint32_t s : order)
+        if (!(bounded = interval_update(eq, s, x, out.lower, out.upper))) break;
+      if (bounded) {
+        stats.seconds = seconds_since(t0);
+        return stats;
+      }
+    }
+    for (uint32_t s : order) x[s] = exact_update(eq, s, x);
     SolveStats check;
     if (!opts.sound || certify_acyclic(eq, x, order, out, check)) {
       stats.seconds = seconds_since(t0);
@@ -591,11 +609,8 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     hi = out.upper;
   } else if (upper) {
     lo = x;
-    hi = *upper;
-    Bitset live(n);
-    for (uint32_t s : eq_pos.unknown) live.set(s);
-    for (uint32_t s = 0; s < n; ++s)
-      if (!live.test(s)) hi[s] = x[s];
+    hi = x;
+    for (uint32_t s : eq_pos.unknown) hi[s] = *upper;
   } else {
     // Optimistic value iteration: converge from below ever more tightly until a guessed
     // upper bound verifies, then close the gap by interval iteration.

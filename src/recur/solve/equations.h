@@ -6,6 +6,7 @@
 // SolveOptions::sound (the default), policy iteration with direct solves or interval
 // iteration, with certified bounds.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "recur/base/bitset.h"
@@ -30,16 +31,18 @@ struct Equations {
 /// Solves `eq`. On entry `x` (size num_states) holds the fixed values of the known states and
 /// the start values of the unknown ones, which must be below the least fixed point (0 is
 /// fine for non-negative problems); on exit it holds the solution. In sound mode, `upper`
-/// gives valid upper bounds to start from (e.g. 1 for probabilities in a model whose
-/// unknown part has no end component); without it an upper bound is guessed from the lower
-/// iteration and verified (optimistic value iteration, Hartmanns & Kaminski 2020).
+/// is a valid upper bound of every unknown state's value to start from (1 for probabilities
+/// in a model whose unknown part has no end component); without it an upper bound is guessed
+/// from the lower iteration and verified (optimistic value iteration, Hartmanns & Kaminski
+/// 2020).
 /// Sound mode first tries policy iteration with direct solves (policy_iteration.h), whose
 /// result is certified by certify.h; if that is too large or fails, interval iteration.
 /// `bounds` (if given) receives the certified bounds (for interval iteration, the final
 /// interval, whose midpoint is returned in x; if it did not converge, the last interval,
 /// with upper = +Infinity where no upper bound verified).
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           const std::vector<double>* upper = nullptr, Enclosure* bounds = nullptr);
+                           std::optional<double> upper = std::nullopt,
+                           Enclosure* bounds = nullptr);
 
 /// Optimal local choices for the unknown states of `eq` under values `x` (choices[s] for
 /// other states are left alone). Without `progress`, the first row with the optimal value.

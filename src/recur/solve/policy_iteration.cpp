@@ -132,42 +132,59 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
   return iterate_policies(eq, x, rows, local, lu, limits, stats);
 }
 
-BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m)
-    : pre(std::make_shared<const Predecessors>(predecessors(m))), local(m.num_states(), kNoState) {}
+BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m) : local(m.num_states(), kNoState) {}
 
 namespace {
 
 // The attractor start policy inside one block: rows with a successor outside the block
-// first, then backwards over the block's predecessors only.
+// first, then backwards over the block's own predecessor lists (built here from its allowed
+// rows, in increasing row order per state, as a backward graph of the matrix would list them).
 bool block_attractor(const Equations& eq, const BlockWorkspace& ws, std::vector<uint32_t>& rows) {
   const model::SparseMatrix& m = *eq.matrix;
-  size_t k = eq.unknown.size();
+  auto k = static_cast<uint32_t>(eq.unknown.size());
+  auto allowed = [&](uint32_t r) { return !eq.allowed || eq.allowed->test(r); };
+  std::vector<uint32_t> pred_start(k + 1, 0);
+  for (uint32_t s : eq.unknown)
+    for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r)
+      if (allowed(r))
+        for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+          if (uint32_t j = ws.local[m.cols[e]]; j != kNoState) ++pred_start[j + 1];
+  for (uint32_t j = 0; j < k; ++j) pred_start[j + 1] += pred_start[j];
+  std::vector<uint32_t> pred_row(pred_start[k]), pred_owner(pred_start[k]);
+  {
+    std::vector<uint32_t> fill(pred_start.begin(), pred_start.end() - 1);
+    for (uint32_t i = 0; i < k; ++i)
+      for (uint32_t r = m.first_row(eq.unknown[i]); r < m.end_row(eq.unknown[i]); ++r)
+        if (allowed(r))
+          for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+            if (uint32_t j = ws.local[m.cols[e]]; j != kNoState) {
+              pred_row[fill[j]] = r;
+              pred_owner[fill[j]++] = i;
+            }
+  }
   std::vector<char> done(k, 0);
   std::vector<uint32_t> queue;
   for (uint32_t i = 0; i < k; ++i) {
     uint32_t s = eq.unknown[i];
     for (uint32_t r = m.first_row(s); r < m.end_row(s) && !done[i]; ++r) {
-      if (eq.allowed && !eq.allowed->test(r)) continue;
+      if (!allowed(r)) continue;
       for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
         if (ws.local[m.cols[e]] == kNoState) {
           done[i] = 1;
           rows[s] = r;
-          queue.push_back(s);
+          queue.push_back(i);
           break;
         }
     }
   }
   for (size_t head = 0; head < queue.size(); ++head) {
     uint32_t t = queue[head];
-    const Predecessors& pre = *ws.pre;
-    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
-      uint32_t r = pre.row[e];
-      uint32_t s = pre.owner(r);
-      uint32_t i = ws.local[s];
-      if (i == kNoState || done[i] || (eq.allowed && !eq.allowed->test(r))) continue;
+    for (uint32_t e = pred_start[t]; e < pred_start[t + 1]; ++e) {
+      uint32_t i = pred_owner[e];
+      if (done[i]) continue;
       done[i] = 1;
-      rows[s] = r;
-      queue.push_back(s);
+      rows[eq.unknown[i]] = pred_row[e];
+      queue.push_back(i);
     }
   }
   return queue.size() == k;

@@ -30,12 +30,12 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
                       ProfileLU& lu, const DirectLimits& limits, SolveStats& stats);
 
 /// What block_policy_iteration shares across the blocks of one problem, so that a block
-/// costs time in its own size: the backward graph and a state -> local index map (all
-/// kNoState between calls). A copy shares the backward graph and has its own map, for a
-/// block solved on another thread.
+/// costs time in its own size: a state -> local index map (all kNoState between calls). A
+/// copy, with its own map, serves a block solved on another thread. (No backward graph of
+/// the whole matrix: each block builds its own from its rows, so that the solve does not
+/// hold one beside the model.)
 struct BlockWorkspace {
   explicit BlockWorkspace(const model::SparseMatrix& m);
-  std::shared_ptr<const Predecessors> pre;
   std::vector<uint32_t> local;
 };
 

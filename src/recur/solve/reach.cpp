@@ -58,12 +58,11 @@ SolveStats solve_pmax_quotient(const Model& m, const Bitset& maybe, std::vector<
   if (ecs.count == 0) {
     eq.matrix = &m.matrix;
     eq.unknown = list(maybe);
-    std::vector<double> upper(x.size(), 1.0);
-    return solve_equations(eq, x, opts, &upper, &bounds);
+    return solve_equations(eq, x, opts, 1.0, &bounds);
   }
   Quotient q = collapse(m.matrix, ecs, internal, maybe, nullptr, nullptr);
   uint32_t qn = q.matrix.num_states();
-  std::vector<double> xq(qn, 0.0), upper(qn, 1.0);
+  std::vector<double> xq(qn, 0.0);
   Bitset maybe_q(qn);
   for (uint32_t s = 0; s < m.num_states(); ++s) {
     if (maybe.test(s))
@@ -74,7 +73,7 @@ SolveStats solve_pmax_quotient(const Model& m, const Bitset& maybe, std::vector<
   eq.matrix = &q.matrix;
   eq.unknown = list(maybe_q);
   Enclosure bq;
-  SolveStats stats = solve_equations(eq, xq, opts, &upper, &bq);
+  SolveStats stats = solve_equations(eq, xq, opts, 1.0, &bq);
   bounds = {x, x};
   for (uint32_t s = maybe.first(); s < m.num_states(); s = maybe.next(s + 1)) {
     x[s] = xq[q.state_of[s]];
@@ -114,7 +113,9 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   uint32_t n = m.num_states();
   bool nondet = m.is_nondeterministic();
   Solution sol;
-  std::vector<int32_t> choices = default_choices(m);
+  // Choices only when asked for: a vector per state is 10 MB on a 2.5M-state DTMC.
+  std::vector<int32_t> choices;
+  if (opts.produce_choices) choices = default_choices(m);
   std::vector<int32_t>* record = opts.produce_choices && nondet ? &choices : nullptr;
   Bitset no, yes;
   {
@@ -143,14 +144,18 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   eq.unknown = list(maybe);
   eq.dir = nondet ? dir : Direction::Max;
   eq.known_positive = true;  // the no-states hold every state of value 0
-  Enclosure bounds{sol.values, sol.values};
-  if (!eq.unknown.empty()) {
+  // The solvers fill `bounds` (2 vectors per state) themselves; a copy made here first would
+  // sit beside theirs at the peak.
+  Enclosure bounds;
+  if (eq.unknown.empty()) {
+    if (opts.sound) bounds = {sol.values, sol.values};
+  } else {
     if (opts.sound && nondet && dir == Direction::Max) {
       sol.stats = solve_pmax_quotient(m, maybe, sol.values, opts, bounds);
     } else {
-      std::vector<double> upper;
-      if (opts.sound) upper.assign(n, 1.0);
-      sol.stats = solve_equations(eq, sol.values, opts, opts.sound ? &upper : nullptr, &bounds);
+      std::optional<double> upper;
+      if (opts.sound) upper = 1.0;
+      sol.stats = solve_equations(eq, sol.values, opts, upper, &bounds);
     }
     if (opts.produce_choices && nondet)
       choose(eq, sol.values, 2 * opts.epsilon, opts.relative,

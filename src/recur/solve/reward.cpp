@@ -75,7 +75,7 @@ SolveStats solve_collapsing_zero_ecs(const Model& m, const RewardStructure& rew,
     eq.state_reward = &rew.state;
     eq.choice_reward = &rew.choice;
     eq.allowed = allowed;
-    SolveStats stats = solve_equations(eq, x, opts, nullptr, &bounds);
+    SolveStats stats = solve_equations(eq, x, opts, std::nullopt, &bounds);
     if (choices) choose(eq, x, 2 * opts.epsilon, opts.relative, nullptr, *choices);
     return stats;
   }
@@ -98,7 +98,7 @@ SolveStats solve_collapsing_zero_ecs(const Model& m, const RewardStructure& rew,
   eq.choice_reward = &q.row_reward;
   eq.allowed = &allowed_q;
   Enclosure bq;
-  SolveStats stats = solve_equations(eq, xq, opts, nullptr, &bq);
+  SolveStats stats = solve_equations(eq, xq, opts, std::nullopt, &bq);
   bounds = {x, x};
   for (uint32_t s = unknown.first(); s < n; s = unknown.next(s + 1)) {
     x[s] = xq[q.state_of[s]];
@@ -202,7 +202,7 @@ Solution reach_reward(const Model& m, const RewardStructure& rew, const Bitset& 
       eq.state_reward = &rew.state;
       eq.choice_reward = &rew.choice;
       eq.dir = nondet ? dir : Direction::Max;
-      sol.stats = solve_equations(eq, sol.values, opts, nullptr, &bounds);
+      sol.stats = solve_equations(eq, sol.values, opts, std::nullopt, &bounds);
       if (opts.produce_choices && nondet)
         choose(eq, sol.values, 2 * opts.epsilon, opts.relative, nullptr, choices);
     }
@@ -298,7 +298,7 @@ Solution total_reward(const Model& m, const RewardStructure& rew, Direction dir,
       eq.unknown = unknown.indices();
       eq.state_reward = &rew.state;
       eq.choice_reward = &rew.choice;
-      sol.stats = solve_equations(eq, sol.values, opts, nullptr, &bounds);
+      sol.stats = solve_equations(eq, sol.values, opts, std::nullopt, &bounds);
     } else {
       sol.stats = solve_collapsing_zero_ecs(m, rew, unknown, nullptr, Direction::Max,
                                             sol.values, opts,

@@ -500,7 +500,7 @@ Solution steady_state(const Model& dtmc, const std::vector<double>& state_values
     }
   } else if (exact || eq.unknown.empty()) {
     Enclosure enc;
-    SolveStats st = solve_equations(eq, sol.values, inner, nullptr, &enc);
+    SolveStats st = solve_equations(eq, sol.values, inner, std::nullopt, &enc);
     sol.stats.iterations += st.iterations;
     if (!st.converged) {
       sol.stats.converged = false;
@@ -518,7 +518,7 @@ Solution steady_state(const Model& dtmc, const std::vector<double>& state_values
     std::vector<double> x_lo = lo, x_hi = hi;
     for (uint32_t s : eq.unknown) x_lo[s] = x_hi[s] = 0;
     for (auto [x, enc] : {std::pair{&x_lo, &enc_lo}, std::pair{&x_hi, &enc_hi}}) {
-      SolveStats st = solve_equations(eq, *x, inner, nullptr, enc);
+      SolveStats st = solve_equations(eq, *x, inner, std::nullopt, enc);
       sol.stats.iterations += st.iterations;
       if (!st.converged) {
         sol.stats.converged = false;

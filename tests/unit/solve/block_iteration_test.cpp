@@ -49,12 +49,12 @@ TEST(IntervalBlock, RuinProbabilityEnclosed) {
     for (Direction dir : {Direction::Min, Direction::Max}) {
       model::Model m = walk(n, lazy);
       Equations eq = interior(m, n, dir);
-      std::vector<double> lo(n + 1, 0.0), hi(n + 1, 0.0), upper(n + 1, 1.0);
+      std::vector<double> lo(n + 1, 0.0), hi(n + 1, 0.0);
       lo[n] = hi[n] = 1.0;  // reaching n is the target
       SolveOptions opts;
       opts.epsilon = 1e-8;
       SolveStats stats;
-      ASSERT_EQ(interval_block(eq, lo, hi, &upper, opts, stats), BlockOutcome::Precise);
+      ASSERT_EQ(interval_block(eq, lo, hi, 1.0, opts, stats), BlockOutcome::Precise);
       for (uint32_t i = 1; i < n; ++i) {
         double exact = static_cast<double>(i) / n;
         EXPECT_LE(lo[i], exact) << i;
@@ -77,7 +77,7 @@ TEST(IntervalBlock, ExpectedStepsGuessedAndEnclosed) {
       SolveOptions opts;
       opts.epsilon = 1e-7;
       SolveStats stats;
-      ASSERT_EQ(interval_block(eq, lo, hi, nullptr, opts, stats), BlockOutcome::Precise);
+      ASSERT_EQ(interval_block(eq, lo, hi, std::nullopt, opts, stats), BlockOutcome::Precise);
       // i (n - i) steps of the fair walk; the lazy choice doubles them (Max takes it).
       double factor = lazy && dir == Direction::Max ? 2.0 : 1.0;
       for (uint32_t i = 1; i < n; ++i) {
@@ -93,13 +93,13 @@ TEST(IntervalBlock, BudgetExhaustedFails) {
   const uint32_t n = 200;
   model::Model m = walk(n, false);
   Equations eq = interior(m, n, Direction::Max);
-  std::vector<double> lo(n + 1, 0.0), hi(n + 1, 0.0), upper(n + 1, 1.0);
+  std::vector<double> lo(n + 1, 0.0), hi(n + 1, 0.0);
   lo[n] = hi[n] = 1.0;
   SolveOptions opts;
   opts.epsilon = 1e-10;
   opts.max_iterations = 5;
   SolveStats stats;
-  EXPECT_EQ(interval_block(eq, lo, hi, &upper, opts, stats), BlockOutcome::Failed);
+  EXPECT_EQ(interval_block(eq, lo, hi, 1.0, opts, stats), BlockOutcome::Failed);
 }
 
 }  // namespace
