@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "recur/base/edit_distance.h"
+#include "recur/base/huge_vector.h"
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
 #include "recur/lang/compile.h"
@@ -226,7 +227,7 @@ Values Checker::eval_plain(const ExprPtr& e) {
   }
   Values v;
   v.type = c->type();
-  v.v.resize(n_);
+  assign_huge(v.v, n_, 0.0);
   const size_t nv = m_.variable_names.size();
   try {
     if (c->is_constant()) {

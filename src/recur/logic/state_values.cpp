@@ -8,6 +8,7 @@
 
 #include "recur/base/edit_distance.h"
 #include "recur/base/error.h"
+#include "recur/base/huge_vector.h"
 
 namespace recur::logic {
 
@@ -27,8 +28,8 @@ namespace {
 Values bool_values(const Bitset& b) {
   Values v;
   v.type = Type::Bool;
-  v.v.resize(b.size());
-  for (uint32_t i = 0; i < b.size(); ++i) v.v[i] = b.test(i) ? 1.0 : 0.0;
+  assign_huge(v.v, b.size(), 0.0);
+  for (uint32_t i = b.first(); i < b.size(); i = b.next(i + 1)) v.v[i] = 1.0;
   return v;
 }
 

@@ -19,6 +19,7 @@
 //    point (optimistic value iteration, Hartmanns & Kaminski, CAV 2020).
 #include "recur/solve/equations.h"
 
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -26,6 +27,7 @@
 #include <deque>
 #include <thread>
 
+#include "recur/base/huge_vector.h"
 #include "recur/solve/block_iteration.h"
 #include "recur/solve/block_schedule.h"
 #include "recur/solve/certify.h"
@@ -61,11 +63,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // A reverse topological order of the unknown states (successors first), or false if the
-// unknown part has a cycle other than a self-loop.
-bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint32_t>& order) {
+// unknown part has a cycle other than a self-loop. `done(s)` is called as each state closes,
+// in that order: its successors are closed already, and their entries are still in cache.
+template <class Done>
+bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint32_t>& order,
+                   Done done) {
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
-  std::vector<uint8_t> color(n, 0);  // 0 new, 1 open, 2 done
+  // Models whose exploration order is topological (every transition of an unknown state goes
+  // to a higher-numbered state, itself or a known state: nand, with its step counter) need no
+  // search: decreasing ids are the order, found by one sequential scan of their rows.
+  bool forward = true;
+  for (size_t i = 0; i < eq.unknown.size() && forward; ++i) {
+    const uint32_t s = eq.unknown[i];
+    for (uint32_t r = m.first_row(s); r < m.end_row(s) && forward; ++r) {
+      if (eq.allowed && !eq.allowed->test(r)) continue;
+      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+        if (const uint32_t t = m.cols[e]; t < s && unknown.test(t)) {
+          forward = false;
+          break;
+        }
+    }
+  }
+  if (forward) {
+    order.assign(eq.unknown.rbegin(), eq.unknown.rend());
+    for (uint32_t s : order) done(s);
+    return true;
+  }
+  std::vector<uint8_t> color = huge_vector<uint8_t>(n, 0);  // 0 new, 1 open, 2 done
   struct Frame {
     uint32_t state, row;
     uint64_t pos;
@@ -100,6 +125,7 @@ bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint3
       }
       color[f.state] = 2;
       order.push_back(f.state);
+      done(f.state);
       frames.pop_back();
     }
   }
@@ -254,11 +280,11 @@ std::vector<uint32_t> positive_unknown(const Equations& eq, const Bitset& unknow
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
   Predecessors pre = predecessors(m);
-  std::vector<uint32_t> pending(n, 0);
+  std::vector<uint32_t> pending = huge_vector<uint32_t>(n, 0);
   for (uint32_t s : eq.unknown)
     for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r)
       if (!eq.allowed || eq.allowed->test(r)) ++pending[s];
-  std::vector<char> row_pos(m.num_rows(), 0);
+  std::vector<char> row_pos = huge_vector<char>(m.num_rows(), 0);
   Bitset pos(n);
   std::vector<uint32_t> queue;
   auto mark_row = [&](uint32_t r) {
@@ -405,8 +431,8 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   }
   // The unknown states start at 0 (the caller's valid lower bound), so no copy of the start
   // vector is kept: a block that fails restarts from 0.
-  std::vector<double> lo = x, hi = x;
-  std::vector<uint32_t> rows(n, kNoState);
+  std::vector<double> lo = huge_copy(x), hi = huge_copy(x);
+  std::vector<uint32_t> rows = huge_vector(n, kNoState);
   auto fail = [&] {
     for (uint32_t s : eq.unknown) x[s] = 0;
     return false;
@@ -544,23 +570,30 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   Bitset unknown(n);
   for (uint32_t s : eq.unknown) unknown.set(s);
 
+  // Sound mode computes each state's value and certified bounds as the search closes it
+  // (interval_update.h; the pass is exact only up to rounding). Where that does not apply, the
+  // pass is redone and certified afterwards (the check's sweeps are not counted, so
+  // iterations == 1 still means "one exact pass"), and should that fail (an infinite value,
+  // say), the iterative sound path below decides; it starts the unknown states from 0 again,
+  // so what a search that meets a cycle has written there does not matter.
   std::vector<uint32_t> order;
-  if (acyclic_order(eq, unknown, order)) {
+  bool bounded = opts.sound, started = false;
+  auto update = [&](uint32_t s) {
+    if (!bounded) return;
+    if (!started) {  // the bounds start as copies of x, made once a state closes
+      copy_huge(out.lower, x);
+      copy_huge(out.upper, x);
+      started = true;
+    }
+    bounded = interval_update(eq, s, x, out.lower, out.upper);
+  };
+  const bool acyclic = acyclic_order(eq, unknown, order, update);
+  if (!acyclic && started) out = {};  // the paths below make their own bounds; these would add to the peak
+  if (acyclic) {
     stats.iterations = 1;
-    // Sound mode computes certified bounds in the same pass (interval_update.h; it is exact
-    // only up to rounding); where that does not apply, the pass is certified afterwards
-    // (the check's sweeps are not counted, so iterations == 1 still means "one exact pass"),
-    // and should that fail (an infinite value, say), the iterative sound path below decides.
-    if (opts.sound) {
-      out.lower = x;
-      out.upper = x;
-      bool bounded = true;
-      for (uint32_t s : order)
-        if (!(bounded = interval_update(eq, s, x, out.lower, out.upper))) break;
-      if (bounded) {
-        stats.seconds = seconds_since(t0);
-        return stats;
-      }
+    if (bounded) {
+      stats.seconds = seconds_since(t0);
+      return stats;
     }
     for (uint32_t s : order) x[s] = exact_update(eq, s, x);
     SolveStats check;

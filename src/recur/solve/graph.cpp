@@ -15,6 +15,7 @@
 #include <deque>
 
 #include "recur/base/huge_pages.h"
+#include "recur/base/huge_vector.h"
 
 namespace recur::solve {
 
@@ -31,15 +32,24 @@ Predecessors predecessors(const SparseMatrix& m) {
   for (uint32_t s = 0; s < n; ++s) p.start[s + 1] += p.start[s];
   reserve_huge(p.row, m.cols.size());
   p.row.resize(m.cols.size());
-  reserve_huge(p.row_state, m.num_rows());
-  p.row_state.resize(m.num_rows());
-  std::vector<uint64_t> fill(p.start.begin(), p.start.end() - 1);
-  for (uint32_t s = 0; s < n; ++s) {
-    for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
-      p.row_state[r] = s;
-      for (uint32_t c : m.row_cols(r)) p.row[fill[c]++] = r;
-    }
+  // A DTMC whose every state has its one row (row r is state r) needs no owner table: 4 bytes
+  // per state less, and one indirection less per visited entry.
+  bool identity = m.num_rows() == n;
+  for (uint32_t s = 0; s < n && identity; ++s) identity = m.group_start[s] == s;
+  if (!identity) {
+    reserve_huge(p.row_state, m.num_rows());
+    p.row_state.resize(m.num_rows());
+    for (uint32_t s = 0; s < n; ++s)
+      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) p.row_state[r] = s;
   }
+  // start[c] serves as the fill cursor of c (no second array of a word per state): after the
+  // pass it holds the end of c, which is the start of c + 1, so the array shifts back by one.
+  const uint32_t rows = m.num_rows();
+  for (uint32_t r = 0; r < rows; ++r)
+    for (uint64_t e = m.row_start[r], end = m.row_start[r + 1]; e < end; ++e)
+      p.row[p.start[m.cols[e]]++] = r;
+  for (uint32_t s = n; s > 0; --s) p.start[s] = p.start[s - 1];
+  p.start[0] = 0;
   return p;
 }
 
@@ -89,9 +99,9 @@ Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
   const Predecessors& pre = given ? *given : (own = predecessors(mx));
   uint32_t n = mx.num_states();
   // unhit[s]: choices of s without a successor in the forced set yet.
-  std::vector<uint32_t> unhit(n);
+  std::vector<uint32_t> unhit = huge_vector<uint32_t>(n, 0);
   for (uint32_t s = 0; s < n; ++s) unhit[s] = mx.num_choices(s);
-  std::vector<char> hit(mx.num_rows(), 0);
+  std::vector<char> hit = huge_vector<char>(mx.num_rows(), 0);
   Bitset forced = phi2;
   std::vector<uint32_t> stack = phi2.indices();
   while (!stack.empty()) {
@@ -141,12 +151,12 @@ Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
   // outside[r]: entries of row r into states not in u. Kept up to date as u shrinks (each
   // removed state counts once per entry into it), instead of rescanning every row per round:
   // the rounds are many on large models (consensus N=6 `Pmax`: 28).
-  std::vector<uint32_t> outside(mx.num_rows(), 0);
+  std::vector<uint32_t> outside = huge_vector<uint32_t>(mx.num_rows(), 0);
   for (uint32_t s = u.first(); s < n; s = u.next(s + 1))
     for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
       for (uint32_t c : mx.row_cols(r))
         if (!u.test(c)) ++outside[r];
-  std::vector<int32_t> layer_choice(n, -1);
+  std::vector<int32_t> layer_choice = huge_vector<int32_t>(n, -1);
   const std::vector<uint32_t> targets = phi2.indices();
   std::vector<uint32_t> queue;
   while (true) {

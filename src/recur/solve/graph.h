@@ -16,8 +16,8 @@ namespace recur::solve {
 struct Predecessors {
   std::vector<uint64_t> start;      // per state + 1, into `row`
   std::vector<uint32_t> row;        // rows entering the state (once per matrix entry)
-  std::vector<uint32_t> row_state;  // per row: the state owning it
-  uint32_t owner(uint32_t r) const { return row_state[r]; }
+  std::vector<uint32_t> row_state;  // per row: the state owning it; empty when row r is state r
+  uint32_t owner(uint32_t r) const { return row_state.empty() ? r : row_state[r]; }
 };
 
 /// Builds the backward graph in O(states + entries).

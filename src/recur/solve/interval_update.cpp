@@ -1,10 +1,11 @@
 // The one-state update with bounds (see interval_update.h). Why the margins are enough: every
 // number involved is non-negative (checked), so the computed row value v differs from the
-// exact value of the same formula by a relative error of at most gamma_{k+6} (k products and
-// additions of the sum, the reward, 1 - self, the division, the widening product and the
-// subtraction of the slack; Higham, Accuracy and Stability of Numerical Algorithms, 3.1),
-// below (k + 8) x 1.2e-16 for any row length here; underflow adds at most half the least
-// subnormal per product and per division, hence (k + 2) of them divided by 1 - self. As
+// exact value of the same formula by a relative error of at most gamma_{k+8} (k products and
+// additions of the sum, the reward's sum and its addition, 1 - self, the reciprocal and its
+// product, the widening product and the subtraction of the slack; Higham, Accuracy and
+// Stability of Numerical Algorithms, 3.1), below (k + 10) x 1.2e-16 less the rounding of
+// that factor itself; underflow adds at most half the least subnormal per product, hence
+// (k + 2) of them times 1 / (1 - self). As
 // rounding is monotone and the exact formula is monotone in the successors' values, the
 // widened values enclose the exact one. The single-state equation x = opt_r (a_r + p_r x) with
 // every p_r < 1 has the unique solution opt_r a_r / (1 - p_r), so the bounds hold for the
@@ -71,14 +72,17 @@ bool interval_update(const Equations& eq, uint32_t s, std::vector<double>& x,
     // Two loop entries would make 1 - self inexact (their sum rounds); built models merge them.
     if (negative || loops > 1 || !(rew >= 0) || !(self >= 0) || self >= 1.0 - kPureLoop)
       return false;
+    // Without a loop (most rows) d = 1 and inv = 1 exactly: no division at all; x divides as
+    // the plain pass does, the bounds multiply by the rounded reciprocal (two roundings).
     const double d = 1.0 - self;
+    const double inv = loops ? 1.0 / d : 1.0;
     const auto k = static_cast<double>(e1 - e0);
-    const double rel = (k + 8) * kUnit;
-    const double abs = (k + 2) * std::numeric_limits<double>::denorm_min() / d;
-    const double qx = (rew + rx) / d;
-    const double slack = kSlack * qx / d;
-    const double ql = std::max(0.0, (rew + rl) / d * (1 - rel) - abs - slack);
-    const double qh = (rew + rh) / d * (1 + rel) + abs + slack;
+    const double rel = (k + 10) * kUnit;
+    const double abs = (k + 2) * std::numeric_limits<double>::denorm_min() * inv;
+    const double qx = loops ? (rew + rx) / d : rew + rx;
+    const double slack = kSlack * qx * inv;
+    const double ql = std::max(0.0, (rew + rl) * inv * (1 - rel) - abs - slack);
+    const double qh = (rew + rh) * inv * (1 + rel) + abs + slack;
     if (!found || better(eq.dir, qx, bx)) bx = qx;
     if (!found || better(eq.dir, ql, bl)) bl = ql;
     if (!found || better(eq.dir, qh, bh)) bh = qh;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "recur/base/huge_vector.h"
 #include "recur/solve/graph.h"
 
 namespace recur::solve {
@@ -132,7 +133,8 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
   return iterate_policies(eq, x, rows, local, lu, limits, stats);
 }
 
-BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m) : local(m.num_states(), kNoState) {}
+BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m)
+    : local(huge_vector(m.num_states(), kNoState)) {}
 
 namespace {
 

@@ -17,6 +17,7 @@
 #include <chrono>
 
 #include "recur/base/error.h"
+#include "recur/base/huge_vector.h"
 #include "recur/solve/equations.h"
 #include "recur/solve/graph.h"
 #include "recur/solve/quotient.h"
@@ -135,7 +136,7 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
       yes = prob1a(m, phi1, phi2, &pre);
     }
   }
-  sol.values.assign(n, 0.0);
+  assign_huge(sol.values, n, 0.0);
   for (uint32_t s = yes.first(); s < n; s = yes.next(s + 1)) sol.values[s] = 1.0;
   Bitset maybe = ~(no | yes);
 

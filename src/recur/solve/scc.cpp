@@ -4,6 +4,7 @@
 // split into SCCs and drop the rows that leave their SCC, until nothing changes.
 #include "recur/solve/scc.h"
 
+#include "recur/base/huge_vector.h"
 #include "recur/solve/graph.h"
 
 namespace recur::solve {
@@ -24,9 +25,9 @@ Components strongly_connected(const SparseMatrix& m, const Bitset& states, const
   constexpr uint32_t kUnset = kNoComponent;
   uint32_t n = m.num_states();
   Components result;
-  result.of.assign(n, kNoComponent);
-  std::vector<uint32_t> index(n, kUnset), low(n, 0);
-  std::vector<char> on_stack(n, 0);
+  assign_huge(result.of, n, kNoComponent);
+  std::vector<uint32_t> index = huge_vector(n, kUnset), low = huge_vector<uint32_t>(n, 0);
+  std::vector<char> on_stack = huge_vector<char>(n, 0);
   std::vector<uint32_t> stack;
   std::vector<Frame> frames;
   uint32_t counter = 0;
