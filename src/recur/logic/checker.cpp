@@ -235,9 +235,12 @@ Values Checker::eval_plain(const ExprPtr& e) {
       std::fill(v.v.begin(), v.v.end(), x);
     } else {
       std::vector<int32_t> vals(nv);
+      // Booleans (labels, state formulas) through eval_bool: conjunctions of comparisons
+      // with constants skip the interpreter there, as the builder's guards do.
+      const bool boolean = c->type() == Type::Bool;
       for (uint32_t s = 0; s < n_; ++s) {
         m_.valuations.unpack(s, vals);
-        v.v[s] = c->eval(vals).as_double();
+        v.v[s] = boolean ? (c->eval_bool(vals) ? 1.0 : 0.0) : c->eval(vals).as_double();
       }
     }
   } catch (const lang::EvalError& err) {

@@ -19,7 +19,6 @@
 //    point (optimistic value iteration, Hartmanns & Kaminski, CAV 2020).
 #include "recur/solve/equations.h"
 
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -545,8 +544,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
 // start values in x (valid lower bounds); true with x the midpoint and `out` the bounds unless
 // it failed, which leaves x and `out` alone for the whole-problem iteration below.
 bool whole_intervals(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                     std::optional<double> upper, const SolveOptions& opts,
-                     SolveStats& stats) {
+                     std::optional<double> upper, const SolveOptions& opts, SolveStats& stats) {
   std::vector<double> lo = x, hi = x;
   if (interval_block(eq, lo, hi, upper, opts, stats) == BlockOutcome::Failed) return false;
   for (uint32_t s : eq.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
@@ -588,7 +586,8 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     bounded = interval_update(eq, s, x, out.lower, out.upper);
   };
   const bool acyclic = acyclic_order(eq, unknown, order, update);
-  if (!acyclic && started) out = {};  // the paths below make their own bounds; these would add to the peak
+  if (!acyclic && started)
+    out = {};  // the paths below make their own bounds; these would add to the peak
   if (acyclic) {
     stats.iterations = 1;
     if (bounded) {

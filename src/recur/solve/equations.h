@@ -41,8 +41,7 @@ struct Equations {
 /// interval, whose midpoint is returned in x; if it did not converge, the last interval,
 /// with upper = +Infinity where no upper bound verified).
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           std::optional<double> upper = std::nullopt,
-                           Enclosure* bounds = nullptr);
+                           std::optional<double> upper = std::nullopt, Enclosure* bounds = nullptr);
 
 /// Optimal local choices for the unknown states of `eq` under values `x` (choices[s] for
 /// other states are left alone). Without `progress`, the first row with the optimal value.

@@ -16,8 +16,8 @@ namespace recur::solve {
 /// Sets x[s] (exactly as the plain one-pass update computes it), lo[s] and hi[s] (certified
 /// bounds) from the entries of its successors other than s, which must hold final values and
 /// certified bounds. False, with nothing written, when this does not apply: a row that loops
-/// on s with probability 1 (or within 1e-15 of it), a negative reward, probability or
-/// successor bound, or a result that is not finite.
+/// on s with probability 1 (or within 1e-15 of it) or has two loop entries, a negative
+/// reward, probability or successor bound, or a result that is not finite.
 bool interval_update(const Equations& eq, uint32_t s, std::vector<double>& x,
                      std::vector<double>& lo, std::vector<double>& hi);
 
