@@ -591,6 +591,14 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   if (acyclic) {
     stats.iterations = 1;
     if (bounded) {
+      // Wider than asked (a tight --epsilon against the slack, or an ill-conditioned state):
+      // one sweep of interval iteration in the same order, which for an acyclic part is as
+      // good as any number of them (each bound stays monotone, as in interval_sweep).
+      if (!precise(eq, x, out.lower, out.upper, opts))
+        for (uint32_t s : order) {
+          out.lower[s] = std::max(out.lower[s], bellman(eq, s, out.lower.data(), nullptr));
+          out.upper[s] = std::min(out.upper[s], bellman(eq, s, out.upper.data(), nullptr));
+        }
       stats.seconds = seconds_since(t0);
       return stats;
     }

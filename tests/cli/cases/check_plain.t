@@ -19,7 +19,7 @@ Result: true
 Time: <t> s
 
 R{"coin_flips"}=? [ F "done" ]
-Result: 3.666666666666666 (+/- 3.78e-12)
+Result: 3.6666666666666665 (+/- 3.79e-12)
 Time: <t> s
 --- stderr
 

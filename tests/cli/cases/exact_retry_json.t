@@ -20,4 +20,4 @@
   ]
 }
 --- stderr
-note: R{"cost"}>=0.99 [ F "done" ]: deciding >= 0.99: the certified bounds [-2.99782, 4.9972] of the value in state (done=false) contain the bound, also after a more precise solve in double arithmetic; checked again in exact rational arithmetic (as with --exact)
+note: R{"cost"}>=0.99 [ F "done" ]: deciding >= 0.99: the certified bounds [1e-13, 4.9972] of the value in state (done=false) contain the bound, also after a more precise solve in double arithmetic; checked again in exact rational arithmetic (as with --exact)

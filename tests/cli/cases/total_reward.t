@@ -8,7 +8,7 @@ Choices: 6
 Build time: <t> s
 
 R{"r"}max=? [ C ]
-Result: 4 (+/- 2.4e-12)
+Result: 4 (+/- 0)
 Time: <t> s
 
 R{"r"}<=4 [ C ]
