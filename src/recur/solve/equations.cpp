@@ -593,11 +593,14 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     if (bounded) {
       // Wider than asked (a tight --epsilon against the slack, or an ill-conditioned state):
       // one sweep of interval iteration in the same order, which for an acyclic part is as
-      // good as any number of them (each bound stays monotone, as in interval_sweep).
+      // good as any number of them (each bound stays monotone, as in interval_sweep; and
+      // keeps x inside, which a sweep without rounding margins could pass by an ulp).
       if (!precise(eq, x, out.lower, out.upper, opts))
         for (uint32_t s : order) {
-          out.lower[s] = std::max(out.lower[s], bellman(eq, s, out.lower.data(), nullptr));
-          out.upper[s] = std::min(out.upper[s], bellman(eq, s, out.upper.data(), nullptr));
+          double l = std::max(out.lower[s], bellman(eq, s, out.lower.data(), nullptr));
+          double h = std::min(out.upper[s], bellman(eq, s, out.upper.data(), nullptr));
+          out.lower[s] = std::min(l, x[s]);
+          out.upper[s] = std::max(h, x[s]);
         }
       stats.seconds = seconds_since(t0);
       return stats;
