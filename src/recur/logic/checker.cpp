@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "recur/base/edit_distance.h"
+#include "recur/base/huge_vector.h"
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
 #include "recur/lang/compile.h"
@@ -226,7 +227,7 @@ Values Checker::eval_plain(const ExprPtr& e) {
   }
   Values v;
   v.type = c->type();
-  v.v.resize(n_);
+  assign_huge(v.v, n_, 0.0);
   const size_t nv = m_.variable_names.size();
   try {
     if (c->is_constant()) {
@@ -234,9 +235,12 @@ Values Checker::eval_plain(const ExprPtr& e) {
       std::fill(v.v.begin(), v.v.end(), x);
     } else {
       std::vector<int32_t> vals(nv);
+      // Booleans (labels, state formulas) through eval_bool: conjunctions of comparisons
+      // with constants skip the interpreter there, as the builder's guards do.
+      const bool boolean = c->type() == Type::Bool;
       for (uint32_t s = 0; s < n_; ++s) {
         m_.valuations.unpack(s, vals);
-        v.v[s] = c->eval(vals).as_double();
+        v.v[s] = boolean ? (c->eval_bool(vals) ? 1.0 : 0.0) : c->eval(vals).as_double();
       }
     }
   } catch (const lang::EvalError& err) {

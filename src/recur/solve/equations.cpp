@@ -26,10 +26,12 @@
 #include <deque>
 #include <thread>
 
+#include "recur/base/huge_vector.h"
 #include "recur/solve/block_iteration.h"
 #include "recur/solve/block_schedule.h"
 #include "recur/solve/certify.h"
 #include "recur/solve/graph.h"
+#include "recur/solve/interval_update.h"
 #include "recur/solve/policy_iteration.h"
 #include "recur/solve/scc.h"
 
@@ -60,11 +62,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // A reverse topological order of the unknown states (successors first), or false if the
-// unknown part has a cycle other than a self-loop.
-bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint32_t>& order) {
+// unknown part has a cycle other than a self-loop. `done(s)` is called as each state closes,
+// in that order: its successors are closed already, and their entries are still in cache.
+template <class Done>
+bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint32_t>& order,
+                   Done done) {
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
-  std::vector<uint8_t> color(n, 0);  // 0 new, 1 open, 2 done
+  // Models whose exploration order is topological (every transition of an unknown state goes
+  // to a higher-numbered state, itself or a known state: nand, with its step counter) need no
+  // search: decreasing ids are the order, found by one sequential scan of their rows.
+  bool forward = true;
+  for (size_t i = 0; i < eq.unknown.size() && forward; ++i) {
+    const uint32_t s = eq.unknown[i];
+    for (uint32_t r = m.first_row(s); r < m.end_row(s) && forward; ++r) {
+      if (eq.allowed && !eq.allowed->test(r)) continue;
+      for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
+        if (const uint32_t t = m.cols[e]; t < s && unknown.test(t)) {
+          forward = false;
+          break;
+        }
+    }
+  }
+  if (forward) {
+    order.assign(eq.unknown.rbegin(), eq.unknown.rend());
+    for (uint32_t s : order) done(s);
+    return true;
+  }
+  std::vector<uint8_t> color = huge_vector<uint8_t>(n, 0);  // 0 new, 1 open, 2 done
   struct Frame {
     uint32_t state, row;
     uint64_t pos;
@@ -99,6 +124,7 @@ bool acyclic_order(const Equations& eq, const Bitset& unknown, std::vector<uint3
       }
       color[f.state] = 2;
       order.push_back(f.state);
+      done(f.state);
       frames.pop_back();
     }
   }
@@ -253,11 +279,11 @@ std::vector<uint32_t> positive_unknown(const Equations& eq, const Bitset& unknow
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
   Predecessors pre = predecessors(m);
-  std::vector<uint32_t> pending(n, 0);
+  std::vector<uint32_t> pending = huge_vector<uint32_t>(n, 0);
   for (uint32_t s : eq.unknown)
     for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r)
       if (!eq.allowed || eq.allowed->test(r)) ++pending[s];
-  std::vector<char> row_pos(m.num_rows(), 0);
+  std::vector<char> row_pos = huge_vector<char>(m.num_rows(), 0);
   Bitset pos(n);
   std::vector<uint32_t> queue;
   auto mark_row = [&](uint32_t r) {
@@ -384,10 +410,10 @@ bool direct_solve(const Equations& eq, std::vector<double>& x, Enclosure& out, S
 // one large LU profile. A block whose factorisation would be too costly (a policy round
 // above 2e7 multiply-adds, i.e. about a hundredth of a second), or whose solve does not
 // certify, gets interval iteration instead (interval_block), with the same downstream
-// bounds. False (x reset to the start values on the unknown states) when some block can be
+// bounds. False (x reset to 0, the start value, on the unknown states) when some block can be
 // solved neither way; true with x and `out` filled otherwise, precise or not.
 bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                 const std::vector<double>* upper, const SolveOptions& opts, SolveStats& stats) {
+                 std::optional<double> upper, const SolveOptions& opts, SolveStats& stats) {
   const model::SparseMatrix& m = *eq.matrix;
   uint32_t n = m.num_states();
   Bitset unknown(n);
@@ -402,11 +428,12 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t s : eq.unknown) members[fill[comp.of[s]]++] = s;
   }
-  const std::vector<double> x_in = x;  // valid lower bounds (the caller's start values)
-  std::vector<double> lo = x, hi = x;
-  std::vector<uint32_t> rows(n, kNoState);
+  // The unknown states start at 0 (the caller's valid lower bound), so no copy of the start
+  // vector is kept: a block that fails restarts from 0.
+  std::vector<double> lo = huge_copy(x), hi = huge_copy(x);
+  std::vector<uint32_t> rows = huge_vector(n, kNoState);
   auto fail = [&] {
-    for (uint32_t s : eq.unknown) x[s] = x_in[s];
+    for (uint32_t s : eq.unknown) x[s] = 0;
     return false;
   };
   // A policy round above 2e7 multiply-adds (about a hundredth of a second) costs more than the
@@ -424,15 +451,19 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   };
   std::vector<Worker> workers;
   workers.push_back({BlockWorkspace(m), eq, {}, {}});
-  workers[0].block.unknown.clear();
+  workers[0].block.unknown = {};
   // Solves component k with worker w; false when it can be solved neither way.
   auto solve_block = [&](uint32_t k, Worker& w) {
+    // A single state (most blocks of crowds and nand) needs no solve: its update from the
+    // blocks it reaches is exact, and the same pass gives its bounds.
+    if (start[k + 1] - start[k] == 1 && interval_update(eq, members[start[k]], x, lo, hi))
+      return true;
     Equations& block = w.block;
     SolveStats& st = w.stats;
     std::vector<double>& h = w.h;
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
-      for (uint32_t s : block.unknown) lo[s] = x_in[s];
+      for (uint32_t s : block.unknown) lo[s] = 0;
       if (interval_block(block, lo, hi, upper, opts, st, &w.ws.local) == BlockOutcome::Failed)
         return false;
       for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
@@ -513,8 +544,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
 // start values in x (valid lower bounds); true with x the midpoint and `out` the bounds unless
 // it failed, which leaves x and `out` alone for the whole-problem iteration below.
 bool whole_intervals(const Equations& eq, std::vector<double>& x, Enclosure& out,
-                     const std::vector<double>* upper, const SolveOptions& opts,
-                     SolveStats& stats) {
+                     std::optional<double> upper, const SolveOptions& opts, SolveStats& stats) {
   std::vector<double> lo = x, hi = x;
   if (interval_block(eq, lo, hi, upper, opts, stats) == BlockOutcome::Failed) return false;
   for (uint32_t s : eq.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
@@ -525,7 +555,7 @@ bool whole_intervals(const Equations& eq, std::vector<double>& x, Enclosure& out
 }  // namespace
 
 SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const SolveOptions& opts,
-                           const std::vector<double>* upper, Enclosure* bounds) {
+                           std::optional<double> upper, Enclosure* bounds) {
   auto t0 = std::chrono::steady_clock::now();
   SolveStats stats;
   Enclosure local_bounds;
@@ -538,13 +568,44 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   Bitset unknown(n);
   for (uint32_t s : eq.unknown) unknown.set(s);
 
+  // Sound mode computes each state's value and certified bounds as the search closes it
+  // (interval_update.h; the pass is exact only up to rounding). Where that does not apply, the
+  // pass is redone and certified afterwards (the check's sweeps are not counted, so
+  // iterations == 1 still means "one exact pass"), and should that fail (an infinite value,
+  // say), the iterative sound path below decides; it starts the unknown states from 0 again,
+  // so what a search that meets a cycle has written there does not matter.
   std::vector<uint32_t> order;
-  if (acyclic_order(eq, unknown, order)) {
-    for (uint32_t s : order) x[s] = exact_update(eq, s, x);
+  bool bounded = opts.sound, started = false;
+  auto update = [&](uint32_t s) {
+    if (!bounded) return;
+    if (!started) {  // the bounds start as copies of x, made once a state closes
+      copy_huge(out.lower, x);
+      copy_huge(out.upper, x);
+      started = true;
+    }
+    bounded = interval_update(eq, s, x, out.lower, out.upper);
+  };
+  const bool acyclic = acyclic_order(eq, unknown, order, update);
+  if (!acyclic && started)
+    out = {};  // the paths below make their own bounds; these would add to the peak
+  if (acyclic) {
     stats.iterations = 1;
-    // Sound mode certifies the pass (it is exact only up to rounding; the check's sweeps
-    // are not counted, so iterations == 1 still means "one exact pass"); should that fail
-    // (an infinite value, say), the iterative sound path below decides.
+    if (bounded) {
+      // Wider than asked (a tight --epsilon against the slack, or an ill-conditioned state):
+      // one sweep of interval iteration in the same order, which for an acyclic part is as
+      // good as any number of them (each bound stays monotone, as in interval_sweep; and
+      // keeps x inside, which a sweep without rounding margins could pass by an ulp).
+      if (!precise(eq, x, out.lower, out.upper, opts))
+        for (uint32_t s : order) {
+          double l = std::max(out.lower[s], bellman(eq, s, out.lower.data(), nullptr));
+          double h = std::min(out.upper[s], bellman(eq, s, out.upper.data(), nullptr));
+          out.lower[s] = std::min(l, x[s]);
+          out.upper[s] = std::max(h, x[s]);
+        }
+      stats.seconds = seconds_since(t0);
+      return stats;
+    }
+    for (uint32_t s : order) x[s] = exact_update(eq, s, x);
     SolveStats check;
     if (!opts.sound || certify_acyclic(eq, x, order, out, check)) {
       stats.seconds = seconds_since(t0);
@@ -591,11 +652,8 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     hi = out.upper;
   } else if (upper) {
     lo = x;
-    hi = *upper;
-    Bitset live(n);
-    for (uint32_t s : eq_pos.unknown) live.set(s);
-    for (uint32_t s = 0; s < n; ++s)
-      if (!live.test(s)) hi[s] = x[s];
+    hi = x;
+    for (uint32_t s : eq_pos.unknown) hi[s] = *upper;
   } else {
     // Optimistic value iteration: converge from below ever more tightly until a guessed
     // upper bound verifies, then close the gap by interval iteration.
