@@ -18,12 +18,14 @@ class Prefault {
  public:
   Prefault() = default;
   /// Starts faulting in the whole pages of [p, p + bytes), in order, in chunks of 16 MiB.
-  /// `enabled` = false (one core) does nothing.
-  Prefault(void* p, size_t bytes, bool enabled) {
+  /// `enabled` = false (one core) does nothing, nor does a range below `min_bytes` (by
+  /// default 8 MiB: below that a thread costs about what it saves, unless the caller has
+  /// work to do meanwhile).
+  Prefault(void* p, size_t bytes, bool enabled, size_t min_bytes = size_t{8} << 20) {
     constexpr size_t kPage = 4096;
     char* const base = static_cast<char*>(p);
     const size_t lead = (kPage - (reinterpret_cast<uintptr_t>(base) & (kPage - 1))) & (kPage - 1);
-    if (!enabled || bytes < lead + (size_t{8} << 20)) return;
+    if (!enabled || bytes < lead + min_bytes || bytes <= lead) return;
     char* const lo = base + lead;
     const size_t len = (bytes - lead) & ~(kPage - 1);
     thread_ = std::thread([this, lo, len] {

@@ -106,5 +106,28 @@ TEST(StateStore, MultiWordKeysThroughGrowth) {
   store_roundtrip({0, 0, 0, 0, 0}, {(1 << 30), 3, (1 << 30), 3, 40}, 2);
 }
 
+// Past 8 MiB of table the growths fault the new table in on another thread (base/prefault.h):
+// every key must still be found under its id.
+TEST(StateStore, KeysKeptWhenGrowthFaultsInAhead) {
+  for (uint32_t words : {1u, 2u}) {
+    StateStore store(words);
+    store.set_fault_ahead(true);
+    const uint32_t n = 1500000;  // one-word table: 2^21 slots of 12 bytes; two words: 4 bytes
+    std::vector<uint64_t> key(words, 0);
+    bool inserted = false;
+    for (uint32_t i = 0; i < n; ++i) {
+      key[0] = uint64_t{i} * 0x10001;
+      ASSERT_EQ(store.intern(key.data(), inserted), i);
+      ASSERT_TRUE(inserted);
+    }
+    for (uint32_t i = 0; i < n; i += 7) {
+      key[0] = uint64_t{i} * 0x10001;
+      ASSERT_EQ(store.find(key.data()), i);
+      ASSERT_EQ(store.key(i)[0], key[0]);
+    }
+    EXPECT_GT(store.memory_bytes(), size_t{8} << 20);
+  }
+}
+
 }  // namespace
 }  // namespace recur::model::build

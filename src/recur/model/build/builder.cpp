@@ -132,6 +132,13 @@ class Explorer {
     trans_rewards_.resize(p.rewards.size());
     qtrans_rewards_.resize(p.rewards.size());
     if (exact_) vals_ = ProbabilityColumn(false);  // written in place when renumbering
+    const bool ahead = threads_ > 1;
+    store_->set_fault_ahead(ahead);
+    group_start_.set_fault_ahead(ahead);
+    row_start_.set_fault_ahead(ahead);
+    cols_.set_fault_ahead(ahead);
+    actions_.set_fault_ahead(ahead);
+    vals_.set_fault_ahead(ahead);
   }
 
   BuildResult run();
@@ -852,6 +859,12 @@ BuildResult Explorer::run() {
   store_->drop_table();
   arena_ = {};
   next_ = {};
+  // The blocks mapped ahead are not needed any more and would sit beside the final arrays.
+  group_start_.drop_spare();
+  row_start_.drop_spare();
+  cols_.drop_spare();
+  actions_.drop_spare();
+  vals_.drop_spare();
 
   // PRISM's state order: lexicographic in the variables' values, which is the order of the
   // packed keys.

@@ -18,6 +18,15 @@ class ProbabilityColumn {
   static constexpr uint32_t kMaxDistinct = 1u << 16;
   /// `compact` = false stores plain doubles from the start.
   explicit ProbabilityColumn(bool compact = true) : raw_mode_(!compact) {}
+  /// See Blocks::set_fault_ahead.
+  void set_fault_ahead(bool on) {
+    ids_.set_fault_ahead(on);
+    raw_.set_fault_ahead(on);
+  }
+  void drop_spare() {
+    ids_.drop_spare();
+    raw_.drop_spare();
+  }
   void push_back(double p) {
     if (raw_mode_) {
       raw_.push_back(p);

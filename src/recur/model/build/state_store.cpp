@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 
+#include "recur/base/prefault.h"
+
 namespace recur::model::build {
 
 StateStore::StateStore(uint32_t words) : words_(words) {
@@ -38,6 +40,8 @@ uint64_t StateStore::hash(const uint64_t* key) const {
 void StateStore::grow() {
   if (words_ == 1) {
     ZeroedArray<Slot1> bigger(table1_.size() * 2);
+    // The rehash touches every page of the new table; another core faults them in beside it.
+    const Prefault pf(bigger.data(), bigger.size() * sizeof(Slot1), fault_ahead_);
     const size_t mask = bigger.size() - 1;
     for (size_t i = 0; i < table1_.size(); ++i) {
       const Slot1 e = table1_[i];
@@ -51,6 +55,7 @@ void StateStore::grow() {
     return;
   }
   ZeroedArray<uint32_t> bigger(table_.size() * 2);
+  const Prefault pf(bigger.data(), bigger.size() * sizeof(uint32_t), fault_ahead_);
   const size_t mask = bigger.size() - 1;
   for (uint32_t id = 0; id < count_; ++id) {
     size_t pos = hash(key(id)) & mask;

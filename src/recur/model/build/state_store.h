@@ -37,6 +37,7 @@ class ZeroedArray {
   ~ZeroedArray() { release(); }
   T& operator[](size_t i) { return p_[i]; }
   const T& operator[](size_t i) const { return p_[i]; }
+  T* data() { return p_; }
   const T* data() const { return p_; }
   size_t size() const { return n_; }
 
@@ -52,6 +53,8 @@ class ZeroedArray {
 class StateStore {
  public:
   explicit StateStore(uint32_t words);
+  /// Whether growing the table faults its new pages in on another thread (off: one core).
+  void set_fault_ahead(bool on) { fault_ahead_ = on; }
   /// Id of the packed state, inserting it if new; `inserted` tells which. Ids are dense and
   /// given in insertion order.
   uint32_t intern(const uint64_t* key, bool& inserted) { return intern(key, hash(key), inserted); }
@@ -102,6 +105,7 @@ class StateStore {
   void add_key(const uint64_t* k);
   uint32_t words_;
   uint32_t count_ = 0;
+  bool fault_ahead_ = false;
   std::vector<std::vector<uint64_t, HugePageAllocator<uint64_t>>> chunks_;  // kChunk keys each
   ZeroedArray<uint32_t> table_;  // id + 1, 0 = empty (keys of two words or more)
   // One-word keys (most models) sit in the table beside their id: a probe touches one
