@@ -24,9 +24,7 @@ TEST(LargeScale, AgreesWithTheExactSearch) {
   for (int i = 0; i < 300; ++i) {
     const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, i % 2 ? 6 : 9);
     SCOPED_TRACE("instance " + std::to_string(i));
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     ASSERT_TRUE(exact.status == ExactStatus::Optimal || exact.status == ExactStatus::Infeasible);
     LargeScaleOptions lo;
     lo.time_limit_s = 5;
@@ -73,9 +71,7 @@ TEST(Subgradient, BoundNeverExceedsTheOptimum) {
   for (int i = 0; i < 200; ++i) {
     const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, 8);
     SCOPED_TRACE("instance " + std::to_string(i));
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     if (exact.status != ExactStatus::Optimal) continue;
     const RoomCover cover = cover_windows(pb);
     SubgradientOptions so;

@@ -3,6 +3,7 @@
 // thresholds and larger batteries than the exact search's brute force can take.
 #include <random>
 
+#include "recur/scenario/exact/exact_search.h"
 #include "support/random_plan.h"
 
 namespace recur::plan::testing {
@@ -17,6 +18,14 @@ inline scenario::PlanProblem plan_of(std::mt19937& rng, int robots, int max_peri
   shape.blocked_one_in = 4;
   shape.robot_omega_one_in = 3;
   return recur::testing::random_plan(rng, robots, shape);
+}
+
+// The exact search's answer on one thread: the reference the plan layer's methods are
+// compared with.
+inline scenario::ExactResult exact_of(const scenario::PlanProblem& pb) {
+  scenario::ExactOptions eo;
+  eo.threads = 1;
+  return scenario::solve_exact(pb, eo);
 }
 
 }  // namespace recur::plan::testing

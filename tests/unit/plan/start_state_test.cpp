@@ -55,9 +55,7 @@ TEST(LargeScaleStartState, AgreesWithTheExactSearch) {
   for (int i = 0; i < 600; ++i) {
     const PlanProblem pb = random_start_problem(rng, 1 + i % 2);
     SCOPED_TRACE("instance " + std::to_string(i));
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     ASSERT_TRUE(exact.status == ExactStatus::Optimal || exact.status == ExactStatus::Infeasible);
     LargeScaleOptions lo;
     lo.time_limit_s = 5;
@@ -104,9 +102,7 @@ TEST(LargeScaleStartState, UsesAValidCandidateOnly) {
   int used = 0;
   for (int i = 0; i < 200; ++i) {
     const PlanProblem pb = random_start_problem(rng, 2);
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     if (exact.status != ExactStatus::Optimal) continue;
     SCOPED_TRACE("instance " + std::to_string(i));
     LargeScaleOptions lo;

@@ -104,9 +104,7 @@ TEST(VisitCuts, HoldOnOptimalSchedules) {
   int checked = 0;
   for (int i = 0; i < 300; ++i) {
     const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, i % 2 ? 6 : 9);
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     if (exact.status != ExactStatus::Optimal) continue;
     const auto& place = exact.schedule->place;
     for (const VisitCut& c : visit_cuts(pb, cover_windows(pb))) {
@@ -132,9 +130,7 @@ TEST(VisitCuts, LiftTheSubgradientBound) {
   for (int i = 0; i < 200; ++i) {
     const scenario::PlanProblem pb = testing::plan_of(rng, 1 + i % 2, 8);
     SCOPED_TRACE("instance " + std::to_string(i));
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     if (exact.status != ExactStatus::Optimal) continue;
     const double optimum = static_cast<double>(exact.schedule->energy);
     const RoomCover cover = cover_windows(pb);

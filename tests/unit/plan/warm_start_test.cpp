@@ -25,9 +25,7 @@ TEST(WarmStart, BoundFromThePartsNeverExceedsTheOptimum) {
   for (int i = 0; i < 200; ++i) {
     const scenario::PlanProblem pb = testing::plan_of(rng, 2 + i % 2, 8);
     SCOPED_TRACE("instance " + std::to_string(i));
-    scenario::ExactOptions eo;
-    eo.threads = 1;
-    const scenario::ExactResult exact = scenario::solve_exact(pb, eo);
+    const scenario::ExactResult exact = testing::exact_of(pb);
     if (exact.status != ExactStatus::Optimal) continue;
     const double optimum = static_cast<double>(exact.schedule->energy);
     const RoomCover cover = cover_windows(pb);
