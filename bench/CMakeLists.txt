@@ -8,3 +8,6 @@ target_compile_definitions(recur_engine_bench PRIVATE RECUR_SHARED_DIR="${PROJEC
 
 add_executable(recur_bound_bench bound_bench.cpp)
 target_link_libraries(recur_bound_bench PRIVATE recur_plan recur_scenario)
+
+add_executable(recur_time_expanded_bench time_expanded_bench.cpp)
+target_link_libraries(recur_time_expanded_bench PRIVATE recur_plan recur_scenario)

@@ -296,6 +296,10 @@ int run_synth(const CliOptions& o) {
                                 ? "recur: no recurrent schedule exists for this scenario at its "
                                   "omega values (the large-scale method's relaxation has no "
                                   "solution)\n"
+                            : r.summary.exact && r.summary.exact->method == "milp"
+                                ? "recur: no recurrent schedule exists for this scenario at its "
+                                  "omega values (CBC proved that the time-expanded MILP has no "
+                                  "solution)\n"
                                 : "recur: no recurrent schedule exists for this scenario at its "
                                   "omega values (the exact search was complete)\n");
     return unknown ? exit_code(ErrorKind::Limit) : 1;

@@ -502,7 +502,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     out.schedule = std::move(best);
   } else {
     out.status = ExactStatus::Unknown;
-    out.reason = "no schedule was found within the budget";
+    out.reason = "the budget ran out";
   }
   return out;
 }

@@ -81,6 +81,7 @@ std::string exact_json(const ExactReport& x) {
          ", \"time_s\": {\"lp\": " + format_number(x.lp_s) +
          ", \"pricing\": " + format_number(x.pricing_s) + ", \"mip\": " + format_number(x.mip_s) +
          "}}";
+  if (x.milp_ran) o += ", \"milp\": {\"time_s\": " + format_number(x.milp_s) + "}";
   if (!x.blocking.empty()) o += ", \"blocking\": " + str_list(x.blocking);
   if (x.status == "infeasible") o += ", \"changes\": " + str_list(x.changes);
   if (x.min_robots)
@@ -112,7 +113,12 @@ std::string exact_json(const ExactReport& x) {
 // lower bound (column generation's Lagrangian bound) meeting the schedule's energy.
 std::string exact_sentence(const ExactReport& x) {
   const bool ls = x.method == "large-scale";
+  const bool milp = x.method == "milp";
   const std::string energy = x.energy ? num(*x.energy) : std::string("-");
+  if (x.status == "optimal" && milp)
+    return "optimal: CBC proved the time-expanded MILP (every robot, place and step) optimal, "
+           "so no recurrent schedule uses less energy (" +
+           energy + ")";
   if (x.status == "optimal")
     return ls ? "optimal: the schedule's energy (" + energy +
                     ") meets the large-scale method's lower bound, so no recurrent schedule "
@@ -128,6 +134,9 @@ std::string exact_sentence(const ExactReport& x) {
                                (x.max_contamination.back() == '%' ? " of its threshold" : "")) +
                     ": " + x.reason;
     if (ls) {
+      for (const std::string& b : x.blocking) o += "; " + b;
+    } else if (milp) {
+      o += "; CBC's branch and bound over every schedule was complete";
       for (const std::string& b : x.blocking) o += "; " + b;
     } else {
       o += "; the search over every schedule was complete";
@@ -215,7 +224,10 @@ std::string method_markdown(const RunSummary& r) {
   }
   const ExactReport& x = *r.exact;
   o += (x.method == "large-scale" ? "Large-scale method (docs/large-scale-method.md), objective "
-                                  : "Exact search (docs/exact-method.md), objective ") +
+         : x.method == "milp"
+             ? "Time-expanded MILP on CBC (docs/large-scale-method.md, \"Small awkward "
+               "buildings\"), objective "
+             : "Exact search (docs/exact-method.md), objective ") +
        x.objective + ": **" + exact_sentence(x) + "**.\n\n";
   if (x.min_robots && x.robot_count) {
     std::string names;

@@ -60,8 +60,9 @@ struct ExactReport {
   /// --objective pareto / max-contamination: the front, by decreasing worst contamination.
   std::vector<ParetoRow> pareto;
   bool pareto_complete = true;
-  /// The planning method whose answer this is: "exact" or "large-scale" (or, under
-  /// --method auto, the one whose schedule was kept).
+  /// The planning method whose answer this is: "exact", "large-scale" or "milp" (the
+  /// time-expanded MILP, under --method auto on small buildings; or, under --method auto, the
+  /// one whose schedule was kept).
   std::string method = "exact";
   /// The large-scale method's run, when it ran (rounds of column generation, paths).
   bool large_scale_ran = false;
@@ -70,6 +71,9 @@ struct ExactReport {
   double first_schedule_s = -1;  ///< when the first verified-by-check schedule was found
   double lp_s = 0, pricing_s = 0, mip_s = 0;  ///< where the large-scale method's time went
   int mip_solves = 0;
+  /// --method auto on a small building: whether the time-expanded MILP ran, and its time.
+  bool milp_ran = false;
+  double milp_s = 0;
   /// Why no schedule exists, in the building's words (rooms, robots, step windows).
   std::vector<std::string> blocking;
   /// Single changes to the scenario with which a schedule exists (found by re-solving).

@@ -4,11 +4,13 @@
 // model-checked, the two cross-checked), and the search's own answer (optimal, infeasible,
 // best found with a lower bound) is kept beside the verdict for the report.
 #include <chrono>
+#include <thread>
 
 #include "recur/base/error.h"
 #include "recur/base/timer.h"
 #include "recur/plan/explain.h"
 #include "recur/plan/large_scale.h"
+#include "recur/plan/time_expanded.h"
 #include "recur/scenario/exact/contamination_cap.h"
 #include "recur/scenario/exact/exact_extras.h"
 #include "recur/scenario/exact/exact_search.h"
@@ -80,6 +82,10 @@ std::string omega_settings(const Scenario& s) {
     o += " " + room.name + (room.omega ? " = " + std::to_string(*room.omega) : " auto");
   return o;
 }
+
+// The time-expanded MILP's size (time_expanded_size) up to which auto runs it: the clinic
+// (2 robots, 10 places, T = 24) is 2,000; its root LP and cuts stay well under a second there.
+constexpr int64_t kMilpSize = 6000;
 
 // The exact search's share of --method auto's budget: enough to finish on the paper's
 // buildings (well under a second) and on small floors, little enough to leave the
@@ -190,11 +196,47 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
     }
     consider(r.schedule, r.lower_bound, "exact");
   }
+  // Small awkward buildings (robots sharing a hub corridor, tight use windows, auto ω): the
+  // exact search's layers are too wide to finish and column generation's covering relaxation
+  // too weak to decide, but the whole problem as one MILP is small, and CBC either finds a
+  // schedule with a bound or proves that none exists (measured: docs/large-scale-method.md).
+  if (xo.method == "auto" && small && plan::time_expanded_size(problem) <= kMilpSize) {
+    plan::TimeExpandedOptions to;
+    to.time_limit_s = xo.time_limit_s > 0 ? 0.6 * left() : 60.0;
+    to.threads = xo.threads > 0 ? xo.threads
+                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    say("auto: the time-expanded MILP on CBC, for at most " +
+        std::to_string(static_cast<int>(to.time_limit_s)) + " s");
+    const plan::TimeExpandedResult te = plan::solve_time_expanded(problem, to);
+    x.milp_ran = true;
+    x.milp_s = te.time_s;
+    if (te.status == ExactStatus::Infeasible) {
+      x.method = "milp";
+      x.status = to_string(ExactStatus::Infeasible);
+      x.reason = te.reason;
+      // The reason in the building's words, when the batteries are it.
+      x.blocking = plan::battery_budget(problem, xo.time_limit_s > 0 ? 0.5 * left() : 20.0,
+                                        to.threads);
+      out.schedule.reset();
+      out.status = ExactStatus::Infeasible;
+      return out;
+    }
+    consider(te.schedule, te.lower_bound, "milp");
+    if (te.status == ExactStatus::Optimal) {
+      x.status = to_string(ExactStatus::Optimal);
+      x.lower_bound = te.lower_bound;
+      x.reason = te.reason;
+      out.status = ExactStatus::Optimal;
+      return out;
+    }
+  }
   say("large-scale: column generation over single-robot schedules (CLP, CBC)");
   plan::LargeScaleResult ls = run_large_scale(problem, left(), xo, opts, x);
   if (ls.status == ExactStatus::Infeasible) return infeasible(ls);
   consider(ls.schedule, ls.lower_bound, "large-scale");
   if (!out.schedule) {
+    // The answer is the large-scale method's (the last to run), whichever was asked for.
+    x.method = "large-scale";
     x.status = to_string(ExactStatus::Unknown);
     x.reason = ls.reason;
     x.lower_bound = bound;
@@ -206,7 +248,9 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
   x.lower_bound = std::min(bound, out.schedule->energy);
   x.reason = out.status == ExactStatus::Optimal
                  ? "the schedule's energy meets the lower bound of the " +
-                       std::string(bound_by == "exact" ? "search" : "large-scale method")
+                       std::string(bound_by == "exact"  ? "search"
+                                   : bound_by == "milp" ? "time-expanded MILP"
+                                                        : "large-scale method")
                  : (xo.time_limit_s > 0 ? "the time budget ended the methods"
                                         : "the methods' own limits ended them");
   return out;
