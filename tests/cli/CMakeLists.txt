@@ -82,3 +82,9 @@ add_test(NAME cli/synth_robust
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/synth_robust.py $<TARGET_FILE:recur>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli/synth_robust PROPERTIES LABELS cli TIMEOUT 180)
+# Small awkward buildings (issue 12, the clinic): infeasibility proved by the time-expanded MILP
+# with the batteries' budget as the reason, and a verified schedule with a third robot.
+add_test(NAME cli/clinic
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/clinic.py $<TARGET_FILE:recur>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/clinic PROPERTIES LABELS "cli;slow" TIMEOUT 600)

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "recur/plan/large_scale.h"
+#include "recur/plan/time_expanded.h"
 
 namespace recur::plan {
 
@@ -14,6 +15,10 @@ using scenario::PlanProblem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The size of a time-expanded MILP (time_expanded_size) worth a re-solve: the clinic's 2,000
+// decides within seconds; far larger ones rarely finish within a re-solve's budget.
+constexpr int64_t kSmallMilp = 6000;
 
 // The least value in (from, limit] for which `works` holds, assuming it is monotone; by
 // doubling the step, then bisection. nullopt when even `limit` fails (or time ran out).
@@ -50,7 +55,14 @@ std::vector<std::string> smallest_changes(const PlanProblem& problem,
     lo.threads = 1;
     try {
       const LargeScaleResult r = solve_large_scale(changed, lo);
-      return r.schedule.has_value();
+      if (r.schedule) return true;
+      if (changed.initial || time_expanded_size(changed) > kSmallMilp || left() <= 0.05)
+        return false;
+      TimeExpandedOptions to;
+      to.time_limit_s = std::min(options.milp_per_solve_s, left());
+      to.energy = false;
+      to.threads = options.threads;
+      return solve_time_expanded(changed, to).schedule.has_value();
     } catch (const std::exception&) {
       return false;  // a change the planner refuses (e.g. out of range) is no suggestion
     }
@@ -62,6 +74,22 @@ std::vector<std::string> smallest_changes(const PlanProblem& problem,
     if (std::find(rooms.begin(), rooms.end(), j) == rooms.end()) rooms.push_back(j);
   auto name = [&](int j) { return problem.places[problem.rooms[j].place].name; };
 
+  // A robot's charge rate: what it can spend away from the charger grows with it.
+  auto charges = [&] {
+    for (size_t r = 0; r < problem.robots.size() && left() > 0 && out.size() < 6; ++r) {
+      const auto& robot = problem.robots[r];
+      auto with_charge = [&](int charge) {
+        PlanProblem p = problem;
+        p.robots[r].charge = charge;
+        return has_schedule(p);
+      };
+      if (auto c = least_that_works(robot.charge, std::max(robot.charge + 1, robot.capacity),
+                                    with_charge))
+        out.push_back("raise " + robot.name + "'s charge rate from " +
+                      std::to_string(robot.charge) + " to " + std::to_string(*c) + " per step");
+    }
+  };
+  if (options.batteries_first) charges();
   for (int j : rooms) {
     if (left() <= 0) break;
     const auto& room = problem.rooms[j];
@@ -94,6 +122,7 @@ std::vector<std::string> smallest_changes(const PlanProblem& problem,
       out.push_back("raise " + robot.name + "'s capacity from " + std::to_string(robot.capacity) +
                     " to " + std::to_string(*cap));
   }
+  if (!options.batteries_first) charges();
   if (!problem.robots.empty() && left() > 0) {
     for (size_t c = 0; c < problem.places.size(); ++c) {
       if (!problem.places[c].is_charger) continue;

@@ -62,7 +62,7 @@ std::string infeasible_html(const InfeasibleView& v) {
     o << "</ul>\n";
   } else if (v.status == "infeasible") {
     o << "<p>No single change found a schedule (tried: each room's threshold, its use "
-         "windows, each robot's capacity, one robot more on a free charger).</p>\n";
+         "windows, each robot's capacity and charge rate, one robot more on a free charger).</p>\n";
   }
   return o.str();
 }

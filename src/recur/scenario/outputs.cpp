@@ -147,7 +147,7 @@ std::string exact_sentence(const ExactReport& x) {
         o += (i ? (i + 1 == x.changes.size() ? ", or " : ", ") : "") + x.changes[i];
     } else {
       o += ". No single change found a schedule (tried: each room's threshold, its use windows, "
-           "each robot's capacity, one robot more on a free charger)";
+           "each robot's capacity and charge rate, one robot more on a free charger)";
     }
     return o;
   }

@@ -370,6 +370,8 @@ SynthResult synthesise_exact(const Scenario& s, const ExactSynthOptions& xo,
       po.time_limit_s = xo.time_limit_s > 0
                             ? std::min(20.0, std::max(0.0, xo.time_limit_s - seconds_since(t0)))
                             : 20.0;
+      po.batteries_first = x.method == "milp" && !x.blocking.empty();
+      po.threads = xo.threads > 0 ? xo.threads : 2;
       x.changes = plan::smallest_changes(problem, po);
     }
   }
