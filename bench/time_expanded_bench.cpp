@@ -13,7 +13,9 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: recur_time_expanded_bench SCENARIO.yaml [seconds] [feasibility] [nocuts] [threads2]\n");
+    std::fprintf(stderr,
+                 "usage: recur_time_expanded_bench SCENARIO.yaml [seconds] [feasibility] [nocuts] "
+                 "[threads2]\n");
     return 2;
   }
   std::ifstream in(argv[1]);

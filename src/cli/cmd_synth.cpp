@@ -14,10 +14,10 @@
 #include <algorithm>
 #include <climits>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <ctime>
 #include <set>
 #include <system_error>
 
@@ -121,9 +121,9 @@ void write_outputs(const std::string& dir, const scenario::Scenario& s,
     write_output(dir, "schedule.json", scenario::schedule_json(s, r.summary.schedule) + "\n");
     write_exports(dir, s, r.summary.schedule, tasks);
   } else {
-    for (const char* name : {"strategy", "schedule.csv", "schedule.json", "schedule-clock.csv",
-                             "schedule.ics", "waypoints.json", "rmf-clean-tasks.json",
-                             "rmf-patrol-tasks.json"})
+    for (const char* name :
+         {"strategy", "schedule.csv", "schedule.json", "schedule-clock.csv", "schedule.ics",
+          "waypoints.json", "rmf-clean-tasks.json", "rmf-patrol-tasks.json"})
       drop(name);
     drop_stale_calendars(dir, {});
   }
@@ -292,16 +292,16 @@ int run_synth(const CliOptions& o) {
                 << " (--max-contamination)\n";
     else if (!o.json)
       std::cerr << (unknown ? "recur: a limit was reached before any schedule was found\n"
-                            : r.summary.exact && r.summary.exact->method == "large-scale"
-                                ? "recur: no recurrent schedule exists for this scenario at its "
-                                  "omega values (the large-scale method's relaxation has no "
-                                  "solution)\n"
-                            : r.summary.exact && r.summary.exact->method == "milp"
-                                ? "recur: no recurrent schedule exists for this scenario at its "
-                                  "omega values (CBC proved that the time-expanded MILP has no "
-                                  "solution)\n"
-                                : "recur: no recurrent schedule exists for this scenario at its "
-                                  "omega values (the exact search was complete)\n");
+                    : r.summary.exact && r.summary.exact->method == "large-scale"
+                        ? "recur: no recurrent schedule exists for this scenario at its "
+                          "omega values (the large-scale method's relaxation has no "
+                          "solution)\n"
+                    : r.summary.exact && r.summary.exact->method == "milp"
+                        ? "recur: no recurrent schedule exists for this scenario at its "
+                          "omega values (CBC proved that the time-expanded MILP has no "
+                          "solution)\n"
+                        : "recur: no recurrent schedule exists for this scenario at its "
+                          "omega values (the exact search was complete)\n");
     return unknown ? exit_code(ErrorKind::Limit) : 1;
   }
   return r.summary.simulation.verdict == scenario::Verdict::Recurrent ? 0 : 1;

@@ -4,8 +4,9 @@
 // raised (the least raise that works, by doubling then bisection), a room's use windows
 // dropped, a robot's capacity or charge rate raised (least raise), one robot more on a free
 // charger (a copy of the first robot). On small buildings a re-solve that column generation
-// leaves without a schedule gets the time-expanded MILP too (time_expanded.h). Each candidate counts only when a re-solve returns a schedule that
-// passed check_schedule, so every suggestion is a schedule that exists.
+// leaves without a schedule gets the time-expanded MILP too (time_expanded.h). Each candidate
+// counts only when a re-solve returns a schedule that passed check_schedule, so every suggestion is
+// a schedule that exists.
 #include <string>
 #include <vector>
 
@@ -14,9 +15,9 @@
 namespace recur::plan {
 
 struct ExplainOptions {
-  double time_limit_s = 20;     ///< all re-solves together
-  double per_solve_s = 2;       ///< each re-solve
-  std::vector<int> rooms;       ///< rooms (indices into PlanProblem::rooms) to try first
+  double time_limit_s = 20;  ///< all re-solves together
+  double per_solve_s = 2;    ///< each re-solve
+  std::vector<int> rooms;    ///< rooms (indices into PlanProblem::rooms) to try first
   /// Try each robot's charge rate first (the batteries are what blocks: battery_budget).
   bool batteries_first = false;
   /// Each re-solve of a small problem (time_expanded_size) that the large-scale method left

@@ -249,7 +249,8 @@ TimeExpandedResult solve_time_expanded(const PlanProblem& problem,
   if (options.away_steps) {
     // Only the bound is wanted (a schedule without batteries is no schedule).
     if (mip.status == lp::Status::Infeasible)
-      return finish(ExactStatus::Infeasible, "the rooms cannot be kept even with endless batteries");
+      return finish(ExactStatus::Infeasible,
+                    "the rooms cannot be kept even with endless batteries");
     if (std::isfinite(mip.best_bound) && mip.best_bound > -lp::kInfinity / 2)
       out.lower_bound = static_cast<int64_t>(std::ceil(mip.best_bound - 1e-6));
     return finish(mip.status == lp::Status::Optimal ? ExactStatus::Optimal : ExactStatus::Unknown,
@@ -269,20 +270,18 @@ TimeExpandedResult solve_time_expanded(const PlanProblem& problem,
         if (mip.values[x[r][t][p]] > 0.5) place[t][r] = p;
   std::vector<int> robot_omega(k);
   for (int r = 0; r < k; ++r)
-    robot_omega[r] = problem.robots[r].omega ? *problem.robots[r].omega
-                                             : greatest_omega(problem, r, place);
+    robot_omega[r] =
+        problem.robots[r].omega ? *problem.robots[r].omega : greatest_omega(problem, r, place);
   const auto room_omega = room_omega_of(problem, place, options.room_recurrence);
-  scenario::ScheduleCheck check =
-      scenario::check_schedule(problem, place, robot_omega, room_omega, false,
-                               options.room_recurrence);
+  scenario::ScheduleCheck check = scenario::check_schedule(problem, place, robot_omega, room_omega,
+                                                           false, options.room_recurrence);
   if (!check.ok)
     throw Error::internal("the time-expanded MILP's schedule fails its own check: " +
                           check.failure);
   out.schedule = std::move(check.trajectory);
   if (options.energy) out.lower_bound = std::min(out.lower_bound, out.schedule->energy);
   const bool proven = mip.status == lp::Status::Optimal;
-  if (!options.energy)
-    return finish(ExactStatus::Feasible, "a schedule (feasibility only)");
+  if (!options.energy) return finish(ExactStatus::Feasible, "a schedule (feasibility only)");
   if (proven || out.lower_bound >= out.schedule->energy) {
     out.lower_bound = out.schedule->energy;
     return finish(ExactStatus::Optimal, "CBC proved the MILP optimal");

@@ -26,8 +26,8 @@ struct TimeExpandedOptions {
   /// Drop the batteries (no charge rows, BC and ωR) and minimise the robot-steps spent off a
   /// charger instead: the least time away that keeping the rooms needs (battery_budget).
   bool away_steps = false;
-  int threads = 1;              ///< CBC's threads
-  bool visit_cuts = true;       ///< add visit_cuts.h's facets as rows
+  int threads = 1;         ///< CBC's threads
+  bool visit_cuts = true;  ///< add visit_cuts.h's facets as rows
   /// A schedule to start from (rows 0..T of every robot's place), used as CBC's mipstart
   /// when check_schedule accepts it.
   std::optional<std::vector<std::vector<int>>> start;
@@ -54,8 +54,8 @@ TimeExpandedResult solve_time_expanded(const scenario::PlanProblem& problem,
 /// away it must win back on the charger, since the period repeats), and when the rooms need
 /// more robot-steps away than all robots together have (a lower bound from the MILP without
 /// batteries, within `time_limit_s`), the sentence says so; empty when that was not shown.
-std::vector<std::string> battery_budget(const scenario::PlanProblem& problem,
-                                        double time_limit_s, int threads = 1);
+std::vector<std::string> battery_budget(const scenario::PlanProblem& problem, double time_limit_s,
+                                        int threads = 1);
 
 /// Binaries the MILP of `problem` would have (robots × (places + moves) × steps), for the
 /// caller's size rule.

@@ -116,9 +116,7 @@ std::string exact_sentence(const ExactReport& x) {
   const bool milp = x.method == "milp";
   const std::string energy = x.energy ? num(*x.energy) : std::string("-");
   if (x.status == "optimal" && milp)
-    return "optimal: CBC proved the time-expanded MILP (every robot, place and step) optimal, "
-           "so no recurrent schedule uses less energy (" +
-           energy + ")";
+    return "optimal: " + x.reason + ", so no recurrent schedule uses less energy (" + energy + ")";
   if (x.status == "optimal")
     return ls ? "optimal: the schedule's energy (" + energy +
                     ") meets the large-scale method's lower bound, so no recurrent schedule "
@@ -224,10 +222,10 @@ std::string method_markdown(const RunSummary& r) {
   }
   const ExactReport& x = *r.exact;
   o += (x.method == "large-scale" ? "Large-scale method (docs/large-scale-method.md), objective "
-         : x.method == "milp"
-             ? "Time-expanded MILP on CBC (docs/large-scale-method.md, \"Small awkward "
-               "buildings\"), objective "
-             : "Exact search (docs/exact-method.md), objective ") +
+        : x.method == "milp"
+            ? "Time-expanded MILP on CBC (docs/large-scale-method.md, \"Small awkward "
+              "buildings\"), objective "
+            : "Exact search (docs/exact-method.md), objective ") +
        x.objective + ": **" + exact_sentence(x) + "**.\n\n";
   if (x.min_robots && x.robot_count) {
     std::string names;

@@ -46,8 +46,8 @@ struct ExactReport {
   std::string max_contamination;
   uint64_t states_expanded = 0, states_kept = 0;
   size_t peak_memory_bytes = 0;
-  double time_limit_s = 0;           ///< the search's budget (all solves); 0 = none
-  int solves = 1;                    ///< exact solves behind the answer
+  double time_limit_s = 0;  ///< the search's budget (all solves); 0 = none
+  int solves = 1;           ///< exact solves behind the answer
   /// --min-robots: the least number of robots with a recurrent schedule (0 = none found),
   /// the robots of the subset of that size with the least energy found, whether every
   /// smaller subset was decided, and whether that subset is established to be a least-energy
@@ -86,14 +86,14 @@ struct RunSummary {
   SimulationResult simulation;  ///< requirements, energy, verdict, ω
   /// Per-requirement results of the model checker on M^sigma ("FR_B1" -> holds), when run.
   std::optional<std::vector<std::pair<std::string, bool>>> model_checked;
-  uint64_t model_states = 0, model_transitions = 0;      ///< M (synth) or M^sigma (verify)
+  uint64_t model_states = 0, model_transitions = 0;  ///< M (synth) or M^sigma (verify)
   uint64_t msigma_states = 0, msigma_transitions = 0;
-  std::optional<std::pair<double, double>> bounds;       ///< synth: POMDP bounds on M
+  std::optional<std::pair<double, double>> bounds;  ///< synth: POMDP bounds on M
   uint32_t grid = 0;
   double synthesis_seconds = 0, verification_seconds = 0;
-  std::vector<std::string> notes;  ///< sentences for the report (e.g. why M^sigma was skipped)
-  std::string method;               ///< synth: "grid" or "exact"; "" for verify
-  std::optional<ExactReport> exact; ///< synth --method exact
+  std::vector<std::string> notes;    ///< sentences for the report (e.g. why M^sigma was skipped)
+  std::string method;                ///< synth: "grid" or "exact"; "" for verify
+  std::optional<ExactReport> exact;  ///< synth --method exact
   /// False when the exact method found no schedule (infeasible or unknown): then only
   /// `exact`, `method` and the times are meaningful.
   bool has_schedule() const { return !schedule.place.empty(); }

@@ -203,8 +203,9 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
   if (xo.method == "auto" && small && plan::time_expanded_size(problem) <= kMilpSize) {
     plan::TimeExpandedOptions to;
     to.time_limit_s = xo.time_limit_s > 0 ? 0.6 * left() : 60.0;
-    to.threads = xo.threads > 0 ? xo.threads
-                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    to.threads = xo.threads > 0
+                     ? xo.threads
+                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     say("auto: the time-expanded MILP on CBC, for at most " +
         std::to_string(static_cast<int>(to.time_limit_s)) + " s");
     const plan::TimeExpandedResult te = plan::solve_time_expanded(problem, to);
@@ -215,8 +216,8 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
       x.status = to_string(ExactStatus::Infeasible);
       x.reason = te.reason;
       // The reason in the building's words, when the batteries are it.
-      x.blocking = plan::battery_budget(problem, xo.time_limit_s > 0 ? 0.5 * left() : 20.0,
-                                        to.threads);
+      x.blocking =
+          plan::battery_budget(problem, xo.time_limit_s > 0 ? 0.5 * left() : 20.0, to.threads);
       out.schedule.reset();
       out.status = ExactStatus::Infeasible;
       return out;
@@ -225,9 +226,31 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
     if (te.status == ExactStatus::Optimal) {
       x.status = to_string(ExactStatus::Optimal);
       x.lower_bound = te.lower_bound;
-      x.reason = te.reason;
+      x.reason = "CBC proved the time-expanded MILP (every robot, place and step) optimal";
       out.status = ExactStatus::Optimal;
       return out;
+    }
+    // With a schedule in hand the exact search skips its first-schedule passes and prunes
+    // at its energy: a completed pass proves the best schedule optimal, a stopped one gives
+    // the least bound of its unexpanded layer.
+    if (out.schedule) {
+      ExactOptions again = eo;
+      again.incumbent = out.schedule;
+      again.time_limit_s = xo.time_limit_s > 0 ? 0.5 * left() : 30.0;
+      say("auto: the exact search below energy " + std::to_string(out.schedule->energy) +
+          ", for at most " + std::to_string(static_cast<int>(again.time_limit_s)) + " s");
+      const ExactResult r = solve_exact(problem, again);
+      x.states_expanded += r.stats.states_expanded;
+      x.states_kept += r.stats.states_kept;
+      const std::string before = x.method;
+      consider(r.schedule, r.lower_bound, "exact");
+      if (r.status == ExactStatus::Optimal) {
+        x.status = to_string(ExactStatus::Optimal);
+        x.lower_bound = r.lower_bound;
+        x.reason = "the exact search below the " + before + "'s schedule's energy was complete";
+        out.status = ExactStatus::Optimal;
+        return out;
+      }
     }
   }
   say("large-scale: column generation over single-robot schedules (CLP, CBC)");

@@ -784,11 +784,21 @@ ExactResult solve_exact(const PlanProblem& problem, const ExactOptions& options)
       return finish(ExactStatus::Infeasible, 0,
                     "room " + problem.places[pre.room_place[j]].name +
                         ": omega is not below the contamination limit");
+  if (options.incumbent) {
+    const ExactSchedule& given = *options.incumbent;
+    const ScheduleCheck check =
+        check_schedule(problem, given.place, given.robot_omega, given.room_omega,
+                       options.interchangeable, options.room_recurrence);
+    if (!check.ok)
+      throw Error::internal("exact search: the given incumbent fails its check: " + check.failure);
+    result.schedule = check.trajectory;
+    upper = result.schedule->energy;
+  }
   // Auto robot ω multiplies the start states by up to capacity^robots; a schedule that
   // repeats from full batteries is also a candidate for auto ω, so solve that first.
   bool any_auto = false;
   for (const PlanRobot& robot : problem.robots) any_auto = any_auto || !robot.omega;
-  if (any_auto) {
+  if (any_auto && !result.schedule) {
     PlanProblem full = problem;
     for (PlanRobot& robot : full.robots)
       if (!robot.omega) robot.omega = robot.capacity;

@@ -25,6 +25,18 @@ enum class ExactStatus {
 /// Name of a status: "optimal", "infeasible", "feasible", "unknown".
 const char* to_string(ExactStatus status);
 
+/// A schedule with its trajectory, started from the worst state of its ω, or with a start
+/// state (PlanProblem::initial) from that state: row i is then step initial->step + i.
+struct ExactSchedule {
+  std::vector<std::vector<int>> place;          ///< [t][robot], t = 0..T (place indices)
+  std::vector<std::vector<int>> charge;         ///< [t][robot]
+  std::vector<std::vector<int>> contamination;  ///< [t][room] (PlanProblem::rooms order)
+  std::vector<int> robot_omega;                 ///< ω per robot (given, or the auto value)
+  std::vector<int> room_omega;                  ///< ω per room (given, or the auto value)
+  int64_t energy = 0;                           ///< sum over t < T, robots of capacity - charge
+  int worst_contamination = 0;                  ///< max over steps 0..T and rooms
+};
+
 /// Options of one exact solve. Plain data; the defaults are what `recur synth` uses.
 struct ExactOptions {
   double time_limit_s = 0;        ///< wall-clock budget; 0 = none
@@ -48,18 +60,11 @@ struct ExactOptions {
   /// to a home: the robot that ends on a home needs at least the charge that home's robot
   /// started with. Off: FR per robot.
   bool interchangeable = false;
-};
-
-/// A schedule with its trajectory, started from the worst state of its ω, or with a start
-/// state (PlanProblem::initial) from that state: row i is then step initial->step + i.
-struct ExactSchedule {
-  std::vector<std::vector<int>> place;          ///< [t][robot], t = 0..T (place indices)
-  std::vector<std::vector<int>> charge;         ///< [t][robot]
-  std::vector<std::vector<int>> contamination;  ///< [t][room] (PlanProblem::rooms order)
-  std::vector<int> robot_omega;                 ///< ω per robot (given, or the auto value)
-  std::vector<int> room_omega;                  ///< ω per room (given, or the auto value)
-  int64_t energy = 0;                           ///< sum over t < T, robots of capacity - charge
-  int worst_contamination = 0;                  ///< max over steps 0..T and rooms
+  /// A schedule of this problem found elsewhere (another method; it must pass check_schedule
+  /// with these options, which solve_exact re-checks): the search starts with it as its
+  /// incumbent, skips the passes that look for a first schedule, and keeps only states whose
+  /// bound is below its energy; a completed pass then proves the best schedule optimal.
+  std::optional<ExactSchedule> incumbent;
 };
 
 /// Search statistics.
@@ -69,8 +74,8 @@ struct ExactStats {
   uint64_t states_kept = 0;       ///< states kept over all layers (after dominance)
   uint64_t largest_layer = 0;
   double time_s = 0;
-  double incumbent_time_s = -1;   ///< when the first schedule was found, -1 if none
-  size_t peak_memory_bytes = 0;   ///< peak resident set of the process
+  double incumbent_time_s = -1;  ///< when the first schedule was found, -1 if none
+  size_t peak_memory_bytes = 0;  ///< peak resident set of the process
   int threads = 1;
 };
 
@@ -100,8 +105,7 @@ struct ScheduleCheck {
 /// `interchangeable`, FR accepts robots of one class ending at each other's starts, each
 /// with at least the ω of the start it ends on;
 /// without `room_recurrence`, ωC is not checked.
-ScheduleCheck check_schedule(const PlanProblem& problem,
-                             const std::vector<std::vector<int>>& place,
+ScheduleCheck check_schedule(const PlanProblem& problem, const std::vector<std::vector<int>>& place,
                              const std::vector<int>& robot_omega,
                              const std::vector<int>& room_omega, bool interchangeable = false,
                              bool room_recurrence = true);
