@@ -6,8 +6,8 @@
 # It has no recurrent schedule, and `recur synth examples/clinic.yaml` says why: a robot that
 # charges 2 and uses 1 per step can be off its charger at most 16 of the 24 steps (what it uses
 # away it must charge back before the day repeats), 32 for both, and keeping every room needs
-# at least 33 (docs/large-scale-method.md, "Small awkward buildings"). A faster charger
-# (`charge: 3` for one robot) or a third robot on a third charger gives a schedule.
+# at least 33 (docs/large-scale-method.md, "Small awkward buildings"). Faster chargers
+# (`charge: 3` for both robots) or a third robot on a third charger give a schedule.
 format: 1
 name: clinic
 time:
