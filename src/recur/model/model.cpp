@@ -30,6 +30,17 @@ int Model::reward_index(const std::string& name) const {
   return -1;
 }
 
+void require_entries(uint64_t entries) {
+  if (entries > SparseMatrix::kMaxEntries)
+    throw Error::limit("limit reached: more than " + std::to_string(SparseMatrix::kMaxEntries) +
+                       " transitions in one model");
+}
+
+void SparseMatrix::close_row() {
+  require_entries(cols.size());
+  row_start.push_back(static_cast<uint32_t>(cols.size()));
+}
+
 ModelBuilder::ModelBuilder(ModelType type) {
   m_.type = type;
   m_.matrix.group_start.clear();
@@ -40,7 +51,7 @@ void ModelBuilder::begin_state() {
 }
 
 void ModelBuilder::begin_choice(uint32_t action) {
-  if (!m_.choice_action.empty()) m_.matrix.row_start.push_back(m_.matrix.cols.size());
+  if (!m_.choice_action.empty()) m_.matrix.close_row();
   m_.choice_action.push_back(action);
 }
 
@@ -50,7 +61,7 @@ void ModelBuilder::add(uint32_t successor, double prob) {
 }
 
 Model ModelBuilder::finish(std::vector<uint32_t> initial_states) {
-  if (!m_.choice_action.empty()) m_.matrix.row_start.push_back(m_.matrix.cols.size());
+  if (!m_.choice_action.empty()) m_.matrix.close_row();
   m_.matrix.group_start.push_back(static_cast<uint32_t>(m_.choice_action.size()));
   uint32_t n = m_.matrix.num_states();
   m_.initial_states = std::move(initial_states);

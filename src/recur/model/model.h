@@ -23,9 +23,14 @@ const char* model_type_name(ModelType t);
 
 /// CSR matrix with row groups. Row group s holds the choices of state s; each row is one
 /// choice's distribution over successor states (columns).
+///
+/// Row offsets are 32 bits: a matrix holds fewer than 2^32 entries (kMaxEntries), which at 12
+/// bytes an entry is 48 GiB, beyond what an explicit model of this engine fits in; 8-byte
+/// offsets were a quarter of a DTMC's matrix (crowds, nand: 1.5-3 entries per row).
 struct SparseMatrix {
+  static constexpr uint64_t kMaxEntries = UINT32_MAX;
   std::vector<uint32_t> group_start{0};  // size num_states + 1
-  std::vector<uint64_t> row_start{0};    // size num_rows + 1
+  std::vector<uint32_t> row_start{0};    // size num_rows + 1
   std::vector<uint32_t> cols;            // successor state per entry
   std::vector<double> vals;              // probability per entry
 
@@ -41,7 +46,13 @@ struct SparseMatrix {
   std::span<const double> row_vals(uint32_t r) const {
     return {vals.data() + row_start[r], vals.data() + row_start[r + 1]};
   }
+  /// Ends the row being appended (its entries are those after row_start.back());
+  /// Error{Limit} when the matrix would hold more than kMaxEntries entries.
+  void close_row();
 };
+
+/// Error{Limit} unless a matrix of `entries` entries fits kMaxEntries.
+void require_entries(uint64_t entries);
 
 /// A reward structure: a reward per state, and a reward per choice (row); either may be
 /// empty, meaning zero everywhere.
@@ -60,7 +71,8 @@ struct Model {
 
   /// Action names; index 0 is the unlabelled action "".
   std::vector<std::string> action_names{""};
-  std::vector<uint32_t> choice_action;  // per row: index into action_names
+  /// Per row: index into action_names; or empty, meaning 0 everywhere (built DTMCs keep none).
+  std::vector<uint32_t> choice_action;
 
   /// State labels by name; always holds "init" and "deadlock".
   std::map<std::string, Bitset> labels;

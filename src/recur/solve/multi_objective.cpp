@@ -88,7 +88,7 @@ class Builder {
           p.matrix.cols.push_back(succ);
           p.matrix.vals.push_back(vals[k]);
         }
-        p.matrix.row_start.push_back(p.matrix.cols.size());
+        p.matrix.close_row();
         p.row.push_back(r);
       }
       p.matrix.group_start.push_back(static_cast<uint32_t>(p.row.size()));

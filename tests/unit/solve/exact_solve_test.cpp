@@ -165,7 +165,7 @@ TEST(ExactSolve, HandSolvedMdp) {
       mx.vals.push_back(p.to_double());
       e.probs.push_back(p);
     }
-    mx.row_start.push_back(mx.cols.size());
+    mx.close_row();
   };
   row({{1, Rational(1, 2)}, {2, Rational(1, 2)}});  // s0 a (s1 = 1, goal = 2, fail = 3)
   row({{2, Rational(1, 4)}, {3, Rational(3, 4)}});  // s0 b

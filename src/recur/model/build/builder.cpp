@@ -856,6 +856,7 @@ BuildResult Explorer::run() {
     s = s1;
   }
   const uint32_t n = store_->size();
+  require_entries(cols_.size());  // before the final arrays take their memory
   store_->drop_table();
   arena_ = {};
   next_ = {};
@@ -929,7 +930,10 @@ BuildResult Explorer::run() {
   reserve_huge(mx.group_start, size_t{n} + 1);
   mx.row_start.clear();
   reserve_huge(mx.row_start, size_t{nrows} + 1);
-  reserve_huge(m.choice_action, nrows);
+  // A DTMC's row actions are used by nothing (its .tra has none, its rewards are built): none
+  // are kept, 4 bytes per state.
+  const bool actions = m.type != ModelType::Dtmc;
+  if (actions) reserve_huge(m.choice_action, nrows);
   const Prefault pf_rows(mx.row_start.data(), mx.row_start.capacity() * sizeof(mx.row_start[0]),
                          threads_ > 1);
   const Prefault pf_actions(m.choice_action.data(),
@@ -939,7 +943,7 @@ BuildResult Explorer::run() {
   // Where each new state's entries begin among the old ones. The states are visited in the
   // new order, i.e. at random in the old arrays: finding a state's old rows costs dependent
   // cache misses (group_start_, then row_start_), paid once here, not once per array copied.
-  std::vector<uint64_t> entry_from;
+  std::vector<uint32_t> entry_from;  // < kMaxEntries (require_entries above)
   reserve_huge(entry_from, n);
   constexpr uint32_t kAhead = 16;  // prefetch distance: group_start_, then its rows
   for (uint32_t ns = 0; ns < n; ++ns) {
@@ -947,16 +951,17 @@ BuildResult Explorer::run() {
     if (ns + kAhead / 2 < n) {
       const uint32_t r = group_start_[order[ns + kAhead / 2]];
       row_start_.prefetch(r);
-      actions_.prefetch(r);
+      if (actions) actions_.prefetch(r);
     }
     const uint32_t os = order[ns];
     const uint32_t r0 = group_start_[os], r1 = group_start_[os + 1];
-    entry_from.push_back(row_start_[r0]);
+    entry_from.push_back(static_cast<uint32_t>(row_start_[r0]));
     for (uint32_t r = r0; r < r1; ++r) {
-      mx.row_start.push_back(mx.row_start.back() + (row_start_[r + 1] - row_start_[r]));
-      m.choice_action.push_back(actions_[r]);
+      mx.row_start.push_back(
+          static_cast<uint32_t>(mx.row_start.back() + (row_start_[r + 1] - row_start_[r])));
+      if (actions) m.choice_action.push_back(actions_[r]);
     }
-    mx.group_start.push_back(static_cast<uint32_t>(m.choice_action.size()));
+    mx.group_start.push_back(static_cast<uint32_t>(mx.row_start.size() - 1));
   }
   actions_.clear();
   std::shared_ptr<ExactModel> ex;
@@ -981,6 +986,18 @@ BuildResult Explorer::run() {
   }
   row_start_.clear();
   group_start_.clear();
+  // What needs the renumbering, then the renumbering itself freed (8 bytes per state) before
+  // the transitions' copies, the build's peak; the discovery order is new_id itself, and only
+  // the POMDP fixed-grid method asks for it.
+  for (uint32_t s : init) m.initial_states.push_back(new_id[s]);
+  std::sort(m.initial_states.begin(), m.initial_states.end());
+  Bitset init_set(n), dead(n);
+  for (uint32_t s : m.initial_states) init_set.set(s);
+  for (uint32_t s : deadlocks_) dead.set(new_id[s]);
+  const uint32_t first_deadlock = deadlocks_.empty() ? 0 : new_id[deadlocks_[0]];
+  if (m.type == ModelType::Pomdp) res.discovery_order = std::move(new_id);
+  new_id = {};
+  order = {};
   // Calls f(k) for each old entry index k in the new order, prefetch(k) for the first entry
   // of a state kAhead states ahead.
   auto for_each_entry = [&](auto&& f, auto&& prefetch) {
@@ -1016,15 +1033,8 @@ BuildResult Explorer::run() {
       sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
                mx.row_start[r + 1] - mx.row_start[r]);
 
-  res.discovery_order.resize(n);
-  for (uint32_t s = 0; s < n; ++s) res.discovery_order[s] = new_id[s];
-  for (uint32_t s : init) m.initial_states.push_back(new_id[s]);
-  std::sort(m.initial_states.begin(), m.initial_states.end());
-  Bitset init_set(n), dead(n);
-  for (uint32_t s : m.initial_states) init_set.set(s);
-  for (uint32_t s : deadlocks_) dead.set(new_id[s]);
-  m.labels["init"] = init_set;
-  m.labels["deadlock"] = dead;
+  m.labels["init"] = std::move(init_set);
+  m.labels["deadlock"] = std::move(dead);
 
   // State rewards and labels from each state's valuation.
   for (size_t r = 0; r < prog_.rewards.size(); ++r)
@@ -1088,7 +1098,8 @@ BuildResult Explorer::run() {
     if (first) std::rethrow_exception(first);
     if (second) std::rethrow_exception(second);
   }
-  for (size_t l = 0; l < prog_.labels.size(); ++l) m.labels[prog_.labels[l].first] = labels[l];
+  for (size_t l = 0; l < prog_.labels.size(); ++l)
+    m.labels[prog_.labels[l].first] = std::move(labels[l]);
   std::vector<int32_t> v(nvars_);  // the values of a state
 
   if (m.type == ModelType::Pomdp) {
@@ -1146,7 +1157,7 @@ BuildResult Explorer::run() {
   res.stats.deadlocks = static_cast<uint32_t>(deadlocks_.size());
   res.stats.seconds = timer_.seconds();
   if (!deadlocks_.empty()) {
-    m.valuations.unpack(new_id[deadlocks_[0]], v);
+    m.valuations.unpack(first_deadlock, v);
     res.warnings.push_back("warning: " + std::to_string(deadlocks_.size()) + " deadlock state" +
                            (deadlocks_.size() > 1 ? "s" : "") +
                            " found and fixed by self-loops (first: " + valuation_text(prog_, v) +

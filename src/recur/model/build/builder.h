@@ -42,7 +42,8 @@ struct BuildResult {
   Model model;
   BuildStats stats;
   std::vector<std::string> warnings;
-  /// States (new ids) in the order exploration first met them (PRISM's construction order).
+  /// POMDPs only (empty otherwise): the new id of each state in the order exploration first
+  /// met them (PRISM's construction order), which the fixed-grid method follows.
   std::vector<uint32_t> discovery_order;
   std::shared_ptr<const ExactModel> exact;  // exact mode only
 };
