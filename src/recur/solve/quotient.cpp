@@ -57,8 +57,7 @@ Quotient collapse(const SparseMatrix& m, const Components& ecs, const Bitset& in
       q.state_of[s] = ec_state[k];
     }
   }
-  bool rewards =
-      (state_reward && !state_reward->empty()) || (choice_reward && !choice_reward->empty());
+  bool rewards = (state_reward && !state_reward->empty()) || (choice_reward && !choice_reward->empty());
   auto add_row = [&](uint32_t s, uint32_t r) {
     for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) {
       q.matrix.cols.push_back(q.state_of[m.cols[e]]);

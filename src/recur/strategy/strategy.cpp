@@ -19,9 +19,9 @@ InducedModel induce_mapped(const Model& mdp, const MemorylessStrategy& strategy,
                            bool reachable_only) {
   const model::SparseMatrix& mx = mdp.matrix;
   uint32_t n = mdp.num_states();
-  RECUR_REQUIRE(strategy.choice.size() == n, "strategy has " +
-                                                 std::to_string(strategy.choice.size()) +
-                                                 " entries for " + std::to_string(n) + " states");
+  RECUR_REQUIRE(strategy.choice.size() == n,
+                "strategy has " + std::to_string(strategy.choice.size()) + " entries for " +
+                    std::to_string(n) + " states");
   auto chosen_row = [&](uint32_t s) -> uint32_t {
     if (mx.num_choices(s) == 0) return solve::kNoState;
     int32_t c = strategy.choice[s];
