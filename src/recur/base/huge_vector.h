@@ -31,6 +31,13 @@ void copy_huge(std::vector<T>& v, const std::vector<T>& from) {
   v.assign(from.begin(), from.end());
 }
 
+/// Frees the memory of `v`. (`v = {}` does not: it assigns an empty initializer list, which
+/// keeps the capacity.)
+template <class V>
+void release(V& v) {
+  V().swap(v);
+}
+
 /// A vector of `n` copies of `value` on huge pages.
 template <class T>
 std::vector<T> huge_vector(size_t n, const T& value) {

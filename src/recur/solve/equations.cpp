@@ -428,6 +428,10 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t s : eq.unknown) members[fill[comp.of[s]]++] = s;
   }
+  // The solving order, then the component of each state (4 bytes per state) is not needed: it
+  // goes before the bounds are made, the check's peak on crowds.
+  std::vector<std::vector<uint32_t>> levels = component_levels(m, comp, start, members, eq.allowed);
+  release(comp.of);
   // The unknown states start at 0 (the caller's valid lower bound), so no copy of the start
   // vector is kept: a block that fails restarts from 0.
   std::vector<double> lo = huge_copy(x), hi = huge_copy(x);
@@ -442,15 +446,18 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   DirectLimits limits;
   limits.max_flops = 2e7;
   // What one thread needs of its own: blocks of one level write disjoint entries of x, lo,
-  // hi and rows, and read only entries of lower levels, which are final.
+  // hi and rows, and read only entries of lower levels, which are final. The state -> local
+  // index map (4 bytes per state) is shared likewise: a block sets and clears the entries of
+  // its own states only, and reads those and the entries of the lower levels it leads to,
+  // which stay unset while the level runs (blocks of one level do not reach each other).
   struct Worker {
-    BlockWorkspace ws;
     Equations block;
     SolveStats stats;
     std::vector<double> h;
   };
+  BlockWorkspace ws(m);
   std::vector<Worker> workers;
-  workers.push_back({BlockWorkspace(m), eq, {}, {}});
+  workers.push_back({eq, {}, {}});
   workers[0].block.unknown = {};
   // Solves component k with worker w; false when it can be solved neither way.
   auto solve_block = [&](uint32_t k, Worker& w) {
@@ -464,14 +471,14 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     block.unknown.assign(members.begin() + start[k], members.begin() + start[k + 1]);
     auto by_intervals = [&] {
       for (uint32_t s : block.unknown) lo[s] = 0;
-      if (interval_block(block, lo, hi, upper, opts, st, &w.ws.local) == BlockOutcome::Failed)
+      if (interval_block(block, lo, hi, upper, opts, st, &ws.local) == BlockOutcome::Failed)
         return false;
       for (uint32_t s : block.unknown) x[s] = lo[s] + (hi[s] - lo[s]) / 2;
       return true;
     };
     ProfileLU lu;
-    if (!block_policy_iteration(block, x, rows, lu, limits, w.ws, st)) return by_intervals();
-    std::vector<uint32_t>& local = w.ws.local;
+    if (!block_policy_iteration(block, x, rows, lu, limits, ws, st)) return by_intervals();
+    std::vector<uint32_t>& local = ws.local;
     for (uint32_t i = 0; i < block.unknown.size(); ++i) local[block.unknown[i]] = i;
     h.assign(block.unknown.size(), 0.0);
     bool finite = true;
@@ -510,7 +517,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   constexpr uint32_t kParallelStates = 20000;
   const uint32_t cores = std::max(1u, std::thread::hardware_concurrency());
   bool ok = true;
-  for (std::vector<uint32_t>& level : component_levels(m, comp, start, members, eq.allowed)) {
+  for (std::vector<uint32_t>& level : levels) {
     uint64_t states = 0;
     for (uint32_t k : level) states += start[k + 1] - start[k];
     if (cores < 2 || level.size() < 2 || states < kParallelStates) {

@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "recur/base/error.h"
+#include "recur/base/huge_vector.h"
 #include "recur/base/prefault.h"
 #include "recur/base/timer.h"
 #include "recur/model/build/probabilities.h"
@@ -866,6 +867,7 @@ BuildResult Explorer::run() {
   cols_.drop_spare();
   actions_.drop_spare();
   vals_.drop_spare();
+  if (prog_.type == lang::ast::ModelType::Dtmc) actions_.clear();  // kept for no DTMC (below)
 
   // PRISM's state order: lexicographic in the variables' values, which is the order of the
   // packed keys.
@@ -899,7 +901,7 @@ BuildResult Explorer::run() {
   store_.reset();
 
   auto& mx = m.matrix;
-  const uint32_t nrows = static_cast<uint32_t>(actions_.size());
+  const uint32_t nrows = static_cast<uint32_t>(row_start_.size() - 1);
   const uint64_t nnz = cols_.size();
   if (!exact_) {
     // The columns are renumbered in place, in exploration order: there the successors of
@@ -930,62 +932,72 @@ BuildResult Explorer::run() {
   reserve_huge(mx.group_start, size_t{n} + 1);
   mx.row_start.clear();
   reserve_huge(mx.row_start, size_t{nrows} + 1);
+  const Prefault pf_rows(mx.row_start.data(), mx.row_start.capacity() * sizeof(mx.row_start[0]),
+                         threads_ > 1);
+  mx.group_start.push_back(0);
+  mx.row_start.push_back(0);
   // A DTMC's row actions are used by nothing (its .tra has none, its rewards are built): none
   // are kept, 4 bytes per state.
   const bool actions = m.type != ModelType::Dtmc;
-  if (actions) reserve_huge(m.choice_action, nrows);
-  const Prefault pf_rows(mx.row_start.data(), mx.row_start.capacity() * sizeof(mx.row_start[0]),
-                         threads_ > 1);
-  const Prefault pf_actions(m.choice_action.data(),
-                            m.choice_action.capacity() * sizeof(m.choice_action[0]), threads_ > 1);
-  mx.group_start.push_back(0);
-  mx.row_start.push_back(0);
+  bool row_values = actions;  // per-row arrays to copy after the structure
+  for (const auto& rw : prog_.rewards) row_values = row_values || rw.has_transition_items;
   // Where each new state's entries begin among the old ones. The states are visited in the
   // new order, i.e. at random in the old arrays: finding a state's old rows costs dependent
   // cache misses (group_start_, then row_start_), paid once here, not once per array copied.
+  // Likewise its first old row, for the per-row arrays, which are copied after the old
+  // structure is freed (the actions beside the old and new offsets were the peak of
+  // consensus' build).
   std::vector<uint32_t> entry_from;  // < kMaxEntries (require_entries above)
   reserve_huge(entry_from, n);
+  std::vector<uint32_t> row_from;
+  if (row_values) reserve_huge(row_from, n);
   constexpr uint32_t kAhead = 16;  // prefetch distance: group_start_, then its rows
   for (uint32_t ns = 0; ns < n; ++ns) {
     if (ns + kAhead < n) group_start_.prefetch(order[ns + kAhead]);
-    if (ns + kAhead / 2 < n) {
-      const uint32_t r = group_start_[order[ns + kAhead / 2]];
-      row_start_.prefetch(r);
-      if (actions) actions_.prefetch(r);
-    }
+    if (ns + kAhead / 2 < n) row_start_.prefetch(group_start_[order[ns + kAhead / 2]]);
     const uint32_t os = order[ns];
     const uint32_t r0 = group_start_[os], r1 = group_start_[os + 1];
     entry_from.push_back(static_cast<uint32_t>(row_start_[r0]));
-    for (uint32_t r = r0; r < r1; ++r) {
+    if (row_values) row_from.push_back(r0);
+    for (uint32_t r = r0; r < r1; ++r)
       mx.row_start.push_back(
           static_cast<uint32_t>(mx.row_start.back() + (row_start_[r + 1] - row_start_[r])));
-      if (actions) m.choice_action.push_back(actions_[r]);
-    }
     mx.group_start.push_back(static_cast<uint32_t>(mx.row_start.size() - 1));
   }
-  actions_.clear();
+  row_start_.clear();
+  group_start_.clear();
   std::shared_ptr<ExactModel> ex;
   if (exact_) {
     ex = std::make_shared<ExactModel>();
     ex->rewards.resize(prog_.rewards.size());
   }
-  // Per-row values (transition rewards) in the new state order.
+  // Per-row values in the new state order.
   auto permute_choices = [&](auto& from, auto& to) {
     reserve_huge(to, nrows);
-    for (uint32_t ns = 0; ns < n; ++ns)
-      for (uint32_t r = group_start_[order[ns]]; r < group_start_[order[ns] + 1]; ++r)
-        to.push_back(std::move(from[r]));
-    from = {};
+    const Prefault pf(to.data(), to.capacity() * sizeof(to[0]), threads_ > 1);
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      if constexpr (requires { from.prefetch(0); })
+        if (ns + kAhead < n) from.prefetch(row_from[ns + kAhead]);
+      const uint32_t r0 = row_from[ns], r1 = r0 + mx.num_choices(ns);
+      for (uint32_t r = r0; r < r1; ++r) to.push_back(std::move(from[r]));
+    }
   };
+  if (actions) {
+    permute_choices(actions_, m.choice_action);
+    actions_.clear();
+  }
   m.rewards.resize(prog_.rewards.size());
   for (size_t rw = 0; rw < prog_.rewards.size(); ++rw) {
     m.rewards[rw].name = prog_.rewards[rw].name;
     if (!prog_.rewards[rw].has_transition_items) continue;
     permute_choices(trans_rewards_[rw], m.rewards[rw].choice);
-    if (ex) permute_choices(qtrans_rewards_[rw], ex->rewards[rw].choice);
+    release(trans_rewards_[rw]);
+    if (ex) {
+      permute_choices(qtrans_rewards_[rw], ex->rewards[rw].choice);
+      release(qtrans_rewards_[rw]);
+    }
   }
-  row_start_.clear();
-  group_start_.clear();
+  release(row_from);
   // What needs the renumbering, then the renumbering itself freed (8 bytes per state) before
   // the transitions' copies, the build's peak; the discovery order is new_id itself, and only
   // the POMDP fixed-grid method asks for it.
@@ -996,8 +1008,8 @@ BuildResult Explorer::run() {
   for (uint32_t s : deadlocks_) dead.set(new_id[s]);
   const uint32_t first_deadlock = deadlocks_.empty() ? 0 : new_id[deadlocks_[0]];
   if (m.type == ModelType::Pomdp) res.discovery_order = std::move(new_id);
-  new_id = {};
-  order = {};
+  release(new_id);
+  release(order);
   // Calls f(k) for each old entry index k in the new order, prefetch(k) for the first entry
   // of a state kAhead states ahead.
   auto for_each_entry = [&](auto&& f, auto&& prefetch) {
@@ -1018,7 +1030,7 @@ BuildResult Explorer::run() {
     ex->probs.reserve(nnz);
     for_each_entry([&](uint64_t k) { ex->probs.push_back(std::move(qvals_[k])); },
                    [](uint64_t /*k*/) {});
-    qvals_ = {};
+    release(qvals_);
   }
   mx.cols.clear();
   reserve_huge(mx.cols, nnz);
@@ -1027,7 +1039,7 @@ BuildResult Explorer::run() {
   for_each_entry([&](uint64_t k) { mx.cols.push_back(cols_[k]); },
                  [&](uint64_t k) { cols_.prefetch(k); });
   cols_.clear();
-  entry_from = {};
+  release(entry_from);
   if (!exact_)
     for (uint32_t r = 0; r < nrows; ++r)
       sort_row(mx.cols.data() + mx.row_start[r], mx.vals.data() + mx.row_start[r],
