@@ -3,7 +3,6 @@
 // must reach the front end's located depth limits (an error with file:line:col) rather than
 // overflow the stack first; sanitizer builds need several times the stack of a release build.
 // The stack is virtual memory: only the pages a run touches become resident.
-#include <malloc.h>
 #include <pthread.h>
 
 #include "cli/app.h"
@@ -25,12 +24,6 @@ void* run_command(void* p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Blocks of 1 MiB and more (the per-state vectors of the build and the check) are mapped on
-  // their own, so that freeing one gives its memory back at once. glibc's default threshold
-  // rises to 32 MiB as such blocks are freed, after which they come from the heap, and the
-  // heap keeps what is freed below its top resident: 25 MB of crowds' 175 MB when its check
-  // began.
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   Call call{argc, argv, 70};
   pthread_attr_t attr;
   pthread_t thread;

@@ -5,6 +5,8 @@
 // does; within a choice, transitions to the same successor are summed.
 #include "recur/model/build/builder.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -1181,8 +1183,11 @@ BuildResult Explorer::run() {
 }  // namespace
 
 BuildResult build_model(const CheckedProgram& prog, const BuildOptions& opts) {
-  Explorer e(prog, opts);
-  return e.run();
+  BuildResult r = Explorer(prog, opts).run();
+  // What exploration and the final copy freed into the allocator's heap below its top stays
+  // resident beside the model otherwise (25 MB of crowds' 175 MB when its check began).
+  malloc_trim(0);
+  return r;
 }
 
 }  // namespace recur::model::build

@@ -112,14 +112,10 @@ void GridEngine::report(const std::string& msg) const {
 void GridEngine::check_memory(size_t extra) const {
   // The engine's own structures are not all the process holds (the model, the allocator's
   // slack): the resident set is the truth, and since the structures grow by doubling, the
-  // next growth is reserved too, so the limit is not overshot between two checks. A vector
-  // that doubles holds its old and its new block at once, three times its size: the largest
-  // (the backups' weights, about half of `own`) adds up to `own` for a moment. (A quarter of
-  // `own` used to suffice only because the allocator's heap kept freed blocks resident, which
-  // made the resident set look larger than it was.)
+  // next growth is reserved too, so the limit is not overshot between two checks.
   const size_t own = extra + points_.memory_bytes() + value_.capacity() * 9 + strategy_bytes_;
   const size_t bytes =
-      opt_.memory_limit_bytes != 0 ? std::max(own, current_memory_bytes()) + own : own;
+      opt_.memory_limit_bytes != 0 ? std::max(own, current_memory_bytes()) + own / 4 : own;
   if (opt_.memory_limit_bytes != 0 && bytes > opt_.memory_limit_bytes)
     throw Error::limit("fixed-grid approximation at resolution " +
                        std::to_string(opt_.resolution) + " needs more than " +
