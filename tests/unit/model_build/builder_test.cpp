@@ -134,8 +134,9 @@ TEST(Build, StatesAreSortedByValuation) {
   EXPECT_EQ(row_text(m, 0), "2:1");
   // The discovery order is kept for POMDPs only (the fixed-grid method follows it).
   EXPECT_TRUE(r.discovery_order.empty());
-  auto rp = build("pomdp\nobservables x endobservables\nmodule M\n  x : [0..2] init 0;\n"
-                  "  [] x=0 -> (x'=2);\n  [] x=2 -> (x'=1);\n  [] x=1 -> true;\nendmodule\n");
+  auto rp = build(
+      "pomdp\nobservables x endobservables\nmodule M\n  x : [0..2] init 0;\n"
+      "  [] x=0 -> (x'=2);\n  [] x=2 -> (x'=1);\n  [] x=1 -> true;\nendmodule\n");
   EXPECT_EQ(rp.discovery_order, (std::vector<uint32_t>{0, 2, 1}));
   // Variables compare in declaration order (globals first), then modules in order.
   auto r2 = build("dtmc\nglobal g : [0..1] init 1;\nmodule M\n  x : [0..1];\n  [] true -> (x'=1-x) & (g'=1-g);\nendmodule\n");
