@@ -63,7 +63,7 @@ Quotient collapse(const SparseMatrix& m, const Components& ecs, const Bitset& in
       q.matrix.cols.push_back(q.state_of[m.cols[e]]);
       q.matrix.vals.push_back(m.vals[e]);
     }
-    q.matrix.row_start.push_back(q.matrix.cols.size());
+    q.matrix.close_row();
     q.row_origin.push_back(r);
     if (rewards) {
       double v = 0;

@@ -84,7 +84,7 @@ InducedModel induce_mapped(const Model& mdp, const MemorylessStrategy& strategy,
       }
       d.choice_action.push_back(mdp.choice_action.empty() ? 0 : mdp.choice_action[r]);
     }
-    d.matrix.row_start.push_back(d.matrix.cols.size());
+    d.matrix.close_row();
   }
   d.matrix.group_start[k] = k;
 
