@@ -1,15 +1,20 @@
 // The large-scale method's Lagrangian bound alone (subgradient.h) on a scenario: the bound
 // after each improvement, with its step and time, for tuning the dual method.
-// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]]
+// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]] [rows:N:M:K]
+// rows:N:M:K: after the first run, N rounds of subset-row cut separation (row_cuts.h), at most
+// K new cuts a round, each robot pricing at most M of them exactly, each round as long as the
+// first run, resumed from the last multipliers.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/patrol.h"
+#include "recur/plan/row_cuts.h"
 #include "recur/plan/subgradient.h"
 #include "recur/plan/visit_cuts.h"
 #include "recur/plan/warm_start.h"
@@ -58,7 +63,143 @@ int main(int argc, char** argv) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("step %5d  %7.2f s  bound %.2f\n", step, s, bound);
   };
-  const recur::plan::SubgradientResult sg = recur::plan::subgradient_bound(problem, cover, so);
+  std::vector<std::vector<recur::plan::RobotPath>> history;
+  so.on_step = [&](const std::vector<recur::plan::RobotPath>& paths) {
+    history.push_back(paths);
+    if (history.size() > 200) history.erase(history.begin());
+  };
+  int rounds = 0, per_robot = 1, per_round = 10;
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]).rfind("rows:", 0) == 0)
+      std::sscanf(argv[i], "rows:%d:%d:%d", &rounds, &per_robot, &per_round);
+  int fam_size = 0, fam_offset = 0, fam_per_robot = 2;
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]).rfind("counts:", 0) == 0)
+      std::sscanf(argv[i], "counts:%d:%d:%d", &fam_size, &fam_offset, &fam_per_robot);
+  recur::plan::SubgradientResult sg = recur::plan::subgradient_bound(problem, cover, so);
+  // counts:SIZE:OFFSET:M: capped count rows (count_rows.h) on each part's SIZE farthest rooms,
+  // each robot carrying its own part's family and the M - 1 it touched most, for another run
+  // as long as the first, resumed from its multipliers.
+  if (fam_size > 0) {
+    const recur::plan::PatrolPlan patrol = recur::plan::patrol_schedule(problem, cover);
+    so.count_families = recur::plan::part_count_families(problem, cover, patrol.owner, fam_size, fam_offset);
+    so.count_tracking.assign(problem.robots.size(), {});
+    for (size_t b = 0; b < problem.robots.size(); ++b) {
+      std::vector<std::pair<double, int>> touch;
+      for (size_t f = 0; f < so.count_families.size(); ++f) {
+        const auto& fam = so.count_families[f];
+        double sum = 0;
+        for (const auto& st : history)
+          for (size_t i = 0; i < fam.intervals.size(); ++i) sum += recur::plan::count_visits(problem, fam, i, st[b]);
+        const bool own = patrol.owner[problem.rooms[fam.rooms[0]].place] == static_cast<int>(b);
+        touch.emplace_back(own ? -1e18 : -sum, static_cast<int>(f));
+      }
+      std::sort(touch.begin(), touch.end());
+      for (size_t i = 0; i < touch.size() && static_cast<int>(i) < fam_per_robot; ++i)
+        if (touch[i].first < 0) so.count_tracking[b].push_back(touch[i].second);
+      std::printf("%s counts families", problem.robots[b].name.c_str());
+      for (int f : so.count_tracking[b]) std::printf(" %d", f);
+      std::printf("\n");
+    }
+    for (const auto& fam : so.count_families) {
+      std::printf("family:");
+      for (int j : fam.rooms) std::printf(" %s", problem.places[problem.rooms[j].place].name.c_str());
+      for (const auto& [a, b] : fam.intervals) std::printf(" [%d,%d]", a, b);
+      std::printf("\n");
+    }
+    so.start = sg.multipliers;
+    if (std::getenv("MU_SCAN")) {
+      for (double mu : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
+        recur::plan::SubgradientOptions one = so;
+        one.max_steps = 1;
+        one.on_better = nullptr;
+        one.on_step = nullptr;
+        size_t rows = 0;
+        for (const auto& fam : so.count_families) rows += fam.intervals.size();
+        one.start.resize(sg.multipliers.size() + rows, mu);
+        std::printf("  rho %.2f: value %.3f\n", mu, recur::plan::subgradient_bound(problem, cover, one).bound);
+      }
+    }
+    history.clear();
+    const recur::plan::SubgradientResult next = recur::plan::subgradient_bound(problem, cover, so);
+    std::printf("with count rows: bound %.2f (%d steps)\n", next.bound, next.steps);
+    if (next.bound > sg.bound) sg = next;
+  }
+  for (int round = 0; round < rounds; ++round) {
+    recur::plan::RowCutSelection pick =
+        recur::plan::select_row_cuts(problem, cover, history,
+                                     recur::plan::patrol_schedule(problem, cover).owner, per_robot,
+                                     per_round);
+    const auto& found = pick.cuts;
+    for (const auto& c : found) {
+      std::printf("row cut on %s, windows from steps", problem.places[problem.rooms[c.room].place].name.c_str());
+      for (int w : c.windows) std::printf(" %d", cover.windows[w].steps.front());
+      std::printf("\n");
+    }
+    if (found.empty()) break;
+    so.row_cuts = found;
+    so.row_tracking = pick.tracking;
+    for (size_t b = 0; b < so.row_tracking.size(); ++b) {
+      std::printf("%s tracks", problem.robots[b].name.c_str());
+      for (int c : so.row_tracking[b]) std::printf(" %s", problem.places[problem.rooms[so.row_cuts[c].room].place].name.c_str());
+      std::printf("\n");
+    }
+    const size_t old_size = sg.multipliers.size();
+    so.start = sg.multipliers;
+    so.start.resize(cover.windows.size() + so.cuts.size() + so.row_cuts.size(), 0.0);
+    // MU_SCAN=1: the Lagrangian value at the best multipliers with every row cut's at mu.
+    if (std::getenv("MU_SCAN")) {
+      for (double mu : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
+        recur::plan::SubgradientOptions one = so;
+        one.max_steps = 1;
+        one.on_better = nullptr;
+        one.on_step = nullptr;
+        for (size_t c = old_size; c < one.start.size(); ++c) one.start[c] = mu;
+        std::printf("  mu %.2f: value %.3f\n", mu, recur::plan::subgradient_bound(problem, cover, one).bound);
+      }
+    }
+    if (std::getenv("MU_SET"))
+      for (size_t c = old_size; c < so.start.size(); ++c) so.start[c] = std::atof(std::getenv("MU_SET"));
+    std::printf("multipliers before the row cuts: %zu\n", old_size);
+    history.clear();
+    recur::plan::SubgradientResult next = recur::plan::subgradient_bound(problem, cover, so);
+    std::printf("round %d: %zu row cuts, bound %.2f (%d steps)\n", round + 1, so.row_cuts.size(), next.bound, next.steps);
+    {
+      const size_t base = cover.windows.size() + so.cuts.size();
+      for (size_t c = 0; c < so.row_cuts.size(); ++c) {
+        double lhs = 0;
+        for (const auto& st : history)
+          for (size_t b = 0; b < st.size(); ++b) lhs += recur::plan::row_cut_coefficient(problem, cover, so.row_cuts[c], st[b]);
+        std::printf("  cut %zu mu %.3f (best) avg lhs %.3f\n", c, next.multipliers.size() > base + c ? next.multipliers[base + c] : -1.0, history.empty() ? 0.0 : lhs / history.size());
+      }
+    }
+    if (next.bound > sg.bound || next.multipliers.size() != sg.multipliers.size()) sg = next;
+    else sg.multipliers.resize(so.start.size(), 0.0);
+  }
+  // PATHS_SEEN=1: each robot's distinct paths over the last steps, with their counts.
+  if (std::getenv("PATHS_SEEN")) {
+    for (size_t b = 0; b < problem.robots.size(); ++b) {
+      std::map<std::string, int> seen;
+      for (const auto& step : history) {
+        const auto& place = step[b].place;
+        std::string desc = "E" + std::to_string(step[b].energy) + ":";
+        for (int t = 0; t <= problem.period; ++t) {
+          if (problem.places[place[t]].is_charger) continue;
+          int e = t;
+          while (e <= problem.period && !problem.places[place[e]].is_charger) ++e;
+          std::string rooms;
+          for (int u = t; u < e; ++u)
+            if (rooms.find(problem.places[place[u]].name) == std::string::npos && problem.places[place[u]].name[0] == 'R')
+              rooms += problem.places[place[u]].name + ".";
+          desc += " [" + std::to_string(t) + "+" + std::to_string(e - t) + " " + rooms + "->" +
+                  (e <= problem.period ? problem.places[place[e]].name : "?") + "]";
+          t = e;
+        }
+        ++seen[desc];
+      }
+      for (const auto& [desc, n] : seen) std::printf("%s x%d %s\n", problem.robots[b].name.c_str(), n, desc.c_str());
+    }
+  }
   // What the relaxation does at the best multipliers: each robot's excursions off the
   // chargers (first step, length, the charger it ends on, the part of the building it visits).
   for (size_t b = 0; b < sg.paths.size(); ++b) {

@@ -5,6 +5,7 @@
 // elsewhere, never 0 (BC), never in a room at a blocked step (UT), home at step T with at
 // least its start charge (FR, ωR). The search is exact (dynamic programming over that
 // graph), which is what makes the Lagrangian lower bound of the master valid.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -38,12 +39,40 @@ struct RobotPath {
   double cost = 0;     ///< energy_weight * energy plus its prices
 };
 
+/// Subset-row cuts (row_cuts.h) that a robot's programme prices exactly: for each, the room's
+/// place, the steps of its three windows and its multiplier mu. A path that holds the robot in
+/// the place at some step of n of the three windows earns -mu * ceil(n / 2), which depends on
+/// which windows it has already covered: the programme carries that as 3 bits per cut (at
+/// most 4 cuts, i.e. 4096 times the states).
+struct TrackedCut {
+  int place = 0;
+  std::array<std::vector<int>, 3> steps;
+  double mu = 0;
+};
+
+/// A capped visit count that a robot's programme prices exactly (count_rows.h): within each
+/// of its disjoint step intervals, each visit to one of its places (presence at the
+/// interval's first step, or an arrival later) earns -rho of the interval, until `cap`
+/// visits in that interval; the count restarts at each interval. Carried as a counter
+/// 0..cap, i.e. cap + 1 times the states.
+struct TrackedCount {
+  std::vector<char> in_set;         ///< per place: counts
+  std::vector<int> interval_of;     ///< per step 0..T: its interval, or -1
+  std::vector<char> interval_start; ///< per step 0..T: first step of an interval
+  std::vector<double> rho;          ///< per interval
+  int cap = 1;
+};
+
 /// The cheapest path of robot `robot` for each admissible start charge (the fixed ω, or
 /// every charge 1..capacity for auto ω), cheapest first; empty when the robot cannot keep
 /// BC, UT and FR on its own. With a start state: the one cheapest path from the observed place
 /// and charge at t0, outside the closed places after t0, home at T with at least its ω.
 /// `energy_weight` 0 prices feasibility only.
+/// `tracked` and `counts` (no start state only) add those cuts' and counts' bonuses to the
+/// cost.
 std::vector<RobotPath> price_robot(const scenario::PlanProblem& problem, int robot,
-                                   const StepPrices& prices, double energy_weight = 1.0);
+                                   const StepPrices& prices, double energy_weight = 1.0,
+                                   const std::vector<TrackedCut>& tracked = {},
+                                   const std::vector<TrackedCount>& counts = {});
 
 }  // namespace recur::plan

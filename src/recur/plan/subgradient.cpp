@@ -20,18 +20,6 @@ constexpr int kPatience = 40;
 // window per step, and unscaled the cuts' multipliers grow far too slowly (measured).
 constexpr double kCutScale = 20.0;
 
-// How often a window counts a path: presence at its first step plus each arrival at a
-// later step (the master's u/v link counting, so the two bounds relax the same rows).
-double window_count(const CoverWindow& w, int room_place, const RobotPath& path) {
-  double n = 0;
-  for (size_t i = 0; i < w.steps.size(); ++i) {
-    const int t = w.steps[i];
-    if (path.place[t] != room_place) continue;
-    if (i == 0 || path.place[t - 1] != room_place) n += 1;
-  }
-  return n;
-}
-
 }  // namespace
 
 SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover& cover,
@@ -46,9 +34,61 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
   if (W == 0 || k == 0) return out;
   // Multipliers: the windows, then the cuts (each scaled to right-hand side kCutScale).
   const size_t C = options.cuts.size();
-  std::vector<double> pi(W + C, 0.0), g(W + C), d(W + C, 0.0);
-  if (options.start.size() == W + C)
-    for (size_t i = 0; i < W + C; ++i) pi[i] = std::max(0.0, options.start[i]);
+  const size_t R = options.row_cuts.size();
+  // Count rows: family f's interval i is multiplier W + C + R + row_base[f] + i.
+  const size_t F = options.count_families.size();
+  std::vector<size_t> row_base(F + 1, 0);
+  for (size_t f = 0; f < F; ++f)
+    row_base[f + 1] = row_base[f] + options.count_families[f].intervals.size();
+  const size_t Q0 = W + C + R;
+  const size_t N = Q0 + row_base[F];
+  std::vector<double> pi(N, 0.0), g(N), d(N, 0.0);
+  if (options.start.size() <= N)
+    for (size_t i = 0; i < options.start.size(); ++i) pi[i] = std::max(0.0, options.start[i]);
+  // Which robot prices which row cut exactly (the rest price it by their visit counts).
+  std::vector<std::vector<int>> tracking(k);
+  std::vector<std::vector<char>> tracks(k, std::vector<char>(R, 0));
+  for (int r = 0; r < k && r < static_cast<int>(options.row_tracking.size()); ++r)
+    for (int c : options.row_tracking[r])
+      if (c >= 0 && static_cast<size_t>(c) < R && tracking[r].size() < 4 && !tracks[r][c]) {
+        tracking[r].push_back(c);
+        tracks[r][c] = 1;
+      }
+  std::vector<std::vector<int>> counting(k);
+  std::vector<std::vector<char>> counts_exactly(k, std::vector<char>(F, 0));
+  for (int r = 0; r < k && r < static_cast<int>(options.count_tracking.size()); ++r)
+    for (int f : options.count_tracking[r])
+      if (f >= 0 && static_cast<size_t>(f) < F && counting[r].size() < 2 && !counts_exactly[r][f]) {
+        counting[r].push_back(f);
+        counts_exactly[r][f] = 1;
+      }
+  // A count row's multiplier (scaled to right-hand side 1) prices each visit to its rooms in
+  // its interval at rho / |Q|; `sign` as for the row cuts below.
+  auto add_count_family = [&](StepPrices& to, size_t f, double sign) {
+    const CountFamily& fam = options.count_families[f];
+    const double q = static_cast<double>(fam.rooms.size());
+    for (size_t i = 0; i < fam.intervals.size(); ++i) {
+      const double rho = pi[Q0 + row_base[f] + i] / q;
+      if (rho == 0) continue;
+      const auto [first, last] = fam.intervals[i];
+      for (int room : fam.rooms) {
+        const int pj = problem.rooms[room].place;
+        for (int t = first; t <= last; ++t) to.arrive[static_cast<size_t>(t) * P + pj] += sign * rho;
+        to.stay[static_cast<size_t>(first) * P + pj] += sign * rho;
+      }
+    }
+  };
+  // A row cut's multiplier enters a window's prices like the window's own multiplier (its
+  // visit-count upper bound); `sign` -1 adds it, +1 takes it back out.
+  auto add_row_cut = [&](StepPrices& to, size_t c, double sign) {
+    const RowCut& cut = options.row_cuts[c];
+    const int pj = problem.rooms[cut.room].place;
+    for (int w : cut.windows) {
+      const auto& steps = cover.windows[w].steps;
+      for (int t : steps) to.arrive[static_cast<size_t>(t) * P + pj] += sign * pi[W + C + c];
+      to.stay[static_cast<size_t>(steps.front()) * P + pj] += sign * pi[W + C + c];
+    }
+  };
   StepPrices prices(problem);
   double theta = 2.0;
   int since_better = 0;
@@ -76,11 +116,36 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
             pi[W + c] * static_cast<double>(cut.arrivals) / rhs;
       }
     }
+    for (size_t c = 0; c < R; ++c)
+      if (pi[W + C + c] != 0) add_row_cut(prices, c, -1.0);
+    for (size_t f = 0; f < F; ++f) add_count_family(prices, f, -1.0);
+    auto price = [&](int r) {
+      if (tracking[r].empty() && counting[r].empty()) {
+        paths[r] = price_robot(problem, r, prices, 1.0);
+        return;
+      }
+      StepPrices own = prices;
+      std::vector<TrackedCut> exact;
+      for (int c : tracking[r]) {
+        if (pi[W + C + c] != 0) add_row_cut(own, static_cast<size_t>(c), 1.0);
+        exact.push_back(tracked_cut(problem, cover, options.row_cuts[c], pi[W + C + c]));
+      }
+      std::vector<TrackedCount> exact_counts;
+      for (int f : counting[r]) {
+        add_count_family(own, static_cast<size_t>(f), 1.0);
+        const CountFamily& fam = options.count_families[f];
+        std::vector<double> rho;
+        for (size_t i = 0; i < fam.intervals.size(); ++i)
+          rho.push_back(pi[Q0 + row_base[f] + i] / static_cast<double>(fam.rooms.size()));
+        exact_counts.push_back(tracked_count(problem, fam, rho));
+      }
+      paths[r] = price_robot(problem, r, own, 1.0, exact, exact_counts);
+    };
     std::vector<std::thread> pool;
     pool.reserve(n);
     for (int w = 0; w < n; ++w)
       pool.emplace_back([&, w] {
-        for (int r = w; r < k; r += n) paths[r] = price_robot(problem, r, prices, 1.0);
+        for (int r = w; r < k; r += n) price(r);
       });
     for (auto& th : pool) th.join();
     // The value in floating point, less a margin for rounding: each multiplier enters at
@@ -95,6 +160,20 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
       value += kCutScale * pi[W + c];
       magnitude += kCutScale * pi[W + c] * static_cast<double>(2 * problem.period + 1);
     }
+    for (size_t c = 0; c < R; ++c) {
+      value += 2 * pi[W + C + c];
+      double steps = 0;
+      for (int w : options.row_cuts[c].windows)
+        steps += static_cast<double>(cover.windows[w].steps.size() + 2);
+      magnitude += pi[W + C + c] * (2 + steps);
+    }
+    for (size_t f = 0; f < F; ++f)
+      for (size_t i = 0; i < options.count_families[f].intervals.size(); ++i) {
+        const double rho = pi[Q0 + row_base[f] + i];
+        const auto [first, last] = options.count_families[f].intervals[i];
+        value += rho;
+        magnitude += rho * (1 + static_cast<double>(last - first + 2));
+      }
     for (int r = 0; r < k; ++r) {
       if (paths[r].empty()) return out;  // a robot with no path: the caller reports it
       value += paths[r].front().cost;
@@ -120,7 +199,7 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
       const CoverWindow& win = cover.windows[w];
       const int pj = problem.rooms[win.room].place;
       double c = 0;
-      for (int r = 0; r < k; ++r) c += window_count(win, pj, paths[r].front());
+      for (int r = 0; r < k; ++r) c += window_visits(win, pj, paths[r].front());
       g[w] = 1 - c;
     }
     for (size_t c = 0; c < C; ++c) {
@@ -137,9 +216,35 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
       }
       g[W + c] = kCutScale * (1 - lhs / static_cast<double>(cut.rhs));
     }
+    for (size_t c = 0; c < R; ++c) {
+      double lhs = 0;
+      for (int r = 0; r < k; ++r)
+        lhs += tracks[r][c]
+                   ? row_cut_coefficient(problem, cover, options.row_cuts[c], paths[r].front())
+                   : row_cut_relaxed(problem, cover, options.row_cuts[c], paths[r].front());
+      g[W + C + c] = 2 - lhs;
+    }
+    for (size_t f = 0; f < F; ++f) {
+      const CountFamily& fam = options.count_families[f];
+      const int q = static_cast<int>(fam.rooms.size());
+      for (size_t i = 0; i < fam.intervals.size(); ++i) {
+        double lhs = 0;
+        for (int r = 0; r < k; ++r) {
+          const int v = count_visits(problem, fam, i, paths[r].front());
+          lhs += counts_exactly[r][f] ? std::min(v, q) : v;
+        }
+        g[Q0 + row_base[f] + i] = 1 - lhs / q;
+      }
+    }
+    if (options.on_step) {
+      std::vector<RobotPath> cheapest;
+      cheapest.reserve(k);
+      for (int r = 0; r < k; ++r) cheapest.push_back(paths[r].front());
+      options.on_step(cheapest);
+    }
     // Deflection (a share of the last direction): the iterates' average, not any one of them,
     // is what violates the rows whose multipliers must grow, the cuts' above all.
-    for (size_t i = 0; i < W + C; ++i) {
+    for (size_t i = 0; i < N; ++i) {
       d[i] = g[i] + kDeflection * d[i];
       if (pi[i] <= 0 && d[i] < 0) d[i] = 0;  // projected: a multiplier at 0 cannot go down
       norm += d[i] * d[i];
@@ -160,7 +265,7 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
     // Polyak's step length (on the subgradient), taken along the deflected direction.
     const double target = std::max(options.upper_bound, value + 1.0);
     const double s = theta * (target - value) / std::sqrt(g_norm * norm);
-    for (size_t w = 0; w < W + C; ++w) pi[w] = std::max(0.0, pi[w] + s * d[w]);
+    for (size_t w = 0; w < N; ++w) pi[w] = std::max(0.0, pi[w] + s * d[w]);
   }
   return out;
 }

@@ -7,8 +7,10 @@
 #include <functional>
 #include <vector>
 
+#include "recur/plan/count_rows.h"
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/robot_pricing.h"
+#include "recur/plan/row_cuts.h"
 #include "recur/plan/visit_cuts.h"
 #include "recur/scenario/exact/plan_problem.h"
 
@@ -22,7 +24,17 @@ struct SubgradientOptions {
   /// Visit cuts (visit_cuts.h), dualised with the windows: valid for every schedule, they
   /// lift the bound above the covering LP's.
   std::vector<VisitCut> cuts;
-  /// Multipliers to start from (windows, then cuts, as in SubgradientResult::multipliers);
+  /// Subset-row cuts (row_cuts.h), dualised with the rest, and for each robot the cuts it
+  /// prices exactly (indices into row_cuts, at most 4; empty: none); the others it prices by
+  /// their visit counts, which keeps the bound valid.
+  std::vector<RowCut> row_cuts;
+  std::vector<std::vector<int>> row_tracking;
+  /// Capped count rows (count_rows.h), one per family interval, and for each robot the
+  /// families it prices exactly (at most 2; the others by their plain visit counts).
+  std::vector<CountFamily> count_families;
+  std::vector<std::vector<int>> count_tracking;
+  /// Multipliers to start from (windows, cuts, row cuts, then count rows, as in
+  /// SubgradientResult::multipliers; windows and cuts alone leave the row cuts at 0);
   /// empty: all 0. Any start gives a valid bound; a good one saves steps (warm_start.h).
   std::vector<double> start;
   /// Called with the robots' priced paths whenever they cover every window (a Lagrangian
@@ -31,13 +43,16 @@ struct SubgradientOptions {
   /// Called with the step (1-based) and the value whenever the bound improves, for benches
   /// that trace the convergence (bench/bound_bench.cpp); may be empty.
   std::function<void(int, double)> on_better;
+  /// Called after every step with each robot's priced path (for separation); may be empty.
+  std::function<void(const std::vector<RobotPath>&)> on_step;
 };
 
 struct SubgradientResult {
   double bound = 0;  ///< the best Lagrangian value reached (before rounding up)
   int steps = 0;
-  /// The multipliers of that value: the windows', then the cuts' (in the scaled units the
-  /// method works in; SubgradientOptions::start takes them back).
+  /// The multipliers of that value: the windows', the cuts' (in the scaled units the method
+  /// works in), the row cuts', then the count rows' (family by family, interval by interval, each
+  /// row scaled to right-hand side 1); SubgradientOptions::start takes them back.
   std::vector<double> multipliers;
   /// Each robot's cheapest path at those multipliers (what the relaxation does there).
   std::vector<RobotPath> paths;
