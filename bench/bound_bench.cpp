@@ -1,9 +1,16 @@
 // The large-scale method's Lagrangian bound alone (subgradient.h) on a scenario: the bound
 // after each improvement, with its step and time, for tuning the dual method.
-// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]] [rows:N:M:K]
-// rows:N:M:K: after the first run, N rounds of subset-row cut separation (row_cuts.h), at most
-// K new cuts a round, each robot pricing at most M of them exactly, each round as long as the
-// first run, resumed from the last multipliers.
+// Usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]] [options]
+// Options (experiments with the rows of row_cuts.h and count_rows.h, after the first run):
+//   rows:N:M:K     N rounds of subset-row cut separation, at most K cuts, each robot pricing at
+//                  most M exactly (select_row_cuts), each round as long as the first run,
+//                  resumed from the best multipliers
+//   rooms=R5,R15   with rows: only these rooms' cuts, carried by every robot
+//   counts:S:O:M   capped count rows on each part's S farthest rooms, intervals from offset O,
+//                  each robot carrying its own part's family and M - 1 more
+//   scan           the Lagrangian value at the first run's multipliers with the new rows'
+//                  multipliers all at mu, for a few mu
+//   paths          each robot's distinct priced paths over the last 200 steps
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -72,6 +79,14 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
     if (std::string(argv[i]).rfind("rows:", 0) == 0)
       std::sscanf(argv[i], "rows:%d:%d:%d", &rounds, &per_robot, &per_round);
+  std::string only_rooms;
+  bool scan = false, paths_seen = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("rooms=", 0) == 0) only_rooms = a.substr(6);
+    if (a == "scan") scan = true;
+    if (a == "paths") paths_seen = true;
+  }
   int fam_size = 0, fam_offset = 0, fam_per_robot = 2;
   for (int i = 2; i < argc; ++i)
     if (std::string(argv[i]).rfind("counts:", 0) == 0)
@@ -82,7 +97,8 @@ int main(int argc, char** argv) {
   // as long as the first, resumed from its multipliers.
   if (fam_size > 0) {
     const recur::plan::PatrolPlan patrol = recur::plan::patrol_schedule(problem, cover);
-    so.count_families = recur::plan::part_count_families(problem, cover, patrol.owner, fam_size, fam_offset);
+    so.count_families =
+        recur::plan::part_count_families(problem, cover, patrol.owner, fam_size, fam_offset);
     so.count_tracking.assign(problem.robots.size(), {});
     for (size_t b = 0; b < problem.robots.size(); ++b) {
       std::vector<std::pair<double, int>> touch;
@@ -90,7 +106,8 @@ int main(int argc, char** argv) {
         const auto& fam = so.count_families[f];
         double sum = 0;
         for (const auto& st : history)
-          for (size_t i = 0; i < fam.intervals.size(); ++i) sum += recur::plan::count_visits(problem, fam, i, st[b]);
+          for (size_t i = 0; i < fam.intervals.size(); ++i)
+            sum += recur::plan::count_visits(problem, fam, i, st[b]);
         const bool own = patrol.owner[problem.rooms[fam.rooms[0]].place] == static_cast<int>(b);
         touch.emplace_back(own ? -1e18 : -sum, static_cast<int>(f));
       }
@@ -103,12 +120,13 @@ int main(int argc, char** argv) {
     }
     for (const auto& fam : so.count_families) {
       std::printf("family:");
-      for (int j : fam.rooms) std::printf(" %s", problem.places[problem.rooms[j].place].name.c_str());
+      for (int j : fam.rooms)
+        std::printf(" %s", problem.places[problem.rooms[j].place].name.c_str());
       for (const auto& [a, b] : fam.intervals) std::printf(" [%d,%d]", a, b);
       std::printf("\n");
     }
     so.start = sg.multipliers;
-    if (std::getenv("MU_SCAN")) {
+    if (scan) {
       for (double mu : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
         recur::plan::SubgradientOptions one = so;
         one.max_steps = 1;
@@ -117,7 +135,8 @@ int main(int argc, char** argv) {
         size_t rows = 0;
         for (const auto& fam : so.count_families) rows += fam.intervals.size();
         one.start.resize(sg.multipliers.size() + rows, mu);
-        std::printf("  rho %.2f: value %.3f\n", mu, recur::plan::subgradient_bound(problem, cover, one).bound);
+        std::printf("  rho %.2f: value %.3f\n", mu,
+                    recur::plan::subgradient_bound(problem, cover, one).bound);
       }
     }
     history.clear();
@@ -126,13 +145,27 @@ int main(int argc, char** argv) {
     if (next.bound > sg.bound) sg = next;
   }
   for (int round = 0; round < rounds; ++round) {
-    recur::plan::RowCutSelection pick =
-        recur::plan::select_row_cuts(problem, cover, history,
-                                     recur::plan::patrol_schedule(problem, cover).owner, per_robot,
-                                     per_round);
+    recur::plan::RowCutSelection pick;
+    if (only_rooms.empty()) {
+      pick = recur::plan::select_row_cuts(problem, cover, history,
+                                          recur::plan::patrol_schedule(problem, cover).owner,
+                                          per_robot, per_round);
+    } else {  // rooms=A,B: the most violated cut of each, carried by every robot
+      const std::string list = "," + only_rooms + ",";
+      for (const auto& c : recur::plan::separate_row_cuts(problem, cover, history, {}, 1 << 20))
+        if (list.find("," + problem.places[problem.rooms[c.room].place].name + ",") !=
+                std::string::npos &&
+            static_cast<int>(pick.cuts.size()) < per_round)
+          pick.cuts.push_back(c);
+      pick.tracking.assign(problem.robots.size(), {});
+      for (auto& t : pick.tracking)
+        for (size_t c = 0; c < pick.cuts.size() && static_cast<int>(c) < per_robot; ++c)
+          t.push_back(static_cast<int>(c));
+    }
     const auto& found = pick.cuts;
     for (const auto& c : found) {
-      std::printf("row cut on %s, windows from steps", problem.places[problem.rooms[c.room].place].name.c_str());
+      std::printf("row cut on %s, windows from steps",
+                  problem.places[problem.rooms[c.room].place].name.c_str());
       for (int w : c.windows) std::printf(" %d", cover.windows[w].steps.front());
       std::printf("\n");
     }
@@ -141,43 +174,48 @@ int main(int argc, char** argv) {
     so.row_tracking = pick.tracking;
     for (size_t b = 0; b < so.row_tracking.size(); ++b) {
       std::printf("%s tracks", problem.robots[b].name.c_str());
-      for (int c : so.row_tracking[b]) std::printf(" %s", problem.places[problem.rooms[so.row_cuts[c].room].place].name.c_str());
+      for (int c : so.row_tracking[b])
+        std::printf(" %s", problem.places[problem.rooms[so.row_cuts[c].room].place].name.c_str());
       std::printf("\n");
     }
     const size_t old_size = sg.multipliers.size();
     so.start = sg.multipliers;
     so.start.resize(cover.windows.size() + so.cuts.size() + so.row_cuts.size(), 0.0);
-    // MU_SCAN=1: the Lagrangian value at the best multipliers with every row cut's at mu.
-    if (std::getenv("MU_SCAN")) {
+    // scan: the Lagrangian value at the best multipliers with every row cut's at mu.
+    if (scan) {
       for (double mu : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
         recur::plan::SubgradientOptions one = so;
         one.max_steps = 1;
         one.on_better = nullptr;
         one.on_step = nullptr;
         for (size_t c = old_size; c < one.start.size(); ++c) one.start[c] = mu;
-        std::printf("  mu %.2f: value %.3f\n", mu, recur::plan::subgradient_bound(problem, cover, one).bound);
+        std::printf("  mu %.2f: value %.3f\n", mu,
+                    recur::plan::subgradient_bound(problem, cover, one).bound);
       }
     }
-    if (std::getenv("MU_SET"))
-      for (size_t c = old_size; c < so.start.size(); ++c) so.start[c] = std::atof(std::getenv("MU_SET"));
-    std::printf("multipliers before the row cuts: %zu\n", old_size);
     history.clear();
     recur::plan::SubgradientResult next = recur::plan::subgradient_bound(problem, cover, so);
-    std::printf("round %d: %zu row cuts, bound %.2f (%d steps)\n", round + 1, so.row_cuts.size(), next.bound, next.steps);
+    std::printf("round %d: %zu row cuts, bound %.2f (%d steps)\n", round + 1, so.row_cuts.size(),
+                next.bound, next.steps);
     {
       const size_t base = cover.windows.size() + so.cuts.size();
       for (size_t c = 0; c < so.row_cuts.size(); ++c) {
         double lhs = 0;
         for (const auto& st : history)
-          for (size_t b = 0; b < st.size(); ++b) lhs += recur::plan::row_cut_coefficient(problem, cover, so.row_cuts[c], st[b]);
-        std::printf("  cut %zu mu %.3f (best) avg lhs %.3f\n", c, next.multipliers.size() > base + c ? next.multipliers[base + c] : -1.0, history.empty() ? 0.0 : lhs / history.size());
+          for (size_t b = 0; b < st.size(); ++b)
+            lhs += recur::plan::row_cut_coefficient(problem, cover, so.row_cuts[c], st[b]);
+        std::printf("  cut %zu mu %.3f (best) avg lhs %.3f\n", c,
+                    next.multipliers.size() > base + c ? next.multipliers[base + c] : -1.0,
+                    history.empty() ? 0.0 : lhs / history.size());
       }
     }
-    if (next.bound > sg.bound || next.multipliers.size() != sg.multipliers.size()) sg = next;
-    else sg.multipliers.resize(so.start.size(), 0.0);
+    if (next.bound > sg.bound || next.multipliers.size() != sg.multipliers.size())
+      sg = next;
+    else
+      sg.multipliers.resize(so.start.size(), 0.0);
   }
-  // PATHS_SEEN=1: each robot's distinct paths over the last steps, with their counts.
-  if (std::getenv("PATHS_SEEN")) {
+  // paths: each robot's distinct paths over the last 200 steps, with their counts.
+  if (paths_seen) {
     for (size_t b = 0; b < problem.robots.size(); ++b) {
       std::map<std::string, int> seen;
       for (const auto& step : history) {
@@ -189,7 +227,8 @@ int main(int argc, char** argv) {
           while (e <= problem.period && !problem.places[place[e]].is_charger) ++e;
           std::string rooms;
           for (int u = t; u < e; ++u)
-            if (rooms.find(problem.places[place[u]].name) == std::string::npos && problem.places[place[u]].name[0] == 'R')
+            if (rooms.find(problem.places[place[u]].name) == std::string::npos &&
+                problem.places[place[u]].name[0] == 'R')
               rooms += problem.places[place[u]].name + ".";
           desc += " [" + std::to_string(t) + "+" + std::to_string(e - t) + " " + rooms + "->" +
                   (e <= problem.period ? problem.places[place[e]].name : "?") + "]";
@@ -197,7 +236,8 @@ int main(int argc, char** argv) {
         }
         ++seen[desc];
       }
-      for (const auto& [desc, n] : seen) std::printf("%s x%d %s\n", problem.robots[b].name.c_str(), n, desc.c_str());
+      for (const auto& [desc, n] : seen)
+        std::printf("%s x%d %s\n", problem.robots[b].name.c_str(), n, desc.c_str());
     }
   }
   // What the relaxation does at the best multipliers: each robot's excursions off the

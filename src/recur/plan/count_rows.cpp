@@ -58,8 +58,7 @@ TrackedCount tracked_count(const PlanProblem& problem, const CountFamily& family
 }
 
 std::vector<CountFamily> part_count_families(const PlanProblem& problem, const RoomCover& cover,
-                                             const std::vector<int>& owner, int size,
-                                             int offset) {
+                                             const std::vector<int>& owner, int size, int offset) {
   std::vector<CountFamily> out;
   const int P = static_cast<int>(problem.places.size());
   std::vector<int> room_of_place(P, -1);
@@ -74,8 +73,7 @@ std::vector<CountFamily> part_count_families(const PlanProblem& problem, const R
       const int p = queue.front();
       queue.pop_front();
       for (int q : problem.doors[p])
-        if (dist[q] < 0 && q < static_cast<int>(owner.size()) &&
-            owner[q] == static_cast<int>(r)) {
+        if (dist[q] < 0 && q < static_cast<int>(owner.size()) && owner[q] == static_cast<int>(r)) {
           dist[q] = dist[p] + 1;
           queue.push_back(q);
         }

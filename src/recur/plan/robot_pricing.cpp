@@ -146,19 +146,19 @@ std::vector<RobotPath> price(const PlanProblem& problem, int robot, const StepPr
                                     prices.door_offset[p] + k];
               int m1 = m;
               if constexpr (kExtended) {
-              if (tracked_n > 0) m1 |= static_cast<int>(bits[static_cast<size_t>(t1) * P + q]);
-              for (int i = 0; i < counts_n; ++i) {
-                const TrackedCount& tc = counts[i];
-                const int iv = tc.interval_of[t1];
-                int d = (m / stride[i]) % (tc.cap + 1);
-                const int d0 = d;
-                if (iv < 0 || tc.interval_start[t1]) d = 0;
-                if (iv >= 0 && tc.in_set[q] && (k >= 0 || tc.interval_start[t1]) && d < tc.cap) {
-                  ++d;
-                  cost -= tc.rho[iv];
+                if (tracked_n > 0) m1 |= static_cast<int>(bits[static_cast<size_t>(t1) * P + q]);
+                for (int i = 0; i < counts_n; ++i) {
+                  const TrackedCount& tc = counts[i];
+                  const int iv = tc.interval_of[t1];
+                  int d = (m / stride[i]) % (tc.cap + 1);
+                  const int d0 = d;
+                  if (iv < 0 || tc.interval_start[t1]) d = 0;
+                  if (iv >= 0 && tc.in_set[q] && (k >= 0 || tc.interval_start[t1]) && d < tc.cap) {
+                    ++d;
+                    cost -= tc.rho[iv];
+                  }
+                  m1 += (d - d0) * stride[i];
                 }
-                m1 += (d - d0) * stride[i];
-              }
               }
               const size_t to = index(q, c1, m1);
               if (cost < next[to]) {

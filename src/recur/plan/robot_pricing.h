@@ -56,10 +56,10 @@ struct TrackedCut {
 /// visits in that interval; the count restarts at each interval. Carried as a counter
 /// 0..cap, i.e. cap + 1 times the states.
 struct TrackedCount {
-  std::vector<char> in_set;         ///< per place: counts
-  std::vector<int> interval_of;     ///< per step 0..T: its interval, or -1
-  std::vector<char> interval_start; ///< per step 0..T: first step of an interval
-  std::vector<double> rho;          ///< per interval
+  std::vector<char> in_set;          ///< per place: counts
+  std::vector<int> interval_of;      ///< per step 0..T: its interval, or -1
+  std::vector<char> interval_start;  ///< per step 0..T: first step of an interval
+  std::vector<double> rho;           ///< per interval
   int cap = 1;
 };
 

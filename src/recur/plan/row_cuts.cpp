@@ -122,8 +122,7 @@ RowCutSelection select_row_cuts(const PlanProblem& problem, const RoomCover& cov
             return r < step.size() && row_cut_relaxed(problem, cover, cut, step[r]) > 0;
           }))
         touching.push_back(r);
-    if (touching.empty() ||
-        std::any_of(touching.begin(), touching.end(), [&](size_t r) {
+    if (touching.empty() || std::any_of(touching.begin(), touching.end(), [&](size_t r) {
           return static_cast<int>(out.tracking[r].size()) >= per_robot;
         }))
       continue;

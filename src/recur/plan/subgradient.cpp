@@ -73,7 +73,8 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
       const auto [first, last] = fam.intervals[i];
       for (int room : fam.rooms) {
         const int pj = problem.rooms[room].place;
-        for (int t = first; t <= last; ++t) to.arrive[static_cast<size_t>(t) * P + pj] += sign * rho;
+        for (int t = first; t <= last; ++t)
+          to.arrive[static_cast<size_t>(t) * P + pj] += sign * rho;
         to.stay[static_cast<size_t>(first) * P + pj] += sign * rho;
       }
     }

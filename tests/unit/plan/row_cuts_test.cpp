@@ -41,9 +41,10 @@ double path_cost(const PlanProblem& pb, const StepPrices& prices, const std::vec
     } else {
       const auto& doors = pb.doors[p];
       const int slot = static_cast<int>(std::find(doors.begin(), doors.end(), q) - doors.begin());
-      cost += prices.arrive[static_cast<size_t>(t) * P + q] +
-              prices.move[static_cast<size_t>(t - 1) * prices.door_slots + prices.door_offset[p] +
-                          slot];
+      cost +=
+          prices.arrive[static_cast<size_t>(t) * P + q] +
+          prices
+              .move[static_cast<size_t>(t - 1) * prices.door_slots + prices.door_offset[p] + slot];
     }
   }
   for (const TrackedCut& c : cuts) {
