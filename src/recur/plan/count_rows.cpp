@@ -10,7 +10,7 @@ using scenario::PlanProblem;
 bool count_family_valid(const RoomCover& cover, const CountFamily& family) {
   if (family.rooms.empty() || family.intervals.empty()) return false;
   for (size_t i = 0; i < family.intervals.size(); ++i) {
-    const auto [first, last] = family.intervals[i];
+    const int first = family.intervals[i].first, last = family.intervals[i].second;
     if (first < 1 || last < first) return false;
     if (i > 0 && first <= family.intervals[i - 1].second) return false;  // disjoint, in order
     for (int room : family.rooms) {
@@ -73,7 +73,7 @@ std::vector<CountFamily> part_count_families(const PlanProblem& problem, const R
       const int p = queue.front();
       queue.pop_front();
       for (int q : problem.doors[p])
-        if (dist[q] < 0 && q < static_cast<int>(owner.size()) && owner[q] == static_cast<int>(r)) {
+        if (q < static_cast<int>(owner.size()) && dist[q] < 0 && owner[q] == static_cast<int>(r)) {
           dist[q] = dist[p] + 1;
           queue.push_back(q);
         }

@@ -94,7 +94,8 @@ std::vector<RobotPath> price(const PlanProblem& problem, int robot, const StepPr
   for (int m = 0; m < M; ++m)
     for (int i = 0; i < tracked_n; ++i) {
       const int covered = std::popcount(static_cast<unsigned>(((m % M_bits) >> (3 * i)) & 7));
-      bonus[m] -= tracked[i].mu * ((covered + 1) / 2);
+      const int half_up = (covered + 1) / 2;  // ceil(covered / 2), the cut's coefficient
+      bonus[m] -= tracked[i].mu * half_up;
     }
 
   std::vector<int> starts;  // the start charges; with a start state, the observed one

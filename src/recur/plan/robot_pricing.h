@@ -43,7 +43,7 @@ struct RobotPath {
 /// place, the steps of its three windows and its multiplier mu. A path that holds the robot in
 /// the place at some step of n of the three windows earns -mu * ceil(n / 2), which depends on
 /// which windows it has already covered: the programme carries that as 3 bits per cut (at
-/// most 4 cuts, i.e. 4096 times the states).
+/// most 4 cuts, i.e. 4096 times the states, and as many times the parent table's memory).
 struct TrackedCut {
   int place = 0;
   std::array<std::vector<int>, 3> steps;

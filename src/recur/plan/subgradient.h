@@ -3,7 +3,8 @@
 // covering windows (the conflict rows dropped, which only weakens it), maximised by
 // subgradient steps (Polyak's rule towards the best schedule's energy). Each step prices
 // every robot exactly (robot_pricing.h) and needs no LP, so it takes milliseconds where a
-// master re-solve takes seconds; every step's value is a valid lower bound.
+// master re-solve takes seconds; every step's value is a valid lower bound. Rows that need
+// state in a robot's programme (row_cuts.h, count_rows.h) may be dualised too.
 #include <functional>
 #include <vector>
 
@@ -34,7 +35,8 @@ struct SubgradientOptions {
   std::vector<CountFamily> count_families;
   std::vector<std::vector<int>> count_tracking;
   /// Multipliers to start from (windows, cuts, row cuts, then count rows, as in
-  /// SubgradientResult::multipliers; windows and cuts alone leave the row cuts at 0);
+  /// SubgradientResult::multipliers; a shorter start, e.g. windows and cuts alone, leaves the
+  /// rest at 0);
   /// empty: all 0. Any start gives a valid bound; a good one saves steps (warm_start.h).
   std::vector<double> start;
   /// Called with the robots' priced paths whenever they cover every window (a Lagrangian
