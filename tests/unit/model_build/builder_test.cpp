@@ -127,7 +127,10 @@ TEST(Build, InitBlockGivesSeveralInitialStates) {
 
 TEST(Build, StatesAreSortedByValuation) {
   // Exploration meets x=2 before x=1; PRISM numbers states in the order of their valuations.
-  auto r = build("dtmc\nmodule M\n  x : [0..2] init 0;\n  [] x=0 -> (x'=2);\n  [] x=2 -> (x'=1);\n  [] x=1 -> true;\nendmodule\n");
+  // One thread: only the sequential explorer records the discovery order.
+  BuildOptions one;
+  one.threads = 1;
+  auto r = build("dtmc\nmodule M\n  x : [0..2] init 0;\n  [] x=0 -> (x'=2);\n  [] x=2 -> (x'=1);\n  [] x=1 -> true;\nendmodule\n", one);
   const Model& m = r.model;
   ASSERT_EQ(m.num_states(), 3u);
   for (uint32_t s = 0; s < 3; ++s) EXPECT_EQ(m.value(s, 0), static_cast<int32_t>(s));

@@ -22,9 +22,11 @@ struct BuildOptions {
   /// rewards are evaluated in rational arithmetic and BuildResult::exact holds the rational
   /// probabilities and rewards; probabilities must sum to exactly 1.
   bool exact = false;
-  /// Threads the build may use (0: the machine's cores). A second one faults in the big
-  /// arrays' fresh pages while the first fills them (base/prefault.h) and evaluates the
-  /// labels and state rewards of half the states; the states and rows are the same for any.
+  /// Threads the build may use (0: the machine's cores). With two or more, a build that sorts
+  /// its states (not exact, not a POMDP) explores on all of them (parallel.h); otherwise a
+  /// second one faults in the big arrays' fresh pages while the first fills them
+  /// (base/prefault.h). They evaluate the labels and state rewards of parts of the states.
+  /// The model, warnings and errors are the same for any number.
   unsigned threads = 0;
   std::function<void(const std::string&)> progress;
 };
@@ -42,7 +44,8 @@ struct BuildResult {
   Model model;
   BuildStats stats;
   std::vector<std::string> warnings;
-  /// States (new ids) in the order exploration first met them (PRISM's construction order).
+  /// States (new ids) in the order exploration first met them (PRISM's construction order);
+  /// empty when the build explored on several threads (never for POMDPs, which need it).
   std::vector<uint32_t> discovery_order;
   std::shared_ptr<const ExactModel> exact;  // exact mode only
 };

@@ -38,6 +38,19 @@ class ProbabilityColumn {
     else
       ids_.push_back(id);
   }
+  /// Appends o's entries (while both are compact, as indices: o's distinct values are
+  /// looked up once each).
+  void append(const ProbabilityColumn& o) {
+    if (!raw_mode_ && o.compact()) {
+      std::vector<uint32_t> map(o.distinct_.size());
+      for (size_t i = 0; i < map.size() && !raw_mode_; ++i) map[i] = id_of(o.distinct_[i]);
+      if (!raw_mode_) {
+        for (size_t k = 0; k < o.size(); ++k) ids_.push_back(map[o.ids_[k]]);
+        return;
+      }
+    }
+    for (size_t k = 0; k < o.size(); ++k) push_back(o[k]);
+  }
   double operator[](size_t k) const { return raw_mode_ ? raw_[k] : distinct_[ids_[k]]; }
   void prefetch(size_t k) const {
     if (raw_mode_)

@@ -20,23 +20,6 @@ void StateStore::add_key(const uint64_t* k) {
   ++count_;
 }
 
-// Each word goes through a full 64-bit finaliser (splitmix64) before it is folded in: the
-// packing puts a state's bits at the top of its words, and a plain multiply only carries
-// bits upwards, so without the finaliser the low bits (the table index) would hardly vary.
-uint64_t StateStore::hash(const uint64_t* key) const {
-  uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (uint32_t i = 0; i < words_; ++i) {
-    uint64_t x = key[i] ^ h;
-    x ^= x >> 30;
-    x *= 0xBF58476D1CE4E5B9ull;
-    x ^= x >> 27;
-    x *= 0x94D049BB133111EBull;
-    x ^= x >> 31;
-    h = x + 0x9E3779B97F4A7C15ull * (i + 1);
-  }
-  return h;
-}
-
 void StateStore::grow() {
   if (words_ == 1) {
     ZeroedArray<Slot1> bigger(table1_.size() * 2);

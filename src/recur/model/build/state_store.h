@@ -50,6 +50,23 @@ class ZeroedArray {
   size_t n_ = 0;
 };
 
+// Each word goes through a full 64-bit finaliser (splitmix64) before it is folded in: the
+// packing puts a state's bits at the top of its words, and a plain multiply only carries
+// bits upwards, so without the finaliser the low bits (the table index) would hardly vary.
+inline uint64_t hash_key(const uint64_t* key, uint32_t words) {
+  uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (uint32_t i = 0; i < words; ++i) {
+    uint64_t x = key[i] ^ h;
+    x ^= x >> 30;
+    x *= 0xBF58476D1CE4E5B9ull;
+    x ^= x >> 27;
+    x *= 0x94D049BB133111EBull;
+    x ^= x >> 31;
+    h = x + 0x9E3779B97F4A7C15ull * (i + 1);
+  }
+  return h;
+}
+
 class StateStore {
  public:
   explicit StateStore(uint32_t words);
@@ -60,7 +77,7 @@ class StateStore {
   uint32_t intern(const uint64_t* key, bool& inserted) { return intern(key, hash(key), inserted); }
   /// The same with the key's hash (hash(key)) computed by the caller.
   uint32_t intern(const uint64_t* key, uint64_t h, bool& inserted);
-  uint64_t hash(const uint64_t* key) const;
+  uint64_t hash(const uint64_t* key) const { return hash_key(key, words_); }
   /// Hints that a key of hash `h` will be looked up soon (loads its table slot into the cache).
   void prefetch_hash(uint64_t h) const {
     const size_t n = slots();
@@ -88,6 +105,11 @@ class StateStore {
   /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
   /// sort over the `bits_in_word` used bits of each word.
   std::vector<uint32_t> sorted_ids(const StateEncoding& enc) const;
+  /// Appends `count` keys (`words` each) with the next ids, without the table: for a store
+  /// filled elsewhere (the parallel explorer), whose intern and find are then not used.
+  void append(const uint64_t* keys, uint32_t count) {
+    for (uint32_t i = 0; i < count; ++i) add_key(keys + size_t{i} * words_);
+  }
   /// Frees the hash table (the keys stay readable).
   void drop_table() {
     table_ = {};
