@@ -1,5 +1,6 @@
 #pragma once
 // Append-only arrays for the transitions under construction.
+#include <algorithm>
 #include <cstddef>
 #include <initializer_list>
 #include <memory>
@@ -44,6 +45,29 @@ class Blocks {
     if (size_ == blocks_.size() * kSize) start_block();
     blocks_.back().push_back(x);
     ++size_;
+  }
+  /// Appends f(x) for each element x of o but its first `skip` (at most a block), freeing
+  /// o's blocks as they are copied (o ends empty).
+  template <class F>
+  void append_from(Blocks& o, F f, size_t skip = 0) {
+    for (Block& src : o.blocks_) {
+      for (size_t i = std::exchange(skip, 0); i < src.size();) {
+        if (size_ == blocks_.size() * kSize) start_block();
+        Block& dst = blocks_.back();
+        const size_t n = std::min(src.size() - i, kSize - dst.size());
+        for (size_t k = i; k < i + n; ++k) dst.push_back(f(src[k]));
+        size_ += n;
+        i += n;
+      }
+      Block().swap(src);
+    }
+    o.clear();
+  }
+  /// Applies f to each element in place.
+  template <class F>
+  void transform(F f) {
+    for (Block& b : blocks_)
+      for (T& x : b) x = f(x);
   }
   T& operator[](size_t i) { return blocks_[i >> kShift][i & (kSize - 1)]; }
   T operator[](size_t i) const { return blocks_[i >> kShift][i & (kSize - 1)]; }

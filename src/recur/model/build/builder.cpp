@@ -382,7 +382,7 @@ BuildResult Explorer::run() {
   // packed keys.
   std::vector<uint32_t> order;
   if (opts_.sort_states && nvars_ > 0) {
-    order = store_->sorted_ids(enc_);
+    order = store_->sorted_ids(enc_, threads_);
   } else {
     order.resize(n);
     std::iota(order.begin(), order.end(), 0);

@@ -368,35 +368,35 @@ std::optional<Exploration> explore_parallel(const CheckedProgram& prog, const Bu
     for (uint32_t s : w->deadlocks) e.deadlocks.push_back(dense(s));
   for (auto& w : workers) w->w.keys = {};
 
-  // The rows, thread by thread; thread 0's arrays become the joined ones.
+  // The rows, thread by thread; thread 0's arrays become the joined ones. The columns (the
+  // largest array, and renumbered) on a second thread.
   Worker& w0 = *workers[0];
-  for (size_t k = 0; k < w0.cols.size(); ++k) w0.cols[k] = dense(w0.cols[k]);
+  e.cols = std::move(w0.cols);
+  std::thread columns([&] {
+    e.cols.transform(dense);
+    for (size_t t = 1; t < workers.size(); ++t) e.cols.append_from(workers[t]->cols, dense);
+  });
   e.group_start = std::move(w0.group_start);
   e.row_start = std::move(w0.row_start);
-  e.cols = std::move(w0.cols);
   e.vals = std::move(w0.vals);
   e.actions = std::move(w0.actions);
   e.trans_rewards = std::move(w0.trans_rewards);
   for (size_t t = 1; t < workers.size(); ++t) {
     Worker& w = *workers[t];
     const uint32_t rows = static_cast<uint32_t>(e.actions.size());
-    const uint64_t entries = e.cols.size();
-    for (size_t k = 1; k < w.group_start.size(); ++k) e.group_start.push_back(rows + w.group_start[k]);
-    w.group_start.clear();
-    for (size_t k = 1; k < w.row_start.size(); ++k) e.row_start.push_back(entries + w.row_start[k]);
-    w.row_start.clear();
-    for (size_t k = 0; k < w.actions.size(); ++k) e.actions.push_back(w.actions[k]);
-    w.actions.clear();
+    const uint64_t entries = e.row_start[e.row_start.size() - 1];
+    // Their first element (0) is the end of the previous thread's.
+    e.group_start.append_from(w.group_start, [&](uint32_t x) { return rows + x; }, 1);
+    e.row_start.append_from(w.row_start, [&](uint64_t x) { return entries + x; }, 1);
+    e.actions.append_from(w.actions, [](uint32_t x) { return x; });
     for (size_t r = 0; r < e.trans_rewards.size(); ++r) {
       e.trans_rewards[r].insert(e.trans_rewards[r].end(), w.trans_rewards[r].begin(),
                                 w.trans_rewards[r].end());
       w.trans_rewards[r] = {};
     }
-    e.vals.append(w.vals);
-    w.vals.clear();
-    for (size_t k = 0; k < w.cols.size(); ++k) e.cols.push_back(dense(w.cols[k]));
-    w.cols.clear();
+    e.vals.append_from(w.vals);
   }
+  columns.join();
   if (e.deadlocks.size() > 1) {
     const uint32_t first = first_deadlock(e, static_cast<uint32_t>(n));
     std::swap(e.deadlocks[0], *std::find(e.deadlocks.begin(), e.deadlocks.end(), first));

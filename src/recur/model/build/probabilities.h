@@ -38,18 +38,24 @@ class ProbabilityColumn {
     else
       ids_.push_back(id);
   }
-  /// Appends o's entries (while both are compact, as indices: o's distinct values are
-  /// looked up once each).
-  void append(const ProbabilityColumn& o) {
+  /// Appends o's entries and clears o (while both are compact, as indices: o's distinct
+  /// values are looked up once each).
+  void append_from(ProbabilityColumn& o) {
     if (!raw_mode_ && o.compact()) {
       std::vector<uint32_t> map(o.distinct_.size());
       for (size_t i = 0; i < map.size() && !raw_mode_; ++i) map[i] = id_of(o.distinct_[i]);
       if (!raw_mode_) {
-        for (size_t k = 0; k < o.size(); ++k) ids_.push_back(map[o.ids_[k]]);
+        ids_.append_from(o.ids_, [&](uint32_t x) { return map[x]; });
+        o.clear();
         return;
       }
     }
-    for (size_t k = 0; k < o.size(); ++k) push_back(o[k]);
+    if (raw_mode_ && !o.compact()) {
+      raw_.append_from(o.raw_, [](double x) { return x; });
+    } else {
+      for (size_t k = 0; k < o.size(); ++k) push_back(o[k]);
+    }
+    o.clear();
   }
   double operator[](size_t k) const { return raw_mode_ ? raw_[k] : distinct_[ids_[k]]; }
   void prefetch(size_t k) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <thread>
 
 #include "recur/base/prefault.h"
 
@@ -105,31 +106,53 @@ uint32_t StateStore::intern(const uint64_t* k, uint64_t h, bool& inserted) {
   return id;
 }
 
-std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc) const {
+std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc, unsigned threads) const {
   const uint32_t n = count_;
   std::vector<uint32_t> ids(n), tmp(n);
   for (uint32_t i = 0; i < n; ++i) ids[i] = i;
   constexpr uint32_t kDigit = 11;
-  std::vector<uint32_t> count(size_t{1} << kDigit);
+  constexpr size_t kDigits = size_t{1} << kDigit;
+  // The ids in parts, one per thread (small stores: one); each part's counts give it its own
+  // range within each digit's bucket, in part order, so every pass stays stable.
+  const uint32_t parts = n >= (1u << 18) ? std::max(1u, threads) : 1;
+  std::vector<std::vector<uint32_t>> count(parts, std::vector<uint32_t>(kDigits));
   std::vector<uint16_t> digit(n);
+  auto in_parallel = [&](auto&& f) {
+    std::vector<std::thread> others;
+    for (uint32_t t = 1; t < parts; ++t) others.emplace_back(f, t);
+    f(0);
+    for (auto& th : others) th.join();
+  };
+  auto part_begin = [&](uint32_t t) { return static_cast<uint32_t>(uint64_t{n} * t / parts); };
   // Least significant word first, least significant used digit first; each pass is stable.
   for (uint32_t w = words_; w-- > 0;) {
     const uint32_t used = enc.bits_in_word(w);
     for (uint32_t low = 64 - used; low < 64; low += kDigit) {
       const uint32_t width = std::min(kDigit, 64 - low);
       const uint64_t mask = (uint64_t{1} << width) - 1;
-      std::fill(count.begin(), count.end(), 0);
-      for (uint32_t i = 0; i < n; ++i) {
-        digit[i] = static_cast<uint16_t>((key(ids[i])[w] >> low) & mask);
-        ++count[digit[i]];
-      }
+      in_parallel([&](uint32_t t) {
+        auto& c = count[t];
+        std::fill(c.begin(), c.end(), 0);
+        const uint32_t end = part_begin(t + 1);
+        for (uint32_t i = part_begin(t); i < end; ++i) {
+          // The keys are read in the order of the previous pass: at random.
+          if (i + 16 < end) __builtin_prefetch(key(ids[i + 16]) + w);
+          digit[i] = static_cast<uint16_t>((key(ids[i])[w] >> low) & mask);
+          ++c[digit[i]];
+        }
+      });
       uint32_t sum = 0;
-      for (auto& c : count) {
-        uint32_t x = c;
-        c = sum;
-        sum += x;
-      }
-      for (uint32_t i = 0; i < n; ++i) tmp[count[digit[i]]++] = ids[i];
+      for (size_t d = 0; d < kDigits; ++d)
+        for (uint32_t t = 0; t < parts; ++t) {
+          const uint32_t x = count[t][d];
+          count[t][d] = sum;
+          sum += x;
+        }
+      in_parallel([&](uint32_t t) {
+        auto& c = count[t];
+        const uint32_t end = part_begin(t + 1);
+        for (uint32_t i = part_begin(t); i < end; ++i) tmp[c[digit[i]]++] = ids[i];
+      });
       ids.swap(tmp);
     }
   }

@@ -2,6 +2,7 @@
 // Bit-packed states (StateEncoding, recur/model/state_encoding.h) interned in an
 // open-addressing hash table: a state costs its packed words plus one id. The packing
 // preserves order, so sorting the states (PRISM's lexicographic order) needs no unpacking.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <span>
@@ -103,12 +104,19 @@ class StateStore {
     return key_words * 8 + table_.size() * 4 + table1_.size() * sizeof(Slot1);
   }
   /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
-  /// sort over the `bits_in_word` used bits of each word.
-  std::vector<uint32_t> sorted_ids(const StateEncoding& enc) const;
+  /// sort over the `bits_in_word` used bits of each word, on up to `threads` threads.
+  std::vector<uint32_t> sorted_ids(const StateEncoding& enc, unsigned threads = 1) const;
   /// Appends `count` keys (`words` each) with the next ids, without the table: for a store
   /// filled elsewhere (the parallel explorer), whose intern and find are then not used.
   void append(const uint64_t* keys, uint32_t count) {
-    for (uint32_t i = 0; i < count; ++i) add_key(keys + size_t{i} * words_);
+    while (count > 0) {
+      if ((count_ & (kChunk - 1)) == 0) chunks_.emplace_back().reserve(size_t{kChunk} * words_);
+      const uint32_t n = std::min(count, kChunk - (count_ & (kChunk - 1)));
+      chunks_.back().insert(chunks_.back().end(), keys, keys + size_t{n} * words_);
+      keys += size_t{n} * words_;
+      count -= n;
+      count_ += n;
+    }
   }
   /// Frees the hash table (the keys stay readable).
   void drop_table() {
