@@ -19,6 +19,7 @@
 #include "recur/base/error.h"
 #include "recur/base/prefault.h"
 #include "recur/base/timer.h"
+#include "recur/model/build/concurrent_store.h"
 #include "recur/model/build/generator.h"
 #include "recur/model/build/parallel.h"
 #include "recur/model/build/probabilities.h"
@@ -63,20 +64,19 @@ void sort_row(uint32_t* cols, double* vals, uint64_t len) {
 class Explorer {
  public:
   Explorer(const CheckedProgram& p, const BuildOptions& o)
-      : prog_(p), opts_(o), exact_(o.exact), nvars_(p.vars.size()), enc_(encoding(p)), gen_(p, o, enc_) {
+      : prog_(p),
+        opts_(o),
+        exact_(o.exact),
+        nvars_(p.vars.size()),
+        enc_(encoding(p)),
+        gen_(p, o, enc_) {
     RECUR_REQUIRE(!o.exact || p.exact, "an exact build needs a program checked in exact mode");
     threads_ = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     store_ = std::make_unique<StateStore>(enc_.words());
     trans_rewards_.resize(p.rewards.size());
     qtrans_rewards_.resize(p.rewards.size());
     if (exact_) vals_ = ProbabilityColumn(false);  // written in place when renumbering
-    const bool ahead = threads_ > 1;
-    store_->set_fault_ahead(ahead);
-    group_start_.set_fault_ahead(ahead);
-    row_start_.set_fault_ahead(ahead);
-    cols_.set_fault_ahead(ahead);
-    actions_.set_fault_ahead(ahead);
-    vals_.set_fault_ahead(ahead);
+    set_fault_ahead(threads_ > 1);
   }
 
   BuildResult run();
@@ -94,7 +94,18 @@ class Explorer {
   uint32_t intern(std::span<const int32_t> vars);
   void finish_state(size_t c0, size_t c1);
   void explore_batch(uint32_t s0, uint32_t s1, std::vector<int32_t>& vars);
-  bool explore_on_threads(std::vector<uint32_t>& init);
+  enum class Outcome { Sequential, Parallel, Redo };
+  Outcome explore(bool split, std::vector<uint32_t>& init);
+  bool explore_on_threads(uint32_t explored, std::vector<uint32_t>& init);
+  void reset();
+  void set_fault_ahead(bool ahead) {
+    store_->set_fault_ahead(ahead);
+    group_start_.set_fault_ahead(ahead);
+    row_start_.set_fault_ahead(ahead);
+    cols_.set_fault_ahead(ahead);
+    actions_.set_fault_ahead(ahead);
+    vals_.set_fault_ahead(ahead);
+  }
   bool bool_of(const lang::CompiledExpr& e, std::span<const int32_t> vars) const {
     return gen_.bool_of(e, vars);
   }
@@ -141,7 +152,7 @@ class Explorer {
   std::vector<std::vector<double>> trans_rewards_;     // per reward structure, per row
   std::vector<Rational> qvals_;                        // exact mode: parallel to vals_
   std::vector<std::vector<Rational>> qtrans_rewards_;  // exact mode: parallel to trans_rewards_
-  std::vector<uint32_t> deadlocks_;  // the first is the first in discovery order
+  std::vector<uint32_t> deadlocks_;                    // the first is the first in discovery order
   std::vector<uint64_t> key_;
 };
 
@@ -330,14 +341,41 @@ std::vector<uint32_t> Explorer::initial_states(
   return init;
 }
 
-// Explores on several threads (parallel.h) where the ids need not be PRISM's discovery order:
-// the states are sorted, there are no observations, and doubles suffice.
-bool Explorer::explore_on_threads(std::vector<uint32_t>& init) {
-  if (threads_ < 2 || exact_ || !opts_.sort_states || nvars_ == 0 ||
-      prog_.type == lang::ast::ModelType::Pomdp)
-    return false;
-  auto e = build::explore_parallel(prog_, opts_, enc_, threads_, timer_,
-                                   [&](const auto& intern) { return initial_states(intern); });
+// Explores breadth-first on this thread; where the ids need not be PRISM's discovery order
+// (the states are sorted, there are no observations, doubles suffice: `split`), hands over to
+// the parallel explorer (parallel.h) once the model has kSequentialStates states.
+Explorer::Outcome Explorer::explore(bool split, std::vector<uint32_t>& init) {
+  constexpr uint32_t kSequentialStates = 1u << 17;
+  init = initial_states([&](std::span<const int32_t> vars) { return intern(vars); });
+  std::vector<int32_t> vars(nvars_);
+  src_key_.resize(enc_.words());
+  constexpr uint32_t kBatch = 16;
+  for (uint32_t s = 0; s < store_->size();) {
+    if (split && store_->size() >= kSequentialStates && s % ConcurrentStore::kPage == 0)
+      return explore_on_threads(s, init) ? Outcome::Parallel : Outcome::Redo;
+    // States known now: the batch never waits for a successor found within it. Batches end
+    // at multiples of kBatch, so that s meets the multiples of a page.
+    const uint32_t s1 = std::min(store_->size(), (s / kBatch + 1) * kBatch);
+    explore_batch(s, s1, vars);
+    s = s1;
+  }
+  return Outcome::Sequential;
+}
+
+bool Explorer::explore_on_threads(uint32_t explored, std::vector<uint32_t>& init) {
+  Exploration start;
+  start.store = std::move(store_);
+  start.group_start = std::move(group_start_);
+  start.row_start = std::move(row_start_);
+  start.cols = std::move(cols_);
+  start.vals = std::move(vals_);
+  start.actions = std::move(actions_);
+  start.trans_rewards = std::move(trans_rewards_);
+  start.initial = init;
+  start.deadlocks = std::move(deadlocks_);
+  auto e =
+      build::explore_parallel(prog_, opts_, enc_, threads_, timer_, std::move(start), explored);
+  trans_rewards_.assign(prog_.rewards.size(), {});
   if (!e) return false;
   store_ = std::move(e->store);
   group_start_ = std::move(e->group_start);
@@ -352,22 +390,30 @@ bool Explorer::explore_on_threads(std::vector<uint32_t>& init) {
   return true;
 }
 
+// Empty rows and store, for a sequential exploration from the start.
+void Explorer::reset() {
+  store_ = std::make_unique<StateStore>(enc_.words());
+  group_start_ = Blocks<uint32_t>{0};
+  row_start_ = Blocks<uint64_t>{0};
+  cols_ = Blocks<uint32_t>();
+  vals_ = ProbabilityColumn();
+  actions_ = Blocks<uint32_t>();
+  trans_rewards_.assign(prog_.rewards.size(), {});
+  deadlocks_.clear();
+  set_fault_ahead(threads_ > 1);
+}
+
 BuildResult Explorer::run() {
   BuildResult res;
   std::vector<uint32_t> init;
-  parallel_ = explore_on_threads(init);
-  if (!parallel_) {
-    init = initial_states([&](std::span<const int32_t> vars) { return intern(vars); });
-    std::vector<int32_t> vars(nvars_);
-    src_key_.resize(enc_.words());
-    constexpr uint32_t kBatch = 16;
-    for (uint32_t s = 0; s < store_->size();) {
-      // States known now: the batch never waits for a successor found within it.
-      const uint32_t s1 = std::min(store_->size(), s + kBatch);
-      explore_batch(s, s1, vars);
-      s = s1;
-    }
+  const bool split = threads_ > 1 && !exact_ && opts_.sort_states && nvars_ > 0 &&
+                     prog_.type != lang::ast::ModelType::Pomdp;
+  Outcome outcome = explore(split, init);
+  if (outcome == Outcome::Redo) {
+    reset();
+    outcome = explore(false, init);
   }
+  parallel_ = outcome == Outcome::Parallel;
   const uint32_t n = store_->size();
   store_->drop_table();
   gen_.release();

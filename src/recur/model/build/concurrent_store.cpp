@@ -7,8 +7,8 @@ namespace recur::model::build {
 
 namespace {
 
-constexpr size_t kFirstSlots = size_t{1} << 16;
-constexpr size_t kPart = size_t{1} << 16;  // old slots per part of a rehash
+constexpr size_t kFirstSlots = size_t{1} << 12;  // small: most builds are of small models
+constexpr size_t kPart = size_t{1} << 16;        // old slots per part of a rehash
 
 bool same(const uint64_t* a, const uint64_t* b, uint32_t words) {
   uint64_t diff = 0;
@@ -49,6 +49,32 @@ void ConcurrentStore::ensure_page(Writer& w) {
   dir_[p] = chunk.data() + at;
   w.page = p;
   w.fill = 0;
+}
+
+void ConcurrentStore::adopt(Writer& w, const StateStore& seq) {
+  const uint32_t n = seq.size();
+  while (slots_ * 7 / 20 < n) slots_ *= 2;  // room for as many again before the first growth
+  mask_ = slots_ - 1;
+  if (words_ == 1)
+    table1_ = ZeroedArray<uint32_t>(3 * slots_);
+  else
+    table_ = ZeroedArray<uint32_t>(slots_);
+  for (uint32_t i = 0; i < n; ++i) {
+    ensure_page(w);  // page i / kPage: the pages are claimed in order
+    const uint64_t* k = seq.key(i);
+    const uint32_t id = new_id(w, k);
+    if (w.fill == kPage) w.page = UINT32_MAX;
+    for (size_t pos = hash_key(k, words_) & mask_;; pos = (pos + 1) & mask_) {
+      uint32_t* slot = words_ == 1 ? table1_.data() + 3 * pos + 2 : table_.data() + pos;
+      if (*slot != 0) continue;
+      *slot = id + 1;
+      if (words_ == 1) std::memcpy(slot - 2, k, sizeof(uint64_t));
+      break;
+    }
+  }
+  count_.store(w.since_growth, std::memory_order_relaxed);
+  w.since_growth = 0;
+  quota_ = (slots_ * 7 / 10 - n) / threads_;
 }
 
 uint32_t ConcurrentStore::intern(Writer& w, const uint64_t* key, uint64_t h, bool& inserted) {

@@ -41,6 +41,9 @@ class ConcurrentStore {
   /// w's page when it is full (fill == kPage) and then sets w.page = UINT32_MAX. Throws
   /// Overflow, or std::bad_alloc when growing failed.
   uint32_t intern(Writer& w, const uint64_t* key, uint64_t h, bool& inserted);
+  /// Takes over the states of `seq` (before any other insertion, on one thread) with their
+  /// ids: they fill pages 0, 1, ... of writer w, the last one (if partly filled) left open.
+  void adopt(Writer& w, const StateStore& seq);
   /// Loads the table slot of hash h into the cache.
   void prefetch_hash(uint64_t h) const {
     const size_t pos = h & mask_;
@@ -96,9 +99,9 @@ class ConcurrentStore {
   // longer keys: id + 1 per slot, the key compared in its page.
   ZeroedArray<uint32_t> table1_, table_;
   size_t slots_ = 0, mask_ = 0;
-  uint64_t quota_ = 0;  // insertions per thread before the table must grow
+  uint64_t quota_ = 0;              // insertions per thread before the table must grow
   std::atomic<uint64_t> count_{0};  // insertions the writers reported at growths and on leaving
-  ZeroedArray<uint64_t*> dir_;  // per page: its keys
+  ZeroedArray<uint64_t*> dir_;      // per page: its keys
   alignas(64) std::atomic<uint32_t> next_page_{0};
   // Growth: the first phase's completion maps the bigger table, the threads rehash parts of
   // the old one (next_part_), the second phase's completion swaps them in.

@@ -27,36 +27,35 @@ std::string valuation_text(const CheckedProgram& prog, std::span<const int32_t> 
   throw Error::input(prog.source ? render(*prog.source, d) : prog.file_name + ": error: " + msg);
 }
 
-
 Generator::Generator(const CheckedProgram& p, const BuildOptions& o, const StateEncoding& enc)
     : prog_(p), opts_(o), exact_(o.exact), enc_(enc) {
-    // Per action > 0, the modules that synchronise on it.
-    const uint32_t nmod = static_cast<uint32_t>(p.module_names.size());
-    sync_modules_.resize(p.action_names.size());
-    for (uint32_t a = 1; a < p.action_names.size(); ++a)
-      for (uint32_t m = 0; m < nmod; ++m)
-        if (p.alphabet[m][a]) sync_modules_[a].push_back(m);
-    enabled_.resize(p.action_names.size() * size_t{nmod});
-    stamp_.assign(p.action_names.size(), 0);
-    build_index();
-    build_packed_tests();
-    build_update_plans();
-    module_action_cmds_.resize(p.action_names.size() * size_t{nmod});
-    for (uint32_t c = 0; c < p.commands.size(); ++c)
-      module_action_cmds_[size_t{p.commands[c].action} * nmod + p.commands[c].module].push_back(c);
-    covered_.assign(nmod, false);
-    for (uint32_t m = 1; m < nmod; ++m) {
-      bool cov = true;
-      for (uint32_t c = 0; c < p.commands.size() && cov; ++c) {
-        const auto& cmd = p.commands[c];
-        if (cmd.module != m) continue;
-        if (cmd.action == 0) cov = false;
-        bool earlier = false;
-        for (uint32_t e = 0; e < m && !earlier; ++e) earlier = p.alphabet[e][cmd.action];
-        cov = cov && earlier;
-      }
-      covered_[m] = cov;
+  // Per action > 0, the modules that synchronise on it.
+  const uint32_t nmod = static_cast<uint32_t>(p.module_names.size());
+  sync_modules_.resize(p.action_names.size());
+  for (uint32_t a = 1; a < p.action_names.size(); ++a)
+    for (uint32_t m = 0; m < nmod; ++m)
+      if (p.alphabet[m][a]) sync_modules_[a].push_back(m);
+  enabled_.resize(p.action_names.size() * size_t{nmod});
+  stamp_.assign(p.action_names.size(), 0);
+  build_index();
+  build_packed_tests();
+  build_update_plans();
+  module_action_cmds_.resize(p.action_names.size() * size_t{nmod});
+  for (uint32_t c = 0; c < p.commands.size(); ++c)
+    module_action_cmds_[size_t{p.commands[c].action} * nmod + p.commands[c].module].push_back(c);
+  covered_.assign(nmod, false);
+  for (uint32_t m = 1; m < nmod; ++m) {
+    bool cov = true;
+    for (uint32_t c = 0; c < p.commands.size() && cov; ++c) {
+      const auto& cmd = p.commands[c];
+      if (cmd.module != m) continue;
+      if (cmd.action == 0) cov = false;
+      bool earlier = false;
+      for (uint32_t e = 0; e < m && !earlier; ++e) earlier = p.alphabet[e][cmd.action];
+      cov = cov && earlier;
     }
+    covered_[m] = cov;
+  }
 }
 
 void Generator::build_index() {
@@ -162,7 +161,7 @@ void Generator::build_update_plans() {
 }
 
 double Generator::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t> vars,
-                           SourceRange r) {
+                            SourceRange r) {
   if (e.empty()) return 1.0;
   double p;
   try {
@@ -178,7 +177,7 @@ double Generator::eval_prob(const lang::CompiledExpr& e, std::span<const int32_t
 }
 
 Rational Generator::eval_prob_exact(const lang::CompiledExpr& e, std::span<const int32_t> vars,
-                                   SourceRange r) {
+                                    SourceRange r) {
   if (e.empty()) return Rational(1);
   Rational p;
   try {

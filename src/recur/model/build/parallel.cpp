@@ -12,6 +12,7 @@
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -70,8 +71,7 @@ class Worker {
     trans_rewards.resize(sh.prog.rewards.size());
     vars_.resize(sh.prog.vars.size());
   }
-  // The main loop; `first` runs before it (the initial states, on thread 0).
-  void run(const std::function<void()>& first);
+  void run();
   uint32_t intern(const uint64_t* key, uint64_t h, bool& inserted);
 
   ConcurrentStore::Writer w;
@@ -155,9 +155,8 @@ bool Worker::next_page(Page& p) {
   }
 }
 
-void Worker::run(const std::function<void()>& first) {
+void Worker::run() {
   try {
-    if (first) first();
     Page p;
     while (next_page(p)) explore_page(p);
   } catch (const Stop&) {
@@ -325,23 +324,48 @@ uint32_t first_deadlock(const Exploration& e, uint32_t n) {
 
 std::optional<Exploration> explore_parallel(const CheckedProgram& prog, const BuildOptions& opts,
                                             const StateEncoding& enc, unsigned threads,
-                                            const Timer& timer, const InitialStates& initial) {
+                                            const Timer& timer, Exploration start,
+                                            uint32_t explored) {
   Shared sh(prog, opts, enc, threads, timer);
   std::vector<std::unique_ptr<Worker>> workers;
   for (unsigned t = 0; t < threads; ++t) workers.push_back(std::make_unique<Worker>(sh, t));
-  std::vector<uint32_t> init;
-  std::vector<uint64_t> key(enc.words());
+  // The sequential explorer's states and rows become thread 0's; the pages of its states not
+  // explored yet go to the queue, but the last one if partly filled, which thread 0 fills on.
+  Worker& w0 = *workers[0];
+  sh.store.adopt(w0.w, *start.store);
+  const uint32_t known = start.store->size();
+  start.store.reset();
+  for (uint32_t p = 0; p < explored / kPage; ++p) w0.explored.push_back({p, kPage});
+  for (uint32_t p = explored / kPage; p < known / kPage; ++p) sh.queue.push_back({p, kPage});
+  sh.states.store(known);
+  w0.group_start = std::move(start.group_start);
+  w0.row_start = std::move(start.row_start);
+  w0.cols = std::move(start.cols);
+  w0.vals = std::move(start.vals);
+  w0.actions = std::move(start.actions);
+  // The other core explores now: no faulting ahead.
+  w0.group_start.set_fault_ahead(false);
+  w0.row_start.set_fault_ahead(false);
+  w0.cols.set_fault_ahead(false);
+  w0.vals.set_fault_ahead(false);
+  w0.actions.set_fault_ahead(false);
+  for (size_t r = 0; r < start.trans_rewards.size(); ++r)
+    w0.trans_rewards[r] = std::move(start.trans_rewards[r]);
+  w0.deadlocks = std::move(start.deadlocks);
+  const std::vector<uint32_t> init = std::move(start.initial);
   std::vector<std::thread> others;
-  for (unsigned t = 1; t < threads; ++t)
-    others.emplace_back([&, t] { workers[t]->run(nullptr); });
-  // The initial states first, on this thread; the others wait for the first page.
-  workers[0]->run([&] {
-    init = initial([&](std::span<const int32_t> vars) {
-      enc.pack(vars, key.data());
-      bool inserted = false;
-      return workers[0]->intern(key.data(), hash_key(key.data(), enc.words()), inserted);
-    });
-  });
+  try {
+    for (unsigned t = 1; t < threads; ++t) others.emplace_back([&, t] { workers[t]->run(); });
+  } catch (const std::system_error&) {
+    // No thread to be had: the sequential explorer builds the model. The threads started
+    // wait in the store's barrier or for a page; those of the others leave both.
+    sh.stop.store(true);
+    for (size_t t = others.size() + 1; t < threads; ++t) sh.store.leave(workers[t]->w);
+    sh.store.leave(workers[0]->w);
+    for (auto& t : others) t.join();
+    return std::nullopt;
+  }
+  w0.run();
   for (auto& t : others) t.join();
   if (sh.limit) std::rethrow_exception(sh.limit);
   for (const auto& w : workers)
@@ -357,7 +381,9 @@ std::optional<Exploration> explore_parallel(const CheckedProgram& prog, const Bu
       n += p.second;
     }
   if (n >= UINT32_MAX || (opts.max_states && n > opts.max_states)) return std::nullopt;
-  auto dense = [&](uint32_t id) { return base[id >> ConcurrentStore::kPageShift] + (id & (kPage - 1)); };
+  auto dense = [&](uint32_t id) {
+    return base[id >> ConcurrentStore::kPageShift] + (id & (kPage - 1));
+  };
 
   Exploration e;
   e.store = std::make_unique<StateStore>(enc.words());
@@ -370,7 +396,6 @@ std::optional<Exploration> explore_parallel(const CheckedProgram& prog, const Bu
 
   // The rows, thread by thread; thread 0's arrays become the joined ones. The columns (the
   // largest array, and renumbered) on a second thread.
-  Worker& w0 = *workers[0];
   e.cols = std::move(w0.cols);
   std::thread columns([&] {
     e.cols.transform(dense);
@@ -386,8 +411,10 @@ std::optional<Exploration> explore_parallel(const CheckedProgram& prog, const Bu
     const uint32_t rows = static_cast<uint32_t>(e.actions.size());
     const uint64_t entries = e.row_start[e.row_start.size() - 1];
     // Their first element (0) is the end of the previous thread's.
-    e.group_start.append_from(w.group_start, [&](uint32_t x) { return rows + x; }, 1);
-    e.row_start.append_from(w.row_start, [&](uint64_t x) { return entries + x; }, 1);
+    e.group_start.append_from(
+        w.group_start, [&](uint32_t x) { return rows + x; }, 1);
+    e.row_start.append_from(
+        w.row_start, [&](uint64_t x) { return entries + x; }, 1);
     e.actions.append_from(w.actions, [](uint32_t x) { return x; });
     for (size_t r = 0; r < e.trans_rewards.size(); ++r) {
       e.trans_rewards[r].insert(e.trans_rewards[r].end(), w.trans_rewards[r].begin(),

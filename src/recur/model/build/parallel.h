@@ -1,10 +1,10 @@
 #pragma once
-// Exploration on several threads at once (BuildOptions::threads > 1). The state ids it gives
+// Exploration on several threads at once (BuildOptions::threads > 1), after the sequential
+// explorer has found its first states (a small model never starts threads). The state ids it gives
 // are not PRISM's discovery order: they serve a build that sorts its states (sort_states), after
 // which the model is the same as the sequential explorer's. The first deadlock in discovery
 // order (the warning names it) is found afterwards by a breadth-first pass over the rows.
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -35,17 +35,16 @@ struct Exploration {
   std::vector<uint32_t> deadlocks;                 // the first in discovery order first
 };
 
-/// Calls `intern` on each initial state's values, in PRISM's order; returns their ids.
-using InitialStates = std::function<std::vector<uint32_t>(
-    const std::function<uint32_t(std::span<const int32_t>)>& intern)>;
-
-/// Explores `prog` on `threads` threads (not for exact mode or POMDPs). Returns nothing when
-/// the sequential explorer must build the model instead: on any modelling error (so that the
-/// error reported is the one it meets first), --max-states, or ids running out. Throws
-/// Error{Limit} for --memory-limit and --timeout.
+/// Explores `prog` on `threads` threads (not for exact mode or POMDPs), going on from the
+/// sequential explorer's `start`: its states (ids 0 .. n-1), of which [0, explored) have
+/// their rows in `start` (explored a multiple of ConcurrentStore::kPage), and its initial states
+/// and deadlocks. Returns nothing when the sequential explorer must build the model instead
+/// (from the start): on any modelling error (so that the error reported is the one it meets
+/// first), --max-states, or ids running out. Throws Error{Limit} for --memory-limit and
+/// --timeout.
 std::optional<Exploration> explore_parallel(const lang::CheckedProgram& prog,
                                             const BuildOptions& opts, const StateEncoding& enc,
-                                            unsigned threads, const Timer& timer,
-                                            const InitialStates& initial);
+                                            unsigned threads, const Timer& timer, Exploration start,
+                                            uint32_t explored);
 
 }  // namespace recur::model::build
