@@ -17,9 +17,8 @@ using test::build_error;
 using test::row_text;
 
 TEST(Build, RandomWalkStatesAndTransitions) {
-  auto r = build(
-      "dtmc\nmodule M\n  x : [0..3] init 0;\n"
-      "  [] x<3 -> 0.5:(x'=x+1) + 0.5:(x'=x);\n  [] x=3 -> true;\nendmodule\n");
+  auto r = build("dtmc\nmodule M\n  x : [0..3] init 0;\n"
+                 "  [] x<3 -> 0.5:(x'=x+1) + 0.5:(x'=x);\n  [] x=3 -> true;\nendmodule\n");
   const Model& m = r.model;
   EXPECT_EQ(m.type, ModelType::Dtmc);
   EXPECT_EQ(m.num_states(), 4u);
@@ -31,9 +30,8 @@ TEST(Build, RandomWalkStatesAndTransitions) {
 }
 
 TEST(Build, MdpChoicesKeepActionsAndUnlabelledCommands) {
-  auto r = build(
-      "mdp\nmodule M\n  x : [0..2];\n  [a] x=0 -> (x'=1);\n  [b] x=0 -> (x'=2);\n"
-      "  [] x=0 -> 0.5:(x'=1) + 0.5:(x'=2);\n  [] x>0 -> true;\nendmodule\n");
+  auto r = build("mdp\nmodule M\n  x : [0..2];\n  [a] x=0 -> (x'=1);\n  [b] x=0 -> (x'=2);\n"
+                 "  [] x=0 -> 0.5:(x'=1) + 0.5:(x'=2);\n  [] x>0 -> true;\nendmodule\n");
   const Model& m = r.model;
   EXPECT_EQ(m.num_states(), 3u);
   EXPECT_EQ(m.matrix.num_choices(0), 3u);
@@ -47,11 +45,9 @@ TEST(Build, MdpChoicesKeepActionsAndUnlabelledCommands) {
 
 TEST(Build, SynchronisationNeedsEveryModuleOfTheAlphabet) {
   // [s] is enabled only when both modules can take it; probabilities multiply.
-  auto r = build(
-      "mdp\n"
-      "module Left\n  a : [0..1];\n  [s] a=0 -> 0.5:(a'=1) + 0.5:(a'=0);\nendmodule\n"
-      "module Right\n  b : [0..1];\n  [s] b=0 -> 0.5:(b'=1) + 0.5:(b'=0);\n  [t] b=1 -> "
-      "(b'=0);\nendmodule\n");
+  auto r = build("mdp\n"
+                 "module Left\n  a : [0..1];\n  [s] a=0 -> 0.5:(a'=1) + 0.5:(a'=0);\nendmodule\n"
+                 "module Right\n  b : [0..1];\n  [s] b=0 -> 0.5:(b'=1) + 0.5:(b'=0);\n  [t] b=1 -> (b'=0);\nendmodule\n");
   const Model& m = r.model;
   // (0,0) -> four successors with 1/4; (0,1), (1,0), (1,1) reached.
   EXPECT_EQ(m.num_states(), 4u);
@@ -63,18 +59,15 @@ TEST(Build, SynchronisationNeedsEveryModuleOfTheAlphabet) {
 
 TEST(Build, SynchronisationProductOfEnabledCommands) {
   // Two enabled [s] commands in A and one in B give two choices.
-  auto r = build(
-      "mdp\nmodule Left\n  a : [0..2];\n  [s] a=0 -> (a'=1);\n  [s] a=0 -> (a'=2);\n  [] a>0 -> "
-      "true;\nendmodule\n"
-      "module Right\n  b : bool;\n  [s] !b -> (b'=true);\nendmodule\n");
+  auto r = build("mdp\nmodule Left\n  a : [0..2];\n  [s] a=0 -> (a'=1);\n  [s] a=0 -> (a'=2);\n  [] a>0 -> true;\nendmodule\n"
+                 "module Right\n  b : bool;\n  [s] !b -> (b'=true);\nendmodule\n");
   EXPECT_EQ(r.model.matrix.num_choices(0), 2u);
   EXPECT_EQ(r.model.num_states(), 3u);
 }
 
 TEST(Build, DtmcOverlappingCommandsAreChosenUniformly) {
-  auto r = build(
-      "dtmc\nmodule M\n  x : [0..3];\n  [] x=0 -> (x'=1);\n  [] x=0 -> 0.5:(x'=2) + 0.5:(x'=3);\n"
-      "  [] x>0 -> true;\nendmodule\n");
+  auto r = build("dtmc\nmodule M\n  x : [0..3];\n  [] x=0 -> (x'=1);\n  [] x=0 -> 0.5:(x'=2) + 0.5:(x'=3);\n"
+                 "  [] x>0 -> true;\nendmodule\n");
   EXPECT_EQ(r.model.matrix.num_choices(0), 1u);
   EXPECT_EQ(row_text(r.model, 0), "1:0.5 2:0.25 3:0.25");
 }
@@ -85,8 +78,7 @@ TEST(Build, DeadlocksAreFixedWithAWarningOrRejected) {
   EXPECT_EQ(r.stats.deadlocks, 1u);
   EXPECT_EQ(row_text(r.model, 1), "1:1");
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_EQ(r.warnings[0],
-            "warning: 1 deadlock state found and fixed by self-loops (first: (x=1))");
+  EXPECT_EQ(r.warnings[0], "warning: 1 deadlock state found and fixed by self-loops (first: (x=1))");
   BuildOptions strict;
   strict.fix_deadlocks = false;
   EXPECT_EQ(build_error(text, strict),
@@ -95,8 +87,7 @@ TEST(Build, DeadlocksAreFixedWithAWarningOrRejected) {
 }
 
 TEST(Build, RangeOverflowNamesVariableStateAndCommand) {
-  EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..2];\n  y : bool;\n  [] true -> (x'=x+1) & "
-                        "(y'=!y);\nendmodule\n"),
+  EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..2];\n  y : bool;\n  [] true -> (x'=x+1) & (y'=!y);\nendmodule\n"),
             "m.prism:5:14: error: variable 'x' would take value 3, outside its range [0..2], in "
             "state (x=2,y=false)\n"
             "  [] true -> (x'=x+1) & (y'=!y);\n"
@@ -104,18 +95,14 @@ TEST(Build, RangeOverflowNamesVariableStateAndCommand) {
 }
 
 TEST(Build, ProbabilitiesMustSumToOne) {
-  EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..2];\n  [] x=0 -> 0.5:(x'=1) + 0.3:(x'=2);\n  [] "
-                        "x>0 -> true;\nendmodule\n"),
+  EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..2];\n  [] x=0 -> 0.5:(x'=1) + 0.3:(x'=2);\n  [] x>0 -> true;\nendmodule\n"),
             "m.prism:4:3: error: update probabilities sum to 0.800000, not 1, in state (x=0)\n"
             "  [] x=0 -> 0.5:(x'=1) + 0.3:(x'=2);\n"
             "  ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n");
-  EXPECT_EQ(
-      build_error(
-          "dtmc\nmodule M\n  x : [0..2];\n  [] true -> -0.5:(x'=1) + 1.5:(x'=0);\nendmodule\n"),
-      "m.prism:4:14: error: update probability -0.500000 is not a valid probability in state "
-      "(x=0)\n"
-      "  [] true -> -0.5:(x'=1) + 1.5:(x'=0);\n"
-      "             ^~~~\n");
+  EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..2];\n  [] true -> -0.5:(x'=1) + 1.5:(x'=0);\nendmodule\n"),
+            "m.prism:4:14: error: update probability -0.500000 is not a valid probability in state (x=0)\n"
+            "  [] true -> -0.5:(x'=1) + 1.5:(x'=0);\n"
+            "             ^~~~\n");
 }
 
 TEST(Build, EvaluationErrorsInGuardsAreLocated) {
@@ -126,19 +113,16 @@ TEST(Build, EvaluationErrorsInGuardsAreLocated) {
 }
 
 TEST(Build, InitBlockGivesSeveralInitialStates) {
-  auto r = build(
-      "dtmc\nmodule M\n  x : [0..3];\n  y : bool;\n  [] true -> true;\nendmodule\n"
-      "init x > 1 & !y endinit\n");
+  auto r = build("dtmc\nmodule M\n  x : [0..3];\n  y : bool;\n  [] true -> true;\nendmodule\n"
+                 "init x > 1 & !y endinit\n");
   EXPECT_EQ(r.model.num_states(), 2u);
   EXPECT_EQ(r.model.initial_states, (std::vector<uint32_t>{0, 1}));
   EXPECT_EQ(r.model.value(0, 0), 2);
   EXPECT_EQ(r.model.value(1, 0), 3);
-  EXPECT_EQ(
-      build_error(
-          "dtmc\nmodule M\n  x : [0..3];\n  [] true -> true;\nendmodule\ninit x > 5 endinit\n"),
-      "m.prism:6:6: error: the init block is satisfied by no state\n"
-      "init x > 5 endinit\n"
-      "     ^~~~~\n");
+  EXPECT_EQ(build_error("dtmc\nmodule M\n  x : [0..3];\n  [] true -> true;\nendmodule\ninit x > 5 endinit\n"),
+            "m.prism:6:6: error: the init block is satisfied by no state\n"
+            "init x > 5 endinit\n"
+            "     ^~~~~\n");
 }
 
 TEST(Build, StatesAreSortedByValuation) {
@@ -146,19 +130,14 @@ TEST(Build, StatesAreSortedByValuation) {
   // One thread: only the sequential explorer records the discovery order.
   BuildOptions one;
   one.threads = 1;
-  auto r = build(
-      "dtmc\nmodule M\n  x : [0..2] init 0;\n  [] x=0 -> (x'=2);\n  [] x=2 -> (x'=1);\n  [] x=1 -> "
-      "true;\nendmodule\n",
-      one);
+  auto r = build("dtmc\nmodule M\n  x : [0..2] init 0;\n  [] x=0 -> (x'=2);\n  [] x=2 -> (x'=1);\n  [] x=1 -> true;\nendmodule\n", one);
   const Model& m = r.model;
   ASSERT_EQ(m.num_states(), 3u);
   for (uint32_t s = 0; s < 3; ++s) EXPECT_EQ(m.value(s, 0), static_cast<int32_t>(s));
   EXPECT_EQ(row_text(m, 0), "2:1");
   EXPECT_EQ(r.discovery_order, (std::vector<uint32_t>{0, 2, 1}));
   // Variables compare in declaration order (globals first), then modules in order.
-  auto r2 = build(
-      "dtmc\nglobal g : [0..1] init 1;\nmodule M\n  x : [0..1];\n  [] true -> (x'=1-x) & "
-      "(g'=1-g);\nendmodule\n");
+  auto r2 = build("dtmc\nglobal g : [0..1] init 1;\nmodule M\n  x : [0..1];\n  [] true -> (x'=1-x) & (g'=1-g);\nendmodule\n");
   EXPECT_EQ(r2.model.variable_names, (std::vector<std::string>{"g", "x"}));
   EXPECT_EQ(r2.model.value(0, 0), 0);
   EXPECT_EQ(r2.model.value(0, 1), 1);
@@ -166,12 +145,9 @@ TEST(Build, StatesAreSortedByValuation) {
 }
 
 TEST(Build, StateAndTransitionRewards) {
-  auto r = build(
-      "mdp\nmodule M\n  x : [0..1];\n  [go] x=0 -> (x'=1);\n  [stay] x=0 -> true;\n  [] x=1 -> "
-      "true;\nendmodule\n"
-      "rewards \"cost\"\n  x=0 : 2;\n  x>=0 : 0.5;\n  [go] true : 10;\n  [stay] x=0 : "
-      "1;\nendrewards\n"
-      "rewards\n  [go] true : 3;\nendrewards\n");
+  auto r = build("mdp\nmodule M\n  x : [0..1];\n  [go] x=0 -> (x'=1);\n  [stay] x=0 -> true;\n  [] x=1 -> true;\nendmodule\n"
+                 "rewards \"cost\"\n  x=0 : 2;\n  x>=0 : 0.5;\n  [go] true : 10;\n  [stay] x=0 : 1;\nendrewards\n"
+                 "rewards\n  [go] true : 3;\nendrewards\n");
   const Model& m = r.model;
   ASSERT_EQ(m.rewards.size(), 2u);
   EXPECT_EQ(m.reward_index("cost"), 0);
@@ -187,17 +163,13 @@ TEST(Build, StateAndTransitionRewards) {
 }
 
 TEST(Build, DtmcTransitionRewardsFollowTheUniformChoice) {
-  auto r = build(
-      "dtmc\nmodule M\n  x : [0..1];\n  [a] x=0 -> (x'=1);\n  [b] x=0 -> (x'=1);\n  [] x=1 -> "
-      "true;\nendmodule\n"
-      "rewards\n  [a] true : 4;\nendrewards\n");
+  auto r = build("dtmc\nmodule M\n  x : [0..1];\n  [a] x=0 -> (x'=1);\n  [b] x=0 -> (x'=1);\n  [] x=1 -> true;\nendmodule\n"
+                 "rewards\n  [a] true : 4;\nendrewards\n");
   EXPECT_EQ(r.model.rewards[0].choice[0], 2);
 }
 
 TEST(Build, LabelsAndBuiltInLabels) {
-  auto r = build(
-      "dtmc\nmodule M\n  x : [0..2];\n  [] x<2 -> (x'=x+1);\nendmodule\nlabel \"top\" = "
-      "x=2;\nlabel \"odd\" = mod(x,2)=1;\n");
+  auto r = build("dtmc\nmodule M\n  x : [0..2];\n  [] x<2 -> (x'=x+1);\nendmodule\nlabel \"top\" = x=2;\nlabel \"odd\" = mod(x,2)=1;\n");
   const Model& m = r.model;
   EXPECT_TRUE(m.labels.at("top").test(2));
   EXPECT_FALSE(m.labels.at("top").test(1));
@@ -207,11 +179,10 @@ TEST(Build, LabelsAndBuiltInLabels) {
 }
 
 TEST(Build, PomdpObservations) {
-  auto r = build(
-      "pomdp\nobservables o endobservables\n"
-      "module M\n  x : [0..3];\n  o : [0..1];\n"
-      "  [l] x<3 -> 0.5:(x'=x+1)&(o'=mod(x+1,2)) + 0.5:(x'=x);\n  [r] x<3 -> (x'=0)&(o'=0);\n"
-      "  [l] x=3 -> true;\n  [r] x=3 -> true;\nendmodule\n");
+  auto r = build("pomdp\nobservables o endobservables\n"
+                 "module M\n  x : [0..3];\n  o : [0..1];\n"
+                 "  [l] x<3 -> 0.5:(x'=x+1)&(o'=mod(x+1,2)) + 0.5:(x'=x);\n  [r] x<3 -> (x'=0)&(o'=0);\n"
+                 "  [l] x=3 -> true;\n  [r] x=3 -> true;\nendmodule\n");
   const Model& m = r.model;
   EXPECT_EQ(m.type, ModelType::Pomdp);
   EXPECT_EQ(m.num_states(), 4u);
@@ -222,17 +193,15 @@ TEST(Build, PomdpObservations) {
 }
 
 TEST(Build, PomdpSameObservationDifferentActionsIsAnError) {
-  EXPECT_EQ(
-      build_error("pomdp\nobservables o endobservables\nmodule M\n  x : [0..1];\n  o : [0..0];\n"
-                  "  [a] x=0 -> (x'=1);\n  [b] x=1 -> (x'=0);\nendmodule\n"),
-      "m.prism: error: states (x=0,o=0) and (x=1,o=0) have the same observation but "
-      "different available actions");
+  EXPECT_EQ(build_error("pomdp\nobservables o endobservables\nmodule M\n  x : [0..1];\n  o : [0..0];\n"
+                        "  [a] x=0 -> (x'=1);\n  [b] x=1 -> (x'=0);\nendmodule\n"),
+            "m.prism: error: states (x=0,o=0) and (x=1,o=0) have the same observation but "
+            "different available actions");
 }
 
 TEST(Build, ObservableEvaluationErrorIsLocatedNotACrash) {
   // Regression: an EvalError while computing observations escaped as a non-std exception.
-  EXPECT_EQ(build_error("pomdp\nobservable \"o\" = mod(x, x-x);\nmodule M\n  x : [0..1];\n  [a] "
-                        "true -> true;\nendmodule\n"),
+  EXPECT_EQ(build_error("pomdp\nobservable \"o\" = mod(x, x-x);\nmodule M\n  x : [0..1];\n  [a] true -> true;\nendmodule\n"),
             "m.prism:2:18: error: modulo with non-positive divisor in mod(0, 0) in state (x=0)\n"
             "observable \"o\" = mod(x, x-x);\n"
             "                 ^~~~~~~~~~~\n");
@@ -241,9 +210,7 @@ TEST(Build, ObservableEvaluationErrorIsLocatedNotACrash) {
 TEST(Build, MaxStatesLimit) {
   BuildOptions o;
   o.max_states = 10;
-  std::string e = build_error(
-      "dtmc\nmodule M\n  x : [0..100];\n  [] x<100 -> (x'=x+1);\n  [] x=100 -> true;\nendmodule\n",
-      o);
+  std::string e = build_error("dtmc\nmodule M\n  x : [0..100];\n  [] x<100 -> (x'=x+1);\n  [] x=100 -> true;\nendmodule\n", o);
   EXPECT_EQ(e, "limit reached: more than 10 states while building the model (raise --max-states)");
 }
 
