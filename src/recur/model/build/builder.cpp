@@ -30,7 +30,6 @@ namespace recur::model::build {
 namespace {
 
 using lang::CheckedProgram;
-using lang::CompiledCommand;
 
 size_t current_rss_bytes() {
   std::ifstream f("/proc/self/statm");

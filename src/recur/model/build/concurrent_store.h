@@ -52,7 +52,8 @@ class ConcurrentStore {
   }
   /// The key of `id` (published: found in the table or handed over by its page's owner).
   const uint64_t* key(uint32_t id) const {
-    return dir_[id >> kPageShift] + size_t{id & (kPage - 1)} * words_;
+    const uint64_t* const page = dir_[id >> kPageShift];
+    return &page[size_t{id & (kPage - 1)} * words_];
   }
   /// Pages claimed so far (ids below pages() * kPage).
   uint32_t pages() const { return next_page_.load(std::memory_order_acquire); }
