@@ -22,10 +22,16 @@ struct BuildOptions {
   /// rewards are evaluated in rational arithmetic and BuildResult::exact holds the rational
   /// probabilities and rewards; probabilities must sum to exactly 1.
   bool exact = false;
-  /// Threads the build may use (0: the machine's cores). A second one faults in the big
-  /// arrays' fresh pages while the first fills them (base/prefault.h) and evaluates the
-  /// labels and state rewards of half the states; the states and rows are the same for any.
+  /// Threads the build may use (0: the machine's cores). With two or more, a build that sorts
+  /// its states (not exact, not a POMDP) explores on all of them (parallel.h); otherwise a
+  /// second one faults in the big arrays' fresh pages while the first fills them
+  /// (base/prefault.h). They evaluate the labels and state rewards of parts of the states.
+  /// The model, warnings and errors are the same for any number.
   unsigned threads = 0;
+  /// States explored on one thread before a build on several threads hands over to them.
+  /// Below about 2^18 states the threads' start-up, their half-empty pages (a thin model such
+  /// as egl ends in pages of a few states) and their own row arrays cost more than they save.
+  uint32_t parallel_from_states = 1u << 18;
   std::function<void(const std::string&)> progress;
 };
 
