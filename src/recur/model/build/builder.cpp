@@ -5,8 +5,6 @@
 // does; within a choice, transitions to the same successor are summed.
 #include "recur/model/build/builder.h"
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -19,6 +17,7 @@
 #include <tuple>
 
 #include "recur/base/error.h"
+#include "recur/base/heap_trim.h"
 #include "recur/base/huge_vector.h"
 #include "recur/base/prefault.h"
 #include "recur/base/timer.h"
@@ -741,7 +740,7 @@ BuildResult build_model(const CheckedProgram& prog, const BuildOptions& opts) {
   BuildResult r = Explorer(prog, opts).run();
   // What exploration and the final copy freed into the allocator's heap below its top stays
   // resident beside the model otherwise (25 MB of crowds' 175 MB when its check began).
-  malloc_trim(0);
+  trim_free_heap();
   return r;
 }
 
