@@ -3,17 +3,33 @@
 #include <cstring>
 #include <new>
 
+#include "recur/base/cpu_relax.h"
+
 namespace recur::model::build {
 
 namespace {
 
 constexpr size_t kFirstSlots = size_t{1} << 12;  // small: most builds are of small models
 constexpr size_t kPart = size_t{1} << 16;        // old slots per part of a rehash
+constexpr uint32_t kBusyId = UINT32_MAX;         // a slot being written (id + 1 never is)
 
 bool same(const uint64_t* a, const uint64_t* b, uint32_t words) {
   uint64_t diff = 0;
   for (uint32_t i = 0; i < words; ++i) diff |= a[i] ^ b[i];
   return diff == 0;
+}
+
+// Claims the slot whose id word is `id` if it is empty (true: the caller writes the key and
+// publishes id + 1 with release); otherwise waits until the thread that claimed it has published
+// and leaves the published id + 1 in v, after which the slot's key may be read.
+bool claim_or_read(std::atomic_ref<uint32_t> id, uint32_t& v) {
+  v = id.load(std::memory_order_acquire);
+  if (v == 0 && id.compare_exchange_strong(v, kBusyId, std::memory_order_acquire)) return true;
+  while (v == kBusyId) {
+    cpu_relax();
+    v = id.load(std::memory_order_acquire);
+  }
+  return false;
 }
 
 }  // namespace
@@ -85,21 +101,18 @@ uint32_t ConcurrentStore::intern(Writer& w, const uint64_t* key, uint64_t h, boo
   }
   ensure_page(w);
   if (words_ == 1) {
+    // One-word keys live in the slot beside their id: a match costs no second cache miss.
     uint32_t* const t = table1_.data();
     for (size_t pos = h & mask_;; pos = (pos + 1) & mask_) {
       uint32_t* const slot = t + 3 * pos;
       std::atomic_ref<uint32_t> id(slot[2]);
-      uint32_t v = id.load(std::memory_order_acquire);
-      if (v == 0 && id.compare_exchange_strong(v, kBusy, std::memory_order_acquire)) {
+      uint32_t v = 0;
+      if (claim_or_read(id, v)) {
         const uint32_t nid = new_id(w, key);
         std::memcpy(slot, key, sizeof(uint64_t));
         id.store(nid + 1, std::memory_order_release);
         inserted = true;
         return nid;
-      }
-      while (v == kBusy) {
-        __builtin_ia32_pause();
-        v = id.load(std::memory_order_acquire);
       }
       uint64_t k;
       std::memcpy(&k, slot, sizeof k);
@@ -112,16 +125,12 @@ uint32_t ConcurrentStore::intern(Writer& w, const uint64_t* key, uint64_t h, boo
   uint32_t* const t = table_.data();
   for (size_t pos = h & mask_;; pos = (pos + 1) & mask_) {
     std::atomic_ref<uint32_t> id(t[pos]);
-    uint32_t v = id.load(std::memory_order_acquire);
-    if (v == 0 && id.compare_exchange_strong(v, kBusy, std::memory_order_acquire)) {
+    uint32_t v = 0;
+    if (claim_or_read(id, v)) {
       const uint32_t nid = new_id(w, key);
       id.store(nid + 1, std::memory_order_release);
       inserted = true;
       return nid;
-    }
-    while (v == kBusy) {
-      __builtin_ia32_pause();
-      v = id.load(std::memory_order_acquire);
     }
     if (same(this->key(v - 1), key, words_)) {
       inserted = false;

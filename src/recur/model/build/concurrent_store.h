@@ -78,7 +78,6 @@ class ConcurrentStore {
   }
 
  private:
-  static constexpr uint32_t kBusy = UINT32_MAX;  // a slot being written (id + 1 never is)
   struct Completion {
     ConcurrentStore* s;
     void operator()() noexcept { s->between_phases(); }
