@@ -14,19 +14,17 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <optional>
 #include <string>
 
+#include "bench_args.h"
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/patrol.h"
 #include "recur/plan/row_cuts.h"
 #include "recur/plan/subgradient.h"
 #include "recur/plan/visit_cuts.h"
 #include "recur/plan/warm_start.h"
-#include "recur/scenario/exact/plan_from_scenario.h"
-#include "recur/scenario/yaml_reader.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -34,16 +32,9 @@ int main(int argc, char** argv) {
                  "usage: recur_bound_bench SCENARIO.yaml [seconds] [upper-bound] [warm [share]]\n");
     return 2;
   }
-  std::ifstream in(argv[1]);
-  std::stringstream text;
-  text << in.rdbuf();
-  recur::SourceFile file{argv[1], text.str()};
-  recur::scenario::ReadResult r = recur::scenario::read_scenario(file);
-  if (!r.scenario) {
-    std::fprintf(stderr, "%s: cannot read the scenario\n", argv[1]);
-    return 2;
-  }
-  const recur::scenario::PlanProblem problem = recur::scenario::plan_problem_from(*r.scenario);
+  const std::optional<recur::scenario::PlanProblem> read = recur::bench::read_problem(argv[1]);
+  if (!read) return 2;
+  const recur::scenario::PlanProblem& problem = *read;
   const recur::plan::RoomCover cover = recur::plan::cover_windows(problem);
   recur::plan::SubgradientOptions so;
   so.time_limit_s = argc > 2 ? std::atof(argv[2]) : 20;
@@ -76,9 +67,7 @@ int main(int argc, char** argv) {
     if (history.size() > 200) history.erase(history.begin());
   };
   int rounds = 0, per_robot = 1, per_round = 10;
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]).rfind("rows:", 0) == 0)
-      std::sscanf(argv[i], "rows:%d:%d:%d", &rounds, &per_robot, &per_round);
+  recur::bench::colon_ints(argc, argv, "rows:", rounds, per_robot, per_round);
   std::string only_rooms;
   bool scan = false, paths_seen = false;
   for (int i = 2; i < argc; ++i) {
@@ -88,9 +77,7 @@ int main(int argc, char** argv) {
     if (a == "paths") paths_seen = true;
   }
   int fam_size = 0, fam_offset = 0, fam_per_robot = 2;
-  for (int i = 2; i < argc; ++i)
-    if (std::string(argv[i]).rfind("counts:", 0) == 0)
-      std::sscanf(argv[i], "counts:%d:%d:%d", &fam_size, &fam_offset, &fam_per_robot);
+  recur::bench::colon_ints(argc, argv, "counts:", fam_size, fam_offset, fam_per_robot);
   recur::plan::SubgradientResult sg = recur::plan::subgradient_bound(problem, cover, so);
   // counts:SIZE:OFFSET:M: capped count rows (count_rows.h) on each part's SIZE farthest rooms,
   // each robot carrying its own part's family and the M - 1 it touched most, for another run

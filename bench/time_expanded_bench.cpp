@@ -3,13 +3,11 @@
 // Usage: recur_time_expanded_bench SCENARIO.yaml [seconds] [feasibility] [nocuts] [threads2]
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <string>
 
+#include "bench_args.h"
 #include "recur/plan/time_expanded.h"
-#include "recur/scenario/exact/plan_from_scenario.h"
-#include "recur/scenario/yaml_reader.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -18,16 +16,9 @@ int main(int argc, char** argv) {
                  "[threads2]\n");
     return 2;
   }
-  std::ifstream in(argv[1]);
-  std::stringstream text;
-  text << in.rdbuf();
-  recur::SourceFile file{argv[1], text.str()};
-  recur::scenario::ReadResult r = recur::scenario::read_scenario(file);
-  if (!r.scenario) {
-    std::fprintf(stderr, "%s: cannot read the scenario\n", argv[1]);
-    return 2;
-  }
-  const recur::scenario::PlanProblem problem = recur::scenario::plan_problem_from(*r.scenario);
+  const std::optional<recur::scenario::PlanProblem> read = recur::bench::read_problem(argv[1]);
+  if (!read) return 2;
+  const recur::scenario::PlanProblem& problem = *read;
   recur::plan::TimeExpandedOptions o;
   o.time_limit_s = argc > 2 ? std::atof(argv[2]) : 60;
   for (int i = 3; i < argc; ++i) {

@@ -10,23 +10,13 @@ import subprocess
 import sys
 import tempfile
 
+from clitest import check, finish, run_json
+
 recur, root = sys.argv[1], sys.argv[2]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 def synth(*args):
-    p = subprocess.run([recur, "synth", *args, "--json"], capture_output=True, text=True)
-    try:
-        doc = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        doc = None
-    return p.returncode, doc, p.stderr
+    return run_json(recur, "synth", *args, "--json")
 
 
 clinic = os.path.join(root, "examples", "clinic.yaml")
@@ -78,7 +68,4 @@ with tempfile.TemporaryDirectory() as tmp:
         except (json.JSONDecodeError, KeyError) as e:
             check(False, f"recur verify --json: {e}")
 
-if failures:
-    print(f"{len(failures)} failure(s)")
-    sys.exit(1)
-print("ok")
+finish("clinic")

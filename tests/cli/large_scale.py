@@ -9,14 +9,9 @@ import subprocess
 import sys
 import tempfile
 
+from clitest import check, finish, run_json
+
 recur, root = sys.argv[1], sys.argv[2]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 def generate(path, *args):
@@ -27,12 +22,7 @@ def generate(path, *args):
 
 
 def synth(*args):
-    p = subprocess.run([recur, "synth", *args, "--json"], capture_output=True, text=True)
-    try:
-        doc = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        doc = None
-    return p.returncode, doc, p.stderr
+    return run_json(recur, "synth", *args, "--json")
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -98,5 +88,4 @@ timetable:
           doc["exact"]["status"] == "optimal",
           "auto on the school example: the optimum 60, gap 0")
 
-print("large_scale:", "ok" if not failures else f"{len(failures)} failure(s)")
-sys.exit(1 if failures else 0)
+finish("large_scale")

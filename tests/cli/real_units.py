@@ -13,14 +13,9 @@ import subprocess
 import sys
 import tempfile
 
+from clitest import check, finish
+
 recur = sys.argv[1]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 def run(*args):
@@ -164,7 +159,4 @@ timetable:
     check(p.returncode == 2 and "bad.yaml:8:" in p.stderr and "per hour, as 0.5/h" in p.stderr,
           f"a bad unit exits 2 with its line: {p.returncode} {p.stderr}")
 
-if failures:
-    print(f"{len(failures)} failure(s)")
-    sys.exit(1)
-print("ok")
+finish("real_units")

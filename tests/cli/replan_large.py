@@ -13,23 +13,13 @@ import subprocess
 import sys
 import tempfile
 
+from clitest import check, finish, run_json
+
 recur, root = sys.argv[1], sys.argv[2]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 def run(*args):
-    p = subprocess.run([recur, *args], capture_output=True, text=True)
-    try:
-        doc = json.loads(p.stdout)
-    except json.JSONDecodeError:
-        doc = None
-    return p.returncode, doc, p.stderr
+    return run_json(recur, *args)
 
 
 def verified(doc, what):
@@ -103,7 +93,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check("next periods' schedule" in err and "cannot" not in err,
               f"exit 4 says what stopped and claims nothing ({err[-300:]})")
 
-if failures:
-    print(f"{len(failures)} check(s) failed")
-    sys.exit(1)
-print("replan_large: all checks passed")
+finish("replan_large")
