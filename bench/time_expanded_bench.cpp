@@ -1,6 +1,6 @@
 // The time-expanded MILP (plan/time_expanded.h) alone on a scenario: its size, CBC's answer,
 // the energy and bound, and the time, for deciding where the portfolio should use it.
-// Usage: recur_time_expanded_bench SCENARIO.yaml [seconds] [feasibility] [nocuts] [threads2]
+// Usage: recur_time_expanded_bench SCENARIO.yaml [seconds] [feasibility] [nocuts] [threads2] [away]
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: recur_time_expanded_bench SCENARIO.yaml [seconds] [feasibility] [nocuts] "
-                 "[threads2]\n");
+                 "[threads2] [away]\n");
     return 2;
   }
   const std::optional<recur::scenario::PlanProblem> read = recur::bench::read_problem(argv[1]);
@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     if (a == "feasibility") o.energy = false;
     if (a == "nocuts") o.visit_cuts = false;
     if (a == "threads2") o.threads = 2;
+    if (a == "away") o.away_steps = true;
   }
   const recur::plan::TimeExpandedResult res = recur::plan::solve_time_expanded(problem, o);
   std::printf("%s: %d rows, %d columns, %s (%s), energy %lld, lower bound %lld, %.2f s\n", argv[1],

@@ -296,6 +296,11 @@ int run_synth(const CliOptions& o) {
                         ? "recur: no recurrent schedule exists for this scenario at its "
                           "omega values (the large-scale method's relaxation has no "
                           "solution)\n"
+                    : r.summary.exact && r.summary.exact->method == "milp" &&
+                            r.summary.exact->milp_bound_only
+                        ? "recur: no recurrent schedule exists for this scenario at its "
+                          "omega values (CBC showed on the MILP without batteries that the rooms "
+                          "need more robot-steps off the chargers than the batteries allow)\n"
                     : r.summary.exact && r.summary.exact->method == "milp"
                         ? "recur: no recurrent schedule exists for this scenario at its "
                           "omega values (CBC proved that the time-expanded MILP has no "

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """End-to-end tests of `recur synth` on small awkward buildings (docs/large-scale-method.md,
 "Small awkward buildings"): the clinic of examples/clinic.yaml has no recurrent schedule, and
---method auto proves it with the time-expanded MILP and says why in the building's words (the
-batteries' budget of steps away); with a third robot on a third charger it gets a verified
-schedule whose energy `recur verify` confirms and whose bound is no greater."""
+--method auto proves it with the time-expanded MILP without batteries before anything else and
+says why in the building's words (the batteries' budget of steps away); with a third robot on a
+third charger it gets a verified schedule whose energy `recur verify` confirms and whose bound
+is no greater."""
 import json
 import os
 import subprocess
@@ -27,6 +28,9 @@ if doc:
     check(doc["energy"] is None, "no energy without a schedule")
     x = doc["exact"]
     check(x["method"] == "milp", f"the time-expanded MILP decided it ({x['method']})")
+    check(x["states_expanded"] == 0 and "without batteries" in x["reason"],
+          f"the MILP without batteries decided it before the exact search ran ({x['reason']}, "
+          f"{x['states_expanded']} states expanded)")
     blocking = " ".join(x.get("blocking", []))
     check("needs at least 33 robot-steps off the chargers" in blocking and "at most 32" in blocking,
           f"the reason is the batteries' budget: 33 steps away needed, 32 possible ({blocking})")

@@ -134,7 +134,7 @@ std::string exact_sentence(const ExactReport& x) {
     if (ls) {
       for (const std::string& b : x.blocking) o += "; " + b;
     } else if (milp) {
-      o += "; CBC's branch and bound over every schedule was complete";
+      if (!x.milp_bound_only) o += "; CBC's branch and bound over every schedule was complete";
       for (const std::string& b : x.blocking) o += "; " + b;
     } else {
       o += "; the search over every schedule was complete";

@@ -74,6 +74,9 @@ struct ExactReport {
   /// --method auto on a small building: whether the time-expanded MILP ran, and its time.
   bool milp_ran = false;
   double milp_s = 0;
+  /// Infeasible by the bound of the MILP without batteries (plan::battery_budget), which
+  /// decides it without its branch and bound being complete.
+  bool milp_bound_only = false;
   /// Why no schedule exists, in the building's words (rooms, robots, step windows).
   std::vector<std::string> blocking;
   /// Single changes to the scenario with which a schedule exists (found by re-solving).

@@ -158,6 +158,10 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
     out.status = ExactStatus::Infeasible;
     return out;
   };
+  auto cbc_threads = [&] {
+    return xo.threads > 0 ? xo.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  };
   const bool small = auto_tries_exact(problem);
   if (xo.method == "auto" && small) {
     const double quick = xo.time_limit_s > 0 ? std::min(0.5, 0.1 * xo.time_limit_s) : 0.5;
@@ -171,6 +175,32 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
       x.reason = ls.reason;
       out.status = ExactStatus::Optimal;
       return out;
+    }
+    // Where not even the patrols keep the rooms, the batteries may be what forbids every
+    // schedule: the MILP without batteries bounds the robot-steps off the chargers that the
+    // rooms need, and a bound above what the batteries allow proves that no schedule exists
+    // before the exact search and the whole MILP are tried (examples/clinic.yaml: 6 s, where
+    // those two took 27 s).
+    if (!ls.schedule && plan::time_expanded_size(problem) <= kMilpSize) {
+      const double budget = xo.time_limit_s > 0 ? std::min(10.0, 0.15 * xo.time_limit_s) : 20.0;
+      say("auto: the robot-steps off the chargers that the rooms need (the MILP without "
+          "batteries, CBC), for at most " +
+          std::to_string(static_cast<int>(budget)) + " s");
+      const auto started = std::chrono::steady_clock::now();
+      std::vector<std::string> why = plan::battery_budget(problem, budget, cbc_threads());
+      if (!why.empty()) {
+        x.milp_ran = true;
+        x.milp_s = seconds_since(started);
+        x.milp_bound_only = true;
+        x.method = "milp";
+        x.status = to_string(ExactStatus::Infeasible);
+        x.reason = "the time-expanded MILP without batteries (CBC) bounds the robot-steps off "
+                   "the chargers that keeping the rooms needs";
+        x.blocking = std::move(why);
+        out.schedule.reset();
+        out.status = ExactStatus::Infeasible;
+        return out;
+      }
     }
   }
   if (xo.method == "exact" || (xo.method == "auto" && small)) {
@@ -203,9 +233,7 @@ EnergySolve solve_energy(const PlanProblem& problem, const ExactSynthOptions& xo
   if (xo.method == "auto" && small && plan::time_expanded_size(problem) <= kMilpSize) {
     plan::TimeExpandedOptions to;
     to.time_limit_s = xo.time_limit_s > 0 ? 0.6 * left() : 60.0;
-    to.threads = xo.threads > 0
-                     ? xo.threads
-                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    to.threads = cbc_threads();
     say("auto: the time-expanded MILP on CBC, for at most " +
         std::to_string(static_cast<int>(to.time_limit_s)) + " s");
     const plan::TimeExpandedResult te = plan::solve_time_expanded(problem, to);
