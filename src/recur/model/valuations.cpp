@@ -23,6 +23,15 @@ Valuations Valuations::from_rows(uint32_t num_vars, std::span<const int32_t> row
   return v;
 }
 
+Valuations Valuations::from_packed(StateEncoding enc, std::vector<uint64_t> words) {
+  Valuations v{std::move(enc)};
+  const size_t per = v.enc_.words();
+  RECUR_REQUIRE(per > 0 && words.size() % per == 0, "packed valuations of uneven length");
+  v.count_ = static_cast<uint32_t>(words.size() / per);
+  v.words_ = std::move(words);
+  return v;
+}
+
 std::vector<int32_t> Valuations::rows() const {
   std::vector<int32_t> out(size_t{count_} * num_vars());
   for (uint32_t s = 0; s < count_; ++s)

@@ -18,6 +18,9 @@ class Valuations {
   /// From values given row by row (`num_vars` per state), each variable packed in the range
   /// its values span: for models made by hand (tests, transformations).
   static Valuations from_rows(uint32_t num_vars, std::span<const int32_t> rows);
+  /// From packed words already in this encoding (`enc.words()` per state, state by state):
+  /// the builder's sorted keys, taken over without a copy.
+  static Valuations from_packed(StateEncoding enc, std::vector<uint64_t> words);
 
   uint32_t num_states() const { return count_; }
   uint32_t num_vars() const { return enc_.num_vars(); }

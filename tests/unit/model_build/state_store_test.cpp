@@ -91,6 +91,13 @@ void store_roundtrip(const std::vector<int32_t>& lo, const std::vector<int32_t>&
   auto order = store.sorted_ids(enc);
   ASSERT_EQ(order.size(), states.size());
   for (size_t i = 1; i < order.size(); ++i) ASSERT_LT(states[order[i - 1]], states[order[i]]);
+  if (expect_words == 1) {
+    // The same order with the keys carried along: the sorted keys are the states' in order.
+    std::vector<uint64_t> sorted;
+    EXPECT_EQ(store.sorted_ids_and_keys(enc, 2, sorted), order);
+    ASSERT_EQ(sorted.size(), order.size());
+    for (size_t i = 0; i < order.size(); ++i) ASSERT_EQ(sorted[i], store.key(order[i])[0]);
+  }
   // An absent key.
   std::vector<int32_t> absent = lo;
   while (std::find(states.begin(), states.end(), absent) != states.end()) ++absent.back();
@@ -126,6 +133,34 @@ TEST(StateStore, KeysKeptWhenGrowthFaultsInAhead) {
       ASSERT_EQ(store.key(i)[0], key[0]);
     }
     EXPECT_GT(store.memory_bytes(), size_t{8} << 20);
+  }
+}
+
+// From 2^18 states the one-word sort runs in two parts (threads): equal digits of the two parts
+// must stay in id order, and the keys must move with their ids.
+TEST(StateStore, OneWordSortWithKeysInTwoParts) {
+  const StateEncoding enc({0, 0}, {1023, 1023});
+  StateStore store(1);
+  std::vector<int32_t> v(2);
+  std::vector<uint64_t> key(1);
+  std::mt19937 rng(7);
+  bool inserted = false;
+  while (store.size() < 400000) {
+    v = {static_cast<int32_t>(rng() % 1024), static_cast<int32_t>(rng() % 1024)};
+    enc.pack(v, key.data());
+    store.intern(key.data(), inserted);
+  }
+  std::vector<uint64_t> sorted;
+  const auto order = store.sorted_ids_and_keys(enc, 2, sorted);
+  EXPECT_EQ(order, store.sorted_ids(enc, 1));
+  ASSERT_EQ(sorted.size(), store.size());
+  std::vector<int32_t> a(2), b(2);
+  for (size_t i = 0; i < order.size(); ++i) {
+    ASSERT_EQ(sorted[i], store.key(order[i])[0]);
+    if (i == 0) continue;
+    enc.unpack(&sorted[i - 1], a);
+    enc.unpack(&sorted[i], b);
+    ASSERT_LT(a, b);
   }
 }
 

@@ -428,7 +428,12 @@ BuildResult Explorer::run() {
   // PRISM's state order: lexicographic in the variables' values, which is the order of the
   // packed keys.
   std::vector<uint32_t> order;
-  if (opts_.sort_states && nvars_ > 0) {
+  // One-word keys come out of the sort with their ids: they are the valuations already.
+  std::optional<std::vector<uint64_t>> sorted_keys;
+  if (opts_.sort_states && nvars_ > 0 && enc_.words() == 1) {
+    order = store_->sorted_ids_and_keys(enc_, threads_, sorted_keys.emplace());
+    store_.reset();
+  } else if (opts_.sort_states && nvars_ > 0) {
     order = store_->sorted_ids(enc_, threads_);
   } else {
     order.resize(n);
@@ -448,13 +453,17 @@ BuildResult Explorer::run() {
     m.variable_is_bool.push_back(v.type == lang::ast::Type::Bool ? 1 : 0);
   }
   // They stay packed: the model keeps the store's words, in the new order.
-  m.valuations = Valuations(enc_);
-  m.valuations.reserve(n);
-  for (uint32_t ns = 0; ns < n; ++ns) {
-    if (ns + 16 < n) __builtin_prefetch(store_->key(order[ns + 16]));
-    m.valuations.push_packed(store_->key(order[ns]));
+  if (sorted_keys) {
+    m.valuations = Valuations::from_packed(enc_, std::move(*sorted_keys));
+  } else {
+    m.valuations = Valuations(enc_);
+    m.valuations.reserve(n);
+    for (uint32_t ns = 0; ns < n; ++ns) {
+      if (ns + 16 < n) __builtin_prefetch(store_->key(order[ns + 16]));
+      m.valuations.push_packed(store_->key(order[ns]));
+    }
+    store_.reset();
   }
-  store_.reset();
 
   auto& mx = m.matrix;
   const uint32_t nrows = static_cast<uint32_t>(row_start_.size() - 1);

@@ -4,6 +4,8 @@
 #include <bit>
 #include <thread>
 
+#include "recur/base/error.h"
+#include "recur/base/huge_pages.h"
 #include "recur/base/prefault.h"
 
 namespace recur::model::build {
@@ -156,6 +158,74 @@ std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc, unsigned 
       ids.swap(tmp);
     }
   }
+  return ids;
+}
+
+std::vector<uint32_t> StateStore::sorted_ids_and_keys(const StateEncoding& enc, unsigned threads,
+                                                      std::vector<uint64_t>& sorted) const {
+  RECUR_REQUIRE(words_ == 1, "sorted_ids_and_keys takes one-word keys");
+  const uint32_t n = count_;
+  constexpr uint32_t kDigit = 11;
+  constexpr size_t kDigits = size_t{1} << kDigit;
+  const uint32_t parts = n >= (1u << 18) ? std::max(1u, threads) : 1;
+  auto in_parallel = [&](auto&& f) {
+    std::vector<std::thread> others;
+    for (uint32_t t = 1; t < parts; ++t) others.emplace_back(f, t);
+    f(0);
+    for (auto& th : others) th.join();
+  };
+  auto part_begin = [&](uint32_t t) { return static_cast<uint32_t>(uint64_t{n} * t / parts); };
+  std::vector<uint64_t> keys, tmp_keys;
+  std::vector<uint32_t> ids, tmp_ids;
+  reserve_huge(keys, n);
+  reserve_huge(ids, n);
+  reserve_huge(tmp_keys, n);
+  reserve_huge(tmp_ids, n);
+  // The scatter buffers' fresh pages are faulted in (by resizing) on another thread while
+  // this one copies the keys out of their chunks.
+  std::thread zero;
+  auto resize_tmp = [&] {
+    tmp_keys.resize(n);
+    tmp_ids.resize(n);
+  };
+  if (parts > 1)
+    zero = std::thread(resize_tmp);
+  else
+    resize_tmp();
+  for (const auto& chunk : chunks_) keys.insert(keys.end(), chunk.begin(), chunk.end());
+  for (uint32_t i = 0; i < n; ++i) ids.push_back(i);
+  if (zero.joinable()) zero.join();
+  std::vector<std::vector<uint32_t>> count(parts, std::vector<uint32_t>(kDigits));
+  const uint32_t used = enc.bits_in_word(0);
+  for (uint32_t low = 64 - used; low < 64; low += kDigit) {
+    const uint32_t width = std::min(kDigit, 64 - low);
+    const uint64_t mask = (uint64_t{1} << width) - 1;
+    in_parallel([&](uint32_t t) {
+      auto& c = count[t];
+      std::fill(c.begin(), c.end(), 0);
+      const uint32_t end = part_begin(t + 1);
+      for (uint32_t i = part_begin(t); i < end; ++i) ++c[(keys[i] >> low) & mask];
+    });
+    uint32_t sum = 0;
+    for (size_t d = 0; d < kDigits; ++d)
+      for (uint32_t t = 0; t < parts; ++t) {
+        const uint32_t x = count[t][d];
+        count[t][d] = sum;
+        sum += x;
+      }
+    in_parallel([&](uint32_t t) {
+      auto& c = count[t];
+      const uint32_t end = part_begin(t + 1);
+      for (uint32_t i = part_begin(t); i < end; ++i) {
+        const uint32_t at = c[(keys[i] >> low) & mask]++;
+        tmp_keys[at] = keys[i];
+        tmp_ids[at] = ids[i];
+      }
+    });
+    keys.swap(tmp_keys);
+    ids.swap(tmp_ids);
+  }
+  sorted = std::move(keys);
   return ids;
 }
 

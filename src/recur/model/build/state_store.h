@@ -106,6 +106,12 @@ class StateStore {
   /// The ids in ascending order of their keys (word by word, unsigned): a stable LSD radix
   /// sort over the `bits_in_word` used bits of each word, on up to `threads` threads.
   std::vector<uint32_t> sorted_ids(const StateEncoding& enc, unsigned threads = 1) const;
+  /// For one-word keys: sorted_ids, and the keys in that order in `sorted` (the valuations of
+  /// the sorted states). Each pass moves the keys with their ids, so it reads them in sequence
+  /// instead of at random through the ids (rabin N=5: about half the sort's time), and the
+  /// valuations need no copy in the new order after it.
+  std::vector<uint32_t> sorted_ids_and_keys(const StateEncoding& enc, unsigned threads,
+                                            std::vector<uint64_t>& sorted) const;
   /// Appends `count` keys (`words` each) with the next ids, without the table: for a store
   /// filled elsewhere (the parallel explorer), whose intern and find are then not used.
   void append(const uint64_t* keys, uint32_t count) {
