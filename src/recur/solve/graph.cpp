@@ -13,62 +13,161 @@
 #include "recur/solve/graph.h"
 
 #include <deque>
+#include <thread>
 
 #include "recur/base/huge_pages.h"
 #include "recur/base/huge_vector.h"
+#include "recur/solve/block_schedule.h"
 
 namespace recur::solve {
 
 using model::Model;
 using model::SparseMatrix;
 
+namespace {
+
+// Entries above which the backward graph is built on two threads, each owning half of the
+// target states (each reads the whole matrix, but writes only its half: the writes, random
+// over a gigabyte on rabin N=5, are the cost).
+constexpr uint64_t kParallelEntries = uint64_t{1} << 22;
+
+// Calls f(lo, hi) for `parts` consecutive slices [lo, hi) of [0, n), slice k on thread k.
+template <class F>
+void for_slices(uint32_t n, uint32_t parts, F f) {
+  run_parallel(parts, parts, [&](uint32_t k, uint32_t /*worker*/) {
+    f(static_cast<uint32_t>(uint64_t{n} * k / parts),
+      static_cast<uint32_t>(uint64_t{n} * (k + 1) / parts));
+  });
+}
+
+void set_rows(Bitset& rows, const SparseMatrix& m, uint32_t s) {
+  for (uint32_t r = m.first_row(s), end = m.end_row(s); r < end; ++r) rows.set(r);
+}
+
+}  // namespace
+
 Predecessors predecessors(const SparseMatrix& m) {
   Predecessors p;
-  uint32_t n = m.num_states();
-  // Huge pages: rabin N=5's backward graph is 1.1 GB (recur/base/huge_pages.h).
+  const uint32_t n = m.num_states();
+  const uint32_t rows = m.num_rows();
+  const uint32_t parts =
+      m.num_entries() >= kParallelEntries && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+  // Huge pages: rabin N=5's backward graph is 0.8 GB (recur/base/huge_pages.h).
   reserve_huge(p.start, size_t{n} + 1);
   p.start.assign(size_t{n} + 1, 0);
-  for (uint32_t c : m.cols) ++p.start[c + 1];
+  // A slice's thread counts (then fills) the targets in [lo, hi) only; the test is made a
+  // select into a dummy slot, as a branch it would be mispredicted on every other entry.
+  const uint32_t* cols = m.cols.data();
+  const size_t entries = m.cols.size();
+  for_slices(n, parts, [&](uint32_t lo, uint32_t hi) {
+    uint32_t dummy = 0;
+    uint32_t* start = p.start.data();
+    for (size_t e = 0; e < entries; ++e) {
+      const uint32_t c = cols[e];
+      uint32_t* slot = c - lo < hi - lo ? start + c + 1 : &dummy;
+      ++*slot;
+    }
+  });
   for (uint32_t s = 0; s < n; ++s) p.start[s + 1] += p.start[s];
-  reserve_huge(p.row, m.cols.size());
-  p.row.resize(m.cols.size());
-  // A DTMC whose every state has its one row (row r is state r) needs no owner table: 4 bytes
-  // per state less, and one indirection less per visited entry.
-  bool identity = m.num_rows() == n;
-  for (uint32_t s = 0; s < n && identity; ++s) identity = m.group_start[s] == s;
-  if (!identity) {
-    reserve_huge(p.row_state, m.num_rows());
-    p.row_state.resize(m.num_rows());
-    for (uint32_t s = 0; s < n; ++s)
-      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) p.row_state[r] = s;
-  }
+  reserve_huge(p.row, entries);
+  p.row.resize(entries);
   // start[c] serves as the fill cursor of c (no second array of a word per state): after the
   // pass it holds the end of c, which is the start of c + 1, so the array shifts back by one.
-  const uint32_t rows = m.num_rows();
-  for (uint32_t r = 0; r < rows; ++r)
-    for (uint64_t e = m.row_start[r], end = m.row_start[r + 1]; e < end; ++e)
-      p.row[p.start[m.cols[e]]++] = r;
+  for_slices(n, parts, [&](uint32_t lo, uint32_t hi) {
+    uint32_t dummy_cursor = 0, dummy_row = 0;
+    uint32_t* start = p.start.data();
+    uint32_t* out = p.row.data();
+    for (uint32_t r = 0; r < rows; ++r)
+      for (uint32_t e = m.row_start[r], end = m.row_start[r + 1]; e < end; ++e) {
+        const uint32_t c = cols[e];
+        const bool mine = c - lo < hi - lo;
+        uint32_t* cursor = mine ? start + c : &dummy_cursor;
+        const uint32_t at = (*cursor)++;
+        *(mine ? out + at : &dummy_row) = r;
+      }
+  });
   for (uint32_t s = n; s > 0; --s) p.start[s] = p.start[s - 1];
   p.start[0] = 0;
+  // A DTMC whose every state has its one row (row r is state r) needs no owner structure.
+  bool empty_group = false;
+  for (uint32_t s = 0; s < n; ++s) {
+    p.identity = p.identity && m.group_start[s] == s;
+    empty_group = empty_group || m.group_start[s] == m.group_start[s + 1];
+  }
+  p.identity = p.identity && rows == n;
+  if (p.identity) return p;
+  if (empty_group) {
+    reserve_huge(p.row_state, rows);
+    p.row_state.resize(rows);
+    for (uint32_t s = 0; s < n; ++s)
+      for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) p.row_state[r] = s;
+    return p;
+  }
+  const size_t words = (size_t{rows} + 63) / 64;
+  p.first.assign(words, 0);
+  for (uint32_t s = 0; s < n; ++s) {
+    const uint32_t r = m.group_start[s];
+    p.first[r >> 6] |= uint64_t{1} << (r & 63);
+  }
+  p.before.resize(words);
+  uint32_t count = 0;
+  for (size_t w = 0; w < words; ++w) {
+    p.before[w] = count;
+    count += static_cast<uint32_t>(std::popcount(p.first[w]));
+  }
   return p;
 }
 
 namespace {
 
-// Backward closure: all states reaching `to` via states in `through` (to included).
+// Backward closure: all states reaching `to` via states in `through` (to included), breadth
+// first so that the next states' offsets and entries can be fetched ahead: each state of
+// rabin N=5 (27M states, 178M entries) costs two cache misses, and a depth-first stack waits
+// for each in turn (1.7 s; 0.x s with the look-ahead).
 Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bitset& through,
                         const Bitset& to) {
   Bitset result = to;
-  std::vector<uint32_t> stack = to.indices();
-  while (!stack.empty()) {
-    uint32_t t = stack.back();
-    stack.pop_back();
-    for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
-      uint32_t s = pre.owner(pre.row[e]);
-      if (!result.test(s) && through.test(s)) {
+  // Room for every state up front, on huge pages: grown by doubling, the queue of rabin N=5
+  // (110 MB) cost 0.4 s of copies and page faults.
+  std::vector<uint32_t> queue;
+  reserve_huge(queue, m.num_states());
+  for (uint32_t s = to.first(); s < to.size(); s = to.next(s + 1)) queue.push_back(s);
+  const uint32_t* start = pre.start.data();
+  const uint32_t* rows = pre.row.data();
+  const bool all = through.all();
+  constexpr size_t kAhead = 16;
+  if (pre.identity) {
+    for (size_t head = 0; head < queue.size(); ++head) {
+      if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
+      if (head + kAhead / 2 < queue.size()) __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+      const uint32_t t = queue[head];
+      for (uint32_t e = start[t], end = start[t + 1]; e < end; ++e) {
+        const uint32_t s = rows[e];
+        if (result.test(s) || (!all && !through.test(s))) continue;
         result.set(s);
-        stack.push_back(s);
+        queue.push_back(s);
       }
+    }
+    return result;
+  }
+  Bitset done(m.num_rows());
+  if (all) {
+    for (uint32_t s : queue) set_rows(done, m, s);
+  } else {
+    for (uint32_t s = 0; s < m.num_states(); ++s)
+      if (result.test(s) || !through.test(s)) set_rows(done, m, s);
+  }
+  for (size_t head = 0; head < queue.size(); ++head) {
+    if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
+    if (head + kAhead / 2 < queue.size()) __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+    const uint32_t t = queue[head];
+    for (uint32_t e = start[t], end = start[t + 1]; e < end; ++e) {
+      const uint32_t r = rows[e];
+      if (done.test(r)) continue;
+      const uint32_t s = pre.owner(r);
+      result.set(s);
+      set_rows(done, m, s);
+      queue.push_back(s);
     }
   }
   return result;
@@ -101,7 +200,7 @@ Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
   // unhit[s]: choices of s without a successor in the forced set yet.
   std::vector<uint32_t> unhit = huge_vector<uint32_t>(n, 0);
   for (uint32_t s = 0; s < n; ++s) unhit[s] = mx.num_choices(s);
-  std::vector<char> hit = huge_vector<char>(mx.num_rows(), 0);
+  Bitset hit(mx.num_rows());
   Bitset forced = phi2;
   std::vector<uint32_t> stack = phi2.indices();
   while (!stack.empty()) {
@@ -109,8 +208,8 @@ Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
     stack.pop_back();
     for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
       uint32_t r = pre.row[e];
-      if (hit[r]) continue;
-      hit[r] = 1;
+      if (hit.test(r)) continue;
+      hit.set(r);
       uint32_t s = pre.owner(r);
       if (--unhit[s] == 0 && !forced.test(s) && phi1.test(s)) {
         forced.set(s);
@@ -123,7 +222,7 @@ Bitset prob0e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
     for (uint32_t s = result.first(); s < n; s = result.next(s + 1)) {
       int32_t c = mx.num_choices(s) > 0 ? 0 : -1;
       for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
-        if (!hit[r]) {
+        if (!hit.test(r)) {
           c = static_cast<int32_t>(r - mx.first_row(s));
           break;
         }
@@ -148,38 +247,60 @@ Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
   const Predecessors& pre = given ? *given : (own = predecessors(mx));
   // Only states that can reach phi2 at all are candidates.
   Bitset u = can_reach ? *can_reach : backward_closure(mx, pre, phi1, phi2);
-  // outside[r]: entries of row r into states not in u. Kept up to date as u shrinks (each
-  // removed state counts once per entry into it), instead of rescanning every row per round:
-  // the rounds are many on large models (consensus N=6 `Pmax`: 28).
-  std::vector<uint32_t> outside = huge_vector<uint32_t>(mx.num_rows(), 0);
-  for (uint32_t s = u.first(); s < n; s = u.next(s + 1))
-    for (uint32_t r = mx.first_row(s); r < mx.end_row(s); ++r)
-      for (uint32_t c : mx.row_cols(r))
-        if (!u.test(c)) ++outside[r];
-  std::vector<int32_t> layer_choice = huge_vector<int32_t>(n, -1);
-  const std::vector<uint32_t> targets = phi2.indices();
+  // out: the rows no attractor may use any more: those of states that left u, and those with
+  // an entry into such a state. Kept up to date as u shrinks (each removed state visits its
+  // entries once), instead of rescanning every row per round: the rounds are many on large
+  // models (consensus N=6 `Pmax`: 28). A bit per row rather than a count.
+  Bitset out(mx.num_rows());
+  // Marks what `gone` (left u, which no longer holds them) takes out; true when a row of a
+  // state still in u is among them. If none is, the attractor of the last round (or, before
+  // the first, the closure that made u, which used every row) is still valid: it never used
+  // those rows, so u is the fixed point.
+  auto leave = [&](const Bitset& gone) {
+    bool shrinks = false;
+    for (uint32_t t = gone.first(); t < n; t = gone.next(t + 1)) set_rows(out, mx, t);
+    for (uint32_t t = gone.first(); t < n; t = gone.next(t + 1))
+      for (uint32_t e = pre.start[t], end = pre.start[t + 1]; e < end; ++e) {
+        const uint32_t r = pre.row[e];
+        if (out.test(r)) continue;
+        out.set(r);
+        shrinks = shrinks || u.test(pre.owner(r));
+      }
+    return shrinks;
+  };
+  bool shrinks = leave(~u);
+  // The layer choices need one attractor even when u is the fixed point already.
+  std::vector<int32_t> layer_choice;
+  if (choices) layer_choice = huge_vector<int32_t>(n, -1);
+  bool layered = false;
   std::vector<uint32_t> queue;
-  while (true) {
+  reserve_huge(queue, n);
+  while (shrinks || (choices && !layered)) {
     // Attractor of phi2 within u over rows that stay in u, breadth first, so that choices
-    // follow the layers.
+    // follow the layers. `skip` adds the rows of the states attracted already: an entry
+    // costs one bit test, and the owner is looked up only for the state that joins.
+    Bitset skip = out;
+    for (uint32_t s = phi2.first(); s < n; s = phi2.next(s + 1)) set_rows(skip, mx, s);
     Bitset v = phi2;
-    queue = targets;
+    queue.clear();
+    for (uint32_t s = phi2.first(); s < n; s = phi2.next(s + 1)) queue.push_back(s);
     for (size_t head = 0; head < queue.size(); ++head) {
-      uint32_t t = queue[head];
-      for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
-        uint32_t r = pre.row[e];
-        uint32_t s = pre.owner(r);
-        if (v.test(s) || !u.test(s) || outside[r] != 0) continue;
+      const uint32_t t = queue[head];
+      for (uint32_t e = pre.start[t], end = pre.start[t + 1]; e < end; ++e) {
+        const uint32_t r = pre.row[e];
+        if (skip.test(r)) continue;
+        const uint32_t s = pre.owner(r);
         v.set(s);
-        layer_choice[s] = static_cast<int32_t>(r - mx.first_row(s));
+        set_rows(skip, mx, s);
+        if (choices) layer_choice[s] = static_cast<int32_t>(r - mx.first_row(s));
         queue.push_back(s);
       }
     }
+    layered = true;
     if (v == u) break;
-    Bitset gone = u - v;
-    for (uint32_t t = gone.first(); t < n; t = gone.next(t + 1))
-      for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) ++outside[pre.row[e]];
-    u = v;
+    const Bitset gone = u - v;
+    u = std::move(v);
+    shrinks = leave(gone);
   }
   if (choices) {
     Bitset set = u - phi2;

@@ -2,6 +2,7 @@
 // Qualitative (graph-based) algorithms over explicit models: the prob0/prob1 precomputations
 // of PRISM (and Storm's utility/graph.h), CTL's existential and universal operators, and
 // forward reachability. All work on the graph "some choice has a transition s -> t".
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -12,15 +13,27 @@
 namespace recur::solve {
 
 /// The backward graph of a matrix: for each state the rows (choices) with a transition into
-/// it, and for each row the state it belongs to.
+/// it, and for each row the state it belongs to. 32-bit offsets: a matrix holds at most
+/// SparseMatrix::kMaxEntries entries. The owner of a row is its rank among the rows that start
+/// a state's group (a bit per row and a count per 64 rows, rather than 4 bytes per row: rabin
+/// N=5 has 49.6M rows); a matrix with a state without rows, where ranks cannot tell the owner,
+/// keeps a table instead.
 struct Predecessors {
-  std::vector<uint64_t> start;      // per state + 1, into `row`
+  std::vector<uint32_t> start;      // per state + 1, into `row`
   std::vector<uint32_t> row;        // rows entering the state (once per matrix entry)
-  std::vector<uint32_t> row_state;  // per row: the state owning it; empty when row r is state r
-  uint32_t owner(uint32_t r) const { return row_state.empty() ? r : row_state[r]; }
+  bool identity = true;             // row r is state r (a DTMC): no owner structure
+  std::vector<uint64_t> first;      // per row, a bit: the row is its state's first
+  std::vector<uint32_t> before;     // per word of `first`: the first rows in earlier words
+  std::vector<uint32_t> row_state;  // per row its state, only when some state has no rows
+  uint32_t owner(uint32_t r) const {
+    if (identity) return r;
+    if (!row_state.empty()) return row_state[r];
+    const uint64_t upto = first[r >> 6] & (~uint64_t{0} >> (63 - (r & 63)));
+    return before[r >> 6] + static_cast<uint32_t>(std::popcount(upto)) - 1;
+  }
 };
 
-/// Builds the backward graph in O(states + entries).
+/// Builds the backward graph in O(states + entries), on two threads for large matrices.
 Predecessors predecessors(const model::SparseMatrix& m);
 
 /// States where P(phi1 U phi2) = 0: for Max, under every strategy (prob0A); for Min, under

@@ -149,7 +149,9 @@ Solution until(const Model& m, const Bitset& phi1, const Bitset& phi2, Direction
   // sit beside theirs at the peak.
   Enclosure bounds;
   if (eq.unknown.empty()) {
-    if (opts.sound) bounds = {sol.values, sol.values};
+    // Copies on huge pages: on rabin N=5 (27M states, all decided) two plain copies cost a
+    // page fault per 4 KiB, 0.9 s of the check.
+    if (opts.sound) bounds = {huge_copy(sol.values), huge_copy(sol.values)};
   } else {
     if (opts.sound && nondet && dir == Direction::Max) {
       sol.stats = solve_pmax_quotient(m, maybe, sol.values, opts, bounds);

@@ -13,6 +13,6 @@ target_include_directories(recur_test_gmpxx INTERFACE ${GMPXX_INCLUDE_DIR})
 target_link_libraries(recur_test_gmpxx INTERFACE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 
 recur_test(NAME recur_solve_tests
-  SOURCES graph_test.cpp block_iteration_test.cpp interval_update_test.cpp block_schedule_test.cpp bounded_ctl_test.cpp reach_test.cpp reward_test.cpp steady_test.cpp random_test.cpp
+  SOURCES graph_test.cpp graph_random_test.cpp block_iteration_test.cpp interval_update_test.cpp block_schedule_test.cpp bounded_ctl_test.cpp reach_test.cpp reward_test.cpp steady_test.cpp random_test.cpp
           exact_test.cpp exact_rational.cpp rational_models.cpp exact_solve_test.cpp
   DEPS recur_solve recur_test_gmpxx)
