@@ -50,6 +50,18 @@ inline double row_reward(const Equations& eq, uint32_t s, uint32_t r) {
   return v;
 }
 
+// eq with an empty list of unknown states, made without copying that list.
+Equations without_unknown(const Equations& eq) {
+  Equations e;
+  e.matrix = eq.matrix;
+  e.state_reward = eq.state_reward;
+  e.choice_reward = eq.choice_reward;
+  e.allowed = eq.allowed;
+  e.dir = eq.dir;
+  e.known_positive = eq.known_positive;
+  return e;
+}
+
 inline double difference(double next, double prev, bool relative) {
   if (next == prev) return 0;  // also both infinite
   double d = std::fabs(next - prev);
@@ -457,8 +469,7 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   };
   BlockWorkspace ws(m);
   std::vector<Worker> workers;
-  workers.push_back({eq, {}, {}});
-  workers[0].block.unknown = {};
+  workers.push_back({without_unknown(eq), {}, {}});
   // Solves component k with worker w; false when it can be solved neither way.
   auto solve_block = [&](uint32_t k, Worker& w) {
     // A single state (most blocks of crowds and nand) needs no solve: its update from the
@@ -628,8 +639,14 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     return stats;
   }
   // Sound mode: states whose value is exactly 0 are fixed first.
-  Equations eq_pos = eq;
-  if (!eq.known_positive) eq_pos.unknown = positive_unknown(eq, unknown, x);
+  // eq itself when the caller proved every unknown state positive: a copy would duplicate its
+  // list of unknown states (4 bytes each) at the check's peak (crowds).
+  Equations reduced;
+  if (!eq.known_positive) {
+    reduced = without_unknown(eq);
+    reduced.unknown = positive_unknown(eq, unknown, x);
+  }
+  const Equations& eq_pos = eq.known_positive ? eq : reduced;
   for (uint32_t s : eq.unknown) x[s] = 0;
   if (eq_pos.unknown.empty()) {
     out = {x, x};
