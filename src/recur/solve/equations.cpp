@@ -447,7 +447,6 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   // The unknown states start at 0 (the caller's valid lower bound), so no copy of the start
   // vector is kept: a block that fails restarts from 0.
   std::vector<double> lo = huge_copy(x), hi = huge_copy(x);
-  std::vector<uint32_t> rows = huge_vector(n, kNoState);
   auto fail = [&] {
     for (uint32_t s : eq.unknown) x[s] = 0;
     return false;
@@ -457,8 +456,8 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   // 5,815-state blocks took 0.45 s each, the interval iteration a tenth of that).
   DirectLimits limits;
   limits.max_flops = 2e7;
-  // What one thread needs of its own: blocks of one level write disjoint entries of x, lo,
-  // hi and rows, and read only entries of lower levels, which are final. The state -> local
+  // What one thread needs of its own: blocks of one level write disjoint entries of x, lo
+  // and hi, and read only entries of lower levels, which are final. The state -> local
   // index map (4 bytes per state) is shared likewise: a block sets and clears the entries of
   // its own states only, and reads those and the entries of the lower levels it leads to,
   // which stay unset while the level runs (blocks of one level do not reach each other).
@@ -466,10 +465,11 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     Equations block;
     SolveStats stats;
     std::vector<double> h;
+    std::vector<uint32_t> rows;  // the policy of the block being solved, in its local order
   };
   BlockWorkspace ws(m);
   std::vector<Worker> workers;
-  workers.push_back({without_unknown(eq), {}, {}});
+  workers.push_back({without_unknown(eq), {}, {}, {}});
   // Solves component k with worker w; false when it can be solved neither way.
   auto solve_block = [&](uint32_t k, Worker& w) {
     // A single state (most blocks of crowds and nand) needs no solve: its update from the
@@ -488,13 +488,14 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
       return true;
     };
     ProfileLU lu;
+    std::vector<uint32_t>& rows = w.rows;
     if (!block_policy_iteration(block, x, rows, lu, limits, ws, st)) return by_intervals();
     std::vector<uint32_t>& local = ws.local;
     for (uint32_t i = 0; i < block.unknown.size(); ++i) local[block.unknown[i]] = i;
     h.assign(block.unknown.size(), 0.0);
     bool finite = true;
     for (size_t i = 0; i < block.unknown.size(); ++i) {
-      uint32_t s = block.unknown[i], r = rows[s];
+      uint32_t s = block.unknown[i], r = rows[i];
       double v = row_reward(eq, s, r), out_width = 0;
       for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) {
         uint32_t t = m.cols[e];

@@ -60,8 +60,8 @@ LocalMatrix policy_matrix(const Equations& eq, const std::vector<uint32_t>& rows
   const model::SparseMatrix& m = *eq.matrix;
   LocalMatrix p;
   p.start.reserve(eq.unknown.size() + 1);
-  for (uint32_t s : eq.unknown) {
-    uint32_t r = rows[s];
+  for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
+    uint32_t r = rows[i];
     for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
       if (uint32_t t = local[m.cols[e]]; t != kNoState) {
         p.col.push_back(t);
@@ -74,7 +74,8 @@ LocalMatrix policy_matrix(const Equations& eq, const std::vector<uint32_t>& rows
 
 namespace {
 
-// Policy iteration from a proper start policy in `rows`: evaluate the policy exactly (LU
+// Policy iteration from a proper start policy in `rows` (rows[i]: the row of eq.unknown[i]):
+// evaluate the policy exactly (LU
 // of its matrix over the unknowns, `local` mapping states to their index or kNoState),
 // then improve it; both entry points share this loop and differ only in the start.
 bool iterate_policies(const Equations& eq, std::vector<double>& x, std::vector<uint32_t>& rows,
@@ -88,7 +89,7 @@ bool iterate_policies(const Equations& eq, std::vector<double>& x, std::vector<u
       return false;
     // b = rewards of the chosen rows + their probability mass into the known states.
     for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
-      uint32_t s = eq.unknown[i], r = rows[s];
+      uint32_t s = eq.unknown[i], r = rows[i];
       double v = 0;
       if (eq.state_reward && !eq.state_reward->empty()) v += (*eq.state_reward)[s];
       if (eq.choice_reward && !eq.choice_reward->empty()) v += (*eq.choice_reward)[r];
@@ -103,15 +104,16 @@ bool iterate_policies(const Equations& eq, std::vector<double>& x, std::vector<u
       x[eq.unknown[i]] = b[i];
     }
     bool changed = false;
-    for (uint32_t s : eq.unknown) {
-      double cur = row_value(eq, s, rows[s], x);
+    for (uint32_t i = 0; i < eq.unknown.size(); ++i) {
+      const uint32_t s = eq.unknown[i];
+      double cur = row_value(eq, s, rows[i], x);
       double tol = kImprove * std::max(std::fabs(cur), 1e-300);
       for (uint32_t r = m.first_row(s); r < m.end_row(s); ++r) {
-        if (r == rows[s] || (eq.allowed && !eq.allowed->test(r))) continue;
+        if (r == rows[i] || (eq.allowed && !eq.allowed->test(r))) continue;
         double q = row_value(eq, s, r, x);
         bool better = eq.dir == Direction::Max ? q > cur + tol : q < cur - tol;
         if (better) {
-          rows[s] = r;
+          rows[i] = r;
           cur = q;
           changed = true;
         }
@@ -130,7 +132,11 @@ bool policy_iteration(const Equations& eq, std::vector<double>& x, std::vector<u
   std::vector<uint32_t> local(m.num_states(), kNoState);
   for (uint32_t i = 0; i < eq.unknown.size(); ++i) local[eq.unknown[i]] = i;
   if (!attractor_policy(eq, local, rows)) return false;
-  return iterate_policies(eq, x, rows, local, lu, limits, stats);
+  std::vector<uint32_t> own(eq.unknown.size());
+  for (uint32_t i = 0; i < eq.unknown.size(); ++i) own[i] = rows[eq.unknown[i]];
+  const bool ok = iterate_policies(eq, x, own, local, lu, limits, stats);
+  for (uint32_t i = 0; i < eq.unknown.size(); ++i) rows[eq.unknown[i]] = own[i];
+  return ok;
 }
 
 BlockWorkspace::BlockWorkspace(const model::SparseMatrix& m)
@@ -173,7 +179,7 @@ bool block_attractor(const Equations& eq, const BlockWorkspace& ws, std::vector<
       for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e)
         if (ws.local[m.cols[e]] == kNoState) {
           done[i] = 1;
-          rows[s] = r;
+          rows[i] = r;
           queue.push_back(i);
           break;
         }
@@ -185,7 +191,7 @@ bool block_attractor(const Equations& eq, const BlockWorkspace& ws, std::vector<
       uint32_t i = pred_owner[e];
       if (done[i]) continue;
       done[i] = 1;
-      rows[eq.unknown[i]] = pred_row[e];
+      rows[i] = pred_row[e];
       queue.push_back(i);
     }
   }
@@ -205,6 +211,7 @@ bool block_policy_iteration(const Equations& eq, std::vector<double>& x,
       for (uint32_t s : states) ws.local[s] = kNoState;
     }
   } reset{ws, eq.unknown};
+  rows.assign(eq.unknown.size(), kNoState);
   if (!block_attractor(eq, ws, rows)) return false;
   return iterate_policies(eq, x, rows, ws.local, lu, limits, stats);
 }

@@ -41,13 +41,15 @@ struct BlockWorkspace {
 
 /// policy_iteration for one block of a problem solved block by block: eq.unknown is the
 /// block (one SCC, say), every other state is fixed at its value in `x` (the blocks it
-/// reaches are solved already). Same contract as policy_iteration; rows[s] is set for the
-/// block's states only, `lu` factors the block's I - P (local order of eq.unknown).
+/// reaches are solved already). Same contract as policy_iteration, except that `rows` is the
+/// block's own: rows[i] is the row of eq.unknown[i] (a vector per state would sit at the
+/// check's peak, and a block's rows are not needed once it is solved); `lu` factors the
+/// block's I - P (local order of eq.unknown).
 bool block_policy_iteration(const Equations& eq, std::vector<double>& x,
                             std::vector<uint32_t>& rows, ProfileLU& lu, const DirectLimits& limits,
                             BlockWorkspace& ws, SolveStats& stats);
 
-/// I - P restricted to the unknown states under `rows` (one row per unknown state), in the
+/// I - P restricted to the unknown states under `rows` (rows[i]: the row of eq.unknown[i]), in the
 /// local indices of eq.unknown (`local` maps states to them).
 LocalMatrix policy_matrix(const Equations& eq, const std::vector<uint32_t>& rows,
                           const std::vector<uint32_t>& local);
