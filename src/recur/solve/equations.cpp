@@ -605,8 +605,10 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     bounded = interval_update(eq, s, x, out.lower, out.upper);
   };
   const bool acyclic = acyclic_order(eq, unknown, order, update);
-  if (!acyclic && started)
-    out = {};  // the paths below make their own bounds; these would add to the peak
+  if (!acyclic) {
+    release(order);  // the partial order of the search, 4 bytes per unknown state
+    if (started) out = {};  // the paths below make their own bounds; these would add to the peak
+  }
   if (acyclic) {
     stats.iterations = 1;
     if (bounded) {

@@ -13,11 +13,9 @@
 #include "recur/solve/graph.h"
 
 #include <deque>
-#include <thread>
 
 #include "recur/base/huge_pages.h"
 #include "recur/base/huge_vector.h"
-#include "recur/solve/block_schedule.h"
 
 namespace recur::solve {
 
@@ -26,19 +24,8 @@ using model::SparseMatrix;
 
 namespace {
 
-// Entries above which the backward graph is built on two threads, each owning half of the
-// target states (each reads the whole matrix, but writes only its half: the writes, random
-// over a gigabyte on rabin N=5, are the cost).
-constexpr uint64_t kParallelEntries = uint64_t{1} << 22;
-
-// Calls f(lo, hi) for `parts` consecutive slices [lo, hi) of [0, n), slice k on thread k.
-template <class F>
-void for_slices(uint32_t n, uint32_t parts, F f) {
-  run_parallel(parts, parts, [&](uint32_t k, uint32_t /*worker*/) {
-    f(static_cast<uint32_t>(uint64_t{n} * k / parts),
-      static_cast<uint32_t>(uint64_t{n} * (k + 1) / parts));
-  });
-}
+// How far ahead (in queue positions) a breadth-first search fetches offsets and entries.
+constexpr size_t kAhead = 16;
 
 void set_rows(Bitset& rows, const SparseMatrix& m, uint32_t s) {
   for (uint32_t r = m.first_row(s), end = m.end_row(s); r < end; ++r) rows.set(r);
@@ -50,42 +37,20 @@ Predecessors predecessors(const SparseMatrix& m) {
   Predecessors p;
   const uint32_t n = m.num_states();
   const uint32_t rows = m.num_rows();
-  const uint32_t parts =
-      m.num_entries() >= kParallelEntries && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
-  // Huge pages: rabin N=5's backward graph is 0.8 GB (recur/base/huge_pages.h).
+  // Huge pages: rabin N=5's backward graph is 0.8 GB (recur/base/huge_pages.h). One thread:
+  // split by target halves over two (each thread reading every entry, writing its half), or
+  // with the counts fetched ahead, the build of rabin N=5's took as long (0.7 s).
   reserve_huge(p.start, size_t{n} + 1);
   p.start.assign(size_t{n} + 1, 0);
-  // A slice's thread counts (then fills) the targets in [lo, hi) only; the test is made a
-  // select into a dummy slot, as a branch it would be mispredicted on every other entry.
-  const uint32_t* cols = m.cols.data();
-  const size_t entries = m.cols.size();
-  for_slices(n, parts, [&](uint32_t lo, uint32_t hi) {
-    uint32_t dummy = 0;
-    uint32_t* start = p.start.data();
-    for (size_t e = 0; e < entries; ++e) {
-      const uint32_t c = cols[e];
-      uint32_t* slot = c - lo < hi - lo ? start + c + 1 : &dummy;
-      ++*slot;
-    }
-  });
+  for (uint32_t c : m.cols) ++p.start[c + 1];
   for (uint32_t s = 0; s < n; ++s) p.start[s + 1] += p.start[s];
-  reserve_huge(p.row, entries);
-  p.row.resize(entries);
+  reserve_huge(p.row, m.cols.size());
+  p.row.resize(m.cols.size());
   // start[c] serves as the fill cursor of c (no second array of a word per state): after the
   // pass it holds the end of c, which is the start of c + 1, so the array shifts back by one.
-  for_slices(n, parts, [&](uint32_t lo, uint32_t hi) {
-    uint32_t dummy_cursor = 0, dummy_row = 0;
-    uint32_t* start = p.start.data();
-    uint32_t* out = p.row.data();
-    for (uint32_t r = 0; r < rows; ++r)
-      for (uint32_t e = m.row_start[r], end = m.row_start[r + 1]; e < end; ++e) {
-        const uint32_t c = cols[e];
-        const bool mine = c - lo < hi - lo;
-        uint32_t* cursor = mine ? start + c : &dummy_cursor;
-        const uint32_t at = (*cursor)++;
-        *(mine ? out + at : &dummy_row) = r;
-      }
-  });
+  for (uint32_t r = 0; r < rows; ++r)
+    for (uint32_t e = m.row_start[r], end = m.row_start[r + 1]; e < end; ++e)
+      p.row[p.start[m.cols[e]]++] = r;
   for (uint32_t s = n; s > 0; --s) p.start[s] = p.start[s - 1];
   p.start[0] = 0;
   // A DTMC whose every state has its one row (row r is state r) needs no owner structure.
@@ -135,7 +100,6 @@ Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bi
   const uint32_t* start = pre.start.data();
   const uint32_t* rows = pre.row.data();
   const bool all = through.all();
-  constexpr size_t kAhead = 16;
   if (pre.identity) {
     for (size_t head = 0; head < queue.size(); ++head) {
       if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
@@ -285,6 +249,9 @@ Bitset prob1e(const Model& m, const Bitset& phi1, const Bitset& phi2, std::vecto
     queue.clear();
     for (uint32_t s = phi2.first(); s < n; s = phi2.next(s + 1)) queue.push_back(s);
     for (size_t head = 0; head < queue.size(); ++head) {
+      if (head + kAhead < queue.size()) __builtin_prefetch(pre.start.data() + queue[head + kAhead]);
+      if (head + kAhead / 2 < queue.size())
+        __builtin_prefetch(pre.row.data() + pre.start[queue[head + kAhead / 2]]);
       const uint32_t t = queue[head];
       for (uint32_t e = pre.start[t], end = pre.start[t + 1]; e < end; ++e) {
         const uint32_t r = pre.row[e];

@@ -33,7 +33,7 @@ struct Predecessors {
   }
 };
 
-/// Builds the backward graph in O(states + entries), on two threads for large matrices.
+/// Builds the backward graph in O(states + entries).
 Predecessors predecessors(const model::SparseMatrix& m);
 
 /// States where P(phi1 U phi2) = 0: for Max, under every strategy (prob0A); for Min, under
