@@ -606,7 +606,7 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
   };
   const bool acyclic = acyclic_order(eq, unknown, order, update);
   if (!acyclic) {
-    release(order);  // the partial order of the search, 4 bytes per unknown state
+    release(order);         // the partial order of the search, 4 bytes per unknown state
     if (started) out = {};  // the paths below make their own bounds; these would add to the peak
   }
   if (acyclic) {

@@ -103,7 +103,8 @@ Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bi
   if (pre.identity) {
     for (size_t head = 0; head < queue.size(); ++head) {
       if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
-      if (head + kAhead / 2 < queue.size()) __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+      if (head + kAhead / 2 < queue.size())
+        __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
       const uint32_t t = queue[head];
       for (uint32_t e = start[t], end = start[t + 1]; e < end; ++e) {
         const uint32_t s = rows[e];
@@ -123,7 +124,8 @@ Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bi
   }
   for (size_t head = 0; head < queue.size(); ++head) {
     if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
-    if (head + kAhead / 2 < queue.size()) __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+    if (head + kAhead / 2 < queue.size())
+      __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
     const uint32_t t = queue[head];
     for (uint32_t e = start[t], end = start[t + 1]; e < end; ++e) {
       const uint32_t r = rows[e];

@@ -111,10 +111,10 @@ Bitset ref_prob1(const Random& r, bool exists) {
 TEST(GraphRandom, PredecessorsListEveryEntryAndItsOwner) {
   std::mt19937 rng(7);
   for (int round = 0; round < 40; ++round) {
-    Random r = random_mdp(rng, 20 + 13 * static_cast<uint32_t>(round), round % 4 == 0, round % 3 == 0);
+    Random r =
+        random_mdp(rng, 20 + 13 * static_cast<uint32_t>(round), round % 4 == 0, round % 3 == 0);
     const auto& m = mx(r);
     Predecessors pre = predecessors(m);
-    std::vector<uint32_t> seen(m.num_entries() + 1, 0);
     uint64_t listed = 0;
     for (uint32_t t = 0; t < m.num_states(); ++t)
       for (uint64_t e = pre.start[t]; e < pre.start[t + 1]; ++e) {
