@@ -50,6 +50,18 @@ inline double row_reward(const Equations& eq, uint32_t s, uint32_t r) {
   return v;
 }
 
+// eq with an empty list of unknown states, made without copying that list.
+Equations without_unknown(const Equations& eq) {
+  Equations e;
+  e.matrix = eq.matrix;
+  e.state_reward = eq.state_reward;
+  e.choice_reward = eq.choice_reward;
+  e.allowed = eq.allowed;
+  e.dir = eq.dir;
+  e.known_positive = eq.known_positive;
+  return e;
+}
+
 inline double difference(double next, double prev, bool relative) {
   if (next == prev) return 0;  // also both infinite
   double d = std::fabs(next - prev);
@@ -435,7 +447,6 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   // The unknown states start at 0 (the caller's valid lower bound), so no copy of the start
   // vector is kept: a block that fails restarts from 0.
   std::vector<double> lo = huge_copy(x), hi = huge_copy(x);
-  std::vector<uint32_t> rows = huge_vector(n, kNoState);
   auto fail = [&] {
     for (uint32_t s : eq.unknown) x[s] = 0;
     return false;
@@ -445,8 +456,8 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
   // 5,815-state blocks took 0.45 s each, the interval iteration a tenth of that).
   DirectLimits limits;
   limits.max_flops = 2e7;
-  // What one thread needs of its own: blocks of one level write disjoint entries of x, lo,
-  // hi and rows, and read only entries of lower levels, which are final. The state -> local
+  // What one thread needs of its own: blocks of one level write disjoint entries of x, lo
+  // and hi, and read only entries of lower levels, which are final. The state -> local
   // index map (4 bytes per state) is shared likewise: a block sets and clears the entries of
   // its own states only, and reads those and the entries of the lower levels it leads to,
   // which stay unset while the level runs (blocks of one level do not reach each other).
@@ -454,11 +465,11 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
     Equations block;
     SolveStats stats;
     std::vector<double> h;
+    std::vector<uint32_t> rows;  // the policy of the block being solved, in its local order
   };
   BlockWorkspace ws(m);
   std::vector<Worker> workers;
-  workers.push_back({eq, {}, {}});
-  workers[0].block.unknown = {};
+  workers.push_back({without_unknown(eq), {}, {}, {}});
   // Solves component k with worker w; false when it can be solved neither way.
   auto solve_block = [&](uint32_t k, Worker& w) {
     // A single state (most blocks of crowds and nand) needs no solve: its update from the
@@ -477,13 +488,14 @@ bool block_solve(const Equations& eq, std::vector<double>& x, Enclosure& out,
       return true;
     };
     ProfileLU lu;
+    std::vector<uint32_t>& rows = w.rows;
     if (!block_policy_iteration(block, x, rows, lu, limits, ws, st)) return by_intervals();
     std::vector<uint32_t>& local = ws.local;
     for (uint32_t i = 0; i < block.unknown.size(); ++i) local[block.unknown[i]] = i;
     h.assign(block.unknown.size(), 0.0);
     bool finite = true;
     for (size_t i = 0; i < block.unknown.size(); ++i) {
-      uint32_t s = block.unknown[i], r = rows[s];
+      uint32_t s = block.unknown[i], r = rows[i];
       double v = row_reward(eq, s, r), out_width = 0;
       for (uint64_t e = m.row_start[r]; e < m.row_start[r + 1]; ++e) {
         uint32_t t = m.cols[e];
@@ -593,8 +605,10 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     bounded = interval_update(eq, s, x, out.lower, out.upper);
   };
   const bool acyclic = acyclic_order(eq, unknown, order, update);
-  if (!acyclic && started)
-    out = {};  // the paths below make their own bounds; these would add to the peak
+  if (!acyclic) {
+    release(order);         // the partial order of the search, 4 bytes per unknown state
+    if (started) out = {};  // the paths below make their own bounds; these would add to the peak
+  }
   if (acyclic) {
     stats.iterations = 1;
     if (bounded) {
@@ -628,8 +642,14 @@ SolveStats solve_equations(const Equations& eq, std::vector<double>& x, const So
     return stats;
   }
   // Sound mode: states whose value is exactly 0 are fixed first.
-  Equations eq_pos = eq;
-  if (!eq.known_positive) eq_pos.unknown = positive_unknown(eq, unknown, x);
+  // eq itself when the caller proved every unknown state positive: a copy would duplicate its
+  // list of unknown states (4 bytes each) at the check's peak (crowds).
+  Equations reduced;
+  if (!eq.known_positive) {
+    reduced = without_unknown(eq);
+    reduced.unknown = positive_unknown(eq, unknown, x);
+  }
+  const Equations& eq_pos = eq.known_positive ? eq : reduced;
   for (uint32_t s : eq.unknown) x[s] = 0;
   if (eq_pos.unknown.empty()) {
     out = {x, x};
