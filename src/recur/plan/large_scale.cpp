@@ -15,6 +15,7 @@
 #include "recur/base/error.h"
 #include "recur/plan/cover_windows.h"
 #include "recur/plan/master_problem.h"
+#include "recur/plan/neighbourhood.h"
 #include "recur/plan/patrol.h"
 #include "recur/plan/robot_pricing.h"
 #include "recur/plan/subgradient.h"
@@ -161,6 +162,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
   // conflict; conflicts become rows (the caller re-solves the LP before the next MILP).
   // The best schedule as master column values, the MILP's starting point.
   std::vector<double> best_values;
+  std::vector<int> best_pick;  // the best schedule's path columns, one per robot
   // One path column per robot: the schedule they make, checked and kept if it is the best.
   // With a start state (replanning from step t0) a schedule's rows are steps t0..T.
   const int first_row = problem.initial ? problem.initial->step : 0;
@@ -186,6 +188,7 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
                             check.failure);
     if (!best || check.trajectory.energy < best->energy) {
       best = check.trajectory;
+      best_pick = pick;
       best_values.assign(master.columns(), 0.0);
       for (int c : pick) best_values[c] = 1.0;
       // The link columns at their best: each visit the schedule makes counts.
@@ -373,6 +376,31 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
     bound = std::max(bound, static_cast<int64_t>(std::ceil(sg.bound - 1e-6)));
     say("large-scale: subgradient bound " + std::to_string(bound) + " after " +
         std::to_string(sg.steps) + " steps");
+    // Pairs of neighbouring robots re-planned around the others (neighbourhood.h), from
+    // the subgradient's best multipliers: the patrols are each part's best alone, and only a
+    // robot doing some of a neighbour's rounds can beat them.
+    if (best && !problem.initial && !gap_reached() && options.time_limit_s > 0) {
+      NeighbourhoodOptions no;
+      no.time_limit_s = 0.6 * remaining();
+      no.threads = threads;
+      no.owner = patrol_owner;
+      no.cuts = cuts;
+      no.start = sg.multipliers;
+      no.accept = [&](const std::vector<RobotPath>& next) {
+        std::vector<int> pick(k);
+        for (int r = 0; r < k; ++r) pick[r] = master.add_path(r, next[r]).column;
+        if (!master.conflict_free(pick)) return false;
+        const int64_t before = best->energy;
+        accept(pick);
+        return best->energy < before;
+      };
+      std::vector<RobotPath> start;
+      for (int c : best_pick) start.push_back(master.path(c));
+      const NeighbourhoodResult nb = improve_by_pairs(problem, master.cover(), start, no);
+      say("large-scale: neighbourhood search, " + std::to_string(nb.pairs) + " pairs, " +
+          std::to_string(nb.repairs) + " repairs, " + std::to_string(nb.improvements) +
+          " better schedules (energy " + std::to_string(best->energy) + ")");
+    }
   }
   // The final MILP and verification need time after the loop; keep a share of the budget.
   const double loop_share = options.time_limit_s > 0 ? elapsed() + 0.6 * remaining() : 1e18;

@@ -378,21 +378,7 @@ void MasterProblem::undo_fixing() {
 }
 
 void MasterProblem::forbid_fixed(StepPrices& prices) const {
-  constexpr double kForbidden = 1e9;
-  const int T = problem_.period;
-  const int P = prices.places;
-  for (int column : fixed_) {
-    const RobotPath& path = paths_[column].second;
-    for (int t = 1; t < T; ++t) prices.at[static_cast<size_t>(t) * P + path.place[t]] += kForbidden;
-    for (int t = 0; t < T; ++t) {
-      const int a = path.place[t], b = path.place[t + 1];
-      if (a == b) continue;
-      const auto& db = problem_.doors[b];
-      const auto i = std::find(db.begin(), db.end(), a) - db.begin();
-      prices.move[static_cast<size_t>(t) * prices.door_slots + prices.door_offset[b] + i] +=
-          kForbidden;
-    }
-  }
+  for (int column : fixed_) forbid_path(problem_, paths_[column].second, prices);
 }
 
 void MasterProblem::complete_links(std::vector<double>& values) const {

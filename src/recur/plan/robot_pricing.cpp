@@ -34,6 +34,21 @@ void StepPrices::clear() {
   std::fill(move.begin(), move.end(), 0.0);
 }
 
+void forbid_path(const PlanProblem& problem, const RobotPath& path, StepPrices& prices) {
+  constexpr double kForbidden = 1e9;
+  const int T = problem.period;
+  const int P = prices.places;
+  for (int t = 1; t < T; ++t) prices.at[static_cast<size_t>(t) * P + path.place[t]] += kForbidden;
+  for (int t = 0; t < T; ++t) {
+    const int a = path.place[t], b = path.place[t + 1];
+    if (a == b) continue;
+    const auto& db = problem.doors[b];
+    const auto i = std::find(db.begin(), db.end(), a) - db.begin();
+    prices.move[static_cast<size_t>(t) * prices.door_slots + prices.door_offset[b] + i] +=
+        kForbidden;
+  }
+}
+
 namespace {
 
 constexpr double kUnreached = std::numeric_limits<double>::infinity();

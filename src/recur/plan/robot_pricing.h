@@ -63,6 +63,11 @@ struct TrackedCount {
   int cap = 1;
 };
 
+/// Makes `path`'s places at steps 1..T-1 and the reverse of its moves unaffordable in
+/// `prices` (+1e9 each): a robot priced then either avoids the path (no shared place, no swap
+/// through a door) or costs at least 1e8, which callers read as "no path around it".
+void forbid_path(const scenario::PlanProblem& problem, const RobotPath& path, StepPrices& prices);
+
 /// The cheapest path of robot `robot` for each admissible start charge (the fixed ω, or
 /// every charge 1..capacity for auto ω), cheapest first; empty when the robot cannot keep
 /// BC, UT and FR on its own. With a start state: the one cheapest path from the observed place
