@@ -395,11 +395,13 @@ LargeScaleResult solve_large_scale(const PlanProblem& problem, const LargeScaleO
         return best->energy < before;
       };
       std::vector<RobotPath> start;
+      start.reserve(best_pick.size());
       for (int c : best_pick) start.push_back(master.path(c));
       const NeighbourhoodResult nb = improve_by_pairs(problem, master.cover(), start, no);
       say("large-scale: neighbourhood search, " + std::to_string(nb.pairs) + " pairs, " +
-          std::to_string(nb.repairs) + " repairs, " + std::to_string(nb.improvements) +
-          " better schedules (energy " + std::to_string(best->energy) + ")");
+          std::to_string(nb.steps) + " steps, " + std::to_string(nb.repairs) + " repairs, " +
+          std::to_string(nb.improvements) + " better schedules (energy " +
+          std::to_string(best->energy) + ")");
     }
   }
   // The final MILP and verification need time after the loop; keep a share of the budget.

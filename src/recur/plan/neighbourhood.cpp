@@ -305,6 +305,7 @@ NeighbourhoodResult improve_by_pairs(const PlanProblem& problem, const RoomCover
     int since_better = 0;
     std::vector<double> g;
     for (int step = 0; step < options.steps && elapsed() < options.time_limit_s; ++step) {
+      ++out.steps;
       StepPrices prices = base;
       add_rewards(problem, cover, options.cuts, rows, lambda, prices);
       std::array<std::vector<RobotPath>, 2> priced;

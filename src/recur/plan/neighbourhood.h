@@ -47,6 +47,7 @@ struct NeighbourhoodResult {
   std::vector<RobotPath> paths;  ///< the best schedule found (the start when none was better)
   int64_t energy = 0;
   int pairs = 0;         ///< pair searches run
+  int steps = 0;         ///< the pairs' subgradient steps, all together
   int repairs = 0;       ///< repairs that covered every window
   int improvements = 0;  ///< schedules the caller took
 };
