@@ -27,6 +27,15 @@ namespace {
 // How far ahead (in queue positions) a breadth-first search fetches offsets and entries.
 constexpr size_t kAhead = 16;
 
+// In the breadth-first loops over the backward graph (pre's offsets `start`, entries `rows`):
+// the offsets of the state kAhead on in the queue and the entries of the one half as far, so
+// that both random reads have landed when the loop gets there.
+void fetch_ahead(const std::vector<uint32_t>& queue, size_t head, const uint32_t* start,
+                 const uint32_t* rows) {
+  if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
+  if (head + kAhead / 2 < queue.size()) __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+}
+
 void set_rows(Bitset& rows, const SparseMatrix& m, uint32_t s) {
   for (uint32_t r = m.first_row(s), end = m.end_row(s); r < end; ++r) rows.set(r);
 }
@@ -102,9 +111,7 @@ Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bi
   const bool all = through.all();
   if (pre.identity) {
     for (size_t head = 0; head < queue.size(); ++head) {
-      if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
-      if (head + kAhead / 2 < queue.size())
-        __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+      fetch_ahead(queue, head, start, rows);
       const uint32_t t = queue[head];
       for (uint32_t e = start[t], end = start[t + 1]; e < end; ++e) {
         const uint32_t s = rows[e];
@@ -123,9 +130,7 @@ Bitset backward_closure(const SparseMatrix& m, const Predecessors& pre, const Bi
       if (result.test(s) || !through.test(s)) set_rows(done, m, s);
   }
   for (size_t head = 0; head < queue.size(); ++head) {
-    if (head + kAhead < queue.size()) __builtin_prefetch(start + queue[head + kAhead]);
-    if (head + kAhead / 2 < queue.size())
-      __builtin_prefetch(rows + start[queue[head + kAhead / 2]]);
+    fetch_ahead(queue, head, start, rows);
     const uint32_t t = queue[head];
     for (uint32_t e = start[t], end = start[t + 1]; e < end; ++e) {
       const uint32_t r = rows[e];

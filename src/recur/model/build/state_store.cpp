@@ -10,6 +10,40 @@
 
 namespace recur::model::build {
 
+namespace {
+
+constexpr uint32_t kDigit = 11;  // bits per radix pass
+constexpr size_t kDigits = size_t{1} << kDigit;
+
+// The radix sorts' work in parts, one per thread (small stores: one); each part's counts give
+// it its own range within each digit's bucket, in part order, so every pass stays stable.
+struct Parts {
+  uint32_t n, count;  // ids, parts
+  Parts(uint32_t size, unsigned threads)
+      : n(size), count(size >= (1u << 18) ? std::max(1u, threads) : 1) {}
+  uint32_t begin(uint32_t t) const { return static_cast<uint32_t>(uint64_t{n} * t / count); }
+  template <class F>
+  void run(F&& f) const {
+    std::vector<std::thread> others;
+    for (uint32_t t = 1; t < count; ++t) others.emplace_back(f, t);
+    f(0);
+    for (auto& th : others) th.join();
+  }
+};
+
+// Turns the parts' digit counts into each part's first position in each digit's bucket.
+void bucket_starts(std::vector<std::vector<uint32_t>>& count) {
+  uint32_t sum = 0;
+  for (size_t d = 0; d < kDigits; ++d)
+    for (auto& c : count) {
+      const uint32_t x = c[d];
+      c[d] = sum;
+      sum += x;
+    }
+}
+
+}  // namespace
+
 StateStore::StateStore(uint32_t words) : words_(words) {
   if (words_ == 1)
     table1_ = ZeroedArray<Slot1>(1024);
@@ -112,48 +146,31 @@ std::vector<uint32_t> StateStore::sorted_ids(const StateEncoding& enc, unsigned 
   const uint32_t n = count_;
   std::vector<uint32_t> ids(n), tmp(n);
   for (uint32_t i = 0; i < n; ++i) ids[i] = i;
-  constexpr uint32_t kDigit = 11;
-  constexpr size_t kDigits = size_t{1} << kDigit;
-  // The ids in parts, one per thread (small stores: one); each part's counts give it its own
-  // range within each digit's bucket, in part order, so every pass stays stable.
-  const uint32_t parts = n >= (1u << 18) ? std::max(1u, threads) : 1;
-  std::vector<std::vector<uint32_t>> count(parts, std::vector<uint32_t>(kDigits));
+  const Parts parts(n, threads);
+  std::vector<std::vector<uint32_t>> count(parts.count, std::vector<uint32_t>(kDigits));
   std::vector<uint16_t> digit(n);
-  auto in_parallel = [&](auto&& f) {
-    std::vector<std::thread> others;
-    for (uint32_t t = 1; t < parts; ++t) others.emplace_back(f, t);
-    f(0);
-    for (auto& th : others) th.join();
-  };
-  auto part_begin = [&](uint32_t t) { return static_cast<uint32_t>(uint64_t{n} * t / parts); };
   // Least significant word first, least significant used digit first; each pass is stable.
   for (uint32_t w = words_; w-- > 0;) {
     const uint32_t used = enc.bits_in_word(w);
     for (uint32_t low = 64 - used; low < 64; low += kDigit) {
       const uint32_t width = std::min(kDigit, 64 - low);
       const uint64_t mask = (uint64_t{1} << width) - 1;
-      in_parallel([&](uint32_t t) {
+      parts.run([&](uint32_t t) {
         auto& c = count[t];
         std::fill(c.begin(), c.end(), 0);
-        const uint32_t end = part_begin(t + 1);
-        for (uint32_t i = part_begin(t); i < end; ++i) {
+        const uint32_t end = parts.begin(t + 1);
+        for (uint32_t i = parts.begin(t); i < end; ++i) {
           // The keys are read in the order of the previous pass: at random.
           if (i + 16 < end) __builtin_prefetch(key(ids[i + 16]) + w);
           digit[i] = static_cast<uint16_t>((key(ids[i])[w] >> low) & mask);
           ++c[digit[i]];
         }
       });
-      uint32_t sum = 0;
-      for (size_t d = 0; d < kDigits; ++d)
-        for (uint32_t t = 0; t < parts; ++t) {
-          const uint32_t x = count[t][d];
-          count[t][d] = sum;
-          sum += x;
-        }
-      in_parallel([&](uint32_t t) {
+      bucket_starts(count);
+      parts.run([&](uint32_t t) {
         auto& c = count[t];
-        const uint32_t end = part_begin(t + 1);
-        for (uint32_t i = part_begin(t); i < end; ++i) tmp[c[digit[i]]++] = ids[i];
+        const uint32_t end = parts.begin(t + 1);
+        for (uint32_t i = parts.begin(t); i < end; ++i) tmp[c[digit[i]]++] = ids[i];
       });
       ids.swap(tmp);
     }
@@ -165,16 +182,7 @@ std::vector<uint32_t> StateStore::sorted_ids_and_keys(const StateEncoding& enc, 
                                                       std::vector<uint64_t>& sorted) const {
   RECUR_REQUIRE(words_ == 1, "sorted_ids_and_keys takes one-word keys");
   const uint32_t n = count_;
-  constexpr uint32_t kDigit = 11;
-  constexpr size_t kDigits = size_t{1} << kDigit;
-  const uint32_t parts = n >= (1u << 18) ? std::max(1u, threads) : 1;
-  auto in_parallel = [&](auto&& f) {
-    std::vector<std::thread> others;
-    for (uint32_t t = 1; t < parts; ++t) others.emplace_back(f, t);
-    f(0);
-    for (auto& th : others) th.join();
-  };
-  auto part_begin = [&](uint32_t t) { return static_cast<uint32_t>(uint64_t{n} * t / parts); };
+  const Parts parts(n, threads);
   std::vector<uint64_t> keys, tmp_keys;
   std::vector<uint32_t> ids, tmp_ids;
   reserve_huge(keys, n);
@@ -188,35 +196,29 @@ std::vector<uint32_t> StateStore::sorted_ids_and_keys(const StateEncoding& enc, 
     tmp_keys.resize(n);
     tmp_ids.resize(n);
   };
-  if (parts > 1)
+  if (parts.count > 1)
     zero = std::thread(resize_tmp);
   else
     resize_tmp();
   for (const auto& chunk : chunks_) keys.insert(keys.end(), chunk.begin(), chunk.end());
   for (uint32_t i = 0; i < n; ++i) ids.push_back(i);
   if (zero.joinable()) zero.join();
-  std::vector<std::vector<uint32_t>> count(parts, std::vector<uint32_t>(kDigits));
+  std::vector<std::vector<uint32_t>> count(parts.count, std::vector<uint32_t>(kDigits));
   const uint32_t used = enc.bits_in_word(0);
   for (uint32_t low = 64 - used; low < 64; low += kDigit) {
     const uint32_t width = std::min(kDigit, 64 - low);
     const uint64_t mask = (uint64_t{1} << width) - 1;
-    in_parallel([&](uint32_t t) {
+    parts.run([&](uint32_t t) {
       auto& c = count[t];
       std::fill(c.begin(), c.end(), 0);
-      const uint32_t end = part_begin(t + 1);
-      for (uint32_t i = part_begin(t); i < end; ++i) ++c[(keys[i] >> low) & mask];
+      const uint32_t end = parts.begin(t + 1);
+      for (uint32_t i = parts.begin(t); i < end; ++i) ++c[(keys[i] >> low) & mask];
     });
-    uint32_t sum = 0;
-    for (size_t d = 0; d < kDigits; ++d)
-      for (uint32_t t = 0; t < parts; ++t) {
-        const uint32_t x = count[t][d];
-        count[t][d] = sum;
-        sum += x;
-      }
-    in_parallel([&](uint32_t t) {
+    bucket_starts(count);
+    parts.run([&](uint32_t t) {
       auto& c = count[t];
-      const uint32_t end = part_begin(t + 1);
-      for (uint32_t i = part_begin(t); i < end; ++i) {
+      const uint32_t end = parts.begin(t + 1);
+      for (uint32_t i = parts.begin(t); i < end; ++i) {
         const uint32_t at = c[(keys[i] >> low) & mask]++;
         tmp_keys[at] = keys[i];
         tmp_ids[at] = ids[i];
