@@ -17,6 +17,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bench_args.h"
 #include "recur/plan/cover_windows.h"
@@ -60,6 +62,15 @@ int main(int argc, char** argv) {
   so.on_better = [&](int step, double bound) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("step %5d  %7.2f s  bound %.2f\n", step, s, bound);
+  };
+  // scan: the Lagrangian value of options `o` at the multipliers `start` (one step, silent).
+  auto value_at = [&](const recur::plan::SubgradientOptions& o, std::vector<double> start) {
+    recur::plan::SubgradientOptions one = o;
+    one.max_steps = 1;
+    one.on_better = nullptr;
+    one.on_step = nullptr;
+    one.start = std::move(start);
+    return recur::plan::subgradient_bound(problem, cover, one).bound;
   };
   std::vector<std::vector<recur::plan::RobotPath>> history;
   so.on_step = [&](const std::vector<recur::plan::RobotPath>& paths) {
@@ -114,16 +125,12 @@ int main(int argc, char** argv) {
     }
     so.start = sg.multipliers;
     if (scan) {
+      size_t rows = 0;
+      for (const auto& fam : so.count_families) rows += fam.intervals.size();
       for (double mu : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
-        recur::plan::SubgradientOptions one = so;
-        one.max_steps = 1;
-        one.on_better = nullptr;
-        one.on_step = nullptr;
-        size_t rows = 0;
-        for (const auto& fam : so.count_families) rows += fam.intervals.size();
-        one.start.resize(sg.multipliers.size() + rows, mu);
-        std::printf("  rho %.2f: value %.3f\n", mu,
-                    recur::plan::subgradient_bound(problem, cover, one).bound);
+        std::vector<double> start = so.start;
+        start.resize(sg.multipliers.size() + rows, mu);
+        std::printf("  rho %.2f: value %.3f\n", mu, value_at(so, start));
       }
     }
     history.clear();
@@ -171,13 +178,9 @@ int main(int argc, char** argv) {
     // scan: the Lagrangian value at the best multipliers with every row cut's at mu.
     if (scan) {
       for (double mu : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
-        recur::plan::SubgradientOptions one = so;
-        one.max_steps = 1;
-        one.on_better = nullptr;
-        one.on_step = nullptr;
-        for (size_t c = old_size; c < one.start.size(); ++c) one.start[c] = mu;
-        std::printf("  mu %.2f: value %.3f\n", mu,
-                    recur::plan::subgradient_bound(problem, cover, one).bound);
+        std::vector<double> start = so.start;
+        for (size_t c = old_size; c < start.size(); ++c) start[c] = mu;
+        std::printf("  mu %.2f: value %.3f\n", mu, value_at(so, start));
       }
     }
     history.clear();

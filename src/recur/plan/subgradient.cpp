@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <vector>
 
 #include "recur/plan/robot_pricing.h"
 
@@ -19,6 +20,26 @@ constexpr int kPatience = 40;
 // Each cut is scaled to right-hand side kCutScale: a room has one to four cuts against a
 // window per step, and unscaled the cuts' multipliers grow far too slowly (measured).
 constexpr double kCutScale = 20.0;
+
+// The rows each robot's programme carries exactly: each robot's requests (valid indices below
+// `rows`, no repeats) up to `limit`, as a list and as a mask over the rows.
+struct Tracked {
+  std::vector<std::vector<int>> lists;
+  std::vector<std::vector<char>> exactly;
+};
+Tracked tracked(const std::vector<std::vector<int>>& requested, int robots, size_t rows,
+                size_t limit) {
+  Tracked t{std::vector<std::vector<int>>(robots),
+            std::vector<std::vector<char>>(robots, std::vector<char>(rows, 0))};
+  for (int r = 0; r < robots && r < static_cast<int>(requested.size()); ++r)
+    for (int i : requested[r])
+      if (i >= 0 && static_cast<size_t>(i) < rows && t.lists[r].size() < limit &&
+          !t.exactly[r][i]) {
+        t.lists[r].push_back(i);
+        t.exactly[r][i] = 1;
+      }
+  return t;
+}
 
 }  // namespace
 
@@ -45,23 +66,14 @@ SubgradientResult subgradient_bound(const PlanProblem& problem, const RoomCover&
   std::vector<double> pi(N, 0.0), g(N), d(N, 0.0);
   if (options.start.size() <= N)
     for (size_t i = 0; i < options.start.size(); ++i) pi[i] = std::max(0.0, options.start[i]);
-  // Which robot prices which row cut exactly (the rest price it by their visit counts).
-  std::vector<std::vector<int>> tracking(k);
-  std::vector<std::vector<char>> tracks(k, std::vector<char>(R, 0));
-  for (int r = 0; r < k && r < static_cast<int>(options.row_tracking.size()); ++r)
-    for (int c : options.row_tracking[r])
-      if (c >= 0 && static_cast<size_t>(c) < R && tracking[r].size() < 4 && !tracks[r][c]) {
-        tracking[r].push_back(c);
-        tracks[r][c] = 1;
-      }
-  std::vector<std::vector<int>> counting(k);
-  std::vector<std::vector<char>> counts_exactly(k, std::vector<char>(F, 0));
-  for (int r = 0; r < k && r < static_cast<int>(options.count_tracking.size()); ++r)
-    for (int f : options.count_tracking[r])
-      if (f >= 0 && static_cast<size_t>(f) < F && counting[r].size() < 2 && !counts_exactly[r][f]) {
-        counting[r].push_back(f);
-        counts_exactly[r][f] = 1;
-      }
+  // Which robot prices which row cut (at most 4 each) and which count family (at most 2)
+  // exactly; the rest price them by their visit counts.
+  const Tracked cuts_tracked = tracked(options.row_tracking, k, R, 4);
+  const Tracked counts_tracked = tracked(options.count_tracking, k, F, 2);
+  const std::vector<std::vector<int>>& tracking = cuts_tracked.lists;
+  const std::vector<std::vector<char>>& tracks = cuts_tracked.exactly;
+  const std::vector<std::vector<int>>& counting = counts_tracked.lists;
+  const std::vector<std::vector<char>>& counts_exactly = counts_tracked.exactly;
   // A count row's multiplier (scaled to right-hand side 1) prices each visit to its rooms in
   // its interval at rho / |Q|; `sign` as for the row cuts below.
   auto add_count_family = [&](StepPrices& to, size_t f, double sign) {
